@@ -1,0 +1,101 @@
+//! Hertz normal force with restitution-based damping, Mindlin tangential spring with an
+//! incremental history and a Coulomb cap (LIGGGHTS `hertz` / `tangential history` equivalent).
+//!
+//! With overlap `d`, unit normal `n` (from grain j to grain i, or from the wall to the grain),
+//! relative velocity of the contact point `v = v_n n + v_t`:
+//!
+//! ```text
+//! S_n = 2 E* sqrt(R* d),  k_n = 4/3 E* sqrt(R* d),  g_n = -2 sqrt(5/6) beta sqrt(S_n m*)
+//! S_t = 8 G* sqrt(R* d),  k_t = S_t,                 g_t = -2 sqrt(5/6) beta sqrt(S_t m*)
+//! F_n = (k_n d - g_n v_n) n
+//! xi  <- rotate(xi) + v_t dt,  F_t = -k_t xi - g_t v_t,  |F_t| <= mu |F_n|
+//! ```
+//! When the Coulomb cap acts, the history is reset to the value that reproduces the capped
+//! force, `xi = -(F_t + g_t v_t) / k_t`, as LIGGGHTS does.
+
+use crate::material::PairProps;
+use crate::vec3::{axpy, dot, norm, scale, sub, V3};
+
+/// Geometry of one contact.
+#[derive(Debug, Clone, Copy)]
+pub struct ContactGeometry {
+    /// Overlap d > 0, m.
+    pub overlap: f64,
+    /// Unit normal pointing towards the grain that receives `ContactForce::force`.
+    pub normal: V3,
+    /// Velocity of that grain's contact point relative to the other body's, m/s.
+    pub rel_vel: V3,
+    /// Effective radius R*, m.
+    pub r_star: f64,
+    /// Effective mass m*, kg.
+    pub m_star: f64,
+}
+
+/// Result of one contact evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactForce {
+    /// Total force on the receiving grain (normal + tangential), N.
+    pub force: V3,
+    /// Tangential part of `force`, N (its torque lever arm is the contact radius).
+    pub tangential: V3,
+    /// Signed magnitude of the normal force, N (>= 0 when attraction is limited).
+    pub normal_magnitude: f64,
+}
+
+const SQRT_5_6: f64 = 0.912_870_929_175_276_9;
+
+/// Evaluate the Hertz-Mindlin force and advance the tangential history `xi` by `dt`.
+#[inline]
+pub fn hertz_mindlin(
+    g: &ContactGeometry,
+    p: &PairProps,
+    xi: &mut V3,
+    dt: f64,
+    limit_attraction: bool,
+) -> ContactForce {
+    let n = g.normal;
+    let sqrt_rd = (g.r_star * g.overlap).sqrt();
+    let s_n = 2.0 * p.e_star * sqrt_rd;
+    let k_n = 4.0 / 3.0 * p.e_star * sqrt_rd;
+    let g_n = -2.0 * SQRT_5_6 * p.beta * (s_n * g.m_star).sqrt();
+    let v_n = dot(g.rel_vel, n);
+    let mut f_n = k_n * g.overlap - g_n * v_n;
+    if limit_attraction && f_n < 0.0 {
+        f_n = 0.0;
+    }
+    let v_t = axpy(g.rel_vel, -v_n, n);
+
+    // Rotate the stored history onto the current tangent plane, keeping its magnitude.
+    let old = norm(*xi);
+    if old > 0.0 {
+        let proj = axpy(*xi, -dot(*xi, n), n);
+        let pn = norm(proj);
+        *xi = if pn > 0.0 {
+            scale(proj, old / pn)
+        } else {
+            [0.0; 3]
+        };
+    }
+    *xi = axpy(*xi, dt, v_t);
+
+    let mut f_t = [0.0; 3];
+    if p.friction > 0.0 {
+        let k_t = 8.0 * p.g_star * sqrt_rd;
+        let g_t = -2.0 * SQRT_5_6 * p.beta * (k_t * g.m_star).sqrt();
+        f_t = sub(scale(*xi, -k_t), scale(v_t, g_t));
+        let ft_mag = norm(f_t);
+        let cap = p.friction * f_n.abs();
+        if ft_mag > cap {
+            f_t = scale(f_t, cap / ft_mag);
+            // xi = -(F_t + g_t v_t) / k_t
+            *xi = scale(axpy(f_t, g_t, v_t), -1.0 / k_t);
+        }
+    } else {
+        *xi = [0.0; 3];
+    }
+    ContactForce {
+        force: axpy(f_t, f_n, n),
+        tangential: f_t,
+        normal_magnitude: f_n,
+    }
+}

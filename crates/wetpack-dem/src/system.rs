@@ -1,0 +1,403 @@
+//! The grain system and its velocity-Verlet time step.
+//!
+//! ```text
+//! v(t + dt/2) = v(t) + dt/2 F(t)/m,      x(t + dt) = x(t) + dt v(t + dt/2)
+//! F(t + dt)   = F(x(t + dt), v(t + dt/2)),  v(t + dt) = v(t + dt/2) + dt/2 F(t + dt)/m
+//! ```
+//! and likewise for the spin with the torque and the moment of inertia. Velocity-dependent
+//! contact forces (damping, friction) use the half-step velocities, as LIGGGHTS does. The
+//! external force and torque (the fluid's, set by the coupling) are held constant over the step.
+
+use crate::contact::{hertz_mindlin, ContactGeometry, ContactOptions};
+use crate::grains::Grains;
+use crate::material::{Material, PairTable};
+use crate::neighbour::NeighbourList;
+use crate::vec3::{add, axpy, cross, dot, norm, scale, sub, V3};
+use crate::walls::Wall;
+use crate::DemError;
+use rayon::prelude::*;
+
+/// Knobs of the grain time step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DemParams {
+    /// Gravitational acceleration, m/s2.
+    pub gravity: V3,
+    /// Verlet skin as a fraction of the smallest grain diameter (default 0.2).
+    pub skin_fraction: f64,
+    /// Contact law switches.
+    pub contact: ContactOptions,
+}
+
+impl Default for DemParams {
+    fn default() -> Self {
+        DemParams {
+            gravity: [0.0; 3],
+            skin_fraction: 0.2,
+            contact: ContactOptions::default(),
+        }
+    }
+}
+
+/// Per-pair result of a force evaluation.
+#[derive(Debug, Clone, Copy, Default)]
+struct PairOut {
+    /// Force on the owner i (the partner j gets the opposite).
+    force: V3,
+    /// Torque on i.
+    torque_i: V3,
+    /// Torque on j.
+    torque_j: V3,
+    /// Normal force magnitude.
+    normal: f64,
+}
+
+/// Grains, walls and materials, advanced together in time.
+#[derive(Debug, Clone)]
+pub struct DemSystem {
+    /// The grains.
+    pub grains: Grains,
+    /// The walls.
+    pub walls: Vec<Wall>,
+    /// Materials; grains and walls refer to them by index.
+    pub materials: Vec<Material>,
+    /// Time-step parameters.
+    pub params: DemParams,
+    /// Neighbour list with pair histories.
+    pub neighbours: NeighbourList,
+    /// Simulated time, s.
+    pub time: f64,
+    /// Steps taken.
+    pub steps: u64,
+    table: PairTable,
+    wall_history: Vec<V3>,
+    pair_out: Vec<PairOut>,
+    forces_valid: bool,
+}
+
+impl DemSystem {
+    /// Assemble a system; checks the materials and that every index refers to one.
+    pub fn new(
+        grains: Grains,
+        walls: Vec<Wall>,
+        materials: Vec<Material>,
+        params: DemParams,
+    ) -> Result<Self, DemError> {
+        for m in &materials {
+            m.validate()?;
+        }
+        let nm = materials.len();
+        if let Some(i) = grains.material.iter().position(|&m| m >= nm) {
+            return Err(DemError::BadGrain {
+                index: i,
+                what: format!(
+                    "material index {} but only {nm} materials",
+                    grains.material[i]
+                ),
+            });
+        }
+        if let Some(w) = walls.iter().find(|w| w.material() >= nm) {
+            return Err(DemError::Pack(format!(
+                "wall {w:?} refers to a missing material"
+            )));
+        }
+        let d_min = grains.radius.iter().cloned().fold(f64::MAX, f64::min) * 2.0;
+        let skin = if grains.is_empty() {
+            0.0
+        } else {
+            params.skin_fraction * d_min
+        };
+        let table = PairTable::new(&materials);
+        let nw = walls.len();
+        let n = grains.len();
+        Ok(DemSystem {
+            grains,
+            walls,
+            materials,
+            params,
+            neighbours: NeighbourList::new(skin),
+            time: 0.0,
+            steps: 0,
+            table,
+            wall_history: vec![[0.0; 3]; n * nw.max(1)],
+            pair_out: Vec::new(),
+            forces_valid: false,
+        })
+    }
+
+    /// Advance all free grains by `dt` with one velocity-Verlet step.
+    pub fn step(&mut self, dt: f64) {
+        if !self.forces_valid {
+            self.update_neighbours();
+            self.compute_forces(0.0);
+        }
+        self.kick(0.5 * dt);
+        self.drift(dt);
+        self.update_neighbours();
+        self.compute_forces(dt);
+        self.kick(0.5 * dt);
+        self.time += dt;
+        self.steps += 1;
+    }
+
+    /// Mark forces stale (after positions, velocities or external forces were changed by hand).
+    pub fn invalidate_forces(&mut self) {
+        self.forces_valid = false;
+    }
+
+    /// Evaluate forces at the current state without advancing histories (for diagnostics).
+    pub fn refresh_forces(&mut self) {
+        self.update_neighbours();
+        self.compute_forces(0.0);
+    }
+
+    fn update_neighbours(&mut self) {
+        if self.neighbours.needs_rebuild(&self.grains.pos) {
+            self.neighbours.build(&self.grains.pos, &self.grains.radius);
+            self.pair_out.clear();
+            self.pair_out
+                .resize(self.neighbours.pairs(), PairOut::default());
+        }
+    }
+
+    fn kick(&mut self, h: f64) {
+        let g = &mut self.grains;
+        let planar = g.shape.is_planar();
+        g.vel
+            .par_iter_mut()
+            .zip(g.omega.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (v, w))| {
+                if g.fixed[i] {
+                    *v = [0.0; 3];
+                    *w = [0.0; 3];
+                    return;
+                }
+                *v = axpy(*v, h / g.mass[i], g.force[i]);
+                *w = axpy(*w, h / g.inertia[i], g.torque[i]);
+                if planar {
+                    v[2] = 0.0;
+                    w[0] = 0.0;
+                    w[1] = 0.0;
+                }
+            });
+    }
+
+    fn drift(&mut self, dt: f64) {
+        let g = &mut self.grains;
+        g.pos
+            .par_iter_mut()
+            .zip(g.vel.par_iter())
+            .for_each(|(x, v)| *x = axpy(*x, dt, *v));
+    }
+
+    /// Contact, gravity and external forces at the current positions; histories advance by `dt`.
+    fn compute_forces(&mut self, dt: f64) {
+        let g = &self.grains;
+        let nl = &mut self.neighbours;
+        let table = &self.table;
+        let opts = self.params.contact;
+
+        // Pair forces, one task per pair; each writes its own slot and history.
+        self.pair_out
+            .par_iter_mut()
+            .zip(nl.history.par_iter_mut())
+            .zip(nl.owner.par_iter().zip(nl.partner.par_iter()))
+            .for_each(|((out, xi), (&i, &j))| {
+                let (i, j) = (i as usize, j as usize);
+                let d = sub(g.pos[i], g.pos[j]);
+                let dist = norm(d);
+                let overlap = g.radius[i] + g.radius[j] - dist;
+                if overlap <= 0.0 || dist == 0.0 {
+                    *xi = [0.0; 3];
+                    *out = PairOut::default();
+                    return;
+                }
+                let n = scale(d, 1.0 / dist);
+                let ri = g.radius[i] - 0.5 * overlap;
+                let rj = g.radius[j] - 0.5 * overlap;
+                let rel_vel = sub(
+                    sub(g.vel[i], g.vel[j]),
+                    cross(add(scale(g.omega[i], ri), scale(g.omega[j], rj)), n),
+                );
+                let m_star = match (g.fixed[i], g.fixed[j]) {
+                    (false, false) => g.mass[i] * g.mass[j] / (g.mass[i] + g.mass[j]),
+                    (true, false) => g.mass[j],
+                    (false, true) | (true, true) => g.mass[i],
+                };
+                let r_star = g.radius[i] * g.radius[j] / (g.radius[i] + g.radius[j]);
+                let p = table.get(g.material[i], g.material[j]);
+                let geom = ContactGeometry {
+                    overlap,
+                    normal: n,
+                    rel_vel,
+                    r_star,
+                    m_star,
+                };
+                let c = hertz_mindlin(&geom, p, xi, dt, opts.limit_attraction);
+                let nxt = cross(n, c.tangential);
+                let mut ti = scale(nxt, -ri);
+                let mut tj = scale(nxt, -rj);
+                if opts.rolling_resistance && p.rolling_friction > 0.0 {
+                    let wr = sub(g.omega[i], g.omega[j]);
+                    let wm = norm(wr);
+                    if wm > 0.0 {
+                        let m = scale(
+                            wr,
+                            -p.rolling_friction * r_star * c.normal_magnitude.abs() / wm,
+                        );
+                        ti = add(ti, m);
+                        tj = sub(tj, m);
+                    }
+                }
+                *out = PairOut {
+                    force: c.force,
+                    torque_i: ti,
+                    torque_j: tj,
+                    normal: c.normal_magnitude.abs(),
+                };
+            });
+
+        // Gather per grain: pair forces, wall contacts, gravity, external.
+        let pair_out = &self.pair_out;
+        let walls = &self.walls;
+        let nw = walls.len();
+        let gravity = self.params.gravity;
+        let g = &mut self.grains;
+        let planar = g.shape.is_planar();
+        let (pos, vel, omega, radius, mass, material, ext_f, ext_t) = (
+            &g.pos,
+            &g.vel,
+            &g.omega,
+            &g.radius,
+            &g.mass,
+            &g.material,
+            &g.ext_force,
+            &g.ext_torque,
+        );
+        let nl = &self.neighbours;
+        let wall_hist = &mut self.wall_history;
+        g.force
+            .par_iter_mut()
+            .zip(g.torque.par_iter_mut())
+            .zip(
+                g.contact_force
+                    .par_iter_mut()
+                    .zip(g.normal_force_sum.par_iter_mut()),
+            )
+            .zip(wall_hist.par_chunks_mut(nw.max(1)))
+            .enumerate()
+            .for_each(|(i, (((f, t), (fc, fnsum)), wh))| {
+                let mut force = [0.0; 3];
+                let mut torque = [0.0; 3];
+                let mut nsum = 0.0;
+                for o in &pair_out[nl.start[i]..nl.start[i + 1]] {
+                    force = add(force, o.force);
+                    torque = add(torque, o.torque_i);
+                    nsum += o.normal;
+                }
+                for &k in &nl.rev_pair[nl.rev_start[i]..nl.rev_start[i + 1]] {
+                    let o = &pair_out[k as usize];
+                    force = sub(force, o.force);
+                    torque = add(torque, o.torque_j);
+                    nsum += o.normal;
+                }
+                for (w, xi) in walls.iter().zip(wh.iter_mut()) {
+                    let Some(wc) = w.contact(pos[i], radius[i]) else {
+                        *xi = [0.0; 3];
+                        continue;
+                    };
+                    let n = wc.normal;
+                    let ri = radius[i] - 0.5 * wc.overlap;
+                    let rel_vel = sub(vel[i], cross(scale(omega[i], ri), n));
+                    let p = table.get(material[i], w.material());
+                    let geom = ContactGeometry {
+                        overlap: wc.overlap,
+                        normal: n,
+                        rel_vel,
+                        r_star: wc.r_star,
+                        m_star: mass[i],
+                    };
+                    let c = hertz_mindlin(&geom, p, xi, dt, opts.limit_attraction);
+                    force = add(force, c.force);
+                    torque = add(torque, scale(cross(n, c.tangential), -ri));
+                    if opts.rolling_resistance && p.rolling_friction > 0.0 {
+                        let wm = norm(omega[i]);
+                        if wm > 0.0 {
+                            torque = axpy(
+                                torque,
+                                -p.rolling_friction * wc.r_star * c.normal_magnitude.abs() / wm,
+                                omega[i],
+                            );
+                        }
+                    }
+                    nsum += c.normal_magnitude.abs();
+                }
+                *fc = force;
+                *fnsum = nsum;
+                force = add(axpy(force, mass[i], gravity), ext_f[i]);
+                torque = add(torque, ext_t[i]);
+                if planar {
+                    force[2] = 0.0;
+                    torque[0] = 0.0;
+                    torque[1] = 0.0;
+                }
+                *f = force;
+                *t = torque;
+            });
+        self.forces_valid = true;
+    }
+
+    /// Elastic energy stored in the Hertz normal springs, sum of 8/15 E* sqrt(R*) d^(5/2), J.
+    pub fn elastic_energy(&self) -> f64 {
+        let g = &self.grains;
+        let nl = &self.neighbours;
+        let mut e = 0.0;
+        for k in 0..nl.pairs() {
+            let (i, j) = (nl.owner[k] as usize, nl.partner[k] as usize);
+            let d = g.radius[i] + g.radius[j] - norm(sub(g.pos[i], g.pos[j]));
+            if d > 0.0 {
+                let rs = g.radius[i] * g.radius[j] / (g.radius[i] + g.radius[j]);
+                e += 8.0 / 15.0
+                    * self.table.get(g.material[i], g.material[j]).e_star
+                    * rs.sqrt()
+                    * d.powf(2.5);
+            }
+        }
+        for i in 0..g.len() {
+            for w in &self.walls {
+                if let Some(wc) = w.contact(g.pos[i], g.radius[i]) {
+                    e += 8.0 / 15.0
+                        * self.table.get(g.material[i], w.material()).e_star
+                        * wc.r_star.sqrt()
+                        * wc.overlap.powf(2.5);
+                }
+            }
+        }
+        e
+    }
+
+    /// Gravitational potential energy relative to the origin, -sum m g . x, J.
+    pub fn potential_energy(&self) -> f64 {
+        let g = &self.grains;
+        (0..g.len())
+            .map(|i| -g.mass[i] * dot(self.params.gravity, g.pos[i]))
+            .sum()
+    }
+
+    /// Number of grain-grain contacts (listed pairs that overlap) at the current positions.
+    pub fn contact_count(&self) -> usize {
+        let g = &self.grains;
+        let nl = &self.neighbours;
+        (0..nl.pairs())
+            .filter(|&k| {
+                let (i, j) = (nl.owner[k] as usize, nl.partner[k] as usize);
+                g.radius[i] + g.radius[j] > norm(sub(g.pos[i], g.pos[j]))
+            })
+            .count()
+    }
+
+    /// Pair properties of materials `a` and `b`.
+    pub fn pair_props(&self, a: usize, b: usize) -> &crate::PairProps {
+        self.table.get(a, b)
+    }
+}

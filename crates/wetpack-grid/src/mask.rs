@@ -1,0 +1,90 @@
+//! Fixed solid regions of the grid (the rim of a cylindrical cell, obstacles).
+//!
+//! A [`CellMask`] holds, per cell, the fraction of the cell that is open to the fluid, in
+//! [0, 1]; a cell is treated as solid by the flow solver when its open fraction is below 1/2.
+//! Fractions are computed by sub-sampling each cell on an `s x s (x s)` lattice of points, with
+//! `s` chosen so that the fraction is exact to `1/s^2` (2D) or `1/s^3` (3D).
+
+use crate::Block;
+
+/// Open (fluid) fraction of each cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellMask {
+    /// Open fraction per cell in the block's padded layout (ghosts copy their nearest owned cell).
+    pub open: Vec<f64>,
+}
+
+impl CellMask {
+    /// No solid anywhere.
+    pub fn all_open(block: &Block) -> Self {
+        CellMask {
+            open: vec![1.0; block.len()],
+        }
+    }
+
+    /// Open inside the vertical cylinder (axis along z) of `radius` through `(cx, cy)`, solid
+    /// outside, with `samples` points per cell edge.
+    pub fn cylinder_z(block: &Block, centre: [f64; 2], radius: f64, samples: usize) -> Self {
+        let s = samples.max(1);
+        let mut open = vec![1.0; block.len()];
+        let g = block.ghost.map(|v| v as isize);
+        let h = block.h;
+        for k in -g[2]..(block.n[2] as isize + g[2]) {
+            for j in -g[1]..(block.n[1] as isize + g[1]) {
+                for i in -g[0]..(block.n[0] as isize + g[0]) {
+                    let c = block.centre(i, j, k);
+                    let dx = c[0] - centre[0];
+                    let dy = c[1] - centre[1];
+                    let d = (dx * dx + dy * dy).sqrt();
+                    let half_diag = h * std::f64::consts::FRAC_1_SQRT_2;
+                    let f = if d + half_diag <= radius {
+                        1.0
+                    } else if d - half_diag >= radius {
+                        0.0
+                    } else {
+                        let mut inside = 0usize;
+                        for b in 0..s {
+                            for a in 0..s {
+                                let x =
+                                    c[0] - 0.5 * h + (a as f64 + 0.5) * h / s as f64 - centre[0];
+                                let y =
+                                    c[1] - 0.5 * h + (b as f64 + 0.5) * h / s as f64 - centre[1];
+                                if x * x + y * y <= radius * radius {
+                                    inside += 1;
+                                }
+                            }
+                        }
+                        inside as f64 / (s * s) as f64
+                    };
+                    open[block.idx(i, j, k)] = f;
+                }
+            }
+        }
+        CellMask { open }
+    }
+
+    /// Open area (2D) or volume (3D) of the owned cells, in cell units.
+    pub fn open_cells(&self, block: &Block) -> f64 {
+        block
+            .owned()
+            .map(|(i, j, k)| self.open[block.idx(i, j, k)])
+            .sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cylinder_area_matches_pi_r2() {
+        let b = Block::single([1.0, 1.0, 0.01], [100, 100, 1], [0.0; 3]).unwrap();
+        let m = CellMask::cylinder_z(&b, [0.5, 0.5], 0.4, 32);
+        let area = m.open_cells(&b) * b.h * b.h;
+        let exact = std::f64::consts::PI * 0.16;
+        assert!(
+            ((area - exact) / exact).abs() < 1e-4,
+            "area {area} vs {exact}"
+        );
+    }
+}
