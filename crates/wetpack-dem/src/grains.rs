@@ -112,31 +112,16 @@ impl Grains {
     }
 
     /// Add one grain at rest; mass and inertia follow from shape, radius and density.
-    pub fn push(
-        &mut self,
-        pos: V3,
-        radius: f64,
-        density: f64,
-        material: usize,
-    ) -> Result<usize, DemError> {
+    pub fn push(&mut self, pos: V3, radius: f64, density: f64, material: usize) -> Result<usize, DemError> {
         let index = self.len();
         if !(radius.is_finite() && radius > 0.0) {
-            return Err(DemError::BadGrain {
-                index,
-                what: format!("radius {radius} must be > 0"),
-            });
+            return Err(DemError::BadGrain { index, what: format!("radius {radius} must be > 0") });
         }
         if !(density.is_finite() && density > 0.0) {
-            return Err(DemError::BadGrain {
-                index,
-                what: format!("density {density} must be > 0"),
-            });
+            return Err(DemError::BadGrain { index, what: format!("density {density} must be > 0") });
         }
         if pos.iter().any(|x| !x.is_finite()) {
-            return Err(DemError::BadGrain {
-                index,
-                what: format!("position {pos:?} is not finite"),
-            });
+            return Err(DemError::BadGrain { index, what: format!("position {pos:?} is not finite") });
         }
         let m = self.shape.mass(radius, density);
         self.pos.push(pos);

@@ -22,6 +22,7 @@ pub mod rng;
 pub mod system;
 pub mod timestep;
 pub mod vec3;
+pub mod verification;
 pub mod walls;
 
 pub use contact::ContactOptions;

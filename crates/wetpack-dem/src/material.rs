@@ -30,14 +30,7 @@ pub struct Material {
 impl Material {
     /// Check the ranges: E > 0, -1 < nu < 0.5, 0 < e <= 1, mu >= 0, mu_r >= 0.
     pub fn validate(&self) -> Result<(), DemError> {
-        let bad = |key, value, allowed| {
-            Err(DemError::BadMaterial {
-                name: self.name.clone(),
-                key,
-                value,
-                allowed,
-            })
-        };
+        let bad = |key, value, allowed| Err(DemError::BadMaterial { name: self.name.clone(), key, value, allowed });
         if !(self.young.is_finite() && self.young > 0.0) {
             return bad("young", self.young, "it must be > 0 (Pa)");
         }
@@ -80,10 +73,8 @@ pub struct PairProps {
 impl PairProps {
     /// Combine two materials.
     pub fn combine(a: &Material, b: &Material) -> Self {
-        let e_star = 1.0
-            / ((1.0 - a.poisson * a.poisson) / a.young + (1.0 - b.poisson * b.poisson) / b.young);
-        let g_star =
-            1.0 / ((2.0 - a.poisson) / a.shear_modulus() + (2.0 - b.poisson) / b.shear_modulus());
+        let e_star = 1.0 / ((1.0 - a.poisson * a.poisson) / a.young + (1.0 - b.poisson * b.poisson) / b.young);
+        let g_star = 1.0 / ((2.0 - a.poisson) / a.shear_modulus() + (2.0 - b.poisson) / b.shear_modulus());
         let e = a.restitution.min(b.restitution);
         let ln_e = e.ln();
         let beta = ln_e / (ln_e * ln_e + std::f64::consts::PI * std::f64::consts::PI).sqrt();
@@ -144,11 +135,7 @@ mod tests {
         assert!((p.e_star - 4.8e10 / (2.0 * 0.96)).abs() / p.e_star < 1e-14);
         let g = 4.8e10 / 2.4;
         assert!((p.g_star - g / (2.0 * 1.8)).abs() / p.g_star < 1e-14);
-        assert!(
-            (p.beta - 0.5f64.ln() / (0.5f64.ln().powi(2) + std::f64::consts::PI.powi(2)).sqrt())
-                .abs()
-                < 1e-15
-        );
+        assert!((p.beta - 0.5f64.ln() / (0.5f64.ln().powi(2) + std::f64::consts::PI.powi(2)).sqrt()).abs() < 1e-15);
     }
 
     #[test]

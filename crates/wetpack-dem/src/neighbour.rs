@@ -69,10 +69,7 @@ impl<T> DisjointWriter<T> {
 impl NeighbourList {
     /// An empty list with the given skin.
     pub fn new(skin: f64) -> Self {
-        NeighbourList {
-            skin,
-            ..Default::default()
-        }
+        NeighbourList { skin, ..Default::default() }
     }
 
     /// Number of listed pairs.
@@ -100,24 +97,18 @@ impl NeighbourList {
         let r_max = radius.iter().cloned().fold(0.0, f64::max);
         let skin = self.skin;
         // Bounding box of the grains.
-        let (lo, hi) = pos
-            .iter()
-            .fold(([f64::MAX; 3], [f64::MIN; 3]), |(mut lo, mut hi), p| {
-                for a in 0..3 {
-                    lo[a] = lo[a].min(p[a]);
-                    hi[a] = hi[a].max(p[a]);
-                }
-                (lo, hi)
-            });
+        let (lo, hi) = pos.iter().fold(([f64::MAX; 3], [f64::MIN; 3]), |(mut lo, mut hi), p| {
+            for a in 0..3 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+            (lo, hi)
+        });
         let mut cell = (2.0 * r_max + skin).max(1e-300);
         let mut dims = [1usize; 3];
         loop {
             for a in 0..3 {
-                dims[a] = if n == 0 {
-                    1
-                } else {
-                    (((hi[a] - lo[a]) / cell).floor() as usize + 1).max(1)
-                };
+                dims[a] = if n == 0 { 1 } else { (((hi[a] - lo[a]) / cell).floor() as usize + 1).max(1) };
             }
             if dims[0] * dims[1] * dims[2] <= 4 * n.max(1) + 64 {
                 break;
@@ -274,32 +265,18 @@ mod tests {
     fn finds_every_close_pair() {
         let mut rng = SplitMix64::new(7);
         let n = 500;
-        let pos: Vec<V3> = (0..n)
-            .map(|_| {
-                [
-                    rng.range(0.0, 1.0),
-                    rng.range(0.0, 1.0),
-                    rng.range(0.0, 0.3),
-                ]
-            })
-            .collect();
+        let pos: Vec<V3> = (0..n).map(|_| [rng.range(0.0, 1.0), rng.range(0.0, 1.0), rng.range(0.0, 0.3)]).collect();
         let radius: Vec<f64> = (0..n).map(|_| rng.range(0.01, 0.03)).collect();
         let mut nl = NeighbourList::new(0.01);
         nl.build(&pos, &radius);
         let mut brute = 0;
         for i in 0..n {
             for j in i + 1..n {
-                let d: f64 = (0..3)
-                    .map(|a| (pos[i][a] - pos[j][a]).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
+                let d: f64 = (0..3).map(|a| (pos[i][a] - pos[j][a]).powi(2)).sum::<f64>().sqrt();
                 if d < radius[i] + radius[j] + 0.01 {
                     brute += 1;
                     let row = &nl.partner[nl.start[i]..nl.start[i + 1]];
-                    assert!(
-                        row.binary_search(&(j as u32)).is_ok(),
-                        "pair {i} {j} missing"
-                    );
+                    assert!(row.binary_search(&(j as u32)).is_ok(), "pair {i} {j} missing");
                 }
             }
         }
@@ -323,10 +300,7 @@ mod tests {
         let moved = vec![[0.0, 0.0, 0.0], [0.019, 0.0, 0.0], [0.0, 0.021, 0.0]];
         nl.build(&moved, &radius);
         assert_eq!(nl.pairs(), 2);
-        let k = nl.start[0]
-            + nl.partner[nl.start[0]..nl.start[1]]
-                .binary_search(&1)
-                .unwrap();
+        let k = nl.start[0] + nl.partner[nl.start[0]..nl.start[1]].binary_search(&1).unwrap();
         assert_eq!(nl.history[k], [1.0, 2.0, 3.0]);
     }
 }

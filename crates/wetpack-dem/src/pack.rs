@@ -68,45 +68,23 @@ impl Region {
             Region::Annulus { r_in, r_out, .. } => PI * (r_out * r_out - r_in * r_in),
             Region::Rectangle { lo, hi, .. } => (hi[0] - lo[0]) * (hi[1] - lo[1]),
             Region::Box { lo, hi } => (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]),
-            Region::Cylinder {
-                radius, z_lo, z_hi, ..
-            } => PI * radius * radius * (z_hi - z_lo),
+            Region::Cylinder { radius, z_lo, z_hi, .. } => PI * radius * radius * (z_hi - z_lo),
         }
     }
 
     fn sample(&self, rng: &mut SplitMix64) -> V3 {
         match *self {
-            Region::Annulus {
-                centre,
-                r_in,
-                r_out,
-                z,
-            } => {
+            Region::Annulus { centre, r_in, r_out, z } => {
                 let r = (rng.range(r_in * r_in, r_out * r_out)).sqrt();
                 let t = rng.range(0.0, 2.0 * PI);
                 [centre[0] + r * t.cos(), centre[1] + r * t.sin(), z]
             }
-            Region::Rectangle { lo, hi, z } => {
-                [rng.range(lo[0], hi[0]), rng.range(lo[1], hi[1]), z]
-            }
-            Region::Box { lo, hi } => [
-                rng.range(lo[0], hi[0]),
-                rng.range(lo[1], hi[1]),
-                rng.range(lo[2], hi[2]),
-            ],
-            Region::Cylinder {
-                centre,
-                radius,
-                z_lo,
-                z_hi,
-            } => {
+            Region::Rectangle { lo, hi, z } => [rng.range(lo[0], hi[0]), rng.range(lo[1], hi[1]), z],
+            Region::Box { lo, hi } => [rng.range(lo[0], hi[0]), rng.range(lo[1], hi[1]), rng.range(lo[2], hi[2])],
+            Region::Cylinder { centre, radius, z_lo, z_hi } => {
                 let r = rng.uniform().sqrt() * radius;
                 let t = rng.range(0.0, 2.0 * PI);
-                [
-                    centre[0] + r * t.cos(),
-                    centre[1] + r * t.sin(),
-                    rng.range(z_lo, z_hi),
-                ]
+                [centre[0] + r * t.cos(), centre[1] + r * t.sin(), rng.range(z_lo, z_hi)]
             }
         }
     }
@@ -114,25 +92,13 @@ impl Region {
     /// True when a grain of radius `r` at `x` lies wholly inside.
     pub fn holds(&self, x: V3, r: f64) -> bool {
         match *self {
-            Region::Annulus {
-                centre,
-                r_in,
-                r_out,
-                ..
-            } => {
+            Region::Annulus { centre, r_in, r_out, .. } => {
                 let d = ((x[0] - centre[0]).powi(2) + (x[1] - centre[1]).powi(2)).sqrt();
                 d - r >= r_in && d + r <= r_out
             }
-            Region::Rectangle { lo, hi, .. } => {
-                (0..2).all(|a| x[a] - r >= lo[a] && x[a] + r <= hi[a])
-            }
+            Region::Rectangle { lo, hi, .. } => (0..2).all(|a| x[a] - r >= lo[a] && x[a] + r <= hi[a]),
             Region::Box { lo, hi } => (0..3).all(|a| x[a] - r >= lo[a] && x[a] + r <= hi[a]),
-            Region::Cylinder {
-                centre,
-                radius,
-                z_lo,
-                z_hi,
-            } => {
+            Region::Cylinder { centre, radius, z_lo, z_hi } => {
                 let d = ((x[0] - centre[0]).powi(2) + (x[1] - centre[1]).powi(2)).sqrt();
                 d + r <= radius && x[2] - r >= z_lo && x[2] + r <= z_hi
             }
@@ -169,18 +135,12 @@ pub fn random_pack(
     max_attempts: usize,
 ) -> Result<Vec<(V3, f64)>, DemError> {
     if !(r_min > 0.0 && r_max >= r_min) {
-        return Err(DemError::Pack(format!(
-            "radius range [{r_min}, {r_max}] must satisfy 0 < r_min <= r_max"
-        )));
+        return Err(DemError::Pack(format!("radius range [{r_min}, {r_max}] must satisfy 0 < r_min <= r_max")));
     }
     let mut rng = SplitMix64::new(seed);
     let cell = 2.0 * r_max;
     let key = |x: V3| -> [i64; 3] {
-        [
-            (x[0] / cell).floor() as i64,
-            (x[1] / cell).floor() as i64,
-            (x[2] / cell).floor() as i64,
-        ]
+        [(x[0] / cell).floor() as i64, (x[1] / cell).floor() as i64, (x[2] / cell).floor() as i64]
     };
     let mut grid: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
     let mut out: Vec<(V3, f64)> = Vec::new();
@@ -203,9 +163,7 @@ pub fn random_pack(
                         if let Some(list) = grid.get(&[k[0] + dx, k[1] + dy, k[2] + dz]) {
                             for &g in list {
                                 let (y, s) = out[g];
-                                let d2 = (x[0] - y[0]).powi(2)
-                                    + (x[1] - y[1]).powi(2)
-                                    + (x[2] - y[2]).powi(2);
+                                let d2 = (x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2) + (x[2] - y[2]).powi(2);
                                 if d2 < (r + s) * (r + s) {
                                     free = false;
                                     break 'search;
@@ -241,21 +199,12 @@ pub fn random_pack(
 /// (planar regions only), one lattice site at the region's centre or low corner.
 pub fn hex_lattice(region: &Region, r: f64, spacing: f64) -> Result<Vec<(V3, f64)>, DemError> {
     if spacing < 2.0 * r {
-        return Err(DemError::Pack(format!(
-            "lattice spacing {spacing} is below the grain diameter {}",
-            2.0 * r
-        )));
+        return Err(DemError::Pack(format!("lattice spacing {spacing} is below the grain diameter {}", 2.0 * r)));
     }
     let (origin, half, z) = match *region {
-        Region::Annulus {
-            centre, r_out, z, ..
-        } => (centre, [r_out, r_out], z),
+        Region::Annulus { centre, r_out, z, .. } => (centre, [r_out, r_out], z),
         Region::Rectangle { lo, hi, z } => (lo, [hi[0] - lo[0], hi[1] - lo[1]], z),
-        _ => {
-            return Err(DemError::Pack(
-                "a hexagonal lattice needs a planar region (annulus or rectangle)".into(),
-            ))
-        }
+        _ => return Err(DemError::Pack("a hexagonal lattice needs a planar region (annulus or rectangle)".into())),
     };
     let dy = spacing * 3f64.sqrt() / 2.0;
     let nx = (half[0] / spacing).ceil() as i64 + 1;
@@ -277,38 +226,20 @@ pub fn hex_lattice(region: &Region, r: f64, spacing: f64) -> Result<Vec<(V3, f64
 /// Concentric rings of disks of radius `r`: rings at radii `r_in + r + k * spacing` while they fit
 /// in the annulus, each ring holding as many disks as fit with centre-to-centre chords >= `spacing`.
 pub fn ring_lattice(region: &Region, r: f64, spacing: f64) -> Result<Vec<(V3, f64)>, DemError> {
-    let Region::Annulus {
-        centre,
-        r_in,
-        r_out,
-        z,
-    } = *region
-    else {
-        return Err(DemError::Pack(
-            "a ring lattice needs an annulus region".into(),
-        ));
+    let Region::Annulus { centre, r_in, r_out, z } = *region else {
+        return Err(DemError::Pack("a ring lattice needs an annulus region".into()));
     };
     if spacing < 2.0 * r {
-        return Err(DemError::Pack(format!(
-            "ring spacing {spacing} is below the grain diameter {}",
-            2.0 * r
-        )));
+        return Err(DemError::Pack(format!("ring spacing {spacing} is below the grain diameter {}", 2.0 * r)));
     }
     let mut out = Vec::new();
     let mut rho = r_in + r * (1.0 + 1e-9);
     let mut ring = 0;
     while rho + r <= r_out {
         // Largest count whose chord 2 rho sin(pi / count) is at least the spacing.
-        let count = if spacing >= 2.0 * rho {
-            1
-        } else {
-            ((PI / (spacing / (2.0 * rho)).asin()).floor() as usize).max(1)
-        };
-        let phase = if ring % 2 == 1 {
-            PI / count as f64
-        } else {
-            0.0
-        };
+        let count =
+            if spacing >= 2.0 * rho { 1 } else { ((PI / (spacing / (2.0 * rho)).asin()).floor() as usize).max(1) };
+        let phase = if ring % 2 == 1 { PI / count as f64 } else { 0.0 };
         for k in 0..count {
             let t = phase + 2.0 * PI * k as f64 / count as f64;
             out.push(([centre[0] + rho * t.cos(), centre[1] + rho * t.sin(), z], r));
@@ -328,7 +259,7 @@ pub fn settle(sys: &mut DemSystem, dt: f64, max_steps: usize, ke_per_grain: f64)
     while steps < max_steps {
         sys.step(dt);
         steps += 1;
-        if steps % 100 == 0 && sys.grains.kinetic_energy() / n < ke_per_grain {
+        if steps.is_multiple_of(100) && sys.grains.kinetic_energy() / n < ke_per_grain {
             break;
         }
     }
@@ -347,21 +278,8 @@ mod tests {
 
     #[test]
     fn random_disks_fill_to_target_without_overlap() {
-        let region = Region::Annulus {
-            centre: [0.05, 0.05],
-            r_in: 0.005,
-            r_out: 0.05,
-            z: 0.0005,
-        };
-        let pack = random_pack(
-            &region,
-            0.0025,
-            0.0025,
-            PackTarget::SolidFraction(0.4),
-            1,
-            100_000,
-        )
-        .unwrap();
+        let region = Region::Annulus { centre: [0.05, 0.05], r_in: 0.005, r_out: 0.05, z: 0.0005 };
+        let pack = random_pack(&region, 0.0025, 0.0025, PackTarget::SolidFraction(0.4), 1, 100_000).unwrap();
         let solid: f64 = pack.iter().map(|&(_, r)| PI * r * r).sum();
         assert!(solid / region.measure() >= 0.4);
         for (a, &(x, r)) in pack.iter().enumerate() {
@@ -374,12 +292,7 @@ mod tests {
 
     #[test]
     fn spheres_in_cylinder_count() {
-        let region = Region::Cylinder {
-            centre: [0.0, 0.0],
-            radius: 0.02,
-            z_lo: 0.0,
-            z_hi: 0.04,
-        };
+        let region = Region::Cylinder { centre: [0.0, 0.0], radius: 0.02, z_lo: 0.0, z_hi: 0.04 };
         let pack = random_pack(&region, 0.001, 0.0015, PackTarget::Count(300), 3, 100_000).unwrap();
         assert_eq!(pack.len(), 300);
         assert!(pack.iter().all(|&(x, r)| region.holds(x, r)));
@@ -387,23 +300,13 @@ mod tests {
 
     #[test]
     fn hex_and_ring_lattices_do_not_overlap() {
-        let region = Region::Annulus {
-            centre: [0.0, 0.0],
-            r_in: 0.005,
-            r_out: 0.05,
-            z: 0.0,
-        };
-        for pack in [
-            hex_lattice(&region, 0.0025, 0.0055).unwrap(),
-            ring_lattice(&region, 0.0025, 0.0055).unwrap(),
-        ] {
+        let region = Region::Annulus { centre: [0.0, 0.0], r_in: 0.005, r_out: 0.05, z: 0.0 };
+        for pack in [hex_lattice(&region, 0.0025, 0.0055).unwrap(), ring_lattice(&region, 0.0025, 0.0055).unwrap()] {
             assert!(pack.len() > 100);
             for (a, &(x, r)) in pack.iter().enumerate() {
                 assert!(region.holds(x, r));
                 for &(y, s) in &pack[a + 1..] {
-                    assert!(
-                        ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2)).sqrt() >= r + s - 1e-12
-                    );
+                    assert!(((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2)).sqrt() >= r + s - 1e-12);
                 }
             }
         }
@@ -411,20 +314,8 @@ mod tests {
 
     #[test]
     fn impossible_target_is_an_error() {
-        let region = Region::Rectangle {
-            lo: [0.0, 0.0],
-            hi: [0.01, 0.01],
-            z: 0.0,
-        };
-        let e = random_pack(
-            &region,
-            0.001,
-            0.001,
-            PackTarget::SolidFraction(0.9),
-            1,
-            2000,
-        )
-        .unwrap_err();
+        let region = Region::Rectangle { lo: [0.0, 0.0], hi: [0.01, 0.01], z: 0.0 };
+        let e = random_pack(&region, 0.001, 0.001, PackTarget::SolidFraction(0.9), 1, 2000).unwrap_err();
         assert!(e.to_string().contains("jams"));
     }
 }

@@ -30,11 +30,7 @@ pub struct DemParams {
 
 impl Default for DemParams {
     fn default() -> Self {
-        DemParams {
-            gravity: [0.0; 3],
-            skin_fraction: 0.2,
-            contact: ContactOptions::default(),
-        }
+        DemParams { gravity: [0.0; 3], skin_fraction: 0.2, contact: ContactOptions::default() }
     }
 }
 
@@ -89,23 +85,14 @@ impl DemSystem {
         if let Some(i) = grains.material.iter().position(|&m| m >= nm) {
             return Err(DemError::BadGrain {
                 index: i,
-                what: format!(
-                    "material index {} but only {nm} materials",
-                    grains.material[i]
-                ),
+                what: format!("material index {} but only {nm} materials", grains.material[i]),
             });
         }
         if let Some(w) = walls.iter().find(|w| w.material() >= nm) {
-            return Err(DemError::Pack(format!(
-                "wall {w:?} refers to a missing material"
-            )));
+            return Err(DemError::Pack(format!("wall {w:?} refers to a missing material")));
         }
         let d_min = grains.radius.iter().cloned().fold(f64::MAX, f64::min) * 2.0;
-        let skin = if grains.is_empty() {
-            0.0
-        } else {
-            params.skin_fraction * d_min
-        };
+        let skin = if grains.is_empty() { 0.0 } else { params.skin_fraction * d_min };
         let table = PairTable::new(&materials);
         let nw = walls.len();
         let n = grains.len();
@@ -154,40 +141,32 @@ impl DemSystem {
         if self.neighbours.needs_rebuild(&self.grains.pos) {
             self.neighbours.build(&self.grains.pos, &self.grains.radius);
             self.pair_out.clear();
-            self.pair_out
-                .resize(self.neighbours.pairs(), PairOut::default());
+            self.pair_out.resize(self.neighbours.pairs(), PairOut::default());
         }
     }
 
     fn kick(&mut self, h: f64) {
         let g = &mut self.grains;
         let planar = g.shape.is_planar();
-        g.vel
-            .par_iter_mut()
-            .zip(g.omega.par_iter_mut())
-            .enumerate()
-            .for_each(|(i, (v, w))| {
-                if g.fixed[i] {
-                    *v = [0.0; 3];
-                    *w = [0.0; 3];
-                    return;
-                }
-                *v = axpy(*v, h / g.mass[i], g.force[i]);
-                *w = axpy(*w, h / g.inertia[i], g.torque[i]);
-                if planar {
-                    v[2] = 0.0;
-                    w[0] = 0.0;
-                    w[1] = 0.0;
-                }
-            });
+        g.vel.par_iter_mut().zip(g.omega.par_iter_mut()).enumerate().for_each(|(i, (v, w))| {
+            if g.fixed[i] {
+                *v = [0.0; 3];
+                *w = [0.0; 3];
+                return;
+            }
+            *v = axpy(*v, h / g.mass[i], g.force[i]);
+            *w = axpy(*w, h / g.inertia[i], g.torque[i]);
+            if planar {
+                v[2] = 0.0;
+                w[0] = 0.0;
+                w[1] = 0.0;
+            }
+        });
     }
 
     fn drift(&mut self, dt: f64) {
         let g = &mut self.grains;
-        g.pos
-            .par_iter_mut()
-            .zip(g.vel.par_iter())
-            .for_each(|(x, v)| *x = axpy(*x, dt, *v));
+        g.pos.par_iter_mut().zip(g.vel.par_iter()).for_each(|(x, v)| *x = axpy(*x, dt, *v));
     }
 
     /// Contact, gravity and external forces at the current positions; histories advance by `dt`.
@@ -215,10 +194,7 @@ impl DemSystem {
                 let n = scale(d, 1.0 / dist);
                 let ri = g.radius[i] - 0.5 * overlap;
                 let rj = g.radius[j] - 0.5 * overlap;
-                let rel_vel = sub(
-                    sub(g.vel[i], g.vel[j]),
-                    cross(add(scale(g.omega[i], ri), scale(g.omega[j], rj)), n),
-                );
+                let rel_vel = sub(sub(g.vel[i], g.vel[j]), cross(add(scale(g.omega[i], ri), scale(g.omega[j], rj)), n));
                 let m_star = match (g.fixed[i], g.fixed[j]) {
                     (false, false) => g.mass[i] * g.mass[j] / (g.mass[i] + g.mass[j]),
                     (true, false) => g.mass[j],
@@ -226,13 +202,7 @@ impl DemSystem {
                 };
                 let r_star = g.radius[i] * g.radius[j] / (g.radius[i] + g.radius[j]);
                 let p = table.get(g.material[i], g.material[j]);
-                let geom = ContactGeometry {
-                    overlap,
-                    normal: n,
-                    rel_vel,
-                    r_star,
-                    m_star,
-                };
+                let geom = ContactGeometry { overlap, normal: n, rel_vel, r_star, m_star };
                 let c = hertz_mindlin(&geom, p, xi, dt, opts.limit_attraction);
                 let nxt = cross(n, c.tangential);
                 let mut ti = scale(nxt, -ri);
@@ -241,20 +211,12 @@ impl DemSystem {
                     let wr = sub(g.omega[i], g.omega[j]);
                     let wm = norm(wr);
                     if wm > 0.0 {
-                        let m = scale(
-                            wr,
-                            -p.rolling_friction * r_star * c.normal_magnitude.abs() / wm,
-                        );
+                        let m = scale(wr, -p.rolling_friction * r_star * c.normal_magnitude.abs() / wm);
                         ti = add(ti, m);
                         tj = sub(tj, m);
                     }
                 }
-                *out = PairOut {
-                    force: c.force,
-                    torque_i: ti,
-                    torque_j: tj,
-                    normal: c.normal_magnitude.abs(),
-                };
+                *out = PairOut { force: c.force, torque_i: ti, torque_j: tj, normal: c.normal_magnitude.abs() };
             });
 
         // Gather per grain: pair forces, wall contacts, gravity, external.
@@ -264,26 +226,14 @@ impl DemSystem {
         let gravity = self.params.gravity;
         let g = &mut self.grains;
         let planar = g.shape.is_planar();
-        let (pos, vel, omega, radius, mass, material, ext_f, ext_t) = (
-            &g.pos,
-            &g.vel,
-            &g.omega,
-            &g.radius,
-            &g.mass,
-            &g.material,
-            &g.ext_force,
-            &g.ext_torque,
-        );
+        let (pos, vel, omega, radius, mass, material, ext_f, ext_t) =
+            (&g.pos, &g.vel, &g.omega, &g.radius, &g.mass, &g.material, &g.ext_force, &g.ext_torque);
         let nl = &self.neighbours;
         let wall_hist = &mut self.wall_history;
         g.force
             .par_iter_mut()
             .zip(g.torque.par_iter_mut())
-            .zip(
-                g.contact_force
-                    .par_iter_mut()
-                    .zip(g.normal_force_sum.par_iter_mut()),
-            )
+            .zip(g.contact_force.par_iter_mut().zip(g.normal_force_sum.par_iter_mut()))
             .zip(wall_hist.par_chunks_mut(nw.max(1)))
             .enumerate()
             .for_each(|(i, (((f, t), (fc, fnsum)), wh))| {
@@ -310,24 +260,16 @@ impl DemSystem {
                     let ri = radius[i] - 0.5 * wc.overlap;
                     let rel_vel = sub(vel[i], cross(scale(omega[i], ri), n));
                     let p = table.get(material[i], w.material());
-                    let geom = ContactGeometry {
-                        overlap: wc.overlap,
-                        normal: n,
-                        rel_vel,
-                        r_star: wc.r_star,
-                        m_star: mass[i],
-                    };
+                    let geom =
+                        ContactGeometry { overlap: wc.overlap, normal: n, rel_vel, r_star: wc.r_star, m_star: mass[i] };
                     let c = hertz_mindlin(&geom, p, xi, dt, opts.limit_attraction);
                     force = add(force, c.force);
                     torque = add(torque, scale(cross(n, c.tangential), -ri));
                     if opts.rolling_resistance && p.rolling_friction > 0.0 {
                         let wm = norm(omega[i]);
                         if wm > 0.0 {
-                            torque = axpy(
-                                torque,
-                                -p.rolling_friction * wc.r_star * c.normal_magnitude.abs() / wm,
-                                omega[i],
-                            );
+                            torque =
+                                axpy(torque, -p.rolling_friction * wc.r_star * c.normal_magnitude.abs() / wm, omega[i]);
                         }
                     }
                     nsum += c.normal_magnitude.abs();
@@ -357,10 +299,7 @@ impl DemSystem {
             let d = g.radius[i] + g.radius[j] - norm(sub(g.pos[i], g.pos[j]));
             if d > 0.0 {
                 let rs = g.radius[i] * g.radius[j] / (g.radius[i] + g.radius[j]);
-                e += 8.0 / 15.0
-                    * self.table.get(g.material[i], g.material[j]).e_star
-                    * rs.sqrt()
-                    * d.powf(2.5);
+                e += 8.0 / 15.0 * self.table.get(g.material[i], g.material[j]).e_star * rs.sqrt() * d.powf(2.5);
             }
         }
         for i in 0..g.len() {
@@ -379,9 +318,7 @@ impl DemSystem {
     /// Gravitational potential energy relative to the origin, -sum m g . x, J.
     pub fn potential_energy(&self) -> f64 {
         let g = &self.grains;
-        (0..g.len())
-            .map(|i| -g.mass[i] * dot(self.params.gravity, g.pos[i]))
-            .sum()
+        (0..g.len()).map(|i| -g.mass[i] * dot(self.params.gravity, g.pos[i])).sum()
     }
 
     /// Number of grain-grain contacts (listed pairs that overlap) at the current positions.

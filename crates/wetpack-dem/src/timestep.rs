@@ -43,19 +43,9 @@ impl DemTimeStep {
             let m = &sys.materials[g.material[i]];
             rayleigh = rayleigh.min(rayleigh_time(m, g.radius[i], g.density[i]));
             let p = sys.pair_props(g.material[i], g.material[i]);
-            hertz = hertz.min(hertz_contact_time(
-                0.5 * g.mass[i],
-                0.5 * g.radius[i],
-                p.e_star,
-                speed.max(1e-12),
-            ));
+            hertz = hertz.min(hertz_contact_time(0.5 * g.mass[i], 0.5 * g.radius[i], p.e_star, speed.max(1e-12)));
         }
-        Some(DemTimeStep {
-            rayleigh,
-            recommended: 0.2 * rayleigh,
-            hertz,
-            speed,
-        })
+        Some(DemTimeStep { rayleigh, recommended: 0.2 * rayleigh, hertz, speed })
     }
 
     /// True when `dt` exceeds 20 % of the Rayleigh time.

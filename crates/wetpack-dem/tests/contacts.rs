@@ -1,118 +1,44 @@
-//! Disk-disk, disk-plate and sphere-cylinder-wall contacts against the Hertz solution, and
-//! the neighbour list at high speed.
+//! Disks stay in their plane; the neighbour list misses no contact at high speed.
 
-mod common;
-use common::*;
 use wetpack_dem::pack::{random_pack, PackTarget, Region};
 use wetpack_dem::rng::SplitMix64;
-use wetpack_dem::{DemParams, DemSystem, Grains, Shape, Wall};
-
-fn hertz_overlap(e_star: f64, r_star: f64, m_star: f64, v: f64) -> f64 {
-    (15.0 * m_star * v * v / (16.0 * e_star * r_star.sqrt())).powf(0.4)
-}
+use wetpack_dem::verification::{grain_pair, material};
+use wetpack_dem::{DemParams, DemSystem, Grains, Shape};
 
 #[test]
-fn disk_disk_head_on_matches_hertz_and_stays_planar() {
+fn oblique_disk_impact_stays_planar() {
     let (r, rho, v) = (0.0025, 25_000.0, 0.5);
     let shape = Shape::Disk { length: 0.001 };
-    let mut sys = sphere_pair(material("disk", 5e6, 0.45, 1.0, 0.1), r, rho, v, shape);
+    let mut sys = grain_pair(material("disk", 5e6, 0.45, 1.0, 0.1), r, rho, v, shape);
     sys.grains.pos[0][2] = 0.0005;
     sys.grains.pos[1][2] = 0.0005;
     sys.grains.vel[0][1] = 0.1; // oblique component: friction spins the disks about z only
     let m = sys.grains.mass[0];
     assert!((m - std::f64::consts::PI * r * r * 0.001 * rho).abs() < 1e-15);
-    let d = hertz_overlap(sys.pair_props(0, 0).e_star, r / 2.0, m / 2.0, 2.0 * v);
-    let imp = run_impact(&mut sys, 1e-7, 1_000_000, |s| {
-        2.0 * r - (s.grains.pos[1][0] - s.grains.pos[0][0])
-    });
-    row("disk-disk d_max", imp.max_overlap, d, 0.01);
+    for _ in 0..20_000 {
+        sys.step(1e-7);
+    }
     for i in 0..2 {
         assert_eq!(sys.grains.pos[i][2], 0.0005);
         assert_eq!(sys.grains.vel[i][2], 0.0);
         assert_eq!(sys.grains.omega[i][0], 0.0);
         assert_eq!(sys.grains.omega[i][1], 0.0);
     }
-    assert!(
-        sys.grains.omega[0][2].abs() > 0.0,
-        "friction must spin the disks"
-    );
-}
-
-#[test]
-fn disk_plate_matches_hertz() {
-    let (r, rho, v) = (0.0025, 25_000.0, 0.5);
-    let shape = Shape::Disk { length: 0.001 };
-    let m = material("disk", 5e6, 0.45, 1.0, 0.1);
-    let mut sys = grain_on_plane(
-        m,
-        rigid(0.1, 1.0),
-        r,
-        rho,
-        [0.0, -v, 0.0],
-        shape,
-        [0.0, 1.0, 0.0],
-    );
-    let d = hertz_overlap(sys.pair_props(0, 1).e_star, r, sys.grains.mass[0], v);
-    let imp = run_impact(&mut sys, 1e-7, 1_000_000, |s| r - s.grains.pos[0][1]);
-    row("disk-plate d_max", imp.max_overlap, d, 0.01);
-    row("disk-plate rebound speed", sys.grains.vel[0][1], v, 0.01);
-}
-
-#[test]
-fn sphere_on_inner_cylinder_wall_uses_concave_radius() {
-    let (r, rho, v, rc) = (0.005, 2500.0, 0.3, 0.02);
-    let mut g = Grains::new(Shape::Sphere);
-    g.push([rc - r - 1e-9, 0.0, 0.0], r, rho, 0).unwrap();
-    g.vel[0] = [v, 0.0, 0.0];
-    let walls = vec![Wall::CylinderInner {
-        centre: [0.0, 0.0],
-        radius: rc,
-        material: 1,
-    }];
-    let mut sys = DemSystem::new(
-        g,
-        walls,
-        vec![material("s", 1e7, 0.3, 1.0, 0.0), rigid(0.0, 1.0)],
-        DemParams::default(),
-    )
-    .unwrap();
-    let r_star = r * rc / (rc - r);
-    let d = hertz_overlap(sys.pair_props(0, 1).e_star, r_star, sys.grains.mass[0], v);
-    let imp = run_impact(&mut sys, 1e-7, 1_000_000, |s| s.grains.pos[0][0] + r - rc);
-    row("sphere-cylinder d_max", imp.max_overlap, d, 0.01);
-    row(
-        "sphere-cylinder rebound speed",
-        -sys.grains.vel[0][0],
-        v,
-        0.01,
-    );
+    assert!(sys.grains.omega[0][2].abs() > 0.0, "friction must spin the disks");
 }
 
 #[test]
 fn no_contact_missed_at_high_speed() {
     // Grains cross several skins per step; the list must still hold every overlapping pair.
-    let region = Region::Box {
-        lo: [0.0; 3],
-        hi: [0.05; 3],
-    };
+    let region = Region::Box { lo: [0.0; 3], hi: [0.05; 3] };
     let pack = random_pack(&region, 0.001, 0.002, PackTarget::Count(400), 9, 100_000).unwrap();
     let mut g = Grains::new(Shape::Sphere);
     let mut rng = SplitMix64::new(2);
     for (x, r) in pack {
         let i = g.push(x, r, 2500.0, 0).unwrap();
-        g.vel[i] = [
-            rng.range(-50.0, 50.0),
-            rng.range(-50.0, 50.0),
-            rng.range(-50.0, 50.0),
-        ];
+        g.vel[i] = [rng.range(-50.0, 50.0), rng.range(-50.0, 50.0), rng.range(-50.0, 50.0)];
     }
-    let mut sys = DemSystem::new(
-        g,
-        vec![],
-        vec![material("m", 1e7, 0.3, 0.5, 0.3)],
-        DemParams::default(),
-    )
-    .unwrap();
+    let mut sys = DemSystem::new(g, vec![], vec![material("m", 1e7, 0.3, 0.5, 0.3)], DemParams::default()).unwrap();
     let dt = 2e-5; // up to 1 mm per step, 2.5x the 0.4 mm skin
     let mut checked = 0;
     for _ in 0..50 {
@@ -121,10 +47,7 @@ fn no_contact_missed_at_high_speed() {
         let mut brute = 0;
         for i in 0..g.len() {
             for j in i + 1..g.len() {
-                let d: f64 = (0..3)
-                    .map(|a| (g.pos[i][a] - g.pos[j][a]).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
+                let d: f64 = (0..3).map(|a| (g.pos[i][a] - g.pos[j][a]).powi(2)).sum::<f64>().sqrt();
                 if d < g.radius[i] + g.radius[j] {
                     brute += 1;
                 }

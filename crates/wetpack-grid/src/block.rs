@@ -57,39 +57,18 @@ impl Block {
     pub fn single(size: [f64; 3], cells: [usize; 3], origin: [f64; 3]) -> Result<Self, GridError> {
         for a in 0..3 {
             if cells[a] == 0 {
-                return Err(GridError::ZeroCells {
-                    axis: Axis::ALL[a].letter(),
-                    value: 0,
-                });
+                return Err(GridError::ZeroCells { axis: Axis::ALL[a].letter(), value: 0 });
             }
             if !(size[a].is_finite() && size[a] > 0.0) {
-                return Err(GridError::BadLength {
-                    axis: Axis::ALL[a].letter(),
-                    value: size[a],
-                });
+                return Err(GridError::BadLength { axis: Axis::ALL[a].letter(), value: size[a] });
             }
         }
-        let hs = [
-            size[0] / cells[0] as f64,
-            size[1] / cells[1] as f64,
-            size[2] / cells[2] as f64,
-        ];
+        let hs = [size[0] / cells[0] as f64, size[1] / cells[1] as f64, size[2] / cells[2] as f64];
         let h = hs[0];
         if hs.iter().any(|&x| ((x - h) / h).abs() > 1e-6) {
-            return Err(GridError::NonCubic {
-                hx: hs[0],
-                hy: hs[1],
-                hz: hs[2],
-            });
+            return Err(GridError::NonCubic { hx: hs[0], hy: hs[1], hz: hs[2] });
         }
-        Ok(Self::new(
-            cells,
-            cells,
-            [0; 3],
-            h,
-            origin,
-            Self::DEFAULT_GHOST,
-        ))
+        Ok(Self::new(cells, cells, [0; 3], h, origin, Self::DEFAULT_GHOST))
     }
 
     /// A block of `n` cells at global `offset` in a grid of `global_n` cells.
@@ -104,16 +83,7 @@ impl Block {
         let g = [ghost, ghost, if global_n[2] == 1 { 0 } else { ghost }];
         let p = [n[0] + 2 * g[0], n[1] + 2 * g[1], n[2] + 2 * g[2]];
         let stride = [1, p[0], p[0] * p[1]];
-        Block {
-            n,
-            global_n,
-            offset,
-            ghost: g,
-            h,
-            origin,
-            stride,
-            len: p[0] * p[1] * p[2],
-        }
+        Block { n, global_n, offset, ghost: g, h, origin, stride, len: p[0] * p[1] * p[2] }
     }
 
     /// True for a 2D grid (one cell along z).
@@ -170,11 +140,7 @@ impl Block {
 
     /// Physical size of the global box, m.
     pub fn global_size(&self) -> [f64; 3] {
-        [
-            self.global_n[0] as f64 * self.h,
-            self.global_n[1] as f64 * self.h,
-            self.global_n[2] as f64 * self.h,
-        ]
+        [self.global_n[0] as f64 * self.h, self.global_n[1] as f64 * self.h, self.global_n[2] as f64 * self.h]
     }
 
     /// Iterate over the owned cells as `(i, j, k)`, x fastest.
@@ -219,13 +185,7 @@ mod tests {
             Block::single([1.0, 1.0, 1.0], [0, 1, 1], [0.0; 3]),
             Err(GridError::ZeroCells { axis: 'x', .. })
         ));
-        assert!(matches!(
-            Block::single([1.0, 2.0, 1.0], [4, 4, 4], [0.0; 3]),
-            Err(GridError::NonCubic { .. })
-        ));
-        assert!(matches!(
-            Block::single([-1.0, 1.0, 1.0], [1, 1, 1], [0.0; 3]),
-            Err(GridError::BadLength { .. })
-        ));
+        assert!(matches!(Block::single([1.0, 2.0, 1.0], [4, 4, 4], [0.0; 3]), Err(GridError::NonCubic { .. })));
+        assert!(matches!(Block::single([-1.0, 1.0, 1.0], [1, 1, 1], [0.0; 3]), Err(GridError::BadLength { .. })));
     }
 }

@@ -19,14 +19,7 @@ pub enum Face {
 
 impl Face {
     /// All faces in the order x_min, x_max, y_min, y_max, z_min, z_max.
-    pub const ALL: [Face; 6] = [
-        Face::XMin,
-        Face::XMax,
-        Face::YMin,
-        Face::YMax,
-        Face::ZMin,
-        Face::ZMax,
-    ];
+    pub const ALL: [Face; 6] = [Face::XMin, Face::XMax, Face::YMin, Face::YMax, Face::ZMin, Face::ZMax];
     /// Axis the face is normal to (0, 1, 2).
     pub fn axis(self) -> usize {
         self as usize / 2

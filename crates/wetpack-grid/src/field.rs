@@ -12,9 +12,7 @@ pub struct CellField {
 impl CellField {
     /// A field filled with `value`.
     pub fn new(block: &Block, value: f64) -> Self {
-        CellField {
-            data: vec![value; block.len()],
-        }
+        CellField { data: vec![value; block.len()] }
     }
 
     /// Value at local cell `(i, j, k)`.
@@ -25,10 +23,7 @@ impl CellField {
 
     /// The owned values in x-fastest order (for output).
     pub fn owned_values(&self, block: &Block) -> Vec<f64> {
-        block
-            .owned()
-            .map(|(i, j, k)| self.data[block.idx(i, j, k)])
-            .collect()
+        block.owned().map(|(i, j, k)| self.data[block.idx(i, j, k)]).collect()
     }
 }
 
@@ -43,13 +38,7 @@ pub struct FaceField {
 impl FaceField {
     /// A face field filled with `value`.
     pub fn new(block: &Block, value: f64) -> Self {
-        FaceField {
-            comp: [
-                vec![value; block.len()],
-                vec![value; block.len()],
-                vec![value; block.len()],
-            ],
-        }
+        FaceField { comp: [vec![value; block.len()], vec![value; block.len()], vec![value; block.len()]] }
     }
 
     /// Cell-centred average of the two faces along each axis at owned cell `(i, j, k)`.

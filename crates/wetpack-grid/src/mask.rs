@@ -17,9 +17,7 @@ pub struct CellMask {
 impl CellMask {
     /// No solid anywhere.
     pub fn all_open(block: &Block) -> Self {
-        CellMask {
-            open: vec![1.0; block.len()],
-        }
+        CellMask { open: vec![1.0; block.len()] }
     }
 
     /// Open inside the vertical cylinder (axis along z) of `radius` through `(cx, cy)`, solid
@@ -45,10 +43,8 @@ impl CellMask {
                         let mut inside = 0usize;
                         for b in 0..s {
                             for a in 0..s {
-                                let x =
-                                    c[0] - 0.5 * h + (a as f64 + 0.5) * h / s as f64 - centre[0];
-                                let y =
-                                    c[1] - 0.5 * h + (b as f64 + 0.5) * h / s as f64 - centre[1];
+                                let x = c[0] - 0.5 * h + (a as f64 + 0.5) * h / s as f64 - centre[0];
+                                let y = c[1] - 0.5 * h + (b as f64 + 0.5) * h / s as f64 - centre[1];
                                 if x * x + y * y <= radius * radius {
                                     inside += 1;
                                 }
@@ -65,10 +61,7 @@ impl CellMask {
 
     /// Open area (2D) or volume (3D) of the owned cells, in cell units.
     pub fn open_cells(&self, block: &Block) -> f64 {
-        block
-            .owned()
-            .map(|(i, j, k)| self.open[block.idx(i, j, k)])
-            .sum()
+        block.owned().map(|(i, j, k)| self.open[block.idx(i, j, k)]).sum()
     }
 }
 
@@ -82,9 +75,6 @@ mod tests {
         let m = CellMask::cylinder_z(&b, [0.5, 0.5], 0.4, 32);
         let area = m.open_cells(&b) * b.h * b.h;
         let exact = std::f64::consts::PI * 0.16;
-        assert!(
-            ((area - exact) / exact).abs() < 1e-4,
-            "area {area} vs {exact}"
-        );
+        assert!(((area - exact) / exact).abs() < 1e-4, "area {area} vs {exact}");
     }
 }

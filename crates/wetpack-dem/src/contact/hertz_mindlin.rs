@@ -46,13 +46,7 @@ const SQRT_5_6: f64 = 0.912_870_929_175_276_9;
 
 /// Evaluate the Hertz-Mindlin force and advance the tangential history `xi` by `dt`.
 #[inline]
-pub fn hertz_mindlin(
-    g: &ContactGeometry,
-    p: &PairProps,
-    xi: &mut V3,
-    dt: f64,
-    limit_attraction: bool,
-) -> ContactForce {
+pub fn hertz_mindlin(g: &ContactGeometry, p: &PairProps, xi: &mut V3, dt: f64, limit_attraction: bool) -> ContactForce {
     let n = g.normal;
     let sqrt_rd = (g.r_star * g.overlap).sqrt();
     let s_n = 2.0 * p.e_star * sqrt_rd;
@@ -70,11 +64,7 @@ pub fn hertz_mindlin(
     if old > 0.0 {
         let proj = axpy(*xi, -dot(*xi, n), n);
         let pn = norm(proj);
-        *xi = if pn > 0.0 {
-            scale(proj, old / pn)
-        } else {
-            [0.0; 3]
-        };
+        *xi = if pn > 0.0 { scale(proj, old / pn) } else { [0.0; 3] };
     }
     *xi = axpy(*xi, dt, v_t);
 
@@ -93,9 +83,5 @@ pub fn hertz_mindlin(
     } else {
         *xi = [0.0; 3];
     }
-    ContactForce {
-        force: axpy(f_t, f_n, n),
-        tangential: f_t,
-        normal_magnitude: f_n,
-    }
+    ContactForce { force: axpy(f_t, f_n, n), tangential: f_t, normal_magnitude: f_n }
 }

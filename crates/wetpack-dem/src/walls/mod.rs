@@ -52,11 +52,7 @@ impl Wall {
             Wall::Plane { point, normal, .. } => {
                 let s = dot([x[0] - point[0], x[1] - point[1], x[2] - point[2]], normal);
                 let overlap = r - s;
-                (overlap > 0.0).then_some(WallContact {
-                    overlap,
-                    normal,
-                    r_star: r,
-                })
+                (overlap > 0.0).then_some(WallContact { overlap, normal, r_star: r })
             }
             Wall::CylinderInner { centre, radius, .. } => {
                 let dx = x[0] - centre[0];
@@ -67,16 +63,8 @@ impl Wall {
                     return None;
                 }
                 let normal = [-dx / rho, -dy / rho, 0.0];
-                let r_star = if radius > r {
-                    r * radius / (radius - r)
-                } else {
-                    r
-                };
-                Some(WallContact {
-                    overlap,
-                    normal,
-                    r_star,
-                })
+                let r_star = if radius > r { r * radius / (radius - r) } else { r };
+                Some(WallContact { overlap, normal, r_star })
             }
         }
     }

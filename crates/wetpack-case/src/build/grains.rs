@@ -1,0 +1,167 @@
+//! Grain system from a case: the pack, its material, the walls of the box and cylinder rim.
+
+use crate::build::grain_csv::read_grain_csv;
+use crate::error::CaseError;
+use crate::schema::*;
+use std::path::Path;
+use wetpack_dem::pack::{hex_lattice, random_pack, ring_lattice, settle, PackTarget, Region};
+use wetpack_dem::timestep::DemTimeStep;
+use wetpack_dem::vec3::V3;
+use wetpack_dem::{ContactOptions, DemParams, DemSystem, Grains, Material, Shape, Wall};
+
+fn material(name: &str, m: &MaterialSpec) -> Material {
+    Material {
+        name: name.into(),
+        young: m.young,
+        poisson: m.poisson,
+        restitution: m.restitution,
+        friction: m.friction,
+        rolling_friction: m.rolling_friction,
+    }
+}
+
+/// Centres and radii of the case's pack (before settling).
+pub fn pack_of(spec: &GrainsSpec, case: &Case, base_dir: &Path) -> Result<Vec<(V3, f64)>, CaseError> {
+    let d = &case.domain;
+    let z_mid = d.origin[2] + 0.5 * d.size[2];
+    let disk = spec.shape == GrainShape::Disk;
+    let mut pack = if let Some(list) = &spec.list {
+        list.iter().map(|r| ([r[0], r[1], r[2]], r[3])).collect()
+    } else if let Some(file) = &spec.file {
+        read_grain_csv(&base_dir.join(file)).map_err(|e| CaseError::invalid("grains.file", file, e))?
+    } else if let Some(g) = &spec.generator {
+        let region = match g.region {
+            RegionKind::Annulus => {
+                Region::Annulus { centre: g.centre, r_in: g.inner_radius, r_out: g.outer_radius, z: z_mid }
+            }
+            RegionKind::Rectangle => Region::Rectangle { lo: [g.lo[0], g.lo[1]], hi: [g.hi[0], g.hi[1]], z: z_mid },
+            RegionKind::Box => Region::Box { lo: g.lo, hi: g.hi },
+            RegionKind::Cylinder => {
+                Region::Cylinder { centre: g.centre, radius: g.outer_radius, z_lo: g.lo[2], z_hi: g.hi[2] }
+            }
+        };
+        let spacing = g.spacing.unwrap_or(2.2 * g.radius);
+        let r = match g.kind {
+            GeneratorKind::Random => {
+                let target = match (g.count, g.solid_fraction) {
+                    (Some(c), _) => PackTarget::Count(c),
+                    (None, Some(f)) => PackTarget::SolidFraction(f),
+                    (None, None) => PackTarget::Count(0),
+                };
+                random_pack(&region, g.radius, g.radius_max.unwrap_or(g.radius), target, g.seed, 200_000)
+            }
+            GeneratorKind::Hex => hex_lattice(&region, g.radius, spacing),
+            GeneratorKind::Ring => ring_lattice(&region, g.radius, spacing),
+        };
+        r.map_err(|e| CaseError::invalid("grains.generator", format!("{:?}", g.kind).to_lowercase(), e.to_string()))?
+    } else {
+        Vec::new()
+    };
+    if disk {
+        for (x, _) in &mut pack {
+            x[2] = z_mid;
+        }
+    }
+    // Every grain must lie in the box.
+    for (i, (x, r)) in pack.iter().enumerate() {
+        for a in 0..3 {
+            if disk && a == 2 {
+                continue;
+            }
+            if x[a] - r < d.origin[a] - 1e-12 || x[a] + r > d.origin[a] + d.size[a] + 1e-12 {
+                return Err(CaseError::invalid(
+                    format!("grains (grain {i})"),
+                    format!("centre {x:?} radius {r}"),
+                    "every grain must lie inside the domain box",
+                ));
+            }
+        }
+    }
+    Ok(pack)
+}
+
+/// Walls for the grains: every box face (x and y faces only for disks) and the cylinder rim.
+pub fn walls_of(case: &Case, disk: bool, material: usize) -> Vec<Wall> {
+    let d = &case.domain;
+    let mut walls = Vec::new();
+    for a in 0..3 {
+        if disk && a == 2 {
+            continue;
+        }
+        let faces = case.boundary.faces();
+        if faces[2 * a] == BoundaryName::Periodic {
+            continue;
+        }
+        let mut n = [0.0; 3];
+        n[a] = 1.0;
+        walls.push(Wall::Plane { point: d.origin, normal: n, material });
+        let mut p = d.origin;
+        p[a] += d.size[a];
+        n[a] = -1.0;
+        walls.push(Wall::Plane { point: p, normal: n, material });
+    }
+    if let Some(c) = &d.cylinder {
+        walls.push(Wall::CylinderInner { centre: c.centre, radius: c.radius, material });
+    }
+    walls
+}
+
+/// The grain system of a case, settled when the case asks, with its time step.
+pub struct BuiltGrains {
+    /// The system.
+    pub system: DemSystem,
+    /// Grain time step, s.
+    pub dt: f64,
+    /// Time-step estimates.
+    pub estimates: Option<DemTimeStep>,
+    /// Steps spent settling.
+    pub settle_steps: usize,
+}
+
+/// Build the grains of a case.
+pub fn build_grains(case: &Case, base_dir: &Path) -> Result<Option<BuiltGrains>, CaseError> {
+    let Some(spec) = &case.grains else { return Ok(None) };
+    let pack = pack_of(spec, case, base_dir)?;
+    let shape = match spec.shape {
+        GrainShape::Sphere => Shape::Sphere,
+        GrainShape::Disk => Shape::Disk { length: spec.length.unwrap_or(case.domain.size[2]) },
+    };
+    let mut grains = Grains::new(shape);
+    for (i, (x, r)) in pack.iter().enumerate() {
+        grains
+            .push(*x, *r, spec.density, 0)
+            .map_err(|e| CaseError::invalid(format!("grains (grain {i})"), r, e.to_string()))?;
+    }
+    let materials = vec![
+        material("grains", &spec.material),
+        material("walls", spec.wall_material.as_ref().unwrap_or(&spec.material)),
+    ];
+    let params = DemParams {
+        gravity: case.physics.gravity,
+        skin_fraction: spec.skin_fraction,
+        contact: ContactOptions {
+            limit_attraction: spec.limit_attraction,
+            rolling_resistance: spec.rolling_resistance,
+        },
+    };
+    let walls = walls_of(case, shape.is_planar(), 1);
+    let mut system = DemSystem::new(grains, walls, materials, params)
+        .map_err(|e| CaseError::invalid("grains", "material", e.to_string()))?;
+    let estimates = DemTimeStep::of(&system, 1.0);
+    let dt = case.time.dem_dt.or(estimates.map(|e| e.recommended)).unwrap_or(case.time.dt_max);
+    let mut settle_steps = 0;
+    if let Some(s) = &spec.settle {
+        let g0 = system.params.gravity;
+        if let Some(g) = s.gravity {
+            system.params.gravity = g;
+        }
+        settle_steps = settle(&mut system, dt, s.max_steps, s.kinetic_energy);
+        system.params.gravity = g0;
+        system.time = 0.0;
+        system.steps = 0;
+    }
+    if case.coupling.mode == CouplingMode::Fixed {
+        system.grains.fixed.iter_mut().for_each(|f| *f = true);
+    }
+    Ok(Some(BuiltGrains { system, dt, estimates, settle_steps }))
+}

@@ -1,0 +1,4 @@
+//! Builders that turn a case into physics objects.
+
+pub mod grain_csv;
+pub mod grains;

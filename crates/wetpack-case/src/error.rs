@@ -1,0 +1,66 @@
+//! Errors of case loading, validation and running. Every message names the key, the value
+//! and what is allowed.
+
+use std::path::PathBuf;
+
+/// Anything wrong with a case file or a run.
+#[derive(Debug, thiserror::Error)]
+pub enum CaseError {
+    /// The case file could not be read.
+    #[error("cannot read case file {}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML.
+    #[error("{}: not valid TOML: {message}", path.display())]
+    Syntax {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message.
+        message: String,
+    },
+    /// A key is unknown, missing or of the wrong type.
+    #[error("`{key}`: {message}")]
+    Schema {
+        /// Dotted key path.
+        key: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A value is outside what is allowed.
+    #[error("`{key}` = {value}: {allowed}")]
+    Invalid {
+        /// Dotted key path.
+        key: String,
+        /// The value given.
+        value: String,
+        /// What is allowed.
+        allowed: String,
+    },
+    /// A `--set key=value` override is malformed.
+    #[error("--set {arg}: {message}")]
+    Override {
+        /// The argument.
+        arg: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// Writing results failed.
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+}
+
+impl CaseError {
+    /// An out-of-range value.
+    pub fn invalid(key: impl Into<String>, value: impl std::fmt::Display, allowed: impl Into<String>) -> Self {
+        CaseError::Invalid { key: key.into(), value: value.to_string(), allowed: allowed.into() }
+    }
+}

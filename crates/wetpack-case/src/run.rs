@@ -1,0 +1,278 @@
+//! Running a case: build, advance, write the run folder (DESIGN section 3).
+//!
+//! Results are written as the run goes: series.csv is flushed after every row, and the .pvd
+//! collection is rewritten after every output, so an interrupted run keeps what it computed.
+
+use crate::build::grains::{build_grains, BuiltGrains};
+use crate::error::CaseError;
+use crate::load::{case_to_toml, LoadedCase};
+use crate::output::image::write_top_view;
+use crate::output::plot::write_series_plot;
+use crate::output::pvd::{write_pvd, PvdEntry};
+use crate::output::series::{SeriesRow, SeriesWriter, COLUMNS};
+use crate::output::vti::{write_vti, CellArray};
+use crate::output::vtp::write_grains_vtp;
+use crate::output::FloatWidth;
+use crate::schema::{Case, Precision};
+use crate::summary::RunSummary;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+use wetpack_couple::{solid_fraction, SolidFractionScratch};
+use wetpack_dem::diagnostics::pack_means;
+use wetpack_grid::{Block, CellMask};
+
+/// Receives progress and warnings of a run (the binary draws a progress bar).
+pub trait RunObserver {
+    /// The run starts; it will end at simulated time `end`.
+    fn start(&mut self, _end: f64) {}
+    /// Progress: simulated time, time step, steps so far.
+    fn progress(&mut self, _time: f64, _dt: f64, _steps: u64) {}
+    /// Something the user should know.
+    fn warn(&mut self, _message: &str) {}
+    /// The run is over.
+    fn finish(&mut self) {}
+}
+
+/// An observer that ignores everything.
+pub struct Silent;
+impl RunObserver for Silent {}
+
+/// Grid geometry of a case.
+pub fn block_of(case: &Case) -> Result<Block, CaseError> {
+    let d = &case.domain;
+    Block::single(d.size, d.cells, d.origin)
+        .map_err(|e| CaseError::invalid("domain", format!("{:?}", d.cells), e.to_string()))
+}
+
+/// Open-fraction mask of a case (1 everywhere without a cylinder).
+pub fn mask_of(case: &Case, block: &Block) -> CellMask {
+    match &case.domain.cylinder {
+        Some(c) => CellMask::cylinder_z(block, c.centre, c.radius, 16),
+        None => CellMask::all_open(block),
+    }
+}
+
+struct Writer {
+    out: PathBuf,
+    block: Block,
+    mask: CellMask,
+    lambda: Vec<f64>,
+    scratch: SolidFractionScratch,
+    pvd: Vec<PvdEntry>,
+    series: SeriesWriter,
+    count: usize,
+    width: FloatWidth,
+}
+
+fn io(path: &Path) -> impl Fn(std::io::Error) -> CaseError + '_ {
+    move |source| CaseError::Write { path: path.into(), source }
+}
+
+impl Writer {
+    fn output(
+        &mut self,
+        case: &Case,
+        grains: Option<&BuiltGrains>,
+        row: SeriesRow,
+        time: f64,
+    ) -> Result<(), CaseError> {
+        let k = self.count;
+        self.count += 1;
+        self.series.push(row).map_err(io(&self.out.join("series.csv")))?;
+        let b = &self.block;
+        if let Some(g) = grains {
+            solid_fraction(b, &g.system.grains, &mut self.lambda, &mut self.scratch);
+        }
+        let lam = b.owned().map(|(i, j, k)| self.lambda[b.idx(i, j, k)]).collect::<Vec<_>>();
+        let open = b.owned().map(|(i, j, k)| self.mask.open[b.idx(i, j, k)]).collect::<Vec<_>>();
+        let mut arrays = Vec::new();
+        for f in &case.output.fields {
+            match f.as_str() {
+                "solid_fraction" => arrays.push(CellArray { name: "solid_fraction", components: 1, values: &lam }),
+                "open" => arrays.push(CellArray { name: "open", components: 1, values: &open }),
+                _ => {}
+            }
+        }
+        if !arrays.is_empty() {
+            let name = format!("fields/fields_{k:05}.vti");
+            let p = self.out.join(&name);
+            write_vti(&p, b.n, b.origin, b.h, &arrays, self.width).map_err(io(&p))?;
+            self.pvd.push(PvdEntry { time, part: 0, file: name });
+        }
+        if let (Some(g), true) = (grains, case.output.particles) {
+            let name = format!("particles/particles_{k:05}.vtp");
+            let p = self.out.join(&name);
+            write_grains_vtp(&p, &g.system.grains).map_err(io(&p))?;
+            self.pvd.push(PvdEntry { time, part: 1, file: name });
+        }
+        if case.output.images && grains.is_some() {
+            let void: Vec<f64> =
+                lam.iter().zip(&open).map(|(l, o)| if *o < 0.5 { f64::NAN } else { 1.0 - l }).collect();
+            let p = self.out.join(format!("images/void_fraction_{k:05}.png"));
+            write_top_view(&p, &format!("void fraction, t = {time:.4e} s"), b.n, &void, Some((0.0, 1.0)))
+                .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
+        }
+        let p = self.out.join("run.pvd");
+        write_pvd(&p, &self.pvd).map_err(io(&p))
+    }
+}
+
+/// Series row of the current state.
+fn row_of(time: f64, steps: u64, dt: f64, grains: Option<&BuiltGrains>, wall: f64) -> SeriesRow {
+    let mut row: SeriesRow = vec![None; COLUMNS.len()];
+    let set = |row: &mut SeriesRow, name: &str, v: f64| {
+        let c = COLUMNS.iter().position(|c| *c == name).expect("known column");
+        row[c] = Some(v);
+    };
+    set(&mut row, "time", time);
+    set(&mut row, "step", steps as f64);
+    set(&mut row, "dt", dt);
+    set(&mut row, "wall_seconds", wall);
+    if let Some(g) = grains {
+        let m = pack_means(&g.system.grains);
+        set(&mut row, "mean_particle_speed", m.speed);
+        set(&mut row, "mean_normal_contact_force", m.normal_contact_force);
+        set(&mut row, "mean_dislocation", m.dislocation);
+        set(&mut row, "max_dislocation", m.max_dislocation);
+        set(&mut row, "kinetic_energy", g.system.grains.kinetic_energy());
+        set(&mut row, "contacts", g.system.contact_count() as f64);
+        set(&mut row, "dem_steps", g.system.steps as f64);
+    }
+    row
+}
+
+/// Run a loaded case, writing the run folder `out`.
+pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> Result<RunSummary, CaseError> {
+    let case = &loaded.case;
+    if case.fluids.is_some() {
+        return Err(CaseError::invalid(
+            "fluids",
+            "present",
+            "this version of wetpack runs grains-only cases; the flow solver is not available yet (remove [fluids] and [[inlet]])",
+        ));
+    }
+    for sub in ["fields", "particles", "images", "plots"] {
+        let p = out.join(sub);
+        std::fs::create_dir_all(&p).map_err(io(&p))?;
+    }
+    let p = out.join("case.toml");
+    std::fs::write(&p, case_to_toml(case)).map_err(io(&p))?;
+
+    let block = block_of(case)?;
+    let mask = mask_of(case, &block);
+    let mut grains = build_grains(case, &loaded.base_dir)?;
+    if let Some(g) = &grains {
+        if let Some(est) = g.estimates {
+            if est.too_large(g.dt) {
+                obs.warn(&format!(
+                    "time.dem_dt = {:e} s exceeds 20 % of the Rayleigh time ({:e} s); contacts may be unstable",
+                    g.dt, est.rayleigh
+                ));
+            }
+        }
+        if g.settle_steps > 0 {
+            obs.warn(&format!("settled the pack in {} grain steps", g.settle_steps));
+        }
+    }
+    let series = SeriesWriter::create(&out.join("series.csv")).map_err(io(&out.join("series.csv")))?;
+    let width = if case.output.precision == Precision::F64 { FloatWidth::F64 } else { FloatWidth::F32 };
+    let lambda = vec![0.0; block.len()];
+    let mut w = Writer {
+        out: out.into(),
+        block,
+        mask,
+        lambda,
+        scratch: SolidFractionScratch,
+        pvd: vec![],
+        series,
+        count: 0,
+        width,
+    };
+
+    let start = Instant::now();
+    let end = case.time.end;
+    let dt = grains.as_ref().map(|g| g.dt).unwrap_or(case.time.dt_max);
+    let mut time = 0.0;
+    let mut steps = 0u64;
+    obs.start(end);
+    if let Some(g) = grains.as_mut() {
+        g.system.refresh_forces();
+    }
+    w.output(case, grains.as_ref(), row_of(0.0, 0, dt, grains.as_ref(), 0.0), 0.0)?;
+    let interval = case.output.interval;
+    let mut next_output = interval;
+    let mut last_report = Instant::now();
+    while time < end * (1.0 - 1e-12) {
+        let h = dt.min(end - time);
+        if let Some(g) = grains.as_mut() {
+            g.system.step(h);
+        }
+        time += h;
+        steps += 1;
+        if time >= next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) {
+            let row = row_of(time, steps, h, grains.as_ref(), start.elapsed().as_secs_f64());
+            w.output(case, grains.as_ref(), row, time)?;
+            while next_output <= time * (1.0 + 1e-9) {
+                next_output += interval;
+            }
+        }
+        if last_report.elapsed().as_secs_f64() > 0.1 {
+            obs.progress(time, h, steps);
+            last_report = Instant::now();
+        }
+    }
+    obs.progress(time, dt, steps);
+    obs.finish();
+
+    let mut summary = RunSummary {
+        name: case.name.clone(),
+        steps,
+        dem_steps: grains.as_ref().map(|g| g.system.steps).unwrap_or(0),
+        wall_seconds: start.elapsed().as_secs_f64(),
+        cells: w.block.cells(),
+        particles: grains.as_ref().map(|g| g.system.grains.len()).unwrap_or(0),
+        end_time: time,
+        breakthrough_time: None,
+        fracture_percent: grains.as_ref().map(|g| fracture_percent(&g.system.grains)),
+        final_values: Default::default(),
+    };
+    if let Some(last) = w.series.rows.last() {
+        summary.set_final(last);
+    }
+    let p = out.join("summary.json");
+    std::fs::write(&p, serde_json::to_string_pretty(&summary).unwrap_or_default()).map_err(io(&p))?;
+    if case.output.plots {
+        write_plots(out, &w.series.rows)?;
+    }
+    Ok(summary)
+}
+
+/// Percentage of grains displaced by more than their radius from the start.
+pub fn fracture_percent(g: &wetpack_dem::Grains) -> f64 {
+    if g.is_empty() {
+        return 0.0;
+    }
+    let moved = (0..g.len())
+        .filter(|&i| ((0..3).map(|a| (g.pos[i][a] - g.start_pos[i][a]).powi(2)).sum::<f64>()).sqrt() > g.radius[i])
+        .count();
+    100.0 * moved as f64 / g.len() as f64
+}
+
+/// One PNG per series column that holds values (time, step and wall_seconds excepted).
+pub fn write_plots(out: &Path, rows: &[SeriesRow]) -> Result<Vec<PathBuf>, CaseError> {
+    let dir = out.join("plots");
+    std::fs::create_dir_all(&dir).map_err(io(&dir))?;
+    let mut written = Vec::new();
+    for (c, name) in COLUMNS.iter().enumerate().skip(1) {
+        if matches!(*name, "step" | "wall_seconds" | "dem_steps") {
+            continue;
+        }
+        let p = dir.join(format!("{name}.png"));
+        if write_series_plot(&p, name, rows, c)
+            .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?
+        {
+            written.push(p);
+        }
+    }
+    Ok(written)
+}

@@ -1,0 +1,512 @@
+//! Case schema v1: the TOML case file as Rust types. Every key is documented in
+//! `docs/case-reference.md`; all quantities are SI. Unknown keys are errors.
+
+use serde::{Deserialize, Serialize};
+
+/// A whole case.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    /// Name used in messages and summaries.
+    #[serde(default = "default_name")]
+    pub name: String,
+    /// The box, its cells and an optional cylindrical mask.
+    pub domain: Domain,
+    /// Boundary kind of each box face and of the cylinder rim.
+    #[serde(default)]
+    pub boundary: Boundaries,
+    /// Inlet patches on box faces.
+    #[serde(default)]
+    pub inlet: Vec<Inlet>,
+    /// The two fluids; absent for a grains-only run.
+    pub fluids: Option<Fluids>,
+    /// Contact angles, degrees, measured through phase 1.
+    #[serde(default)]
+    pub wetting: Wetting,
+    /// Body forces.
+    #[serde(default)]
+    pub physics: Physics,
+    /// End time and time-step controls.
+    pub time: Time,
+    /// The grains; absent for a fluid-only run.
+    pub grains: Option<GrainsSpec>,
+    /// How grains and fluid are coupled.
+    #[serde(default)]
+    pub coupling: Coupling,
+    /// What is written and how often.
+    #[serde(default)]
+    pub output: Output,
+}
+
+fn default_name() -> String {
+    "case".into()
+}
+
+/// The computational box.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Domain {
+    /// Box edge lengths (x, y, z), m.
+    pub size: [f64; 3],
+    /// Cells along x, y, z; cells must be cubic; nz = 1 is 2D.
+    pub cells: [usize; 3],
+    /// Position of the box's low corner, m.
+    #[serde(default)]
+    pub origin: [f64; 3],
+    /// Optional vertical cylinder (axis z): fluid inside, solid outside.
+    pub cylinder: Option<CylinderMask>,
+}
+
+/// A vertical cylinder mask.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct CylinderMask {
+    /// Axis position (x, y), m.
+    pub centre: [f64; 2],
+    /// Radius, m.
+    pub radius: f64,
+}
+
+/// Boundary kinds as written in case files.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum BoundaryName {
+    /// No-slip wall.
+    #[default]
+    Wall,
+    /// Free-slip wall.
+    Slip,
+    /// Pressure outlet.
+    Outlet,
+    /// Periodic with the opposite face.
+    Periodic,
+}
+
+/// Boundary of each face.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Boundaries {
+    /// Face x = x0.
+    #[serde(default)]
+    pub x_min: BoundaryName,
+    /// Face x = x0 + Lx.
+    #[serde(default)]
+    pub x_max: BoundaryName,
+    /// Face y = y0.
+    #[serde(default)]
+    pub y_min: BoundaryName,
+    /// Face y = y0 + Ly.
+    #[serde(default)]
+    pub y_max: BoundaryName,
+    /// Face z = z0.
+    #[serde(default)]
+    pub z_min: BoundaryName,
+    /// Face z = z0 + Lz.
+    #[serde(default)]
+    pub z_max: BoundaryName,
+    /// The cylinder rim (only with `domain.cylinder`): wall or outlet.
+    #[serde(default)]
+    pub rim: BoundaryName,
+    /// Gauge pressure of every outlet, Pa.
+    #[serde(default)]
+    pub outlet_pressure: f64,
+}
+
+impl Default for Boundaries {
+    fn default() -> Self {
+        Boundaries {
+            x_min: BoundaryName::Wall,
+            x_max: BoundaryName::Wall,
+            y_min: BoundaryName::Wall,
+            y_max: BoundaryName::Wall,
+            z_min: BoundaryName::Wall,
+            z_max: BoundaryName::Wall,
+            rim: BoundaryName::Wall,
+            outlet_pressure: 0.0,
+        }
+    }
+}
+
+impl Boundaries {
+    /// The six faces in the order x_min, x_max, y_min, y_max, z_min, z_max.
+    pub fn faces(&self) -> [BoundaryName; 6] {
+        [self.x_min, self.x_max, self.y_min, self.y_max, self.z_min, self.z_max]
+    }
+}
+
+/// Shape of an inlet patch.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum InletShape {
+    /// A disk of `radius` about `centre`.
+    Disk,
+    /// A rectangle of `size` about `centre`.
+    Rectangle,
+}
+
+/// An inlet patch on a box face with a prescribed volumetric flow rate.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Inlet {
+    /// Face name: x_min, x_max, y_min, y_max, z_min, z_max.
+    pub face: String,
+    /// Patch shape.
+    pub shape: InletShape,
+    /// Patch centre in the face's two in-plane coordinates (e.g. (x, y) on z_min), m.
+    pub centre: [f64; 2],
+    /// Radius of a disk patch, m.
+    #[serde(default)]
+    pub radius: f64,
+    /// Edge lengths of a rectangular patch, m.
+    #[serde(default)]
+    pub size: [f64; 2],
+    /// Volumetric flow rate into the domain, m3/s.
+    pub flow_rate: f64,
+    /// Phase injected (1 = invading, 2 = defending).
+    #[serde(default = "one")]
+    pub phase: u8,
+}
+
+fn one() -> u8 {
+    1
+}
+
+/// One fluid.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Fluid {
+    /// Density, kg/m3.
+    pub density: f64,
+    /// Dynamic viscosity, Pa s.
+    pub viscosity: f64,
+}
+
+/// The two fluids and their interface.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Fluids {
+    /// Phase 1, the invading fluid (colour c = 1).
+    pub invading: Fluid,
+    /// Phase 2, the defending fluid (c = 0).
+    pub defending: Fluid,
+    /// Interfacial tension, N/m.
+    #[serde(default)]
+    pub surface_tension: f64,
+}
+
+/// Contact angles in degrees, measured through phase 1.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Wetting {
+    /// Angle on every wall not overridden below.
+    #[serde(default = "ninety")]
+    pub walls: f64,
+    /// Angle on every grain surface.
+    #[serde(default = "ninety")]
+    pub grains: f64,
+    /// Per-face overrides.
+    pub x_min: Option<f64>,
+    /// Per-face override.
+    pub x_max: Option<f64>,
+    /// Per-face override.
+    pub y_min: Option<f64>,
+    /// Per-face override.
+    pub y_max: Option<f64>,
+    /// Per-face override.
+    pub z_min: Option<f64>,
+    /// Per-face override.
+    pub z_max: Option<f64>,
+    /// Override on the cylinder rim.
+    pub rim: Option<f64>,
+}
+
+fn ninety() -> f64 {
+    90.0
+}
+
+impl Default for Wetting {
+    fn default() -> Self {
+        Wetting {
+            walls: 90.0,
+            grains: 90.0,
+            x_min: None,
+            x_max: None,
+            y_min: None,
+            y_max: None,
+            z_min: None,
+            z_max: None,
+            rim: None,
+        }
+    }
+}
+
+/// Body forces.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Physics {
+    /// Gravitational acceleration, m/s2.
+    #[serde(default)]
+    pub gravity: [f64; 3],
+}
+
+/// Time controls.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Time {
+    /// Simulated end time, s.
+    pub end: f64,
+    /// Largest flow time step, s.
+    #[serde(default = "default_dt_max")]
+    pub dt_max: f64,
+    /// Advective CFL number, (0, 0.5].
+    #[serde(default = "default_cfl")]
+    pub cfl: f64,
+    /// Largest growth factor of dt from one step to the next, >= 1.
+    #[serde(default = "default_growth")]
+    pub dt_growth: f64,
+    /// Grain time step, s; default 20 % of the Rayleigh time.
+    pub dem_dt: Option<f64>,
+}
+
+fn default_dt_max() -> f64 {
+    1e-3
+}
+fn default_cfl() -> f64 {
+    0.5
+}
+fn default_growth() -> f64 {
+    1.2
+}
+
+/// Grain geometry names.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum GrainShape {
+    /// Spheres.
+    Sphere,
+    /// Vertical cylinders spanning the domain's z extent (Hele-Shaw disks).
+    Disk,
+}
+
+/// A material.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialSpec {
+    /// Young's modulus, Pa.
+    pub young: f64,
+    /// Poisson ratio.
+    pub poisson: f64,
+    /// Normal restitution coefficient.
+    pub restitution: f64,
+    /// Sliding friction coefficient.
+    pub friction: f64,
+    /// Rolling friction coefficient.
+    #[serde(default)]
+    pub rolling_friction: f64,
+}
+
+/// The grains: shape, material and where they come from (exactly one of `list`, `file`,
+/// `generator`).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GrainsSpec {
+    /// Sphere or disk.
+    pub shape: GrainShape,
+    /// Grain density, kg/m3.
+    pub density: f64,
+    /// Disk length along z, m (default: the domain's z size).
+    pub length: Option<f64>,
+    /// Grain material.
+    pub material: MaterialSpec,
+    /// Wall material (default: the grain material).
+    pub wall_material: Option<MaterialSpec>,
+    /// Inline grains: rows of [x, y, z, radius], m.
+    pub list: Option<Vec<[f64; 4]>>,
+    /// CSV file with columns x,y,z,radius (header line required), relative to the case file.
+    pub file: Option<String>,
+    /// A generated pack.
+    pub generator: Option<Generator>,
+    /// Settle the pack under gravity before the run.
+    pub settle: Option<Settle>,
+    /// Verlet skin as a fraction of the smallest grain diameter.
+    #[serde(default = "default_skin")]
+    pub skin_fraction: f64,
+    /// Clamp the normal contact force at zero (no attraction).
+    #[serde(default)]
+    pub limit_attraction: bool,
+    /// Apply rolling resistance torques.
+    #[serde(default)]
+    pub rolling_resistance: bool,
+}
+
+fn default_skin() -> f64 {
+    0.2
+}
+
+/// Pack generator kinds.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum GeneratorKind {
+    /// Random sequential addition without overlap.
+    Random,
+    /// Hexagonal lattice (disks).
+    Hex,
+    /// Concentric rings (disks in an annulus).
+    Ring,
+}
+
+/// Region names for generators.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum RegionKind {
+    /// Annulus about `centre` (disks).
+    Annulus,
+    /// Rectangle `lo`..`hi` (disks).
+    Rectangle,
+    /// Box `lo`..`hi` (spheres).
+    Box,
+    /// Vertical cylinder (spheres).
+    Cylinder,
+}
+
+/// A generated pack.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Generator {
+    /// Random, hex or ring.
+    pub kind: GeneratorKind,
+    /// Where the grains go.
+    pub region: RegionKind,
+    /// Centre (x, y) of an annulus or cylinder, m.
+    #[serde(default)]
+    pub centre: [f64; 2],
+    /// Inner radius of an annulus, m.
+    #[serde(default)]
+    pub inner_radius: f64,
+    /// Outer radius of an annulus or radius of a cylinder, m.
+    #[serde(default)]
+    pub outer_radius: f64,
+    /// Low corner of a box or rectangle, m (rectangles use x, y).
+    #[serde(default)]
+    pub lo: [f64; 3],
+    /// High corner, m.
+    #[serde(default)]
+    pub hi: [f64; 3],
+    /// Grain radius (or the smallest radius with `radius_max`), m.
+    pub radius: f64,
+    /// Largest radius for a polydisperse random pack, m (default `radius`).
+    pub radius_max: Option<f64>,
+    /// Number of grains (random packs: give this or `solid_fraction`).
+    pub count: Option<usize>,
+    /// Target solid fraction (random packs).
+    pub solid_fraction: Option<f64>,
+    /// Centre spacing of lattices, m (default 2.2 radius).
+    pub spacing: Option<f64>,
+    /// Random seed.
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+}
+
+fn default_seed() -> u64 {
+    1
+}
+
+/// Settling before the run.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Settle {
+    /// Largest number of grain steps.
+    pub max_steps: usize,
+    /// Stop when the mean kinetic energy per grain is below this, J.
+    #[serde(default = "default_settle_ke")]
+    pub kinetic_energy: f64,
+    /// Gravity during settling, m/s2 (default: physics.gravity).
+    pub gravity: Option<[f64; 3]>,
+}
+
+fn default_settle_ke() -> f64 {
+    1e-12
+}
+
+/// Coupling modes.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum CouplingMode {
+    /// Grains and fluid do not interact.
+    #[default]
+    None,
+    /// Grains are held fixed.
+    Fixed,
+    /// Grains move under contact, fluid and body forces.
+    Mobile,
+}
+
+/// Grain-fluid coupling.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Coupling {
+    /// none, fixed or mobile.
+    #[serde(default)]
+    pub mode: CouplingMode,
+}
+
+/// Output precision of field files.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Precision {
+    /// 32-bit floats.
+    #[default]
+    F32,
+    /// 64-bit floats.
+    F64,
+}
+
+/// What is written.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    /// Simulated time between outputs, s.
+    #[serde(default = "default_interval")]
+    pub interval: f64,
+    /// Cell fields in the .vti files.
+    #[serde(default = "default_fields")]
+    pub fields: Vec<String>,
+    /// Float precision of .vti files.
+    #[serde(default)]
+    pub precision: Precision,
+    /// Write grain .vtp files.
+    #[serde(default = "yes")]
+    pub particles: bool,
+    /// Write PNG top views.
+    #[serde(default = "yes")]
+    pub images: bool,
+    /// Write PNG series plots at the end.
+    #[serde(default = "yes")]
+    pub plots: bool,
+}
+
+fn default_interval() -> f64 {
+    0.01
+}
+fn default_fields() -> Vec<String> {
+    vec!["solid_fraction".into(), "open".into()]
+}
+fn yes() -> bool {
+    true
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Output {
+            interval: default_interval(),
+            fields: default_fields(),
+            precision: Precision::F32,
+            particles: true,
+            images: true,
+            plots: true,
+        }
+    }
+}
+
+/// Cell field names a run can write today.
+pub const FIELD_NAMES: &[&str] = &["solid_fraction", "open"];

@@ -1,0 +1,37 @@
+//! summary.json: what a run did and its final values.
+
+use crate::output::series::COLUMNS;
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// Contents of summary.json.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunSummary {
+    /// Case name.
+    pub name: String,
+    /// Outer (flow) steps; equals the grain steps in a grains-only run.
+    pub steps: u64,
+    /// Grain steps.
+    pub dem_steps: u64,
+    /// Wall-clock seconds of the run (after building).
+    pub wall_seconds: f64,
+    /// Grid cells.
+    pub cells: usize,
+    /// Grains.
+    pub particles: usize,
+    /// Simulated time reached, s.
+    pub end_time: f64,
+    /// First time the invading fluid reached an outlet, s (null without fluid or before it happens).
+    pub breakthrough_time: Option<f64>,
+    /// Share of the pack's grains that moved more than one radius, percent (null without grains).
+    pub fracture_percent: Option<f64>,
+    /// Last series row, by column name (missing where not applicable).
+    pub final_values: BTreeMap<String, f64>,
+}
+
+impl RunSummary {
+    /// Fill `final_values` from the last series row.
+    pub fn set_final(&mut self, row: &[Option<f64>]) {
+        self.final_values = COLUMNS.iter().zip(row).filter_map(|(c, v)| v.map(|v| (c.to_string(), v))).collect();
+    }
+}

@@ -1,0 +1,52 @@
+//! Grain verification: every check of `wetpack_dem::verification` within its tolerance.
+
+use wetpack_dem::verification::{self, Check};
+
+fn assert_all(checks: Vec<Check>) {
+    let mut failed = Vec::new();
+    for c in &checks {
+        println!(
+            "{:22} {:48} value {:.6e} reference {:.6e} rel_error {:.2e} tolerance {:.0e}",
+            c.case,
+            c.quantity,
+            c.value,
+            c.reference,
+            c.rel_error(),
+            c.tolerance
+        );
+        if !c.passed() {
+            failed.push(format!("{} {}", c.case, c.quantity));
+        }
+    }
+    assert!(failed.is_empty(), "failed: {failed:?}");
+}
+
+#[test]
+fn chung_ooi_test_1_glass_spheres() {
+    assert_all(verification::chung_ooi_1());
+}
+
+#[test]
+fn chung_ooi_test_2_sphere_on_rigid_plane() {
+    assert_all(verification::chung_ooi_2());
+}
+
+#[test]
+fn chung_ooi_test_3_restitution_equals_input() {
+    assert_all(verification::chung_ooi_3());
+}
+
+#[test]
+fn chung_ooi_test_4_oblique_gross_sliding() {
+    assert_all(verification::chung_ooi_4());
+}
+
+#[test]
+fn sphere_on_incline_rolls_and_slides() {
+    assert_all(verification::incline());
+}
+
+#[test]
+fn disk_and_cylinder_wall_contacts() {
+    assert_all(verification::wall_and_disk_contacts());
+}
