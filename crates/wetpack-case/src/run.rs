@@ -203,7 +203,8 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
     let mut next_output = interval;
     let mut last_report = Instant::now();
     while time < end * (1.0 - 1e-12) {
-        let h = dt.min(end - time);
+        // Land exactly on output times and on the end time.
+        let h = dt.min(end - time).min((next_output - time).max(1e-3 * dt));
         if let Some(g) = grains.as_mut() {
             g.system.step(h);
         }

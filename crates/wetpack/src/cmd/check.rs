@@ -1,0 +1,65 @@
+//! `wetpack check`: validate a case and print what a run would need.
+
+use std::path::Path;
+use std::process::ExitCode;
+use wetpack_case::build::grains::build_grains;
+use wetpack_case::run::block_of;
+
+/// Print the case summary; exit 2 (through the error path) on a bad case.
+pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
+    let loaded = match wetpack_case::load_case(case, set) {
+        Ok(l) => l,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let c = &loaded.case;
+    let block = block_of(c)?;
+    let grains = match build_grains(c, &loaded.base_dir) {
+        Ok(g) => g,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    println!("case            {} ({})", c.name, case.display());
+    println!(
+        "cells           {} x {} x {} = {} (h = {:e} m{})",
+        block.n[0],
+        block.n[1],
+        block.n[2],
+        block.cells(),
+        block.h,
+        if block.is_2d() { ", 2D" } else { "" }
+    );
+    let ng = grains.as_ref().map(|g| g.system.grains.len()).unwrap_or(0);
+    println!("grains          {ng}");
+    // Two-phase state: about 24 cell arrays (velocities, pressure, colour, coefficients, solver levels).
+    let mem = block.len() as f64 * 24.0 * 8.0 + ng as f64 * 600.0;
+    println!("memory estimate {:.1} MiB", mem / (1024.0 * 1024.0));
+    if let Some(g) = &grains {
+        if let Some(est) = g.estimates {
+            println!(
+                "grain dt        {:e} s (Rayleigh time {:e} s; 20 % is {:e} s)",
+                g.dt, est.rayleigh, est.recommended
+            );
+            println!("hertz contact   {:e} s at 1 m/s impact", est.hertz);
+            if est.too_large(g.dt) {
+                println!("warning         time.dem_dt exceeds 20 % of the Rayleigh time");
+            }
+        }
+        println!("grain steps     {:.0} to time.end", (c.time.end / g.dt).ceil());
+    }
+    if let Some(f) = &c.fluids {
+        let h = block.h;
+        let rho = f.invading.density + f.defending.density;
+        if f.surface_tension > 0.0 {
+            let dt_cap = (rho * h * h * h / (2.0 * std::f64::consts::PI * f.surface_tension)).sqrt();
+            println!("capillary dt    {dt_cap:e} s (sqrt((rho1 + rho2) h^3 / (2 pi sigma)))");
+        }
+        println!("dt max          {:e} s, CFL {}", c.time.dt_max, c.time.cfl);
+    }
+    println!("ok");
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,86 @@
+//! The `wetpack` command line: run, check, validate, bench and plot cases.
+
+mod cmd;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Resolved CFD-DEM simulation of two-phase flow through deformable granular media.
+#[derive(Parser)]
+#[command(name = "wetpack", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a case and write its run folder.
+    Run {
+        /// The case file (TOML).
+        case: PathBuf,
+        /// Output folder (default: runs/<case file stem>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Override a case key: --set time.end=0.5 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// No progress bar or messages.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Validate a case and print its size, memory and time-step estimates.
+    Check {
+        /// The case file (TOML).
+        case: PathBuf,
+        /// Override a case key (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// Run the verification cases and print value, reference, error and tolerance.
+    Validate {
+        /// Also run the long, fine-resolution cases.
+        #[arg(long)]
+        full: bool,
+        /// Only the cases whose name contains this.
+        name: Option<String>,
+    },
+    /// Run a benchmark (dem) and print its ratios against peer codes.
+    Bench {
+        /// Benchmark name: dem.
+        name: String,
+        /// Worker threads to measure (default: 1 and all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Smaller, quicker variant (for trying the benchmark out).
+        #[arg(long)]
+        quick: bool,
+    },
+    /// Draw the series plots of a run folder.
+    Plot {
+        /// The run folder (holding series.csv).
+        dir: PathBuf,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run { case, out, set, threads, quiet } => cmd::run::run(&case, out, &set, threads, quiet),
+        Command::Check { case, set } => cmd::check::check(&case, &set),
+        Command::Validate { full, name } => cmd::validate::validate(full, name.as_deref()),
+        Command::Bench { name, threads, quick } => cmd::bench::bench(&name, threads, quick),
+        Command::Plot { dir } => cmd::plot::plot(&dir),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

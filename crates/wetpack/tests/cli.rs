@@ -1,0 +1,160 @@
+//! End-to-end tests of the `wetpack` binary: runs, bad cases, and the VTK files read back by
+//! VTK's own readers.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn wetpack() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_wetpack"))
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+const GOOD: &str = r#"
+name = "one-disk"
+[domain]
+size = [0.02, 0.01, 0.001]
+cells = [40, 20, 2]
+origin = [0.0, 0.0, 0.0]
+[time]
+end = 0.001
+[grains]
+shape = "disk"
+density = 2500.0
+material = { young = 1e7, poisson = 0.3, restitution = 0.5, friction = 0.3 }
+list = [[0.0071, 0.0052, 0.0005, 0.0031], [0.015, 0.005, 0.0005, 0.002]]
+[output]
+interval = 0.0005
+precision = "f64"
+"#;
+
+fn write_case(dir: &Path, text: &str) -> PathBuf {
+    let p = dir.join("case.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn quickstart_writes_the_run_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("qs");
+    let st = wetpack()
+        .args(["run", "--quiet", "--set", "time.end=0.05", "--out"])
+        .arg(&out)
+        .arg(repo().join("cases/quickstart.toml"))
+        .status()
+        .unwrap();
+    assert!(st.success());
+    for f in [
+        "case.toml",
+        "series.csv",
+        "summary.json",
+        "run.pvd",
+        "fields/fields_00000.vti",
+        "particles/particles_00005.vtp",
+    ] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    assert!(out.join("images/void_fraction_00005.png").exists());
+    assert!(out.join("plots/mean_particle_speed.png").exists());
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    assert_eq!(series.lines().count(), 1 + 6, "header and rows at t = 0, 0.01, ..., 0.05");
+    assert!(series.lines().next().unwrap().starts_with(
+        "time,step,dt,injection_pressure,mean_drag,mean_particle_speed,mean_normal_contact_force,mean_dislocation,invading_volume,volume_error"
+    ));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["particles"], 222);
+    assert!((summary["end_time"].as_f64().unwrap() - 0.05).abs() < 1e-12);
+    // The resolved case reloads and validates.
+    let st = wetpack().arg("check").arg(out.join("case.toml")).output().unwrap();
+    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    // Plots can be redrawn from the folder.
+    assert!(wetpack().arg("plot").arg(&out).status().unwrap().success());
+}
+
+#[test]
+fn bad_cases_name_the_key_and_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: &[(&str, &str, &str)] = &[
+        ("unknown key", "[time]\nend = 0.001\n", "[time]\nend = 0.001\nbogus = 3\n"),
+        ("zero cells", "cells = [40, 20, 2]", "cells = [0, 20, 2]"),
+        ("contact angle 200", "[output]", "[wetting]\ngrains = 200.0\n[output]"),
+        ("missing file", "list = [[0.0071, 0.0052, 0.0005, 0.0031], [0.015, 0.005, 0.0005, 0.002]]", "file = \"nowhere.csv\""),
+        (
+            "negative viscosity",
+            "[output]",
+            "[fluids]\ninvading = { density = 1000.0, viscosity = 1e-3 }\ndefending = { density = 960.0, viscosity = -0.3 }\n[output]",
+        ),
+        ("restitution above one", "restitution = 0.5", "restitution = 1.5"),
+        ("grain outside the box", "[0.015, 0.005, 0.0005, 0.002]", "[0.0195, 0.005, 0.0005, 0.002]"),
+    ];
+    let expect = [
+        "bogus",
+        "domain.cells",
+        "wetting.grains",
+        "grains.file",
+        "fluids.defending.viscosity",
+        "grains.material.restitution",
+        "grains",
+    ];
+    for ((what, from, to), key) in cases.iter().zip(expect) {
+        let text = GOOD.replace(from, to);
+        assert_ne!(text, GOOD, "{what}: replacement did not apply");
+        let p = write_case(dir.path(), &text);
+        let out = wetpack().arg("check").arg(&p).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{what}: {err}");
+        assert!(err.contains(key), "{what}: message `{err}` does not name `{key}`");
+    }
+    let p = write_case(dir.path(), GOOD);
+    let out = wetpack().arg("check").arg(&p).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("cells           40 x 20 x 2 = 1600") && text.contains("grains          2"), "{text}");
+    let out = wetpack().args(["run", "--set", "time.end=-1"]).arg(&p).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("time.end"));
+}
+
+#[test]
+fn vtk_files_open_in_vtk() {
+    let have_vtk = Command::new("python3").args(["-c", "import vtk"]).status().map(|s| s.success()).unwrap_or(false);
+    if !have_vtk {
+        assert!(std::env::var_os("CI").is_none(), "CI must have Python vtk (installed by .ci/run)");
+        eprintln!("skipping: Python `vtk` is not installed (pip install vtk)");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let p = write_case(dir.path(), GOOD);
+    let out = dir.path().join("run");
+    assert!(wetpack().args(["run", "--quiet", "--out"]).arg(&out).arg(&p).status().unwrap().success());
+    let res = Command::new("python3")
+        .arg(repo().join("crates/wetpack/tests/read_vtk.py"))
+        .arg(out.join("fields/fields_00000.vti"))
+        .arg(out.join("particles/particles_00000.vtp"))
+        .output()
+        .unwrap();
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
+    assert_eq!(v["dimensions"], serde_json::json!([41, 21, 3]), "point dimensions are cells + 1");
+    for s in v["spacing"].as_array().unwrap() {
+        assert!((s.as_f64().unwrap() - 5e-4).abs() < 1e-15);
+    }
+    let lam = &v["cells"]["solid_fraction"];
+    assert_eq!(lam["tuples"], 1600);
+    let h = 5e-4;
+    let area = lam["sum"].as_f64().unwrap() * h * h / 2.0; // two layers in z
+    let exact = std::f64::consts::PI * (0.0031f64.powi(2) + 0.002f64.powi(2));
+    assert!(((area - exact) / exact).abs() < 2e-3, "disk area {area} vs {exact}");
+    assert_eq!(v["cells"]["open"]["min"], 1.0);
+    let pts = v["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 2);
+    assert_eq!(v["verts"], 2);
+    assert!((pts[0][0].as_f64().unwrap() - 0.0071).abs() < 1e-15);
+    assert!((pts[1][2].as_f64().unwrap() - 0.0005).abs() < 1e-15);
+    assert_eq!(v["point_data"]["radius"], serde_json::json!([0.0031, 0.002]));
+    assert_eq!(v["point_data"]["velocity"].as_array().unwrap().len(), 2);
+}
