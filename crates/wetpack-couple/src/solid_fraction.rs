@@ -106,9 +106,9 @@ mod tests {
 
     #[test]
     fn disk_area_and_sphere_volume_within_1e_3() {
-        let block = Block::single([0.02, 0.02, 0.001], [40, 40, 1], [0.0; 3]).unwrap();
+        let block = Block::single([0.02, 0.02, 0.0005], [40, 40, 1], [0.0; 3]).unwrap();
         let mut g = Grains::new(Shape::Disk { length: 0.001 });
-        g.push([0.01013, 0.00987, 0.0005], 0.0041, 1000.0, 0).unwrap();
+        g.push([0.01013, 0.00987, 0.00025], 0.0041, 1000.0, 0).unwrap();
         let mut lam = vec![0.0; block.len()];
         solid_fraction(&block, &g, &mut lam, &mut SolidFractionScratch);
         let area: f64 = lam.iter().sum::<f64>() * block.h * block.h;
