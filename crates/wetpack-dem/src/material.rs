@@ -68,6 +68,10 @@ pub struct PairProps {
     pub friction: f64,
     /// Rolling friction mu_r.
     pub rolling_friction: f64,
+    /// Normal damping factor -2 sqrt(5/6) beta sqrt(2 E*): g_n = damp_n sqrt(sqrt(R* d) m*).
+    pub damp_n: f64,
+    /// Tangential damping factor -2 sqrt(5/6) beta sqrt(8 G*): g_t = damp_t sqrt(sqrt(R* d) m*).
+    pub damp_t: f64,
 }
 
 impl PairProps {
@@ -78,10 +82,13 @@ impl PairProps {
         let e = a.restitution.min(b.restitution);
         let ln_e = e.ln();
         let beta = ln_e / (ln_e * ln_e + std::f64::consts::PI * std::f64::consts::PI).sqrt();
+        let c = -2.0 * (5.0f64 / 6.0).sqrt() * beta;
         PairProps {
             e_star,
             g_star,
             beta,
+            damp_n: c * (2.0 * e_star).sqrt(),
+            damp_t: c * (8.0 * g_star).sqrt(),
             friction: a.friction.min(b.friction),
             rolling_friction: a.rolling_friction.min(b.rolling_friction),
         }

@@ -115,13 +115,12 @@ impl DemSystem {
     pub fn step(&mut self, dt: f64) {
         if !self.forces_valid {
             self.update_neighbours();
-            self.compute_forces(0.0);
+            self.compute_forces(0.0, 0.0);
         }
-        self.kick(0.5 * dt);
-        self.drift(dt);
+        self.kick_drift(0.5 * dt, dt);
         self.update_neighbours();
-        self.compute_forces(dt);
-        self.kick(0.5 * dt);
+        // The closing half kick is fused into the force gather.
+        self.compute_forces(dt, 0.5 * dt);
         self.time += dt;
         self.steps += 1;
     }
@@ -134,7 +133,7 @@ impl DemSystem {
     /// Evaluate forces at the current state without advancing histories (for diagnostics).
     pub fn refresh_forces(&mut self) {
         self.update_neighbours();
-        self.compute_forces(0.0);
+        self.compute_forces(0.0, 0.0);
     }
 
     fn update_neighbours(&mut self) {
@@ -145,32 +144,33 @@ impl DemSystem {
         }
     }
 
-    fn kick(&mut self, h: f64) {
+    /// Half kick `v += h F/m` then drift `x += dt v`, one pass over the grains.
+    fn kick_drift(&mut self, h: f64, dt: f64) {
         let g = &mut self.grains;
         let planar = g.shape.is_planar();
-        g.vel.par_iter_mut().zip(g.omega.par_iter_mut()).enumerate().for_each(|(i, (v, w))| {
-            if g.fixed[i] {
-                *v = [0.0; 3];
-                *w = [0.0; 3];
-                return;
-            }
-            *v = axpy(*v, h / g.mass[i], g.force[i]);
-            *w = axpy(*w, h / g.inertia[i], g.torque[i]);
-            if planar {
-                v[2] = 0.0;
-                w[0] = 0.0;
-                w[1] = 0.0;
-            }
-        });
-    }
-
-    fn drift(&mut self, dt: f64) {
-        let g = &mut self.grains;
-        g.pos.par_iter_mut().zip(g.vel.par_iter()).for_each(|(x, v)| *x = axpy(*x, dt, *v));
+        let (force, torque, mass, inertia, fixed) = (&g.force, &g.torque, &g.mass, &g.inertia, &g.fixed);
+        g.pos.par_iter_mut().zip(g.vel.par_iter_mut().zip(g.omega.par_iter_mut())).enumerate().for_each(
+            |(i, (x, (v, w)))| {
+                if fixed[i] {
+                    *v = [0.0; 3];
+                    *w = [0.0; 3];
+                    return;
+                }
+                *v = axpy(*v, h / mass[i], force[i]);
+                *w = axpy(*w, h / inertia[i], torque[i]);
+                if planar {
+                    v[2] = 0.0;
+                    w[0] = 0.0;
+                    w[1] = 0.0;
+                }
+                *x = axpy(*x, dt, *v);
+            },
+        );
     }
 
     /// Contact, gravity and external forces at the current positions; histories advance by `dt`.
-    fn compute_forces(&mut self, dt: f64) {
+    /// With `kick > 0` each free grain's velocities then get the half kick `v += kick F/m`.
+    fn compute_forces(&mut self, dt: f64, kick: f64) {
         let g = &self.grains;
         let nl = &mut self.neighbours;
         let table = &self.table;
@@ -184,23 +184,29 @@ impl DemSystem {
             .for_each(|((out, xi), (&i, &j))| {
                 let (i, j) = (i as usize, j as usize);
                 let d = sub(g.pos[i], g.pos[j]);
-                let dist = norm(d);
-                let overlap = g.radius[i] + g.radius[j] - dist;
-                if overlap <= 0.0 || dist == 0.0 {
+                let d2 = dot(d, d);
+                let sum_r = g.radius[i] + g.radius[j];
+                if d2 >= sum_r * sum_r || d2 == 0.0 {
                     *xi = [0.0; 3];
                     *out = PairOut::default();
                     return;
                 }
+                let dist = d2.sqrt();
+                let overlap = sum_r - dist;
                 let n = scale(d, 1.0 / dist);
                 let ri = g.radius[i] - 0.5 * overlap;
                 let rj = g.radius[j] - 0.5 * overlap;
                 let rel_vel = sub(sub(g.vel[i], g.vel[j]), cross(add(scale(g.omega[i], ri), scale(g.omega[j], rj)), n));
-                let m_star = match (g.fixed[i], g.fixed[j]) {
-                    (false, false) => g.mass[i] * g.mass[j] / (g.mass[i] + g.mass[j]),
-                    (true, false) => g.mass[j],
-                    (false, true) | (true, true) => g.mass[i],
+                let (mi, mj) = (g.mass[i], g.mass[j]);
+                // One division for both effective quantities.
+                let (m_star, r_star) = match (g.fixed[i], g.fixed[j]) {
+                    (false, false) => {
+                        let inv = 1.0 / ((mi + mj) * sum_r);
+                        (mi * mj * sum_r * inv, g.radius[i] * g.radius[j] * (mi + mj) * inv)
+                    }
+                    (true, false) => (mj, g.radius[i] * g.radius[j] / sum_r),
+                    (false, true) | (true, true) => (mi, g.radius[i] * g.radius[j] / sum_r),
                 };
-                let r_star = g.radius[i] * g.radius[j] / (g.radius[i] + g.radius[j]);
                 let p = table.get(g.material[i], g.material[j]);
                 let geom = ContactGeometry { overlap, normal: n, rel_vel, r_star, m_star };
                 let c = hertz_mindlin(&geom, p, xi, dt, opts.limit_attraction);
@@ -226,17 +232,17 @@ impl DemSystem {
         let gravity = self.params.gravity;
         let g = &mut self.grains;
         let planar = g.shape.is_planar();
-        let (pos, vel, omega, radius, mass, material, ext_f, ext_t) =
-            (&g.pos, &g.vel, &g.omega, &g.radius, &g.mass, &g.material, &g.ext_force, &g.ext_torque);
+        let (pos, radius, mass, inertia, material, ext_f, ext_t, fixed) =
+            (&g.pos, &g.radius, &g.mass, &g.inertia, &g.material, &g.ext_force, &g.ext_torque, &g.fixed);
         let nl = &self.neighbours;
         let wall_hist = &mut self.wall_history;
         g.force
             .par_iter_mut()
             .zip(g.torque.par_iter_mut())
             .zip(g.contact_force.par_iter_mut().zip(g.normal_force_sum.par_iter_mut()))
-            .zip(wall_hist.par_chunks_mut(nw.max(1)))
+            .zip(wall_hist.par_chunks_mut(nw.max(1)).zip(g.vel.par_iter_mut().zip(g.omega.par_iter_mut())))
             .enumerate()
-            .for_each(|(i, (((f, t), (fc, fnsum)), wh))| {
+            .for_each(|(i, (((f, t), (fc, fnsum)), (wh, (vel_i, omega_i))))| {
                 let mut force = [0.0; 3];
                 let mut torque = [0.0; 3];
                 let mut nsum = 0.0;
@@ -258,7 +264,7 @@ impl DemSystem {
                     };
                     let n = wc.normal;
                     let ri = radius[i] - 0.5 * wc.overlap;
-                    let rel_vel = sub(vel[i], cross(scale(omega[i], ri), n));
+                    let rel_vel = sub(*vel_i, cross(scale(*omega_i, ri), n));
                     let p = table.get(material[i], w.material());
                     let geom =
                         ContactGeometry { overlap: wc.overlap, normal: n, rel_vel, r_star: wc.r_star, m_star: mass[i] };
@@ -266,10 +272,10 @@ impl DemSystem {
                     force = add(force, c.force);
                     torque = add(torque, scale(cross(n, c.tangential), -ri));
                     if opts.rolling_resistance && p.rolling_friction > 0.0 {
-                        let wm = norm(omega[i]);
+                        let wm = norm(*omega_i);
                         if wm > 0.0 {
                             torque =
-                                axpy(torque, -p.rolling_friction * wc.r_star * c.normal_magnitude.abs() / wm, omega[i]);
+                                axpy(torque, -p.rolling_friction * wc.r_star * c.normal_magnitude.abs() / wm, *omega_i);
                         }
                     }
                     nsum += c.normal_magnitude.abs();
@@ -285,6 +291,15 @@ impl DemSystem {
                 }
                 *f = force;
                 *t = torque;
+                if kick > 0.0 {
+                    if fixed[i] {
+                        *vel_i = [0.0; 3];
+                        *omega_i = [0.0; 3];
+                    } else {
+                        *vel_i = axpy(*vel_i, kick / mass[i], force);
+                        *omega_i = axpy(*omega_i, kick / inertia[i], torque);
+                    }
+                }
             });
         self.forces_valid = true;
     }

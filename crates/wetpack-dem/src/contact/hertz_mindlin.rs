@@ -14,7 +14,7 @@
 //! force, `xi = -(F_t + g_t v_t) / k_t`, as LIGGGHTS does.
 
 use crate::material::PairProps;
-use crate::vec3::{axpy, dot, norm, scale, sub, V3};
+use crate::vec3::{axpy, dot, scale, sub, V3};
 
 /// Geometry of one contact.
 #[derive(Debug, Clone, Copy)]
@@ -42,16 +42,19 @@ pub struct ContactForce {
     pub normal_magnitude: f64,
 }
 
-const SQRT_5_6: f64 = 0.912_870_929_175_276_9;
-
 /// Evaluate the Hertz-Mindlin force and advance the tangential history `xi` by `dt`.
-#[inline]
+///
+/// Written for speed: `sqrt(S_n m*) = sqrt(2 E*) sqrt(sqrt(R* d) m*)` shares one root between the
+/// normal and tangential damping, and the Coulomb test compares squares, so a sticking
+/// contact costs four square roots.
+#[inline(always)]
 pub fn hertz_mindlin(g: &ContactGeometry, p: &PairProps, xi: &mut V3, dt: f64, limit_attraction: bool) -> ContactForce {
     let n = g.normal;
     let sqrt_rd = (g.r_star * g.overlap).sqrt();
-    let s_n = 2.0 * p.e_star * sqrt_rd;
+    // sqrt(sqrt(R* d) m*): the common factor of both damping coefficients.
+    let damp = (sqrt_rd * g.m_star).sqrt();
     let k_n = 4.0 / 3.0 * p.e_star * sqrt_rd;
-    let g_n = -2.0 * SQRT_5_6 * p.beta * (s_n * g.m_star).sqrt();
+    let g_n = p.damp_n * damp;
     let v_n = dot(g.rel_vel, n);
     let mut f_n = k_n * g.overlap - g_n * v_n;
     if limit_attraction && f_n < 0.0 {
@@ -60,23 +63,26 @@ pub fn hertz_mindlin(g: &ContactGeometry, p: &PairProps, xi: &mut V3, dt: f64, l
     let v_t = axpy(g.rel_vel, -v_n, n);
 
     // Rotate the stored history onto the current tangent plane, keeping its magnitude.
-    let old = norm(*xi);
-    if old > 0.0 {
-        let proj = axpy(*xi, -dot(*xi, n), n);
-        let pn = norm(proj);
-        *xi = if pn > 0.0 { scale(proj, old / pn) } else { [0.0; 3] };
+    let old2 = dot(*xi, *xi);
+    if old2 > 0.0 {
+        let xn = dot(*xi, n);
+        if xn != 0.0 {
+            let proj = axpy(*xi, -xn, n);
+            let p2 = dot(proj, proj);
+            *xi = if p2 > 0.0 { scale(proj, (old2 / p2).sqrt()) } else { [0.0; 3] };
+        }
     }
     *xi = axpy(*xi, dt, v_t);
 
     let mut f_t = [0.0; 3];
     if p.friction > 0.0 {
         let k_t = 8.0 * p.g_star * sqrt_rd;
-        let g_t = -2.0 * SQRT_5_6 * p.beta * (k_t * g.m_star).sqrt();
+        let g_t = p.damp_t * damp;
         f_t = sub(scale(*xi, -k_t), scale(v_t, g_t));
-        let ft_mag = norm(f_t);
+        let ft2 = dot(f_t, f_t);
         let cap = p.friction * f_n.abs();
-        if ft_mag > cap {
-            f_t = scale(f_t, cap / ft_mag);
+        if ft2 > cap * cap {
+            f_t = scale(f_t, cap / ft2.sqrt());
             // xi = -(F_t + g_t v_t) / k_t
             *xi = scale(axpy(f_t, g_t, v_t), -1.0 / k_t);
         }

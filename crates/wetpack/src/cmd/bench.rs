@@ -53,19 +53,26 @@ fn bed(count: usize) -> anyhow::Result<Bed> {
     Ok(Bed { sys, lo, hi })
 }
 
+/// Best of `REPEATS` timings of `steps` steps from the settled bed.
+const REPEATS: usize = 3;
+
 fn time_steps(sys: &DemSystem, steps: usize, threads: usize) -> anyhow::Result<f64> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
-    let mut s = sys.clone();
-    s.invalidate_forces();
-    let t = pool.install(|| {
-        s.step(1e-5); // warm-up: forces and list
-        let t0 = Instant::now();
-        for _ in 0..steps {
-            s.step(1e-5);
-        }
-        t0.elapsed().as_secs_f64()
-    });
-    Ok(t)
+    let mut best = f64::MAX;
+    for _ in 0..REPEATS {
+        let mut s = sys.clone();
+        s.invalidate_forces();
+        let t = pool.install(|| {
+            s.step(1e-5); // warm-up: forces and list
+            let t0 = Instant::now();
+            for _ in 0..steps {
+                s.step(1e-5);
+            }
+            t0.elapsed().as_secs_f64()
+        });
+        best = best.min(t);
+    }
+    Ok(best)
 }
 
 fn write_liggghts(dir: &Path, bed: &Bed, steps: usize) -> anyhow::Result<()> {
@@ -158,6 +165,7 @@ fn bench_dem(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitCode> {
     );
     let t1 = time_steps(&b.sys, steps, 1)?;
     let rate1 = (count * steps) as f64 / t1;
+    println!("timings are the best of {REPEATS} runs");
     println!("wetpack 1 thread:  {t1:.2} s for {steps} steps, {rate1:.3e} particle-steps/s");
     let mut rate_n = rate1;
     if all > 1 {
@@ -169,7 +177,14 @@ fn bench_dem(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitCode> {
     let dir = std::env::temp_dir().join(format!("wetpack-bench-dem-{}", std::process::id()));
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     write_liggghts(&dir, &b, steps)?;
-    match run_liggghts(&dir, steps)? {
+    let mut liggghts: Option<f64> = None;
+    for _ in 0..REPEATS {
+        match run_liggghts(&dir, steps)? {
+            Some(t) => liggghts = Some(liggghts.map_or(t, |b: f64| b.min(t))),
+            None => break,
+        }
+    }
+    match liggghts {
         None => println!("LIGGGHTS not found (install the Debian package `liggghts`); skipping the comparison"),
         Some(tl) => {
             let rate_l = (count * steps) as f64 / tl;
