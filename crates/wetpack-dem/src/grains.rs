@@ -75,6 +75,8 @@ pub struct Grains {
     pub normal_force_sum: Vec<f64>,
     /// Position at the start of the run, for the dislocation diagnostic, m.
     pub start_pos: Vec<V3>,
+    /// Index the grain had when it was added; grains are reordered in memory for locality.
+    pub id: Vec<usize>,
 }
 
 impl Grains {
@@ -98,6 +100,7 @@ impl Grains {
             contact_force: vec![],
             normal_force_sum: vec![],
             start_pos: vec![],
+            id: vec![],
         }
     }
 
@@ -140,7 +143,34 @@ impl Grains {
         self.contact_force.push([0.0; 3]);
         self.normal_force_sum.push(0.0);
         self.start_pos.push(pos);
+        self.id.push(index);
         Ok(index)
+    }
+
+    /// Reorder the grains: the grain now at `k` is the one that was at `order[k]`.
+    pub fn permute(&mut self, order: &[u32]) {
+        fn apply<T: Copy>(v: &mut Vec<T>, order: &[u32]) {
+            let old = std::mem::take(v);
+            v.extend(order.iter().map(|&o| old[o as usize]));
+        }
+        assert_eq!(order.len(), self.len());
+        apply(&mut self.pos, order);
+        apply(&mut self.vel, order);
+        apply(&mut self.omega, order);
+        apply(&mut self.radius, order);
+        apply(&mut self.density, order);
+        apply(&mut self.mass, order);
+        apply(&mut self.inertia, order);
+        apply(&mut self.material, order);
+        apply(&mut self.fixed, order);
+        apply(&mut self.force, order);
+        apply(&mut self.torque, order);
+        apply(&mut self.ext_force, order);
+        apply(&mut self.ext_torque, order);
+        apply(&mut self.contact_force, order);
+        apply(&mut self.normal_force_sum, order);
+        apply(&mut self.start_pos, order);
+        apply(&mut self.id, order);
     }
 
     /// Largest radius (0 when empty).

@@ -90,10 +90,10 @@ impl NeighbourList {
         })
     }
 
-    /// Rebuild the list from the current positions and radii, carrying over pair histories.
-    pub fn build(&mut self, pos: &[V3], radius: &[f64]) {
+    /// Bin the grains into cells (counting sort): `cell_grains` then lists the grains cell by
+    /// cell, a spatial order. Returns the low corner, the cell edge and the cell counts.
+    fn bin(&mut self, pos: &[V3], radius: &[f64]) -> (V3, f64, [usize; 3]) {
         let n = pos.len();
-        self.builds += 1;
         let r_max = radius.iter().cloned().fold(0.0, f64::max);
         let skin = self.skin;
         // Bounding box of the grains.
@@ -145,6 +145,102 @@ impl NeighbourList {
             self.counts[c] += 1;
         }
 
+        (lo, cell, dims)
+    }
+
+    /// Grains in cell order (z slowest): reordering the grains this way keeps neighbours close
+    /// in memory.
+    pub fn spatial_order(&mut self, pos: &[V3], radius: &[f64], order: &mut Vec<u32>) {
+        self.bin(pos, radius);
+        order.clear();
+        order.extend_from_slice(&self.cell_grains);
+    }
+
+    /// Follow a reordering of the grains (`inv[old] = new`): pairs, histories and the reference
+    /// positions are renumbered, rows sorted again, so the next build still carries histories.
+    /// Allocates; it runs only when the grains are reordered (every few list builds).
+    pub fn renumber(&mut self, inv: &[u32]) {
+        let n = inv.len();
+        if self.start.len() != n + 1 {
+            return;
+        }
+        let mut pairs: Vec<(u32, u32, V3)> = (0..self.partner.len())
+            .map(|k| {
+                let (a, b) = (inv[self.owner[k] as usize], inv[self.partner[k] as usize]);
+                // The history is the owner's slip relative to the partner: swapping the two
+                // grains' roles flips its sign.
+                let h = self.history[k];
+                if a < b {
+                    (a, b, h)
+                } else {
+                    (b, a, [-h[0], -h[1], -h[2]])
+                }
+            })
+            .collect();
+        pairs.sort_unstable_by_key(|p| (p.0, p.1));
+        self.start.clear();
+        self.start.resize(n + 1, 0);
+        for p in &pairs {
+            self.start[p.0 as usize + 1] += 1;
+        }
+        for i in 0..n {
+            self.start[i + 1] += self.start[i];
+        }
+        self.partner.clear();
+        self.partner.extend(pairs.iter().map(|p| p.1));
+        self.history.clear();
+        self.history.extend(pairs.iter().map(|p| p.2));
+        self.index_pairs(n);
+        // Reference positions follow the grains so the skin test stays meaningful.
+        let mut ref_pos = vec![[0.0; 3]; n];
+        for (old, &new) in inv.iter().enumerate() {
+            ref_pos[new as usize] = self.ref_pos[old];
+        }
+        self.ref_pos = ref_pos;
+    }
+
+    /// Owner of each pair and the reverse index, from `start` and `partner`.
+    fn index_pairs(&mut self, n: usize) {
+        self.owner.clear();
+        self.owner.resize(self.partner.len(), 0);
+        for i in 0..n {
+            for k in self.start[i]..self.start[i + 1] {
+                self.owner[k] = i as u32;
+            }
+        }
+        self.rev_start.clear();
+        self.rev_start.resize(n + 1, 0);
+        for &j in &self.partner {
+            self.rev_start[j as usize + 1] += 1;
+        }
+        for i in 0..n {
+            self.rev_start[i + 1] += self.rev_start[i];
+        }
+        self.rev_pair.clear();
+        self.rev_pair.resize(self.partner.len(), 0);
+        self.counts.clear();
+        self.counts.extend_from_slice(&self.rev_start[..n]);
+        for (k, &j) in self.partner.iter().enumerate() {
+            let slot = &mut self.counts[j as usize];
+            self.rev_pair[*slot] = k as u32;
+            *slot += 1;
+        }
+    }
+
+    /// Rebuild the list from the current positions and radii, carrying over pair histories.
+    pub fn build(&mut self, pos: &[V3], radius: &[f64]) {
+        let n = pos.len();
+        self.builds += 1;
+        let (lo, cell, dims) = self.bin(pos, radius);
+        let cell_of = |p: &V3| -> [usize; 3] {
+            let mut c = [0usize; 3];
+            for a in 0..3 {
+                c[a] = (((p[a] - lo[a]) / cell) as usize).min(dims[a] - 1);
+            }
+            c
+        };
+        let flat = |c: [usize; 3]| c[0] + dims[0] * (c[1] + dims[1] * c[2]);
+        let skin = self.skin;
         let cell_start = &self.cell_start;
         let cell_grains = &self.cell_grains;
         let visit = |i: usize, f: &mut dyn FnMut(u32)| {
@@ -226,31 +322,7 @@ impl NeighbourList {
         std::mem::swap(&mut self.partner, &mut self.new_partner);
         std::mem::swap(&mut self.history, &mut self.new_history);
 
-        // Owner of each pair and the reverse index.
-        self.owner.clear();
-        self.owner.resize(self.partner.len(), 0);
-        for i in 0..n {
-            for k in self.start[i]..self.start[i + 1] {
-                self.owner[k] = i as u32;
-            }
-        }
-        self.rev_start.clear();
-        self.rev_start.resize(n + 1, 0);
-        for &j in &self.partner {
-            self.rev_start[j as usize + 1] += 1;
-        }
-        for i in 0..n {
-            self.rev_start[i + 1] += self.rev_start[i];
-        }
-        self.rev_pair.clear();
-        self.rev_pair.resize(self.partner.len(), 0);
-        self.counts.clear();
-        self.counts.extend_from_slice(&self.rev_start[..n]);
-        for (k, &j) in self.partner.iter().enumerate() {
-            let slot = &mut self.counts[j as usize];
-            self.rev_pair[*slot] = k as u32;
-            *slot += 1;
-        }
+        self.index_pairs(n);
         self.ref_pos.clear();
         self.ref_pos.extend_from_slice(pos);
     }

@@ -26,11 +26,13 @@ pub struct DemParams {
     pub skin_fraction: f64,
     /// Contact law switches.
     pub contact: ContactOptions,
+    /// Reorder large systems in memory by position for cache locality (default true).
+    pub reorder: bool,
 }
 
 impl Default for DemParams {
     fn default() -> Self {
-        DemParams { gravity: [0.0; 3], skin_fraction: 0.2, contact: ContactOptions::default() }
+        DemParams { gravity: [0.0; 3], skin_fraction: 0.2, contact: ContactOptions::default(), reorder: true }
     }
 }
 
@@ -68,7 +70,13 @@ pub struct DemSystem {
     wall_history: Vec<V3>,
     pair_out: Vec<PairOut>,
     forces_valid: bool,
+    order: Vec<u32>,
 }
+
+/// Grains are reordered in memory only in systems at least this large.
+const SORT_MIN_GRAINS: usize = 1024;
+/// Reorder the grains at every this many neighbour-list builds.
+const SORT_EVERY_BUILDS: usize = 20;
 
 impl DemSystem {
     /// Assemble a system; checks the materials and that every index refers to one.
@@ -108,6 +116,7 @@ impl DemSystem {
             wall_history: vec![[0.0; 3]; n * nw.max(1)],
             pair_out: Vec::new(),
             forces_valid: false,
+            order: Vec::new(),
         })
     }
 
@@ -138,6 +147,12 @@ impl DemSystem {
 
     fn update_neighbours(&mut self) {
         if self.neighbours.needs_rebuild(&self.grains.pos) {
+            if self.params.reorder
+                && self.grains.len() >= SORT_MIN_GRAINS
+                && self.neighbours.builds.is_multiple_of(SORT_EVERY_BUILDS)
+            {
+                self.sort_grains();
+            }
             self.neighbours.build(&self.grains.pos, &self.grains.radius);
             self.pair_out.clear();
             self.pair_out.resize(self.neighbours.pairs(), PairOut::default());
@@ -145,6 +160,24 @@ impl DemSystem {
     }
 
     /// Half kick `v += h F/m` then drift `x += dt v`, one pass over the grains.
+    /// Reorder the grains in memory by neighbour-search cell, so that contact partners sit close
+    /// together (fewer cache misses); histories follow their pairs and grains keep their `id`.
+    fn sort_grains(&mut self) {
+        let mut order = std::mem::take(&mut self.order);
+        self.neighbours.spatial_order(&self.grains.pos, &self.grains.radius, &mut order);
+        self.grains.permute(&order);
+        let mut inv = vec![0u32; order.len()];
+        for (k, &o) in order.iter().enumerate() {
+            inv[o as usize] = k as u32;
+        }
+        self.neighbours.renumber(&inv);
+        let nw = self.walls.len().max(1);
+        let old = std::mem::take(&mut self.wall_history);
+        self.wall_history
+            .extend(order.iter().flat_map(|&o| old[o as usize * nw..(o as usize + 1) * nw].iter().copied()));
+        self.order = order;
+    }
+
     fn kick_drift(&mut self, h: f64, dt: f64) {
         let g = &mut self.grains;
         let planar = g.shape.is_planar();

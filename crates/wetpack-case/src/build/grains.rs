@@ -143,6 +143,7 @@ pub fn build_grains(case: &Case, base_dir: &Path) -> Result<Option<BuiltGrains>,
             limit_attraction: spec.limit_attraction,
             rolling_resistance: spec.rolling_resistance,
         },
+        reorder: true,
     };
     let walls = walls_of(case, shape.is_planar(), 1);
     let mut system = DemSystem::new(grains, walls, materials, params)

@@ -45,7 +45,8 @@ pub fn write_grains_vtp(path: &Path, g: &Grains) -> std::io::Result<()> {
         );
     }
     let ids: Vec<i64> = (0..n as i64).collect();
-    let off_id = append_i64(&mut data, &ids);
+    let grain_ids: Vec<i64> = g.id.iter().map(|&i| i as i64).collect();
+    let off_id = append_i64(&mut data, &grain_ids);
     let _ = writeln!(xml, "        <DataArray type=\"Int64\" Name=\"id\" format=\"appended\" offset=\"{off_id}\"/>");
     let _ = writeln!(xml, "      </PointData>");
     let conn = append_i64(&mut data, &ids);

@@ -1,0 +1,66 @@
+//! Large systems are reordered in memory for locality; the physics must not notice: a run
+//! with reordering follows the same trajectories as one without, to round-off.
+
+use wetpack_dem::pack::{random_pack, PackTarget, Region};
+use wetpack_dem::rng::SplitMix64;
+use wetpack_dem::verification::material;
+use wetpack_dem::{DemParams, DemSystem, Grains, Shape, Wall};
+
+fn system() -> (DemSystem, Vec<[f64; 3]>) {
+    let region = Region::Box { lo: [0.0; 3], hi: [0.04; 3] };
+    let pack = random_pack(&region, 0.001, 0.0012, PackTarget::Count(2000), 4, 1_000_000).unwrap();
+    let mut g = Grains::new(Shape::Sphere);
+    let mut rng = SplitMix64::new(8);
+    let mut vels = vec![[0.0; 3]; pack.len()];
+    for (k, _) in pack.iter().enumerate() {
+        vels[k] = [rng.range(-0.3, 0.3), rng.range(-0.3, 0.3), rng.range(-0.3, 0.3)];
+    }
+    let start: Vec<[f64; 3]> = pack.iter().map(|p| p.0).collect();
+    for ((x, r), v) in pack.into_iter().zip(vels) {
+        let i = g.push(x, r, 2500.0, 0).unwrap();
+        g.vel[i] = v;
+    }
+    let mut walls = Vec::new();
+    for a in 0..3 {
+        let mut n = [0.0; 3];
+        n[a] = 1.0;
+        walls.push(Wall::Plane { point: [0.0; 3], normal: n, material: 0 });
+        n[a] = -1.0;
+        walls.push(Wall::Plane { point: [0.04; 3], normal: n, material: 0 });
+    }
+    let params = DemParams { gravity: [0.0, 0.0, -9.81], ..Default::default() };
+    (DemSystem::new(g, walls, vec![material("m", 1e7, 0.3, 0.6, 0.4)], params).unwrap(), start)
+}
+
+#[test]
+fn reordering_keeps_ids_histories_and_trajectories() {
+    // a reorders (its default), b keeps the input order: only summation order differs.
+    let (mut a, start) = system();
+    let (mut b, _) = system();
+    b.params.reorder = false;
+    for _ in 0..3000 {
+        a.step(5e-6);
+        b.step(5e-6);
+    }
+    assert!(a.neighbours.builds >= 2, "the run must rebuild the list");
+    assert!(a.grains.id.iter().enumerate().any(|(k, &id)| k != id), "the grains must have been reordered");
+    // Every grain keeps its own start position.
+    for k in 0..a.grains.len() {
+        assert_eq!(a.grains.start_pos[k], start[a.grains.id[k]]);
+    }
+    let n = a.grains.len();
+    let ka = a.grains.kinetic_energy();
+    let kb = b.grains.kinetic_energy();
+    assert!(a.contact_count() > 0);
+    assert!(((ka - kb) / ka).abs() < 1e-12, "kinetic energy {ka} vs {kb}");
+    // Same grain, same place (b's grain m is at index m).
+    let mut worst: f64 = 0.0;
+    for k in 0..n {
+        let id = a.grains.id[k];
+        assert_eq!(b.grains.id[id], id);
+        for c in 0..3 {
+            worst = worst.max((a.grains.pos[k][c] - b.grains.pos[id][c]).abs());
+        }
+    }
+    assert!(worst < 1e-12, "positions differ by {worst} m");
+}
