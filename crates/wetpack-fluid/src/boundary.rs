@@ -1,0 +1,144 @@
+//! Ghost values of the velocity at the box faces.
+//!
+//! Normal component, beyond the boundary face: odd reflection about the boundary value at walls
+//! and inlets (`u[-m] = 2 u[0] - u[m]`), zero gradient at outlets. Tangential components in the
+//! ghost cells: at a no-slip wall moving with `W`, the quadratic through the wall value and the
+//! first two cells, `u[-1] = 8/3 W - 2 u[0] + 1/3 u[1]` (second-order wall, exact for a
+//! parabola), and `u[-2] = 2 W - u[1]`; at a slip wall an even reflection; at an outlet zero
+//! gradient. The `homogeneous` form (W = 0) is the one the implicit viscous solve needs.
+
+use crate::domain::FlowDomain;
+use crate::halo;
+use wetpack_grid::{Block, BoundaryKind, Face};
+
+/// Value access along one line of constant transverse indices.
+struct Line<'a> {
+    b: &'a Block,
+    a: usize,
+    t: [isize; 3],
+}
+
+impl Line<'_> {
+    #[inline]
+    fn at(&self, i: isize) -> usize {
+        let mut ijk = self.t;
+        ijk[self.a] = i;
+        self.b.idx(ijk[0], ijk[1], ijk[2])
+    }
+}
+
+/// Fill every ghost value of the three velocity components (periodic wrap, then box faces).
+pub fn fill_velocity_ghosts(dom: &FlowDomain, u: &mut [Vec<f64>; 3], homogeneous: bool) {
+    let b = &dom.block;
+    for c in 0..dom.dims {
+        halo::periodic_faces(b, dom.periodic, c, &mut u[c]);
+    }
+    let g = b.ghost.map(|v| v as isize);
+    let n = b.n.map(|v| v as isize);
+    for a in 0..dom.dims {
+        if dom.periodic[a] {
+            continue;
+        }
+        let (t1, t2) = match a {
+            0 => (1, 2),
+            1 => (0, 2),
+            _ => (0, 1),
+        };
+        for side in 0..2 {
+            let face = Face::ALL[2 * a + side];
+            let kind = dom.bc.get(face);
+            let wall_v = if homogeneous { [0.0; 3] } else { dom.wall_velocity[2 * a + side] };
+            for c in 0..dom.dims {
+                let uc = &mut u[c];
+                for q in -g[t2]..n[t2] + g[t2] {
+                    for p in -g[t1]..n[t1] + g[t1] {
+                        let mut t = [0isize; 3];
+                        t[t1] = p;
+                        t[t2] = q;
+                        let line = Line { b, a, t };
+                        if c == a {
+                            // Normal component: boundary face at 0 or n.
+                            let (bf, dir) = if side == 0 { (0, -1) } else { (n[a], 1) };
+                            let ub = uc[line.at(bf)];
+                            for m in 1..g[a] {
+                                let ghost = line.at(bf + dir * m);
+                                uc[ghost] = match kind {
+                                    BoundaryKind::Outlet { .. } => ub,
+                                    _ => 2.0 * ub - uc[line.at(bf - dir * m)],
+                                };
+                            }
+                        } else {
+                            // Tangential component: ghost cells mirror the first cells.
+                            let (c0, dir) = if side == 0 { (0, -1) } else { (n[a] - 1, 1) };
+                            let w = wall_v[c];
+                            let u0 = uc[line.at(c0)];
+                            let u1 = if n[a] > 1 { uc[line.at(c0 - dir)] } else { u0 };
+                            let (g1, g2) = match kind {
+                                BoundaryKind::Wall if n[a] > 1 => (8.0 / 3.0 * w - 2.0 * u0 + u1 / 3.0, 2.0 * w - u1),
+                                BoundaryKind::Wall => (2.0 * w - u0, 2.0 * w - u0),
+                                BoundaryKind::Slip => (u0, u1),
+                                _ => (u0, u0),
+                            };
+                            uc[line.at(c0 + dir)] = g1;
+                            if g[a] > 1 {
+                                uc[line.at(c0 + 2 * dir)] = g2;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Zero-gradient ghost cells of a cell field (density, viscosity), periodic wrap first.
+pub fn fill_cell_ghosts(dom: &FlowDomain, f: &mut [f64]) {
+    let b = &dom.block;
+    halo::periodic_cells(b, dom.periodic, f);
+    let g = b.ghost.map(|v| v as isize);
+    let n = b.n.map(|v| v as isize);
+    for a in 0..3 {
+        if dom.periodic[a] || g[a] == 0 {
+            continue;
+        }
+        let (t1, t2) = match a {
+            0 => (1, 2),
+            1 => (0, 2),
+            _ => (0, 1),
+        };
+        for q in -g[t2]..n[t2] + g[t2] {
+            for p in -g[t1]..n[t1] + g[t1] {
+                let mut t = [0isize; 3];
+                t[t1] = p;
+                t[t2] = q;
+                let line = Line { b, a, t };
+                let (lo, hi) = (f[line.at(0)], f[line.at(n[a] - 1)]);
+                for m in 1..=g[a] {
+                    f[line.at(-m)] = lo;
+                    f[line.at(n[a] - 1 + m)] = hi;
+                }
+            }
+        }
+    }
+}
+
+/// Row scale of the implicit viscous equation of each face (see [`crate::viscous`]): 3/4 for
+/// every no-slip box wall the face's cell layer touches in a transverse direction, which makes
+/// the second-order wall closure symmetric.
+pub fn viscous_row_scale(dom: &FlowDomain, c: usize, idx: (isize, isize, isize)) -> f64 {
+    let ijk = [idx.0, idx.1, idx.2];
+    let n = dom.block.n.map(|v| v as isize);
+    let mut s = 1.0;
+    for a in 0..dom.dims {
+        if a == c || dom.periodic[a] || n[a] < 2 {
+            continue;
+        }
+        if ijk[a] == 0 && dom.bc.get(Face::ALL[2 * a]) == BoundaryKind::Wall {
+            s *= 0.75;
+        }
+        if ijk[a] == n[a] - 1 && dom.bc.get(Face::ALL[2 * a + 1]) == BoundaryKind::Wall {
+            s *= 0.75;
+        }
+    }
+    s
+}

@@ -1,0 +1,55 @@
+//! Incompressible flow for Wetpack: the Navier-Stokes part of the paper's eq. (3)-(4),
+//!
+//! ```text
+//! rho (du/dt + u . grad u) = -grad p + div(mu (grad u + grad u^T)) + rho g + f,   div u = 0,
+//! ```
+//!
+//! on a staggered (MAC) grid of cubic cells ([`domain::FlowDomain`]), advanced by a projection
+//! method ([`solver::FlowSolver`]): a momentum predictor with bounded second-order advection
+//! (Adams-Bashforth 2 in time, [`advect`]) and implicit viscosity (theta scheme, [`viscous`]),
+//! then a variable-coefficient pressure Poisson equation solved by conjugate gradients
+//! preconditioned with a geometric multigrid V-cycle ([`poisson`]).
+//!
+//! Velocities live on faces (`u[a][idx]` is the low-`a` face of cell `idx`), pressure at cell
+//! centres. `nz = 1` is 2D. All kernels are plain functions over slices, parallel over grid rows.
+
+pub mod advect;
+pub mod boundary;
+pub mod diagnostics;
+pub mod domain;
+pub mod halo;
+pub mod loops;
+pub mod poisson;
+pub mod projection;
+pub mod solver;
+pub mod timestep;
+pub mod viscous;
+
+pub use domain::{FaceKind, FlowDomain, InletShape, InletSpec};
+pub use poisson::SolveStats;
+// pub use solver::{FlowParams, FlowSolver, StepStats};
+
+/// Errors from setting up a flow problem.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum FluidError {
+    /// An inlet patch covers no boundary face of the fluid.
+    #[error("inlet {index} on {face} covers no open boundary face; enlarge it or move it onto the fluid")]
+    EmptyInlet {
+        /// Index of the inlet.
+        index: usize,
+        /// Face name.
+        face: &'static str,
+    },
+    /// Fluid is injected but can leave nowhere.
+    #[error("inlets inject {flow_rate:e} m3/s but the domain has no outlet; add an outlet face or rim")]
+    NoOutlet {
+        /// Total flow rate.
+        flow_rate: f64,
+    },
+    /// A periodic face is paired with a non-periodic one.
+    #[error("axis {axis} is periodic on one face only")]
+    HalfPeriodic {
+        /// Axis name.
+        axis: char,
+    },
+}

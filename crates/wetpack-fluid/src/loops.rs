@@ -1,0 +1,79 @@
+//! Parallel loops over the owned cells and faces of a block, row by row.
+//!
+//! Storage is padded (ghost layers); a row is the run of `stride[1]` values with fixed `(j, k)`.
+//! The helpers hand each parallel task one whole row of the output, so writes never conflict.
+
+use rayon::prelude::*;
+use wetpack_grid::Block;
+
+/// Owned index ranges of the faces normal to `axis` (one more than the cells along it).
+pub fn face_counts(b: &Block, axis: usize) -> [usize; 3] {
+    let mut n = b.n;
+    if !(axis == 2 && b.is_2d()) {
+        n[axis] += 1;
+    }
+    n
+}
+
+/// Call `f(i, j, k, idx, &mut out[idx])` for every `(i, j, k)` with `0 <= (i, j, k) < counts`,
+/// in parallel over rows.
+pub fn par_for_each<F>(b: &Block, counts: [usize; 3], out: &mut [f64], f: F)
+where
+    F: Fn(isize, isize, isize, usize, &mut f64) + Sync + Send,
+{
+    let s = b.stride();
+    let g = b.ghost;
+    let py = s[2] / s[1];
+    out.par_chunks_mut(s[1]).enumerate().for_each(|(row, chunk)| {
+        let j = (row % py) as isize - g[1] as isize;
+        let k = (row / py) as isize - g[2] as isize;
+        if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
+            return;
+        }
+        let base = row * s[1];
+        for i in 0..counts[0] as isize {
+            let local = (i + g[0] as isize) as usize;
+            f(i, j, k, base + local, &mut chunk[local]);
+        }
+    });
+}
+
+/// Parallel sum of `f(i, j, k, idx)` over `0 <= (i, j, k) < counts`.
+pub fn par_sum<F>(b: &Block, counts: [usize; 3], f: F) -> f64
+where
+    F: Fn(isize, isize, isize, usize) -> f64 + Sync + Send,
+{
+    let rows = counts[1] * counts[2];
+    (0..rows)
+        .into_par_iter()
+        .map(|r| {
+            let j = (r % counts[1]) as isize;
+            let k = (r / counts[1]) as isize;
+            let mut s = 0.0;
+            for i in 0..counts[0] as isize {
+                s += f(i, j, k, b.idx(i, j, k));
+            }
+            s
+        })
+        .sum()
+}
+
+/// Parallel maximum of `f(i, j, k, idx)` over `0 <= (i, j, k) < counts` (0 when empty).
+pub fn par_max<F>(b: &Block, counts: [usize; 3], f: F) -> f64
+where
+    F: Fn(isize, isize, isize, usize) -> f64 + Sync + Send,
+{
+    let rows = counts[1] * counts[2];
+    (0..rows)
+        .into_par_iter()
+        .map(|r| {
+            let j = (r % counts[1]) as isize;
+            let k = (r / counts[1]) as isize;
+            let mut m = 0.0f64;
+            for i in 0..counts[0] as isize {
+                m = m.max(f(i, j, k, b.idx(i, j, k)));
+            }
+            m
+        })
+        .reduce(|| 0.0, f64::max)
+}

@@ -1,0 +1,182 @@
+//! Geometric multigrid V-cycle used as the CG preconditioner.
+//!
+//! Coarse levels halve every axis that has more than one cell (odd counts round up, the last
+//! coarse cell then has one child). A coarse face coefficient is the mean of the fine face
+//! coefficients it covers, scaled by (h_f / h_c)^2 along the face normal, so a face partly
+//! closed by a wall or mask is partly closed on the coarse level too; Dirichlet coefficients
+//! coarsen the same way. Restriction averages the children's residuals, prolongation injects
+//! the coarse correction into every child (the two are transposes up to a constant), and the
+//! smoother is red-black Gauss-Seidel with the colours reversed after the coarse correction,
+//! so the cycle is a symmetric operator, as conjugate gradients needs.
+
+use super::level::Level;
+use crate::loops::par_for_each;
+use wetpack_grid::Block;
+
+/// Smoothing sweeps before and after the coarse correction.
+pub const PRE_SWEEPS: usize = 3;
+/// Symmetric sweep pairs on the coarsest level.
+pub const COARSE_SWEEPS: usize = 30;
+
+/// Coarse geometry below `fine`, or None when it is small enough to be the coarsest.
+pub fn coarsen(fine: &Level) -> Option<Level> {
+    let fb = &fine.block;
+    if fb.cells() <= 16 || fb.n.iter().all(|&n| n <= 2) {
+        return None;
+    }
+    let mut n = fb.n;
+    for a in 0..3 {
+        if fb.n[a] > 1 {
+            n[a] = fb.n[a].div_ceil(2);
+        }
+    }
+    let block = Block::new(n, n, [0; 3], 2.0 * fb.h, fb.origin, 1);
+    let mut coarse = Level::new(block, fine.periodic);
+    for (i, j, k) in coarse.block.owned().collect::<Vec<_>>() {
+        let id = coarse.block.idx(i, j, k);
+        coarse.active[id] = children(fb, [i, j, k]).any(|c| fine.active[fb.idx(c[0], c[1], c[2])]);
+    }
+    Some(coarse)
+}
+
+/// Fine indices along `a` of the children of coarse index `c`.
+fn child_range(fb: &Block, a: usize, c: isize) -> std::ops::Range<isize> {
+    if fb.n[a] > 1 {
+        let lo = 2 * c;
+        lo..(lo + 2).min(fb.n[a] as isize)
+    } else {
+        c..c + 1
+    }
+}
+
+/// Fine children of coarse cell `ijk`.
+fn children(fb: &Block, ijk: [isize; 3]) -> impl Iterator<Item = [isize; 3]> + '_ {
+    let (rx, ry, rz) = (child_range(fb, 0, ijk[0]), child_range(fb, 1, ijk[1]), child_range(fb, 2, ijk[2]));
+    rz.flat_map(move |k| {
+        let rx = rx.clone();
+        ry.clone().flat_map(move |j| rx.clone().map(move |i| [i, j, k]))
+    })
+}
+
+/// Coarse coefficients from the fine level's.
+pub fn restrict_operator(fine: &Level, coarse: &mut Level) {
+    let fb = fine.block.clone();
+    let cb = coarse.block.clone();
+    let coarsened: [bool; 3] = [fb.n[0] > 1, fb.n[1] > 1, fb.n[2] > 1];
+    for a in 0..3 {
+        let scale = if coarsened[a] { 0.25 } else { 1.0 };
+        let mut counts = cb.n;
+        counts[a] += 1;
+        let fine_c = &fine.c[a];
+        let fine_d = &fine.d[a];
+        par_for_each(&cb, counts, &mut coarse.c[a], |i, j, k, _, out| {
+            let ijk = [i, j, k];
+            // Fine face index along a for coarse face ijk[a]; the transverse children span it.
+            let fa = if coarsened[a] { (2 * ijk[a]).min(fb.n[a] as isize) } else { ijk[a] };
+            let mut r = [0..0, 0..0, 0..0];
+            for b in 0..3 {
+                r[b] = if b == a { fa..fa + 1 } else { child_range(&fb, b, ijk[b]) };
+            }
+            let mut sum = 0.0;
+            let mut cnt = 0.0;
+            for fk in r[2].clone() {
+                for fj in r[1].clone() {
+                    for fi in r[0].clone() {
+                        sum += fine_c[fb.idx(fi, fj, fk)];
+                        cnt += 1.0;
+                    }
+                }
+            }
+            *out = if cnt > 0.0 { scale * sum / cnt } else { 0.0 };
+        });
+        let active = &coarse.active;
+        par_for_each(&cb, cb.n, &mut coarse.d[a], |i, j, k, id, out| {
+            if !active[id] {
+                *out = 0.0;
+                return;
+            }
+            let ijk = [i, j, k];
+            let mut sum = 0.0;
+            let mut transverse = 1.0;
+            for b in 0..3 {
+                if b != a {
+                    transverse *= child_range(&fb, b, ijk[b]).len() as f64;
+                }
+            }
+            for ch in children(&fb, ijk) {
+                sum += fine_d[fb.idx(ch[0], ch[1], ch[2])];
+            }
+            *out = scale * sum / transverse;
+        });
+    }
+    coarse.update_diag();
+}
+
+/// x += V-cycle approximation of M^-1 r on level `l` (x starts at zero on coarse levels).
+pub fn v_cycle(levels: &mut [Level], l: usize, x: &mut [f64], rhs: &[f64], r: &mut [f64]) {
+    if l + 1 == levels.len() {
+        for _ in 0..COARSE_SWEEPS {
+            levels[l].sweep(x, rhs, [0, 1]);
+            levels[l].sweep(x, rhs, [1, 0]);
+        }
+        return;
+    }
+    for _ in 0..PRE_SWEEPS {
+        levels[l].sweep(x, rhs, [0, 1]);
+    }
+    levels[l].residual(x, rhs, r);
+    let (fine_part, coarse_part) = levels.split_at_mut(l + 1);
+    let fine = &fine_part[l];
+    let coarse = &mut coarse_part[0];
+    restrict_residual(fine, r, coarse);
+    let mut cx = std::mem::take(&mut coarse.x);
+    let cb = std::mem::take(&mut coarse.b);
+    let mut cr = std::mem::take(&mut coarse.r);
+    cx.iter_mut().for_each(|v| *v = 0.0);
+    v_cycle(levels, l + 1, &mut cx, &cb, &mut cr);
+    prolong_add(&levels[l], &levels[l + 1], &cx, x);
+    let coarse = &mut levels[l + 1];
+    coarse.x = cx;
+    coarse.b = cb;
+    coarse.r = cr;
+    for _ in 0..PRE_SWEEPS {
+        levels[l].sweep(x, rhs, [1, 0]);
+    }
+}
+
+fn restrict_residual(fine: &Level, r: &[f64], coarse: &mut Level) {
+    let fb = &fine.block;
+    let cb = coarse.block.clone();
+    let active = &coarse.active;
+    par_for_each(&cb, cb.n, &mut coarse.b, |i, j, k, id, out| {
+        if !active[id] {
+            *out = 0.0;
+            return;
+        }
+        let mut s = 0.0;
+        let mut n = 0.0;
+        for ch in children(fb, [i, j, k]) {
+            s += r[fb.idx(ch[0], ch[1], ch[2])];
+            n += 1.0;
+        }
+        *out = s / n;
+    });
+}
+
+fn prolong_add(fine: &Level, coarse: &Level, cx: &[f64], x: &mut [f64]) {
+    let fb = &fine.block;
+    let cb = &coarse.block;
+    let active = &fine.active;
+    let coarsened: [bool; 3] = [fb.n[0] > 1, fb.n[1] > 1, fb.n[2] > 1];
+    par_for_each(fb, fb.n, x, |i, j, k, id, out| {
+        if !active[id] {
+            return;
+        }
+        let ijk = [i, j, k];
+        let mut c = [0isize; 3];
+        for a in 0..3 {
+            c[a] = if coarsened[a] { ijk[a] / 2 } else { ijk[a] };
+        }
+        *out += cx[cb.idx(c[0], c[1], c[2])];
+    });
+}

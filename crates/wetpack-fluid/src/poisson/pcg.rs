@@ -1,0 +1,213 @@
+//! Multigrid-preconditioned conjugate gradients for `M x = b`.
+
+use super::level::Level;
+use super::multigrid::{coarsen, restrict_operator, v_cycle};
+use super::SolveStats;
+use crate::loops::par_for_each;
+use wetpack_grid::Block;
+
+/// The Poisson solver: its level hierarchy and the CG work vectors (no allocation per solve).
+#[derive(Debug, Clone)]
+pub struct Poisson {
+    /// Levels, finest first. Callers fill `levels[0]`'s `active`, `c`, `d`, then call
+    /// [`Poisson::update`].
+    pub levels: Vec<Level>,
+    /// Relative tolerance on the residual max-norm.
+    pub tol: f64,
+    /// Iteration cap.
+    pub max_iter: usize,
+    /// True when the operator has no Dirichlet part (solution defined up to a constant).
+    pub pure_neumann: bool,
+    r: Vec<f64>,
+    z: Vec<f64>,
+    p: Vec<f64>,
+    q: Vec<f64>,
+}
+
+impl Poisson {
+    /// A solver on `block` whose active cells are `active`.
+    pub fn new(block: Block, periodic: [bool; 3], active: &[bool], tol: f64) -> Self {
+        let len = block.len();
+        let mut fine = Level::new(block, periodic);
+        fine.active.copy_from_slice(active);
+        let mut levels = vec![fine];
+        while levels.len() < 24 {
+            match coarsen(levels.last().expect("one level")) {
+                Some(c) => levels.push(c),
+                None => break,
+            }
+        }
+        Poisson {
+            levels,
+            tol,
+            max_iter: 500,
+            pure_neumann: true,
+            r: vec![0.0; len],
+            z: vec![0.0; len],
+            p: vec![0.0; len],
+            q: vec![0.0; len],
+        }
+    }
+
+    /// Rebuild diagonals and coarse operators after the fine coefficients changed.
+    pub fn update(&mut self) {
+        self.levels[0].update_diag();
+        self.pure_neumann = !self.levels[0].d.iter().any(|d| d.iter().any(|&v| v > 0.0));
+        for l in 1..self.levels.len() {
+            let (f, c) = self.levels.split_at_mut(l);
+            restrict_operator(&f[l - 1], &mut c[0]);
+        }
+    }
+
+    fn precondition(&mut self) {
+        let z = &mut self.z;
+        z.iter_mut().for_each(|v| *v = 0.0);
+        let mut work = std::mem::take(&mut self.levels[0].r);
+        v_cycle(&mut self.levels, 0, z, &self.r, &mut work);
+        self.levels[0].r = work;
+        if self.pure_neumann {
+            self.levels[0].remove_mean(z);
+        }
+    }
+
+    /// Solve `M x = b` from the initial guess in `x`. Stops when the residual max-norm is at
+    /// most `tol * scale` (`scale` > 0 sets what "small" means, e.g. max|u| / h).
+    pub fn solve(&mut self, b: &mut [f64], x: &mut [f64], scale: f64) -> SolveStats {
+        let lv = &self.levels[0];
+        if self.pure_neumann {
+            lv.remove_mean(b);
+        }
+        lv.halo(x);
+        lv.residual(x, b, &mut self.r);
+        let r0 = lv.max_abs(&self.r);
+        let target = self.tol * scale.max(f64::MIN_POSITIVE);
+        let mut stats = SolveStats { iterations: 0, initial_residual: r0, final_residual: r0, converged: r0 <= target };
+        if stats.converged {
+            return stats;
+        }
+        self.precondition();
+        self.p.copy_from_slice(&self.z);
+        let mut rz = self.levels[0].dot(&self.r, &self.z);
+        for it in 1..=self.max_iter {
+            let lv = &self.levels[0];
+            lv.halo(&mut self.p);
+            lv.apply(&self.p, &mut self.q);
+            let pq = lv.dot(&self.p, &self.q);
+            if pq <= 0.0 || !pq.is_finite() {
+                break;
+            }
+            let alpha = rz / pq;
+            let (p, q) = (&self.p, &self.q);
+            par_for_each(&lv.block, lv.block.n, x, |_, _, _, id, out| *out += alpha * p[id]);
+            par_for_each(&lv.block, lv.block.n, &mut self.r, |_, _, _, id, out| *out -= alpha * q[id]);
+            let rn = lv.max_abs(&self.r);
+            stats.iterations = it;
+            stats.final_residual = rn;
+            if rn <= target {
+                stats.converged = true;
+                break;
+            }
+            self.precondition();
+            let lv = &self.levels[0];
+            let rz_new = lv.dot(&self.r, &self.z);
+            let beta = rz_new / rz;
+            rz = rz_new;
+            let z = &self.z;
+            par_for_each(&lv.block, lv.block.n, &mut self.p, |_, _, _, id, out| *out = z[id] + beta * *out);
+        }
+        if self.pure_neumann {
+            self.levels[0].remove_mean(x);
+        }
+        self.levels[0].halo(x);
+        stats
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 2D Poisson with a density jump: -div(beta grad x) = b with beta 1 / 1000 across a line,
+    /// Dirichlet on the left face.
+    fn problem(n: usize, jump: f64) -> Poisson {
+        let block = Block::single([1.0, 1.0, 1.0 / n as f64], [n, n, 1], [0.0; 3]).unwrap();
+        let active = vec![true; block.len()];
+        let mut ps = Poisson::new(block.clone(), [false; 3], &active, 1e-10);
+        let h2 = block.h * block.h;
+        for (i, j, k) in block.owned() {
+            let id = block.idx(i, j, k);
+            let beta = |x: f64| if x < 0.5 { 1.0 } else { 1.0 / jump };
+            let c = block.centre(i, j, k);
+            if i > 0 {
+                ps.levels[0].c[0][id] = 2.0 / (1.0 / beta(c[0] - block.h) + 1.0 / beta(c[0])) / h2;
+            } else {
+                ps.levels[0].d[0][id] = 2.0 * beta(c[0]) / h2;
+            }
+            if j > 0 {
+                ps.levels[0].c[1][id] = beta(c[0]) / h2;
+            }
+        }
+        ps.update();
+        ps
+    }
+
+    #[test]
+    fn residual_falls_tenfold_per_iteration_with_density_jump_1000() {
+        let mut ps = problem(256, 1000.0);
+        let b0 = &ps.levels[0].block;
+        let mut b = vec![0.0; b0.len()];
+        for (i, j, k) in b0.owned() {
+            let c = b0.centre(i, j, k);
+            b[b0.idx(i, j, k)] = (3.0 * c[0]).sin() * (2.0 * c[1]).cos() + 1.0;
+        }
+        let mut x = vec![0.0; b.len()];
+        let st = ps.solve(&mut b, &mut x, 1.0);
+        println!("{st:?} reduction per iteration {:.3}", st.reduction_per_iteration());
+        assert!(st.converged);
+        assert!(st.reduction_per_iteration() <= 0.1, "{st:?}");
+        // True residual check.
+        let mut r = vec![0.0; b.len()];
+        ps.levels[0].residual(&x, &b, &mut r);
+        assert!(ps.levels[0].max_abs(&r) <= 1e-10 * 1.0 + 1e-12);
+    }
+
+    #[test]
+    fn pure_neumann_periodic_is_solved_up_to_a_constant() {
+        let n = 48;
+        let block = Block::single([1.0, 1.0, 1.0], [n, n, n], [0.0; 3]).unwrap();
+        let active = vec![true; block.len()];
+        let mut ps = Poisson::new(block.clone(), [true, true, false], &active, 1e-10);
+        let h2 = block.h * block.h;
+        for (i, j, k) in block.owned() {
+            let id = block.idx(i, j, k);
+            ps.levels[0].c[0][id] = 1.0 / h2;
+            ps.levels[0].c[1][id] = 1.0 / h2;
+            if k > 0 {
+                ps.levels[0].c[2][id] = 1.0 / h2;
+            }
+        }
+        // Image faces of the periodic axes.
+        for (i, j, k) in block.owned() {
+            if i == 0 {
+                let v = ps.levels[0].c[0][block.idx(0, j, k)];
+                ps.levels[0].c[0][block.idx(n as isize, j, k)] = v;
+            }
+            if j == 0 {
+                let v = ps.levels[0].c[1][block.idx(i, 0, k)];
+                ps.levels[0].c[1][block.idx(i, n as isize, k)] = v;
+            }
+        }
+        ps.update();
+        assert!(ps.pure_neumann);
+        let mut b = vec![0.0; block.len()];
+        let tau = std::f64::consts::TAU;
+        for (i, j, k) in block.owned() {
+            let c = block.centre(i, j, k);
+            b[block.idx(i, j, k)] = (tau * c[0]).cos() * (tau * c[1]).sin() * (std::f64::consts::PI * c[2]).cos();
+        }
+        let mut x = vec![0.0; b.len()];
+        let st = ps.solve(&mut b, &mut x, 1.0);
+        println!("{st:?}");
+        assert!(st.converged && st.iterations < 30, "{st:?}");
+    }
+}
