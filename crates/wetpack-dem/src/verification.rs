@@ -6,35 +6,7 @@
 use crate::vec3::V3;
 use crate::{DemParams, DemSystem, Grains, Material, Shape, Wall};
 
-/// One verified quantity.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Check {
-    /// Verification case.
-    pub case: String,
-    /// Quantity measured.
-    pub quantity: String,
-    /// Measured value.
-    pub value: f64,
-    /// Reference value.
-    pub reference: f64,
-    /// Allowed relative error.
-    pub tolerance: f64,
-}
-
-impl Check {
-    /// A check.
-    pub fn new(case: &str, quantity: &str, value: f64, reference: f64, tolerance: f64) -> Self {
-        Check { case: case.into(), quantity: quantity.into(), value, reference, tolerance }
-    }
-    /// |value - reference| / |reference|.
-    pub fn rel_error(&self) -> f64 {
-        (self.value - self.reference).abs() / self.reference.abs()
-    }
-    /// True when within tolerance.
-    pub fn passed(&self) -> bool {
-        self.rel_error() <= self.tolerance
-    }
-}
+pub use wetpack_verify::Check;
 
 /// A material with no rolling friction.
 pub fn material(name: &str, young: f64, poisson: f64, restitution: f64, friction: f64) -> Material {

@@ -29,10 +29,15 @@ impl Line<'_> {
 
 /// Fill every ghost value of the three velocity components (periodic wrap, then box faces).
 pub fn fill_velocity_ghosts(dom: &FlowDomain, u: &mut [Vec<f64>; 3], homogeneous: bool) {
-    let b = &dom.block;
     for c in 0..dom.dims {
-        halo::periodic_faces(b, dom.periodic, c, &mut u[c]);
+        fill_component_ghosts(dom, c, &mut u[c], homogeneous);
     }
+}
+
+/// Fill the ghost values of velocity component `c` (periodic wrap, then box faces).
+pub fn fill_component_ghosts(dom: &FlowDomain, c: usize, uc: &mut [f64], homogeneous: bool) {
+    let b = &dom.block;
+    halo::periodic_faces(b, dom.periodic, c, uc);
     let g = b.ghost.map(|v| v as isize);
     let n = b.n.map(|v| v as isize);
     for a in 0..dom.dims {
@@ -47,42 +52,38 @@ pub fn fill_velocity_ghosts(dom: &FlowDomain, u: &mut [Vec<f64>; 3], homogeneous
         for side in 0..2 {
             let face = Face::ALL[2 * a + side];
             let kind = dom.bc.get(face);
-            let wall_v = if homogeneous { [0.0; 3] } else { dom.wall_velocity[2 * a + side] };
-            for c in 0..dom.dims {
-                let uc = &mut u[c];
-                for q in -g[t2]..n[t2] + g[t2] {
-                    for p in -g[t1]..n[t1] + g[t1] {
-                        let mut t = [0isize; 3];
-                        t[t1] = p;
-                        t[t2] = q;
-                        let line = Line { b, a, t };
-                        if c == a {
-                            // Normal component: boundary face at 0 or n.
-                            let (bf, dir) = if side == 0 { (0, -1) } else { (n[a], 1) };
-                            let ub = uc[line.at(bf)];
-                            for m in 1..g[a] {
-                                let ghost = line.at(bf + dir * m);
-                                uc[ghost] = match kind {
-                                    BoundaryKind::Outlet { .. } => ub,
-                                    _ => 2.0 * ub - uc[line.at(bf - dir * m)],
-                                };
-                            }
-                        } else {
-                            // Tangential component: ghost cells mirror the first cells.
-                            let (c0, dir) = if side == 0 { (0, -1) } else { (n[a] - 1, 1) };
-                            let w = wall_v[c];
-                            let u0 = uc[line.at(c0)];
-                            let u1 = if n[a] > 1 { uc[line.at(c0 - dir)] } else { u0 };
-                            let (g1, g2) = match kind {
-                                BoundaryKind::Wall if n[a] > 1 => (8.0 / 3.0 * w - 2.0 * u0 + u1 / 3.0, 2.0 * w - u1),
-                                BoundaryKind::Wall => (2.0 * w - u0, 2.0 * w - u0),
-                                BoundaryKind::Slip => (u0, u1),
-                                _ => (u0, u0),
+            let w = if homogeneous { 0.0 } else { dom.wall_velocity[2 * a + side][c] };
+            for q in -g[t2]..n[t2] + g[t2] {
+                for p in -g[t1]..n[t1] + g[t1] {
+                    let mut t = [0isize; 3];
+                    t[t1] = p;
+                    t[t2] = q;
+                    let line = Line { b, a, t };
+                    if c == a {
+                        // Normal component: boundary face at 0 or n.
+                        let (bf, dir) = if side == 0 { (0, -1) } else { (n[a], 1) };
+                        let ub = uc[line.at(bf)];
+                        for m in 1..g[a] {
+                            let ghost = line.at(bf + dir * m);
+                            uc[ghost] = match kind {
+                                BoundaryKind::Outlet { .. } => ub,
+                                _ => 2.0 * ub - uc[line.at(bf - dir * m)],
                             };
-                            uc[line.at(c0 + dir)] = g1;
-                            if g[a] > 1 {
-                                uc[line.at(c0 + 2 * dir)] = g2;
-                            }
+                        }
+                    } else {
+                        // Tangential component: ghost cells mirror the first cells.
+                        let (c0, dir) = if side == 0 { (0, -1) } else { (n[a] - 1, 1) };
+                        let u0 = uc[line.at(c0)];
+                        let u1 = if n[a] > 1 { uc[line.at(c0 - dir)] } else { u0 };
+                        let (g1, g2) = match kind {
+                            BoundaryKind::Wall if n[a] > 1 => (8.0 / 3.0 * w - 2.0 * u0 + u1 / 3.0, 2.0 * w - u1),
+                            BoundaryKind::Wall => (2.0 * w - u0, 2.0 * w - u0),
+                            BoundaryKind::Slip => (u0, u1),
+                            _ => (u0, u0),
+                        };
+                        uc[line.at(c0 + dir)] = g1;
+                        if g[a] > 1 {
+                            uc[line.at(c0 + 2 * dir)] = g2;
                         }
                     }
                 }

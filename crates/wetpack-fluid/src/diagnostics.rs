@@ -1,1 +1,30 @@
+//! Flow diagnostics: injection pressure, extreme speeds, centred velocities.
 
+use crate::domain::FlowDomain;
+use crate::loops::{face_counts, par_max};
+
+/// Injection pressure: mean pressure of the cells behind every inlet patch minus the outlet
+/// pressure, Pa (None without inlets).
+pub fn injection_pressure(dom: &FlowDomain, p: &[f64]) -> Option<f64> {
+    let cells: Vec<usize> = dom.inlets.iter().flat_map(|i| i.cells.iter().copied()).collect();
+    if cells.is_empty() {
+        return None;
+    }
+    Some(cells.iter().map(|&c| p[c]).sum::<f64>() / cells.len() as f64 - dom.outlet_pressure)
+}
+
+/// Largest |u| over all faces of all components, m/s.
+pub fn max_speed(dom: &FlowDomain, u: &[Vec<f64>; 3]) -> f64 {
+    let b = &dom.block;
+    (0..dom.dims).map(|a| par_max(b, face_counts(b, a), |_, _, _, f| u[a][f].abs())).fold(0.0, f64::max)
+}
+
+/// Cell-centred velocity of owned cell `c` (mean of the two faces per axis).
+pub fn centred_velocity(dom: &FlowDomain, u: &[Vec<f64>; 3], c: usize) -> [f64; 3] {
+    let s = dom.block.stride();
+    let mut v = [0.0; 3];
+    for a in 0..dom.dims {
+        v[a] = 0.5 * (u[a][c] + u[a][c + s[a]]);
+    }
+    v
+}

@@ -23,11 +23,12 @@ pub mod poisson;
 pub mod projection;
 pub mod solver;
 pub mod timestep;
+pub mod verification;
 pub mod viscous;
 
 pub use domain::{FaceKind, FlowDomain, InletShape, InletSpec};
 pub use poisson::SolveStats;
-// pub use solver::{FlowParams, FlowSolver, StepStats};
+pub use solver::{FlowParams, FlowSolver, StepStats};
 
 /// Errors from setting up a flow problem.
 #[derive(Debug, thiserror::Error, PartialEq)]

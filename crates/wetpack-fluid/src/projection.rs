@@ -1,1 +1,166 @@
+//! Projection onto divergence-free fields (paper eq. 4; DESIGN step 8).
+//!
+//! ```text
+//! div( beta grad phi ) = div u*,   beta = dt / rho_f,   u = u* - beta grad phi,   p += phi
+//! ```
+//! on fluid cells, with zero flux through walls and inlets (their velocity is fixed), phi = 0
+//! at outlets (the pressure there is prescribed), and wrap-around at periodic faces. The face
+//! gradient stencil here is the one the momentum predictor uses for grad p, so the discrete
+//! projection is exact.
 
+use crate::domain::{FaceKind, FlowDomain};
+use crate::loops::{face_counts, par_for_each, par_max};
+use crate::poisson::{Poisson, SolveStats};
+
+/// Face density: the mean of the two cells, or the fluid cell's at an outlet.
+#[inline(always)]
+pub fn face_density(dom: &FlowDomain, rho: &[f64], a: usize, f: usize) -> f64 {
+    let l = f - dom.block.stride()[a];
+    match (dom.fluid[l], dom.fluid[f]) {
+        (true, true) => 0.5 * (rho[l] + rho[f]),
+        (true, false) => rho[l],
+        _ => rho[f],
+    }
+}
+
+/// Gradient of a cell field across face `f` normal to `a`, with `outside` the value beyond an
+/// outlet face (prescribed pressure). Zero on fixed faces.
+#[inline(always)]
+pub fn face_gradient(dom: &FlowDomain, field: &[f64], outside: f64, a: usize, f: usize) -> f64 {
+    let h = dom.block.h;
+    let l = f - dom.block.stride()[a];
+    match dom.kind[a][f] {
+        FaceKind::Interior => (field[f] - field[l]) / h,
+        FaceKind::Outlet => {
+            let k = dom.outlet_factor[a][f];
+            if dom.fluid[l] && !dom.fluid[f] {
+                k * (outside - field[l]) / h
+            } else {
+                k * (field[f] - outside) / h
+            }
+        }
+        _ => 0.0,
+    }
+}
+
+/// The projection step and its Poisson solver.
+#[derive(Debug, Clone)]
+pub struct Projection {
+    /// The pressure solver.
+    pub poisson: Poisson,
+    rhs: Vec<f64>,
+    phi: Vec<f64>,
+}
+
+impl Projection {
+    /// A projection on `dom`, solving to relative tolerance `tol`.
+    pub fn new(dom: &FlowDomain, tol: f64) -> Self {
+        let b = &dom.block;
+        let mut active = vec![false; b.len()];
+        for (i, j, k) in b.owned() {
+            let id = b.idx(i, j, k);
+            active[id] = dom.fluid[id];
+        }
+        Projection {
+            poisson: Poisson::new(b.clone(), dom.periodic, &active, tol),
+            rhs: vec![0.0; b.len()],
+            phi: vec![0.0; b.len()],
+        }
+    }
+
+    /// Set the Poisson coefficients for step `dt` and cell densities `rho`.
+    pub fn set_coefficients(&mut self, dom: &FlowDomain, rho: &[f64], dt: f64) {
+        let b = &dom.block;
+        let h2 = b.h * b.h;
+        let lv = &mut self.poisson.levels[0];
+        for a in 0..3 {
+            lv.c[a].iter_mut().for_each(|v| *v = 0.0);
+            lv.d[a].iter_mut().for_each(|v| *v = 0.0);
+        }
+        for a in 0..dom.dims {
+            let s = b.stride()[a];
+            let counts = face_counts(b, a);
+            for k in 0..counts[2] as isize {
+                for j in 0..counts[1] as isize {
+                    for i in 0..counts[0] as isize {
+                        let f = b.idx(i, j, k);
+                        match dom.kind[a][f] {
+                            FaceKind::Interior => lv.c[a][f] = dt / face_density(dom, rho, a, f) / h2,
+                            FaceKind::Outlet => {
+                                let cell = if dom.fluid[f] { f } else { f - s };
+                                lv.d[a][cell] += dom.outlet_factor[a][f] * dt / face_density(dom, rho, a, f) / h2;
+                            }
+                            FaceKind::Image => {
+                                let mut ijk = [i, j, k];
+                                ijk[a] = 0;
+                                lv.c[a][f] = lv.c[a][b.idx(ijk[0], ijk[1], ijk[2])];
+                            }
+                            _ => {}
+                        }
+                    }
+                }
+            }
+        }
+        self.poisson.update();
+    }
+
+    /// Project `u` (in: u*, out: divergence-free) and add phi to `p`. Coefficients must be set.
+    pub fn project(
+        &mut self,
+        dom: &FlowDomain,
+        u: &mut [Vec<f64>; 3],
+        p: &mut [f64],
+        rho: &[f64],
+        dt: f64,
+    ) -> SolveStats {
+        let b = &dom.block;
+        let h = b.h;
+        let s = b.stride();
+        let dims = dom.dims;
+        {
+            let fluid = &dom.fluid;
+            let uu = &*u;
+            par_for_each(b, b.n, &mut self.rhs, |_, _, _, c, out| {
+                if !fluid[c] {
+                    *out = 0.0;
+                    return;
+                }
+                let mut div = 0.0;
+                for a in 0..dims {
+                    div += uu[a][c + s[a]] - uu[a][c];
+                }
+                *out = -div / h;
+            });
+        }
+        let umax = (0..dims).map(|a| par_max(b, face_counts(b, a), |_, _, _, f| u[a][f].abs())).fold(0.0, f64::max);
+        self.phi.iter_mut().for_each(|v| *v = 0.0);
+        let stats = self.poisson.solve(&mut self.rhs, &mut self.phi, (umax / h).max(1e-300));
+        let phi = &self.phi;
+        for a in 0..dims {
+            par_for_each(b, face_counts(b, a), &mut u[a], |_, _, _, f, out| {
+                if dom.is_unknown(a, f) {
+                    *out -= dt / face_density(dom, rho, a, f) * face_gradient(dom, phi, 0.0, a, f);
+                }
+            });
+        }
+        let fluid = &dom.fluid;
+        par_for_each(b, b.n, p, |_, _, _, c, out| {
+            if fluid[c] {
+                *out += phi[c];
+            }
+        });
+        stats
+    }
+
+    /// max |div u| over fluid cells, 1/s.
+    pub fn max_divergence(dom: &FlowDomain, u: &[Vec<f64>; 3]) -> f64 {
+        let b = &dom.block;
+        let s = b.stride();
+        par_max(b, b.n, |_, _, _, c| {
+            if !dom.fluid[c] {
+                return 0.0;
+            }
+            (0..dom.dims).map(|a| u[a][c + s[a]] - u[a][c]).sum::<f64>().abs() / b.h
+        })
+    }
+}

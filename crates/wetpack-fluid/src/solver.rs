@@ -1,1 +1,234 @@
+//! One time step of the incompressible solver (DESIGN steps 7, 8, 11):
+//!
+//! 1. predictor, for each component, solved implicitly in the viscous term:
+//!    `(rho_f/dt)(u* - u^n) - theta V(u* - u^n) = V(u^n) + T(u^n) + rho_f (-A_AB2 + g + f) - grad p^n`,
+//!    with `A_AB2 = (1 + w/2) A^n - (w/2) A^(n-1)`, `w = dt_n / dt_(n-1)` (Adams-Bashforth 2;
+//!    Euler on the first step) and `T` the explicit transpose part of the stress (variable mu);
+//! 2. projection: `div(dt/rho grad phi) = div u*`, `u = u* - dt/rho grad phi`, `p += phi`.
+//!
+//! Pressure is incremental (`p^n` in the predictor), which keeps the splitting error second
+//! order. `f` is an optional extra face acceleration (surface tension, grain forcing).
 
+use crate::advect::advection;
+use crate::boundary::{fill_cell_ghosts, fill_velocity_ghosts};
+use crate::diagnostics::max_speed;
+use crate::domain::{FaceKind, FlowDomain};
+use crate::loops::{face_counts, par_for_each};
+use crate::poisson::SolveStats;
+use crate::projection::{face_density, face_gradient, Projection};
+use crate::timestep::next_dt;
+use crate::viscous::{cv_viscosity, laplacian, Viscous};
+
+/// Knobs of the flow step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlowParams {
+    /// Gravitational acceleration, m/s2.
+    pub gravity: [f64; 3],
+    /// Advective CFL number.
+    pub cfl: f64,
+    /// Largest time step, s.
+    pub dt_max: f64,
+    /// Largest growth of dt per step.
+    pub dt_growth: f64,
+    /// Implicitness of viscosity: 0.5 Crank-Nicolson (second order), 1 backward Euler.
+    pub theta: f64,
+    /// Relative tolerance of the pressure solve.
+    pub poisson_tol: f64,
+    /// Relative tolerance of the viscous solves.
+    pub viscous_tol: f64,
+}
+
+impl Default for FlowParams {
+    fn default() -> Self {
+        FlowParams {
+            gravity: [0.0; 3],
+            cfl: 0.5,
+            dt_max: 1e-3,
+            dt_growth: 1.2,
+            theta: 0.5,
+            poisson_tol: 1e-8,
+            viscous_tol: 1e-10,
+        }
+    }
+}
+
+/// What one step did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepStats {
+    /// Time step, s.
+    pub dt: f64,
+    /// Pressure solve.
+    pub pressure: SolveStats,
+    /// Viscous solves per component.
+    pub viscous: [SolveStats; 3],
+}
+
+/// State and work arrays of the flow.
+#[derive(Debug, Clone)]
+pub struct FlowSolver {
+    /// Geometry and boundaries.
+    pub dom: FlowDomain,
+    /// Face velocities, m/s.
+    pub u: [Vec<f64>; 3],
+    /// Cell pressure, Pa.
+    pub p: Vec<f64>,
+    /// Cell density, kg/m3.
+    pub rho: Vec<f64>,
+    /// Cell dynamic viscosity, Pa s.
+    pub mu: Vec<f64>,
+    /// Extra face acceleration added in the predictor, m/s2 (zero unless set).
+    pub extra: [Vec<f64>; 3],
+    /// Parameters.
+    pub params: FlowParams,
+    /// Simulated time, s.
+    pub time: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Last time step, s.
+    pub last_dt: Option<f64>,
+    /// True when the viscosity is uniform (the transpose stress term vanishes).
+    pub uniform_viscosity: bool,
+    adv: [Vec<f64>; 3],
+    adv_prev: [Vec<f64>; 3],
+    have_prev: bool,
+    rhs: Vec<f64>,
+    delta: [Vec<f64>; 3],
+    viscous: Viscous,
+    projection: Projection,
+}
+
+impl FlowSolver {
+    /// A fluid at rest with uniform density and viscosity; inlet faces carry their velocity.
+    pub fn new(dom: FlowDomain, density: f64, viscosity: f64, params: FlowParams) -> Self {
+        let len = dom.block.len();
+        let z = || [vec![0.0; len], vec![0.0; len], vec![0.0; len]];
+        let mut u = z();
+        for inlet in &dom.inlets {
+            for &f in &inlet.faces {
+                u[inlet.face.axis()][f] = inlet.velocity;
+            }
+        }
+        let viscous = Viscous::new(&dom, params.viscous_tol);
+        let projection = Projection::new(&dom, params.poisson_tol);
+        let p = vec![dom.outlet_pressure; len];
+        let mut s = FlowSolver {
+            u,
+            p,
+            rho: vec![density; len],
+            mu: vec![viscosity; len],
+            extra: z(),
+            params,
+            time: 0.0,
+            steps: 0,
+            last_dt: None,
+            uniform_viscosity: true,
+            adv: z(),
+            adv_prev: z(),
+            have_prev: false,
+            rhs: vec![0.0; len],
+            delta: z(),
+            viscous,
+            projection,
+            dom,
+        };
+        fill_velocity_ghosts(&s.dom, &mut s.u, false);
+        s
+    }
+
+    /// The time step the limits allow now (`extra` is a further cap, e.g. capillary).
+    pub fn stable_dt(&self, extra: f64) -> f64 {
+        next_dt(
+            self.dom.block.h,
+            max_speed(&self.dom, &self.u),
+            self.params.cfl,
+            self.params.dt_max,
+            extra,
+            self.params.dt_growth,
+            self.last_dt,
+        )
+    }
+
+    /// Advance by `dt`.
+    pub fn step(&mut self, dt: f64) -> StepStats {
+        let dom = &self.dom;
+        let b = &dom.block;
+        let s = b.stride();
+        let dims = dom.dims;
+        let theta = self.params.theta;
+        fill_cell_ghosts(dom, &mut self.rho);
+        fill_cell_ghosts(dom, &mut self.mu);
+        fill_cell_ghosts(dom, &mut self.p);
+        fill_velocity_ghosts(dom, &mut self.u, false);
+        advection(dom, &self.u, &mut self.adv);
+        let (w1, w0) = match (self.have_prev, self.last_dt) {
+            (true, Some(prev)) => {
+                let w = dt / prev;
+                (1.0 + 0.5 * w, -0.5 * w)
+            }
+            _ => (1.0, 0.0),
+        };
+        let mut stats = StepStats { dt, ..Default::default() };
+        for c in 0..dims {
+            let (u, rho, mu, p) = (&self.u, &self.rho, &self.mu, &self.p);
+            let (adv, adv_prev, extra) = (&self.adv[c], &self.adv_prev[c], &self.extra[c]);
+            let g = self.params.gravity[c];
+            let uniform = self.uniform_viscosity;
+            let h2 = b.h * b.h;
+            par_for_each(b, face_counts(b, c), &mut self.rhs, |_, _, _, f, out| {
+                if !dom.is_unknown(c, f) {
+                    *out = 0.0;
+                    return;
+                }
+                let rf = face_density(dom, rho, c, f);
+                let mut v = laplacian(dom, mu, &u[c], c, f);
+                if !uniform {
+                    // T_c = (1/h^2) sum_b [mu_b+ (u_b(f+e_b) - u_b(f+e_b-e_c)) - mu_b- (u_b(f) - u_b(f-e_c))]
+                    for bb in 0..dims {
+                        let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
+                        let (eb, ec) = (s[bb], s[c]);
+                        v += (mp * (u[bb][f + eb] - u[bb][f + eb - ec]) - mm * (u[bb][f] - u[bb][f - ec])) / h2;
+                    }
+                }
+                v += rf * (-(w1 * adv[f] + w0 * adv_prev[f]) + g + extra[f]);
+                v -= face_gradient(dom, p, dom.outlet_pressure, c, f);
+                *out = v;
+            });
+            self.delta[c].iter_mut().for_each(|x| *x = 0.0);
+            stats.viscous[c] =
+                self.viscous.solve(dom, &self.rho, &self.mu, c, dt, theta, &self.rhs, &mut self.delta[c]);
+            let d = &self.delta[c];
+            par_for_each(b, face_counts(b, c), &mut self.u[c], |_, _, _, f, out| {
+                if dom.is_unknown(c, f) {
+                    *out += d[f];
+                }
+            });
+        }
+        fill_velocity_ghosts(dom, &mut self.u, false);
+        self.projection.set_coefficients(dom, &self.rho, dt);
+        stats.pressure = self.projection.project(dom, &mut self.u, &mut self.p, &self.rho, dt);
+        fill_velocity_ghosts(dom, &mut self.u, false);
+        std::mem::swap(&mut self.adv, &mut self.adv_prev);
+        self.have_prev = true;
+        self.last_dt = Some(dt);
+        self.time += dt;
+        self.steps += 1;
+        stats
+    }
+
+    /// max |div u| over fluid cells, 1/s.
+    pub fn max_divergence(&self) -> f64 {
+        Projection::max_divergence(&self.dom, &self.u)
+    }
+
+    /// Set every face of kind Wall to zero (after editing `u` by hand).
+    pub fn enforce_walls(&mut self) {
+        for a in 0..self.dom.dims {
+            for (v, k) in self.u[a].iter_mut().zip(&self.dom.kind[a]) {
+                if *k == FaceKind::Wall {
+                    *v = 0.0;
+                }
+            }
+        }
+        fill_velocity_ghosts(&self.dom, &mut self.u, false);
+    }
+}

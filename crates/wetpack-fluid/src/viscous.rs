@@ -1,1 +1,186 @@
+//! Implicit viscosity (DESIGN step 7): for each velocity component, the theta scheme
+//!
+//! ```text
+//! (rho_f / dt) u* - theta V(u*) = rhs,   V(u)_f = (1/h^2) sum_b [ mu_b+ (u_(f+e_b) - u_f) - mu_b- (u_f - u_(f-e_b)) ]
+//! ```
+//! (the diagonal, grad-u part of div(mu (grad u + grad u^T)); the transpose part is explicit).
+//! It is solved for the correction delta = u* - u^n with homogeneous boundary ghosts by
+//! Jacobi-preconditioned conjugate gradients. Each row is multiplied by the row scale of
+//! [`crate::boundary::viscous_row_scale`], which makes the second-order wall closure symmetric.
+//! `mu_b` is the cell viscosity on the control-volume faces normal to the component and the
+//! mean of the four surrounding cells on the others.
 
+use crate::boundary::{fill_component_ghosts, viscous_row_scale};
+use crate::domain::FlowDomain;
+use crate::loops::{face_counts, par_for_each, par_max, par_sum};
+use crate::poisson::SolveStats;
+use crate::projection::face_density;
+
+/// Viscosity on the two control-volume faces of velocity face `f` (component `c`) along `b`.
+#[inline(always)]
+pub fn cv_viscosity(s: [usize; 3], mu: &[f64], c: usize, b: usize, f: usize) -> (f64, f64) {
+    let ec = s[c];
+    if b == c {
+        (mu[f], mu[f - ec])
+    } else {
+        let eb = s[b];
+        let plus = 0.25 * (mu[f] + mu[f - ec] + mu[f + eb] + mu[f - ec + eb]);
+        let minus = 0.25 * (mu[f] + mu[f - ec] + mu[f - eb] + mu[f - ec - eb]);
+        (plus, minus)
+    }
+}
+
+/// V(x) at face `f` of component `c` (ghosts of `x` filled).
+#[inline(always)]
+pub fn laplacian(dom: &FlowDomain, mu: &[f64], x: &[f64], c: usize, f: usize) -> f64 {
+    let s = dom.block.stride();
+    let mut v = 0.0;
+    for b in 0..dom.dims {
+        let (mp, mm) = cv_viscosity(s, mu, c, b, f);
+        v += mp * (x[f + s[b]] - x[f]) - mm * (x[f] - x[f - s[b]]);
+    }
+    v / (dom.block.h * dom.block.h)
+}
+
+/// Solver state for the implicit viscous step (work vectors owned here).
+#[derive(Debug, Clone)]
+pub struct Viscous {
+    /// Relative tolerance on the residual max-norm.
+    pub tol: f64,
+    /// Iteration cap.
+    pub max_iter: usize,
+    scale: [Vec<f64>; 3],
+    r: Vec<f64>,
+    z: Vec<f64>,
+    p: Vec<f64>,
+    q: Vec<f64>,
+    diag: Vec<f64>,
+}
+
+impl Viscous {
+    /// Work vectors and row scales for `dom`.
+    pub fn new(dom: &FlowDomain, tol: f64) -> Self {
+        let b = &dom.block;
+        let len = b.len();
+        let mut scale = [vec![1.0; len], vec![1.0; len], vec![1.0; len]];
+        for c in 0..dom.dims {
+            let counts = face_counts(b, c);
+            for k in 0..counts[2] as isize {
+                for j in 0..counts[1] as isize {
+                    for i in 0..counts[0] as isize {
+                        scale[c][b.idx(i, j, k)] = viscous_row_scale(dom, c, (i, j, k));
+                    }
+                }
+            }
+        }
+        Viscous {
+            tol,
+            max_iter: 1000,
+            scale,
+            r: vec![0.0; len],
+            z: vec![0.0; len],
+            p: vec![0.0; len],
+            q: vec![0.0; len],
+            diag: vec![0.0; len],
+        }
+    }
+
+    /// y = S [(rho_f/dt) x - theta V(x)] on the unknown faces of component `c`.
+    fn apply(
+        &self,
+        dom: &FlowDomain,
+        rho: &[f64],
+        mu: &[f64],
+        c: usize,
+        dt: f64,
+        theta: f64,
+        x: &[f64],
+        y: &mut [f64],
+    ) {
+        let b = &dom.block;
+        let sc = &self.scale[c];
+        par_for_each(b, face_counts(b, c), y, |_, _, _, f, out| {
+            *out = if dom.is_unknown(c, f) {
+                sc[f] * (face_density(dom, rho, c, f) / dt * x[f] - theta * laplacian(dom, mu, x, c, f))
+            } else {
+                0.0
+            };
+        });
+    }
+
+    /// Solve for `delta` (zero on entry) with right-hand side `rhs` (unscaled), component `c`.
+    pub fn solve(
+        &mut self,
+        dom: &FlowDomain,
+        rho: &[f64],
+        mu: &[f64],
+        c: usize,
+        dt: f64,
+        theta: f64,
+        rhs: &[f64],
+        delta: &mut [f64],
+    ) -> SolveStats {
+        let b = &dom.block;
+        let counts = face_counts(b, c);
+        let s = b.stride();
+        let h2 = b.h * b.h;
+        let sc = &self.scale[c];
+        // Scaled right-hand side and Jacobi diagonal.
+        par_for_each(b, counts, &mut self.r, |_, _, _, f, out| {
+            *out = if dom.is_unknown(c, f) { sc[f] * rhs[f] } else { 0.0 }
+        });
+        par_for_each(b, counts, &mut self.diag, |_, _, _, f, out| {
+            if !dom.is_unknown(c, f) {
+                *out = 1.0;
+                return;
+            }
+            let mut d = face_density(dom, rho, c, f) / dt;
+            for bb in 0..dom.dims {
+                let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
+                d += theta * (mp + mm) / h2;
+            }
+            *out = sc[f] * d;
+        });
+        let norm = |v: &[f64]| par_max(b, counts, |_, _, _, f| v[f].abs());
+        let dot = |x: &[f64], y: &[f64]| par_sum(b, counts, |_, _, _, f| x[f] * y[f]);
+        let r0 = norm(&self.r);
+        let target = self.tol * r0;
+        let mut st = SolveStats { iterations: 0, initial_residual: r0, final_residual: r0, converged: r0 == 0.0 };
+        if st.converged {
+            return st;
+        }
+        let (r, diag) = (&self.r, &self.diag);
+        par_for_each(b, counts, &mut self.z, |_, _, _, f, out| *out = r[f] / diag[f]);
+        self.p.copy_from_slice(&self.z);
+        let mut rz = dot(&self.r, &self.z);
+        for it in 1..=self.max_iter {
+            fill_component_ghosts(dom, c, &mut self.p, true);
+            let mut q = std::mem::take(&mut self.q);
+            self.apply(dom, rho, mu, c, dt, theta, &self.p, &mut q);
+            self.q = q;
+            let pq = dot(&self.p, &self.q);
+            if pq <= 0.0 || !pq.is_finite() {
+                break;
+            }
+            let alpha = rz / pq;
+            let (p, q) = (&self.p, &self.q);
+            par_for_each(b, counts, delta, |_, _, _, f, out| *out += alpha * p[f]);
+            par_for_each(b, counts, &mut self.r, |_, _, _, f, out| *out -= alpha * q[f]);
+            let rn = norm(&self.r);
+            st.iterations = it;
+            st.final_residual = rn;
+            if rn <= target {
+                st.converged = true;
+                break;
+            }
+            let (r, diag) = (&self.r, &self.diag);
+            par_for_each(b, counts, &mut self.z, |_, _, _, f, out| *out = r[f] / diag[f]);
+            let rz_new = dot(&self.r, &self.z);
+            let beta = rz_new / rz;
+            rz = rz_new;
+            let z = &self.z;
+            par_for_each(b, counts, &mut self.p, |_, _, _, f, out| *out = z[f] + beta * *out);
+        }
+        st
+    }
+}

@@ -1,0 +1,255 @@
+//! Verification scenarios of the flow solver (shared REFERENCES): plane Poiseuille and
+//! square-duct flow, the Taylor-Green vortex's convergence order, the lid-driven cavity against
+//! Ghia, Ghia & Shin (1982), and radial flow between plates against the Hele-Shaw law.
+
+use crate::domain::{FlowDomain, InletShape, InletSpec};
+use crate::loops::face_counts;
+use crate::solver::{FlowParams, FlowSolver};
+use wetpack_grid::{Block, BoundaryKind, CellMask, Face, FaceBoundaries};
+pub use wetpack_verify::Check;
+
+fn domain(size: [f64; 3], cells: [usize; 3], bc: [BoundaryKind; 6]) -> FlowDomain {
+    let block = Block::single(size, cells, [0.0; 3]).expect("valid grid");
+    let mask = CellMask::all_open(&block);
+    FlowDomain::new(block, FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[], 0.0).expect("valid domain")
+}
+
+/// Run to steady state: until max|du|/dt < `tol` or `t_max`; returns the steps taken.
+fn run_steady(s: &mut FlowSolver, t_max: f64, tol: f64) -> u64 {
+    let mut prev = s.u.clone();
+    while s.time < t_max {
+        let dt = s.stable_dt(f64::MAX);
+        s.step(dt);
+        if s.steps.is_multiple_of(20) {
+            let mut change: f64 = 0.0;
+            for a in 0..s.dom.dims {
+                for (x, y) in s.u[a].iter().zip(&prev[a]) {
+                    change = change.max((x - y).abs());
+                }
+                prev[a].copy_from_slice(&s.u[a]);
+            }
+            if change / (20.0 * dt) < tol {
+                break;
+            }
+        }
+    }
+    s.steps
+}
+
+/// Plane Poiseuille flow driven by a body force g between no-slip plates 16 cells apart:
+/// u(y) = g y (H - y) / (2 nu). Error max|u - exact| / u_max.
+pub fn plane_poiseuille() -> Vec<Check> {
+    use BoundaryKind::*;
+    let dom = domain([0.25, 1.0, 0.0625], [4, 16, 1], [Periodic, Periodic, Wall, Wall, Wall, Wall]);
+    let params = FlowParams { gravity: [1.0, 0.0, 0.0], dt_max: 0.05, theta: 1.0, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 1.0, 1.0, params);
+    run_steady(&mut s, 20.0, 1e-10);
+    let b = &s.dom.block;
+    let umax = 0.125;
+    let mut err: f64 = 0.0;
+    for (i, j, k) in b.owned() {
+        let y = b.centre(i, j, k)[1];
+        err = err.max((s.u[0][b.idx(i, j, k)] - 0.5 * y * (1.0 - y)).abs());
+    }
+    vec![Check::at_most("poiseuille_plane", "max |u - exact| / u_max (16 cells across)", err / umax, 0.005)]
+}
+
+/// Square duct of side a = 1 (16 x 16 cells), series solution
+/// u = 4 g a^2 / (nu pi^3) sum_(n odd) n^-3 [1 - cosh(n pi (z - a/2)) / cosh(n pi / 2)] sin(n pi y).
+pub fn square_duct() -> Vec<Check> {
+    use BoundaryKind::*;
+    let dom = domain([0.25, 1.0, 1.0], [4, 16, 16], [Periodic, Periodic, Wall, Wall, Wall, Wall]);
+    let params = FlowParams { gravity: [1.0, 0.0, 0.0], dt_max: 0.05, theta: 1.0, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 1.0, 1.0, params);
+    run_steady(&mut s, 20.0, 1e-10);
+    let exact = |y: f64, z: f64| {
+        let pi = std::f64::consts::PI;
+        let mut u = 0.0;
+        for n in (1..400).step_by(2) {
+            let nf = n as f64;
+            u += (1.0 - (nf * pi * (z - 0.5)).cosh() / (nf * pi / 2.0).cosh()) * (nf * pi * y).sin() / nf.powi(3);
+        }
+        4.0 / pi.powi(3) * u
+    };
+    let b = &s.dom.block;
+    let umax = exact(0.5, 0.5);
+    let mut err: f64 = 0.0;
+    for (i, j, k) in b.owned() {
+        let c = b.centre(i, j, k);
+        err = err.max((s.u[0][b.idx(i, j, k)] - exact(c[1], c[2])).abs());
+    }
+    vec![Check::at_most("poiseuille_duct", "max |u - exact| / u_max (16 x 16 cells)", err / umax, 0.005)]
+}
+
+/// RMS velocity error of the 2D Taylor-Green vortex at t = 1 on an n x n periodic grid
+/// (nu = 0.05, CFL 0.5, Crank-Nicolson viscosity).
+pub fn taylor_green_error(n: usize) -> f64 {
+    use BoundaryKind::*;
+    let l = std::f64::consts::TAU;
+    let dom = domain([l, l, l / n as f64], [n, n, 1], [Periodic, Periodic, Periodic, Periodic, Wall, Wall]);
+    let nu = 0.05;
+    let params = FlowParams { dt_max: 1.0, theta: 0.5, poisson_tol: 1e-12, viscous_tol: 1e-12, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 1.0, nu, params);
+    let b = s.dom.block.clone();
+    let h = b.h;
+    let exact = |x: f64, y: f64, t: f64| {
+        let f = (-2.0 * nu * t).exp();
+        ((x).sin() * (y).cos() * f, -(x).cos() * (y).sin() * f, 0.25 * ((2.0 * x).cos() + (2.0 * y).cos()) * f * f)
+    };
+    for (i, j, k) in b.owned() {
+        let id = b.idx(i, j, k);
+        let (x, y) = ((i as f64 + 0.5) * h, (j as f64 + 0.5) * h);
+        s.u[0][id] = exact(i as f64 * h, y, 0.0).0;
+        s.u[1][id] = exact(x, j as f64 * h, 0.0).1;
+        s.p[id] = exact(x, y, 0.0).2;
+    }
+    s.enforce_walls();
+    let steps = (1.0 / (0.5 * h)).ceil() as usize;
+    let dt = 1.0 / steps as f64;
+    for _ in 0..steps {
+        s.step(dt);
+    }
+    let mut e2 = 0.0;
+    let mut cnt = 0.0;
+    for (i, j, k) in b.owned() {
+        let id = b.idx(i, j, k);
+        let (x, y) = ((i as f64 + 0.5) * h, (j as f64 + 0.5) * h);
+        e2 +=
+            (s.u[0][id] - exact(i as f64 * h, y, 1.0).0).powi(2) + (s.u[1][id] - exact(x, j as f64 * h, 1.0).1).powi(2);
+        cnt += 2.0;
+    }
+    (e2 / cnt).sqrt()
+}
+
+/// Observed order of the Taylor-Green velocity error between 32^2 and 64^2 (and 16^2 to 32^2).
+pub fn taylor_green() -> Vec<Check> {
+    let e = [taylor_green_error(16), taylor_green_error(32), taylor_green_error(64)];
+    let o1 = (e[0] / e[1]).log2();
+    let o2 = (e[1] / e[2]).log2();
+    vec![
+        Check::at_least(
+            "taylor_green",
+            &format!("observed order 16->32 (RMS errors {:.2e}, {:.2e})", e[0], e[1]),
+            o1,
+            1.8,
+        ),
+        Check::at_least(
+            "taylor_green",
+            &format!("observed order 32->64 (RMS errors {:.2e}, {:.2e})", e[1], e[2]),
+            o2,
+            1.8,
+        ),
+    ]
+}
+
+const GHIA_Y: [f64; 17] = [
+    1.0, 0.9766, 0.9688, 0.9609, 0.9531, 0.8516, 0.7344, 0.6172, 0.5, 0.4531, 0.2813, 0.1719, 0.1016, 0.0703, 0.0625,
+    0.0547, 0.0,
+];
+const GHIA_X: [f64; 17] = [
+    1.0, 0.9688, 0.9609, 0.9531, 0.9453, 0.9063, 0.8594, 0.8047, 0.5, 0.2344, 0.2266, 0.1563, 0.0938, 0.0781, 0.0703,
+    0.0625, 0.0,
+];
+const GHIA_U100: [f64; 17] = [
+    1.0, 0.84123, 0.78871, 0.73722, 0.68717, 0.23151, 0.00332, -0.13641, -0.20581, -0.21090, -0.15662, -0.10150,
+    -0.06434, -0.04775, -0.04192, -0.03717, 0.0,
+];
+const GHIA_V100: [f64; 17] = [
+    0.0, -0.05906, -0.07391, -0.08864, -0.10313, -0.16914, -0.22445, -0.24533, 0.05454, 0.17527, 0.17507, 0.16077,
+    0.12317, 0.10890, 0.10091, 0.09233, 0.0,
+];
+const GHIA_U1000: [f64; 17] = [
+    1.0, 0.65928, 0.57492, 0.51117, 0.46604, 0.33304, 0.18719, 0.05702, -0.06080, -0.10648, -0.27805, -0.38289,
+    -0.29730, -0.22220, -0.20196, -0.18109, 0.0,
+];
+const GHIA_V1000: [f64; 17] = [
+    0.0, -0.21388, -0.27669, -0.33714, -0.39188, -0.51550, -0.42665, -0.31966, 0.02526, 0.32235, 0.33075, 0.37095,
+    0.32627, 0.30353, 0.29012, 0.27485, 0.0,
+];
+
+/// Linear interpolation of `values` sampled at `(k + 1/2) h` (with `wall` at both ends).
+fn sample(values: &[f64], h: f64, at: f64, lo_wall: f64, hi_wall: f64) -> f64 {
+    let n = values.len();
+    let s = at / h - 0.5;
+    if s <= 0.0 {
+        return lo_wall + (values[0] - lo_wall) * (at / (0.5 * h));
+    }
+    if s >= (n - 1) as f64 {
+        return hi_wall + (values[n - 1] - hi_wall) * ((1.0 - at) / (0.5 * h));
+    }
+    let k = s.floor() as usize;
+    let f = s - k as f64;
+    values[k] * (1.0 - f) + values[k + 1] * f
+}
+
+/// Lid-driven cavity at Reynolds number `re` on n x n cells: centreline velocities at Ghia's
+/// points, errors relative to the lid speed, tolerance 2 %.
+pub fn cavity(re: u32, n: usize) -> Vec<Check> {
+    use BoundaryKind::*;
+    let block = Block::single([1.0, 1.0, 1.0 / n as f64], [n, n, 1], [0.0; 3]).expect("grid");
+    let mask = CellMask::all_open(&block);
+    let mut wall_velocity = [[0.0; 3]; 6];
+    wall_velocity[Face::YMax as usize] = [1.0, 0.0, 0.0];
+    let dom = FlowDomain::new(block, FaceBoundaries([Wall; 6]), wall_velocity, &mask, false, &[], 0.0).expect("domain");
+    let params = FlowParams { dt_max: 1.0, theta: 0.5, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 1.0, 1.0 / re as f64, params);
+    let t_max = if re <= 100 { 40.0 } else { 120.0 };
+    run_steady(&mut s, t_max, 1e-6);
+    let b = &s.dom.block;
+    let h = b.h;
+    let mid = (n / 2) as isize;
+    // u on the vertical centreline x = 1/2 (faces i = n/2), v on y = 1/2 (faces j = n/2).
+    let ucol: Vec<f64> = (0..n as isize).map(|j| s.u[0][b.idx(mid, j, 0)]).collect();
+    let vrow: Vec<f64> = (0..n as isize).map(|i| s.u[1][b.idx(i, mid, 0)]).collect();
+    let (ur, vr) = if re <= 100 { (GHIA_U100, GHIA_V100) } else { (GHIA_U1000, GHIA_V1000) };
+    let case = format!("cavity_re{re}");
+    let mut c = Vec::new();
+    let (mut eu, mut ev): (f64, f64) = (0.0, 0.0);
+    for k in 1..16 {
+        eu = eu.max((sample(&ucol, h, GHIA_Y[k], 0.0, 1.0) - ur[k]).abs());
+        ev = ev.max((sample(&vrow, h, GHIA_X[k], 0.0, 0.0) - vr[k]).abs());
+    }
+    c.push(Check::at_most(&case, &format!("max |u - Ghia| / U_lid on x = 0.5 ({n}^2)"), eu, 0.02));
+    c.push(Check::at_most(&case, &format!("max |v - Ghia| / U_lid on y = 0.5 ({n}^2)"), ev, 0.02));
+    c
+}
+
+/// Radial flow between plates: gap H = 1 resolved by 8 cells, cell radius 9 H, inlet disk of
+/// radius 1 on the bottom plate at the centre, pressure outlet at the rim. Gap-averaged
+/// pressure drop between r = 4 and 6 against 6 mu Q ln(r2/r1) / (pi H^3).
+pub fn hele_shaw_radial() -> Vec<Check> {
+    use BoundaryKind::*;
+    let (r_cell, n_gap) = (9.0, 8usize);
+    let h = 1.0 / n_gap as f64;
+    let n = (2.0 * r_cell / h).round() as usize;
+    let block = Block::single([2.0 * r_cell, 2.0 * r_cell, 1.0], [n, n, n_gap], [0.0; 3]).expect("grid");
+    let mask = CellMask::cylinder_z(&block, [r_cell, r_cell], r_cell, 8);
+    let inlet = InletSpec {
+        face: Face::ZMin,
+        shape: InletShape::Disk { centre: [r_cell, r_cell], radius: 1.0 },
+        flow_rate: 1.0,
+    };
+    let dom =
+        FlowDomain::new(block, FaceBoundaries([Wall; 6]), [[0.0; 3]; 6], &mask, true, &[inlet], 0.0).expect("domain");
+    let params = FlowParams { dt_max: 0.5, theta: 1.0, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 1.0, 1.0, params);
+    run_steady(&mut s, 30.0, 1e-5);
+    let b = &s.dom.block;
+    let mean_p = |r: f64| {
+        let (mut sum, mut cnt) = (0.0, 0.0);
+        for (i, j, k) in b.owned() {
+            let c = b.centre(i, j, k);
+            let rr = ((c[0] - r_cell).powi(2) + (c[1] - r_cell).powi(2)).sqrt();
+            if (rr - r).abs() < 0.5 * h {
+                sum += s.p[b.idx(i, j, k)];
+                cnt += 1.0;
+            }
+        }
+        sum / cnt
+    };
+    let (r1, r2) = (4.0, 6.0);
+    let dp = mean_p(r1) - mean_p(r2);
+    let exact = 6.0 * 1.0 * 1.0 * (r2 / r1).ln() / std::f64::consts::PI;
+    let _ = face_counts(b, 0);
+    vec![Check::new("hele_shaw_radial", "pressure drop r = 4 -> 6 gaps (Pa)", dp, exact, 0.03)]
+}
