@@ -21,7 +21,8 @@ pub struct LoadedCase {
 pub fn load_case(path: &Path, overrides: &[String]) -> Result<LoadedCase, CaseError> {
     let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read { path: path.into(), source })?;
     let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let case = parse_case(&text, path, overrides)?;
+    let mut case = parse_case(&text, path, overrides)?;
+    case.resolve_defaults();
     validate(&case, &base_dir)?;
     Ok(LoadedCase { case, base_dir, path: path.into() })
 }

@@ -3,6 +3,7 @@
 //! Results are written as the run goes: series.csv is flushed after every row, and the .pvd
 //! collection is rewritten after every output, so an interrupted run keeps what it computed.
 
+use crate::build::flow::build_flow;
 use crate::build::grains::{build_grains, BuiltGrains};
 use crate::error::CaseError;
 use crate::load::{case_to_toml, LoadedCase};
@@ -19,6 +20,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 use wetpack_couple::{solid_fraction, SolidFractionScratch};
 use wetpack_dem::diagnostics::pack_means;
+use wetpack_fluid::diagnostics::{centred_velocity, injection_pressure, max_speed};
+use wetpack_fluid::{FlowSolver, StepStats};
 use wetpack_grid::{Block, CellMask};
 
 /// Receives progress and warnings of a run (the binary draws a progress bar).
@@ -69,13 +72,8 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> CaseError + '_ {
 }
 
 impl Writer {
-    fn output(
-        &mut self,
-        case: &Case,
-        grains: Option<&BuiltGrains>,
-        row: SeriesRow,
-        time: f64,
-    ) -> Result<(), CaseError> {
+    fn output(&mut self, case: &Case, sim: &Sim, row: SeriesRow, time: f64) -> Result<(), CaseError> {
+        let grains = sim.grains.as_ref();
         let k = self.count;
         self.count += 1;
         self.series.push(row).map_err(io(&self.out.join("series.csv")))?;
@@ -85,11 +83,27 @@ impl Writer {
         }
         let lam = b.owned().map(|(i, j, k)| self.lambda[b.idx(i, j, k)]).collect::<Vec<_>>();
         let open = b.owned().map(|(i, j, k)| self.mask.open[b.idx(i, j, k)]).collect::<Vec<_>>();
+        let (mut vel, mut pres, mut div) = (Vec::new(), Vec::new(), Vec::new());
+        if let Some(f) = &sim.flow {
+            let s = b.stride();
+            for (i, j, k) in b.owned() {
+                let c = b.idx(i, j, k);
+                let fluid = f.dom.fluid[c];
+                let v = if fluid { centred_velocity(&f.dom, &f.u, c) } else { [0.0; 3] };
+                vel.extend_from_slice(&v);
+                pres.push(if fluid { f.p[c] } else { f64::NAN });
+                let d: f64 = if fluid { (0..f.dom.dims).map(|a| f.u[a][c + s[a]] - f.u[a][c]).sum::<f64>() / b.h } else { 0.0 };
+                div.push(d);
+            }
+        }
         let mut arrays = Vec::new();
         for f in &case.output.fields {
             match f.as_str() {
                 "solid_fraction" => arrays.push(CellArray { name: "solid_fraction", components: 1, values: &lam }),
                 "open" => arrays.push(CellArray { name: "open", components: 1, values: &open }),
+                "velocity" if sim.flow.is_some() => arrays.push(CellArray { name: "velocity", components: 3, values: &vel }),
+                "pressure" if sim.flow.is_some() => arrays.push(CellArray { name: "pressure", components: 1, values: &pres }),
+                "divergence" if sim.flow.is_some() => arrays.push(CellArray { name: "divergence", components: 1, values: &div }),
                 _ => {}
             }
         }
@@ -112,13 +126,29 @@ impl Writer {
             write_top_view(&p, &format!("void fraction, t = {time:.4e} s"), b.n, &void, Some((0.0, 1.0)))
                 .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
         }
+        if case.output.images && sim.flow.is_some() {
+            let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
+            for (name, values) in [("pressure", &pres), ("speed", &speed)] {
+                let p = self.out.join(format!("images/{name}_{k:05}.png"));
+                write_top_view(&p, &format!("{name}, t = {time:.4e} s"), b.n, values, None)
+                    .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
+            }
+        }
         let p = self.out.join("run.pvd");
         write_pvd(&p, &self.pvd).map_err(io(&p))
     }
 }
 
+/// What a run advances: grains, fluid (one or the other in this version).
+struct Sim {
+    grains: Option<BuiltGrains>,
+    flow: Option<FlowSolver>,
+    last: Option<StepStats>,
+}
+
 /// Series row of the current state.
-fn row_of(time: f64, steps: u64, dt: f64, grains: Option<&BuiltGrains>, wall: f64) -> SeriesRow {
+fn row_of(time: f64, steps: u64, dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
+    let grains = sim.grains.as_ref();
     let mut row: SeriesRow = vec![None; COLUMNS.len()];
     let set = |row: &mut SeriesRow, name: &str, v: f64| {
         let c = COLUMNS.iter().position(|c| *c == name).expect("known column");
@@ -138,19 +168,23 @@ fn row_of(time: f64, steps: u64, dt: f64, grains: Option<&BuiltGrains>, wall: f6
         set(&mut row, "contacts", g.system.contact_count() as f64);
         set(&mut row, "dem_steps", g.system.steps as f64);
     }
+    if let Some(f) = &sim.flow {
+        if let Some(p) = injection_pressure(&f.dom, &f.p) {
+            set(&mut row, "injection_pressure", p);
+        }
+        set(&mut row, "max_speed", max_speed(&f.dom, &f.u));
+        set(&mut row, "max_divergence", f.max_divergence());
+        if let Some(st) = &sim.last {
+            set(&mut row, "pressure_iterations", st.pressure.iterations as f64);
+            set(&mut row, "viscous_iterations", st.viscous.iter().map(|v| v.iterations as f64).sum());
+        }
+    }
     row
 }
 
 /// Run a loaded case, writing the run folder `out`.
 pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> Result<RunSummary, CaseError> {
     let case = &loaded.case;
-    if case.fluids.is_some() {
-        return Err(CaseError::invalid(
-            "fluids",
-            "present",
-            "this version of wetpack runs grains-only cases; the flow solver is not available yet (remove [fluids] and [[inlet]])",
-        ));
-    }
     for sub in ["fields", "particles", "images", "plots"] {
         let p = out.join(sub);
         std::fs::create_dir_all(&p).map_err(io(&p))?;
@@ -160,7 +194,11 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
 
     let block = block_of(case)?;
     let mask = mask_of(case, &block);
-    let mut grains = build_grains(case, &loaded.base_dir)?;
+    let grains = build_grains(case, &loaded.base_dir)?;
+    let flow = build_flow(case, &block, &mask)?;
+    if flow.is_some() {
+        obs.warn("two-phase transport is not in this version: the domain and the inlets carry the defending fluid");
+    }
     if let Some(g) = &grains {
         if let Some(est) = g.estimates {
             if est.too_large(g.dt) {
@@ -174,6 +212,7 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
             obs.warn(&format!("settled the pack in {} grain steps", g.settle_steps));
         }
     }
+    let mut sim = Sim { grains, flow, last: None };
     let series = SeriesWriter::create(&out.join("series.csv")).map_err(io(&out.join("series.csv")))?;
     let width = if case.output.precision == Precision::F64 { FloatWidth::F64 } else { FloatWidth::F32 };
     let lambda = vec![0.0; block.len()];
@@ -191,28 +230,45 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
 
     let start = Instant::now();
     let end = case.time.end;
-    let dt = grains.as_ref().map(|g| g.dt).unwrap_or(case.time.dt_max);
+    let grain_dt = sim.grains.as_ref().map(|g| g.dt).unwrap_or(case.time.dt_max);
+    let mut dt = sim.flow.as_ref().map(|f| f.stable_dt(f64::MAX)).unwrap_or(grain_dt);
     let mut time = 0.0;
     let mut steps = 0u64;
     obs.start(end);
-    if let Some(g) = grains.as_mut() {
+    if let Some(g) = sim.grains.as_mut() {
         g.system.refresh_forces();
     }
-    w.output(case, grains.as_ref(), row_of(0.0, 0, dt, grains.as_ref(), 0.0), 0.0)?;
+    w.output(case, &sim, row_of(0.0, 0, dt, &sim, 0.0), 0.0)?;
     let interval = case.output.interval;
     let mut next_output = interval;
     let mut last_report = Instant::now();
     while time < end * (1.0 - 1e-12) {
+        dt = sim.flow.as_ref().map(|f| f.stable_dt(f64::MAX)).unwrap_or(grain_dt);
         // Land exactly on output times and on the end time.
         let h = dt.min(end - time).min((next_output - time).max(1e-3 * dt));
-        if let Some(g) = grains.as_mut() {
+        if let Some(g) = sim.grains.as_mut() {
             g.system.step(h);
+        }
+        if let Some(f) = sim.flow.as_mut() {
+            let st = f.step(h);
+            if !st.pressure.converged {
+                obs.warn(&format!(
+                    "step {steps}: pressure solve stopped at residual {:e} after {} iterations",
+                    st.pressure.final_residual, st.pressure.iterations
+                ));
+            }
+            sim.last = Some(st);
         }
         time += h;
         steps += 1;
+        if !time.is_finite() || sim.flow.as_ref().is_some_and(|f| !max_speed(&f.dom, &f.u).is_finite()) {
+            let row = row_of(time, steps, h, &sim, start.elapsed().as_secs_f64());
+            w.output(case, &sim, row, time)?;
+            return Err(CaseError::invalid("time", format!("step {steps}"), "the solution diverged (non-finite velocity); reduce time.dt_max or time.cfl"));
+        }
         if time >= next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) {
-            let row = row_of(time, steps, h, grains.as_ref(), start.elapsed().as_secs_f64());
-            w.output(case, grains.as_ref(), row, time)?;
+            let row = row_of(time, steps, h, &sim, start.elapsed().as_secs_f64());
+            w.output(case, &sim, row, time)?;
             while next_output <= time * (1.0 + 1e-9) {
                 next_output += interval;
             }
@@ -228,13 +284,13 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
     let mut summary = RunSummary {
         name: case.name.clone(),
         steps,
-        dem_steps: grains.as_ref().map(|g| g.system.steps).unwrap_or(0),
+        dem_steps: sim.grains.as_ref().map(|g| g.system.steps).unwrap_or(0),
         wall_seconds: start.elapsed().as_secs_f64(),
         cells: w.block.cells(),
-        particles: grains.as_ref().map(|g| g.system.grains.len()).unwrap_or(0),
+        particles: sim.grains.as_ref().map(|g| g.system.grains.len()).unwrap_or(0),
         end_time: time,
         breakthrough_time: None,
-        fracture_percent: grains.as_ref().map(|g| fracture_percent(&g.system.grains)),
+        fracture_percent: sim.grains.as_ref().map(|g| fracture_percent(&g.system.grains)),
         final_values: Default::default(),
     };
     if let Some(last) = w.series.rows.last() {

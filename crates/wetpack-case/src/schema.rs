@@ -28,6 +28,9 @@ pub struct Case {
     pub physics: Physics,
     /// End time and time-step controls.
     pub time: Time,
+    /// Linear solver and time-scheme knobs of the flow.
+    #[serde(default)]
+    pub solver: Solver,
     /// The grains; absent for a fluid-only run.
     pub grains: Option<GrainsSpec>,
     /// How grains and fluid are coupled.
@@ -110,6 +113,40 @@ pub struct Boundaries {
     /// Gauge pressure of every outlet, Pa.
     #[serde(default)]
     pub outlet_pressure: f64,
+    /// Tangential velocity of moving walls (a lid), m/s.
+    #[serde(default)]
+    pub wall_velocity: WallVelocity,
+}
+
+/// Velocity of each box wall, m/s; only the components tangential to the wall are used.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct WallVelocity {
+    /// Wall x = x0.
+    #[serde(default)]
+    pub x_min: [f64; 3],
+    /// Wall x = x0 + Lx.
+    #[serde(default)]
+    pub x_max: [f64; 3],
+    /// Wall y = y0.
+    #[serde(default)]
+    pub y_min: [f64; 3],
+    /// Wall y = y0 + Ly.
+    #[serde(default)]
+    pub y_max: [f64; 3],
+    /// Wall z = z0.
+    #[serde(default)]
+    pub z_min: [f64; 3],
+    /// Wall z = z0 + Lz.
+    #[serde(default)]
+    pub z_max: [f64; 3],
+}
+
+impl WallVelocity {
+    /// The six velocities in face order.
+    pub fn faces(&self) -> [[f64; 3]; 6] {
+        [self.x_min, self.x_max, self.y_min, self.y_max, self.z_min, self.z_max]
+    }
 }
 
 impl Default for Boundaries {
@@ -123,6 +160,7 @@ impl Default for Boundaries {
             z_max: BoundaryName::Wall,
             rim: BoundaryName::Wall,
             outlet_pressure: 0.0,
+            wall_velocity: WallVelocity::default(),
         }
     }
 }
@@ -276,6 +314,37 @@ fn default_cfl() -> f64 {
 }
 fn default_growth() -> f64 {
     1.2
+}
+
+/// Flow solver knobs.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Solver {
+    /// Relative tolerance of the pressure solve (max|div u| h / max|u|).
+    #[serde(default = "default_pressure_tol")]
+    pub pressure_tol: f64,
+    /// Relative tolerance of the implicit viscous solves.
+    #[serde(default = "default_viscous_tol")]
+    pub viscous_tol: f64,
+    /// Implicitness of viscosity: 0.5 Crank-Nicolson (second order) to 1 backward Euler.
+    #[serde(default = "default_theta")]
+    pub viscous_theta: f64,
+}
+
+fn default_pressure_tol() -> f64 {
+    1e-8
+}
+fn default_viscous_tol() -> f64 {
+    1e-10
+}
+fn default_theta() -> f64 {
+    0.5
+}
+
+impl Default for Solver {
+    fn default() -> Self {
+        Solver { pressure_tol: default_pressure_tol(), viscous_tol: default_viscous_tol(), viscous_theta: default_theta() }
+    }
 }
 
 /// Grain geometry names.
@@ -468,8 +537,9 @@ pub struct Output {
     /// Simulated time between outputs, s.
     #[serde(default = "default_interval")]
     pub interval: f64,
-    /// Cell fields in the .vti files.
-    #[serde(default = "default_fields")]
+    /// Cell fields in the .vti files (default: velocity, pressure and open with fluid;
+    /// solid_fraction and open without).
+    #[serde(default)]
     pub fields: Vec<String>,
     /// Float precision of .vti files.
     #[serde(default)]
@@ -488,9 +558,6 @@ pub struct Output {
 fn default_interval() -> f64 {
     0.01
 }
-fn default_fields() -> Vec<String> {
-    vec!["solid_fraction".into(), "open".into()]
-}
 fn yes() -> bool {
     true
 }
@@ -499,7 +566,7 @@ impl Default for Output {
     fn default() -> Self {
         Output {
             interval: default_interval(),
-            fields: default_fields(),
+            fields: Vec::new(),
             precision: Precision::F32,
             particles: true,
             images: true,
@@ -508,5 +575,18 @@ impl Default for Output {
     }
 }
 
-/// Cell field names a run can write today.
-pub const FIELD_NAMES: &[&str] = &["solid_fraction", "open"];
+/// Cell fields a run can write today.
+pub const FIELD_NAMES: &[&str] = &["solid_fraction", "open", "velocity", "pressure", "divergence"];
+
+impl Case {
+    /// Fill defaults that depend on other sections (the output fields).
+    pub fn resolve_defaults(&mut self) {
+        if self.output.fields.is_empty() {
+            self.output.fields = if self.fluids.is_some() {
+                vec!["velocity".into(), "pressure".into(), "open".into()]
+            } else {
+                vec!["solid_fraction".into(), "open".into()]
+            };
+        }
+    }
+}

@@ -200,9 +200,40 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
         return Err(CaseError::invalid("grains / fluids", "both absent", "a case needs [grains], [fluids] or both"));
     }
 
+    let sv = &case.solver;
+    for (k, v) in [("solver.pressure_tol", sv.pressure_tol), ("solver.viscous_tol", sv.viscous_tol)] {
+        if !(v > 0.0 && v < 1.0) {
+            return Err(CaseError::invalid(k, v, "must lie in (0, 1)"));
+        }
+    }
+    if !(0.5..=1.0).contains(&sv.viscous_theta) {
+        return Err(CaseError::invalid("solver.viscous_theta", sv.viscous_theta, "must lie in [0.5, 1]"));
+    }
+    for (n, v) in names.iter().zip(b.wall_velocity.faces()) {
+        if v.iter().any(|x| !x.is_finite()) {
+            return Err(CaseError::invalid(format!("boundary.wall_velocity.{n}"), format!("{v:?}"), "must be finite"));
+        }
+    }
+    if case.fluids.is_some() && case.grains.is_some() {
+        return Err(CaseError::invalid(
+            "grains",
+            "present with [fluids]",
+            "grain-fluid coupling is not in this version: run the grains or the fluid alone",
+        ));
+    }
+    if case.fluids.is_some() {
+        let has_outlet = b.faces().contains(&BoundaryName::Outlet) || (d.cylinder.is_some() && b.rim == BoundaryName::Outlet);
+        if !case.inlet.is_empty() && !has_outlet {
+            return Err(CaseError::invalid("inlet", format!("{} patches", case.inlet.len()), "injection needs an outlet face or an outlet rim"));
+        }
+    }
     let o = &case.output;
     positive("output.interval", o.interval)?;
     for f in &o.fields {
+        let fluid_field = matches!(f.as_str(), "velocity" | "pressure" | "divergence");
+        if fluid_field && case.fluids.is_none() {
+            return Err(CaseError::invalid("output.fields", f, "velocity, pressure and divergence need a [fluids] section"));
+        }
         if !FIELD_NAMES.contains(&f.as_str()) {
             return Err(CaseError::invalid("output.fields", f, format!("one of {}", FIELD_NAMES.join(", "))));
         }

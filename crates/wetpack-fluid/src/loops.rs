@@ -6,6 +6,15 @@
 use rayon::prelude::*;
 use wetpack_grid::Block;
 
+/// Below this many values a loop runs on the calling thread: waking the pool costs more
+/// than the work.
+pub const SERIAL_BELOW: usize = 32_768;
+
+/// Rows per parallel task so that each thread gets a few tasks.
+fn min_rows(rows: usize) -> usize {
+    (rows / (4 * rayon::current_num_threads())).max(1)
+}
+
 /// Owned index ranges of the faces normal to `axis` (one more than the cells along it).
 pub fn face_counts(b: &Block, axis: usize) -> [usize; 3] {
     let mut n = b.n;
@@ -24,7 +33,7 @@ where
     let s = b.stride();
     let g = b.ghost;
     let py = s[2] / s[1];
-    out.par_chunks_mut(s[1]).enumerate().for_each(|(row, chunk)| {
+    let body = |(row, chunk): (usize, &mut [f64])| {
         let j = (row % py) as isize - g[1] as isize;
         let k = (row / py) as isize - g[2] as isize;
         if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
@@ -35,7 +44,13 @@ where
             let local = (i + g[0] as isize) as usize;
             f(i, j, k, base + local, &mut chunk[local]);
         }
-    });
+    };
+    if out.len() < SERIAL_BELOW {
+        out.chunks_mut(s[1]).enumerate().for_each(body);
+    } else {
+        let rows = out.len() / s[1];
+        out.par_chunks_mut(s[1]).with_min_len(min_rows(rows)).enumerate().for_each(body);
+    }
 }
 
 /// Parallel sum of `f(i, j, k, idx)` over `0 <= (i, j, k) < counts`.
@@ -44,18 +59,20 @@ where
     F: Fn(isize, isize, isize, usize) -> f64 + Sync + Send,
 {
     let rows = counts[1] * counts[2];
-    (0..rows)
-        .into_par_iter()
-        .map(|r| {
-            let j = (r % counts[1]) as isize;
-            let k = (r / counts[1]) as isize;
-            let mut s = 0.0;
-            for i in 0..counts[0] as isize {
-                s += f(i, j, k, b.idx(i, j, k));
-            }
-            s
-        })
-        .sum()
+    let row = |r: usize| {
+        let j = (r % counts[1]) as isize;
+        let k = (r / counts[1]) as isize;
+        let mut s = 0.0;
+        for i in 0..counts[0] as isize {
+            s += f(i, j, k, b.idx(i, j, k));
+        }
+        s
+    };
+    if rows * counts[0] < SERIAL_BELOW {
+        (0..rows).map(row).sum()
+    } else {
+        (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).sum()
+    }
 }
 
 /// Parallel maximum of `f(i, j, k, idx)` over `0 <= (i, j, k) < counts` (0 when empty).
@@ -64,16 +81,18 @@ where
     F: Fn(isize, isize, isize, usize) -> f64 + Sync + Send,
 {
     let rows = counts[1] * counts[2];
-    (0..rows)
-        .into_par_iter()
-        .map(|r| {
-            let j = (r % counts[1]) as isize;
-            let k = (r / counts[1]) as isize;
-            let mut m = 0.0f64;
-            for i in 0..counts[0] as isize {
-                m = m.max(f(i, j, k, b.idx(i, j, k)));
-            }
-            m
-        })
-        .reduce(|| 0.0, f64::max)
+    let row = |r: usize| {
+        let j = (r % counts[1]) as isize;
+        let k = (r / counts[1]) as isize;
+        let mut m = 0.0f64;
+        for i in 0..counts[0] as isize {
+            m = m.max(f(i, j, k, b.idx(i, j, k)));
+        }
+        m
+    };
+    if rows * counts[0] < SERIAL_BELOW {
+        (0..rows).map(row).fold(0.0, f64::max)
+    } else {
+        (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| 0.0, f64::max)
+    }
 }

@@ -1,7 +1,7 @@
 //! Projection onto divergence-free fields (paper eq. 4; DESIGN step 8).
 //!
 //! ```text
-//! div( beta grad phi ) = div u*,   beta = dt / rho_f,   u = u* - beta grad phi,   p += phi
+//! div( (1/rho_f) grad phi ) = div u* / dt,   u = u* - (dt/rho_f) grad phi,   p += phi
 //! ```
 //! on fluid cells, with zero flux through walls and inlets (their velocity is fixed), phi = 0
 //! at outlets (the pressure there is prescribed), and wrap-around at periodic faces. The face
@@ -43,13 +43,16 @@ pub fn face_gradient(dom: &FlowDomain, field: &[f64], outside: f64, a: usize, f:
     }
 }
 
-/// The projection step and its Poisson solver.
+/// The projection step and its Poisson solver. The operator depends on the density only (not
+/// on dt), so it is rebuilt only when the density changes.
 #[derive(Debug, Clone)]
 pub struct Projection {
     /// The pressure solver.
     pub poisson: Poisson,
     rhs: Vec<f64>,
     phi: Vec<f64>,
+    /// True when the coefficients must be rebuilt before the next projection.
+    pub stale: bool,
 }
 
 impl Projection {
@@ -65,11 +68,13 @@ impl Projection {
             poisson: Poisson::new(b.clone(), dom.periodic, &active, tol),
             rhs: vec![0.0; b.len()],
             phi: vec![0.0; b.len()],
+            stale: true,
         }
     }
 
-    /// Set the Poisson coefficients for step `dt` and cell densities `rho`.
-    pub fn set_coefficients(&mut self, dom: &FlowDomain, rho: &[f64], dt: f64) {
+    /// Set the Poisson coefficients 1/(rho_f h^2) from the cell densities `rho`.
+    pub fn set_coefficients(&mut self, dom: &FlowDomain, rho: &[f64]) {
+        self.stale = false;
         let b = &dom.block;
         let h2 = b.h * b.h;
         let lv = &mut self.poisson.levels[0];
@@ -85,10 +90,10 @@ impl Projection {
                     for i in 0..counts[0] as isize {
                         let f = b.idx(i, j, k);
                         match dom.kind[a][f] {
-                            FaceKind::Interior => lv.c[a][f] = dt / face_density(dom, rho, a, f) / h2,
+                            FaceKind::Interior => lv.c[a][f] = 1.0 / face_density(dom, rho, a, f) / h2,
                             FaceKind::Outlet => {
                                 let cell = if dom.fluid[f] { f } else { f - s };
-                                lv.d[a][cell] += dom.outlet_factor[a][f] * dt / face_density(dom, rho, a, f) / h2;
+                                lv.d[a][cell] += dom.outlet_factor[a][f] / face_density(dom, rho, a, f) / h2;
                             }
                             FaceKind::Image => {
                                 let mut ijk = [i, j, k];
@@ -113,6 +118,9 @@ impl Projection {
         rho: &[f64],
         dt: f64,
     ) -> SolveStats {
+        if self.stale {
+            self.set_coefficients(dom, rho);
+        }
         let b = &dom.block;
         let h = b.h;
         let s = b.stride();
@@ -129,12 +137,13 @@ impl Projection {
                 for a in 0..dims {
                     div += uu[a][c + s[a]] - uu[a][c];
                 }
-                *out = -div / h;
+                *out = -div / (h * dt);
             });
         }
         let umax = (0..dims).map(|a| par_max(b, face_counts(b, a), |_, _, _, f| u[a][f].abs())).fold(0.0, f64::max);
         self.phi.iter_mut().for_each(|v| *v = 0.0);
-        let stats = self.poisson.solve(&mut self.rhs, &mut self.phi, (umax / h).max(1e-300));
+        // Residual r = -div(u_new) / dt: stop when max|div u| <= tol max|u*| / h.
+        let stats = self.poisson.solve(&mut self.rhs, &mut self.phi, (umax / (h * dt)).max(1e-300));
         let phi = &self.phi;
         for a in 0..dims {
             par_for_each(b, face_counts(b, a), &mut u[a], |_, _, _, f, out| {

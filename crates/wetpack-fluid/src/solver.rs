@@ -204,7 +204,6 @@ impl FlowSolver {
             });
         }
         fill_velocity_ghosts(dom, &mut self.u, false);
-        self.projection.set_coefficients(dom, &self.rho, dt);
         stats.pressure = self.projection.project(dom, &mut self.u, &mut self.p, &self.rho, dt);
         fill_velocity_ghosts(dom, &mut self.u, false);
         std::mem::swap(&mut self.adv, &mut self.adv_prev);
@@ -218,6 +217,11 @@ impl FlowSolver {
     /// max |div u| over fluid cells, 1/s.
     pub fn max_divergence(&self) -> f64 {
         Projection::max_divergence(&self.dom, &self.u)
+    }
+
+    /// Tell the solver that `rho` was changed (the pressure operator is rebuilt).
+    pub fn density_changed(&mut self) {
+        self.projection.stale = true;
     }
 
     /// Set every face of kind Wall to zero (after editing `u` by hand).

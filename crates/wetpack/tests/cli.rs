@@ -158,3 +158,37 @@ fn vtk_files_open_in_vtk() {
     assert_eq!(v["point_data"]["radius"], serde_json::json!([0.0031, 0.002]));
     assert_eq!(v["point_data"]["velocity"].as_array().unwrap().len(), 2);
 }
+
+#[test]
+fn fluid_run_writes_velocity_pressure_and_injection_pressure() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cav");
+    let st = wetpack()
+        .args(["run", "--quiet", "--set", "time.end=0.5", "--set", "output.interval=0.25", "--out"])
+        .arg(&out)
+        .arg(repo().join("cases/cavity.toml"))
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
+    let last: Vec<&str> = series.lines().last().unwrap().split(',').collect();
+    let col = |n: &str| last[header.iter().position(|h| *h == n).unwrap()];
+    assert!(col("max_speed").parse::<f64>().unwrap() > 0.5, "the lid drives the flow");
+    let div: f64 = col("max_divergence").parse().unwrap();
+    let umax: f64 = col("max_speed").parse().unwrap();
+    assert!(div * (1.0 / 64.0) / umax < 1e-7, "projection leaves max|div u| h / max|u| = {}", div / 64.0 / umax);
+    assert_eq!(col("injection_pressure"), "", "no inlet, no injection pressure");
+    assert!(out.join("images/speed_00002.png").exists());
+    let vti = String::from_utf8_lossy(&std::fs::read(out.join("fields/fields_00002.vti")).unwrap()).into_owned();
+    assert!(vti.contains("Name=\"velocity\" NumberOfComponents=\"3\"") && vti.contains("Name=\"pressure\""));
+
+    // An inlet needs an outlet: a clear error naming the key.
+    let text = std::fs::read_to_string(repo().join("cases/cavity.toml")).unwrap()
+        + "\n[[inlet]]\nface = \"y_min\"\nshape = \"rectangle\"\ncentre = [0.5, 0.0078125]\nsize = [0.2, 0.015625]\nflow_rate = 1e-3\n";
+    let p = dir.path().join("inlet.toml");
+    std::fs::write(&p, text).unwrap();
+    let o = wetpack().arg("check").arg(&p).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("`inlet`"), "{}", String::from_utf8_lossy(&o.stderr));
+}

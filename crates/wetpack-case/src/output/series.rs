@@ -21,6 +21,10 @@ pub const COLUMNS: &[&str] = &[
     "contacts",
     "dem_steps",
     "wall_seconds",
+    "max_speed",
+    "max_divergence",
+    "pressure_iterations",
+    "viscous_iterations",
 ];
 
 /// One row; `None` writes an empty cell.

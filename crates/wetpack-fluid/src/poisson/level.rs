@@ -107,7 +107,7 @@ impl Level {
             let (c, diag, active, axes) = (&self.c, &self.diag, &self.active, &self.axes);
             let rows = b.n[1] * b.n[2];
             use rayon::prelude::*;
-            (0..rows).into_par_iter().for_each(|r| {
+            let row = |r: usize| {
                 let p = ptr;
                 let j = (r % b.n[1]) as isize;
                 let k = (r / b.n[1]) as isize;
@@ -129,7 +129,12 @@ impl Level {
                     }
                     i += 2;
                 }
-            });
+            };
+            if b.cells() < crate::loops::SERIAL_BELOW {
+                (0..rows).for_each(row);
+            } else {
+                (0..rows).into_par_iter().with_min_len((rows / (4 * rayon::current_num_threads())).max(1)).for_each(row);
+            }
         }
     }
 

@@ -1,35 +1,49 @@
 //! `wetpack validate`: the verification table.
 
 use std::process::ExitCode;
-use wetpack_dem::verification::{self, Check};
+use wetpack_dem::verification as dem;
+use wetpack_fluid::verification as flow;
+use wetpack_verify::Check;
 
 type Case = (&'static str, fn() -> Vec<Check>);
 
-/// Cases of the default run (seconds each).
+/// Cases of the default run (seconds to a minute or two each).
 const FAST: &[Case] = &[
-    ("chung_ooi_1", verification::chung_ooi_1),
-    ("chung_ooi_2", verification::chung_ooi_2),
-    ("chung_ooi_3", verification::chung_ooi_3),
-    ("chung_ooi_4", verification::chung_ooi_4),
-    ("incline", verification::incline),
-    ("wall_and_disk_contacts", verification::wall_and_disk_contacts),
+    ("chung_ooi_1", dem::chung_ooi_1),
+    ("chung_ooi_2", dem::chung_ooi_2),
+    ("chung_ooi_3", dem::chung_ooi_3),
+    ("chung_ooi_4", dem::chung_ooi_4),
+    ("incline", dem::incline),
+    ("wall_and_disk_contacts", dem::wall_and_disk_contacts),
+    ("poiseuille_plane", flow::plane_poiseuille),
+    ("poiseuille_duct", flow::square_duct),
+    ("taylor_green", flow::taylor_green),
+    ("cavity_re100", cavity_re100),
+    ("hele_shaw_radial", flow::hele_shaw_radial),
 ];
+
+/// Fine or long cases, run with `--full`.
+const FULL: &[Case] = &[("cavity_re1000", cavity_re1000)];
+
+fn cavity_re100() -> Vec<Check> {
+    flow::cavity(100, 128)
+}
+
+fn cavity_re1000() -> Vec<Check> {
+    flow::cavity(1000, 128)
+}
 
 /// Run the cases and print one row per check; exit 1 when any fails.
 pub fn validate(full: bool, name: Option<&str>) -> anyhow::Result<ExitCode> {
-    let cases: Vec<&Case> = FAST.iter().filter(|(n, _)| name.is_none_or(|f| n.contains(f))).collect();
+    let pool: Vec<&Case> = FAST.iter().chain(if full { FULL } else { &[] }).collect();
+    let cases: Vec<&Case> = pool.into_iter().filter(|(n, _)| name.is_none_or(|f| n.contains(f))).collect();
     if cases.is_empty() {
-        let names: Vec<&str> = FAST.iter().map(|c| c.0).collect();
-        anyhow::bail!("no verification case matches `{}`; cases: {}", name.unwrap_or(""), names.join(", "));
-    }
-    if full {
-        eprintln!(
-            "validate --full: no fine-resolution cases beyond the default set exist yet; running the default set"
-        );
+        let names: Vec<&str> = FAST.iter().chain(FULL).map(|c| c.0).collect();
+        anyhow::bail!("no verification case matches `{}`; cases: {} (the last ones need --full)", name.unwrap_or(""), names.join(", "));
     }
     println!(
-        "{:22} | {:48} | {:>13} | {:>13} | {:>9} | {:>9} | result",
-        "name", "quantity", "value", "reference", "rel_error", "tolerance"
+        "{:22} | {:58} | {:>13} | {:>2} {:>11} | {:>9} | {:>9} | result",
+        "name", "quantity", "value", "", "reference", "rel_error", "tolerance"
     );
     let mut failed = 0;
     for (_, f) in cases {
@@ -37,10 +51,11 @@ pub fn validate(full: bool, name: Option<&str>) -> anyhow::Result<ExitCode> {
             let ok = c.passed();
             failed += (!ok) as usize;
             println!(
-                "{:22} | {:48} | {:13.6e} | {:13.6e} | {:9.2e} | {:9.1e} | {}",
+                "{:22} | {:58} | {:13.6e} | {:>2} {:11.4e} | {:9.2e} | {:9.1e} | {}",
                 c.case,
                 c.quantity,
                 c.value,
+                c.relation(),
                 c.reference,
                 c.rel_error(),
                 c.tolerance,

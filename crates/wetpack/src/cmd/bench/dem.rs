@@ -1,6 +1,4 @@
-//! `wetpack bench NAME`: speed against peer codes, as printed ratios.
-//!
-//! `dem`: 20 000 spheres (d = 2 mm, E 5e6 Pa, nu 0.45, e 0.5, mu 0.5, density 2500) are poured
+//! `wetpack bench dem`: 20 000 spheres (d = 2 mm, E 5e6 Pa, nu 0.45, e 0.5, mu 0.5, density 2500) are poured
 //! into a box and settled under gravity with dt = 1e-5 s; then 3 000 steps of the settled bed
 //! are timed on one thread and on all threads. The same bed, parameters and skin run in
 //! LIGGGHTS (`pair_style gran model hertz tangential history`, walls `wall/gran`) from a script
@@ -14,13 +12,6 @@ use wetpack_dem::pack::{random_pack, settle, PackTarget, Region};
 use wetpack_dem::verification::material;
 use wetpack_dem::{DemParams, DemSystem, Grains, Shape, Wall};
 
-/// Run benchmark `name`.
-pub fn bench(name: &str, threads: Option<usize>, quick: bool) -> anyhow::Result<ExitCode> {
-    match name {
-        "dem" => bench_dem(threads, quick),
-        other => bail!("unknown benchmark `{other}`; available: dem"),
-    }
-}
 
 struct Bed {
     sys: DemSystem,
@@ -149,7 +140,8 @@ fn run_liggghts(dir: &Path, steps: usize) -> anyhow::Result<Option<f64>> {
     bail!("LIGGGHTS ran but printed no loop time; its output:\n{}{}", text, String::from_utf8_lossy(&out.stderr))
 }
 
-fn bench_dem(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitCode> {
+/// Run the grain benchmark.
+pub fn bench_dem(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitCode> {
     let (count, steps) = if quick { (2_000, 500) } else { (20_000, 3_000) };
     let all = threads.unwrap_or_else(rayon::current_num_threads);
     println!("bench dem: {count} spheres d = 2 mm, E 5e6 Pa, nu 0.45, e 0.5, mu 0.5, dt 1e-5 s, box walls");
