@@ -92,7 +92,8 @@ impl Writer {
                 let v = if fluid { centred_velocity(&f.dom, &f.u, c) } else { [0.0; 3] };
                 vel.extend_from_slice(&v);
                 pres.push(if fluid { f.p[c] } else { f64::NAN });
-                let d: f64 = if fluid { (0..f.dom.dims).map(|a| f.u[a][c + s[a]] - f.u[a][c]).sum::<f64>() / b.h } else { 0.0 };
+                let d: f64 =
+                    if fluid { (0..f.dom.dims).map(|a| f.u[a][c + s[a]] - f.u[a][c]).sum::<f64>() / b.h } else { 0.0 };
                 div.push(d);
             }
         }
@@ -101,9 +102,15 @@ impl Writer {
             match f.as_str() {
                 "solid_fraction" => arrays.push(CellArray { name: "solid_fraction", components: 1, values: &lam }),
                 "open" => arrays.push(CellArray { name: "open", components: 1, values: &open }),
-                "velocity" if sim.flow.is_some() => arrays.push(CellArray { name: "velocity", components: 3, values: &vel }),
-                "pressure" if sim.flow.is_some() => arrays.push(CellArray { name: "pressure", components: 1, values: &pres }),
-                "divergence" if sim.flow.is_some() => arrays.push(CellArray { name: "divergence", components: 1, values: &div }),
+                "velocity" if sim.flow.is_some() => {
+                    arrays.push(CellArray { name: "velocity", components: 3, values: &vel })
+                }
+                "pressure" if sim.flow.is_some() => {
+                    arrays.push(CellArray { name: "pressure", components: 1, values: &pres })
+                }
+                "divergence" if sim.flow.is_some() => {
+                    arrays.push(CellArray { name: "divergence", components: 1, values: &div })
+                }
                 _ => {}
             }
         }
@@ -264,7 +271,11 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
         if !time.is_finite() || sim.flow.as_ref().is_some_and(|f| !max_speed(&f.dom, &f.u).is_finite()) {
             let row = row_of(time, steps, h, &sim, start.elapsed().as_secs_f64());
             w.output(case, &sim, row, time)?;
-            return Err(CaseError::invalid("time", format!("step {steps}"), "the solution diverged (non-finite velocity); reduce time.dt_max or time.cfl"));
+            return Err(CaseError::invalid(
+                "time",
+                format!("step {steps}"),
+                "the solution diverged (non-finite velocity); reduce time.dt_max or time.cfl",
+            ));
         }
         if time >= next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) {
             let row = row_of(time, steps, h, &sim, start.elapsed().as_secs_f64());

@@ -343,7 +343,11 @@ fn default_theta() -> f64 {
 
 impl Default for Solver {
     fn default() -> Self {
-        Solver { pressure_tol: default_pressure_tol(), viscous_tol: default_viscous_tol(), viscous_theta: default_theta() }
+        Solver {
+            pressure_tol: default_pressure_tol(),
+            viscous_tol: default_viscous_tol(),
+            viscous_theta: default_theta(),
+        }
     }
 }
 

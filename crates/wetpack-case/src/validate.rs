@@ -222,9 +222,14 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
         ));
     }
     if case.fluids.is_some() {
-        let has_outlet = b.faces().contains(&BoundaryName::Outlet) || (d.cylinder.is_some() && b.rim == BoundaryName::Outlet);
+        let has_outlet =
+            b.faces().contains(&BoundaryName::Outlet) || (d.cylinder.is_some() && b.rim == BoundaryName::Outlet);
         if !case.inlet.is_empty() && !has_outlet {
-            return Err(CaseError::invalid("inlet", format!("{} patches", case.inlet.len()), "injection needs an outlet face or an outlet rim"));
+            return Err(CaseError::invalid(
+                "inlet",
+                format!("{} patches", case.inlet.len()),
+                "injection needs an outlet face or an outlet rim",
+            ));
         }
     }
     let o = &case.output;
@@ -232,7 +237,11 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
     for f in &o.fields {
         let fluid_field = matches!(f.as_str(), "velocity" | "pressure" | "divergence");
         if fluid_field && case.fluids.is_none() {
-            return Err(CaseError::invalid("output.fields", f, "velocity, pressure and divergence need a [fluids] section"));
+            return Err(CaseError::invalid(
+                "output.fields",
+                f,
+                "velocity, pressure and divergence need a [fluids] section",
+            ));
         }
         if !FIELD_NAMES.contains(&f.as_str()) {
             return Err(CaseError::invalid("output.fields", f, format!("one of {}", FIELD_NAMES.join(", "))));

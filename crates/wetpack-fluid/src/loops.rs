@@ -96,3 +96,72 @@ where
         (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| 0.0, f64::max)
     }
 }
+
+/// Like [`par_for_each`] over two outputs at once; `f` returns `(m, s)` and the loop returns
+/// `(max of m, sum of s)`, so an update and its norms take one pass over memory.
+pub fn par_for_each2<F>(b: &Block, counts: [usize; 3], o1: &mut [f64], o2: &mut [f64], f: F) -> (f64, f64)
+where
+    F: Fn(usize, &mut f64, &mut f64) -> (f64, f64) + Sync + Send,
+{
+    let s = b.stride();
+    let g = b.ghost;
+    let py = s[2] / s[1];
+    let body = |(row, (c1, c2)): (usize, (&mut [f64], &mut [f64]))| -> (f64, f64) {
+        let j = (row % py) as isize - g[1] as isize;
+        let k = (row / py) as isize - g[2] as isize;
+        if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
+            return (0.0, 0.0);
+        }
+        let base = row * s[1];
+        let (mut m, mut sum) = (0.0f64, 0.0);
+        for i in 0..counts[0] {
+            let local = i + g[0];
+            let (a, b) = f(base + local, &mut c1[local], &mut c2[local]);
+            m = m.max(a);
+            sum += b;
+        }
+        (m, sum)
+    };
+    let join = |x: (f64, f64), y: (f64, f64)| (x.0.max(y.0), x.1 + y.1);
+    if o1.len() < SERIAL_BELOW {
+        o1.chunks_mut(s[1]).zip(o2.chunks_mut(s[1])).enumerate().map(body).fold((0.0, 0.0), join)
+    } else {
+        let rows = o1.len() / s[1];
+        o1.par_chunks_mut(s[1])
+            .zip(o2.par_chunks_mut(s[1]))
+            .with_min_len(min_rows(rows))
+            .enumerate()
+            .map(body)
+            .reduce(|| (0.0, 0.0), join)
+    }
+}
+
+/// Like [`par_for_each`], with `f` also returning a contribution to a sum that is returned.
+pub fn par_for_each_sum<F>(b: &Block, counts: [usize; 3], out: &mut [f64], f: F) -> f64
+where
+    F: Fn(usize, &mut f64) -> f64 + Sync + Send,
+{
+    let s = b.stride();
+    let g = b.ghost;
+    let py = s[2] / s[1];
+    let body = |(row, chunk): (usize, &mut [f64])| -> f64 {
+        let j = (row % py) as isize - g[1] as isize;
+        let k = (row / py) as isize - g[2] as isize;
+        if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
+            return 0.0;
+        }
+        let base = row * s[1];
+        let mut sum = 0.0;
+        for i in 0..counts[0] {
+            let local = i + g[0];
+            sum += f(base + local, &mut chunk[local]);
+        }
+        sum
+    };
+    if out.len() < SERIAL_BELOW {
+        out.chunks_mut(s[1]).enumerate().map(body).sum()
+    } else {
+        let rows = out.len() / s[1];
+        out.par_chunks_mut(s[1]).with_min_len(min_rows(rows)).enumerate().map(body).sum()
+    }
+}

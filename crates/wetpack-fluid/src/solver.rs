@@ -15,9 +15,9 @@ use crate::diagnostics::max_speed;
 use crate::domain::{FaceKind, FlowDomain};
 use crate::loops::{face_counts, par_for_each};
 use crate::poisson::SolveStats;
-use crate::projection::{face_density, face_gradient, Projection};
+use crate::projection::{face_gradient, Projection};
 use crate::timestep::next_dt;
-use crate::viscous::{cv_viscosity, laplacian, Viscous};
+use crate::viscous::{cv_viscosity, Props, Viscous};
 
 /// Knobs of the flow step.
 #[derive(Debug, Clone, PartialEq)]
@@ -86,8 +86,9 @@ pub struct FlowSolver {
     pub steps: u64,
     /// Last time step, s.
     pub last_dt: Option<f64>,
-    /// True when the viscosity is uniform (the transpose stress term vanishes).
-    pub uniform_viscosity: bool,
+    /// Density and viscosity when they are the same everywhere (fast kernels; the transpose
+    /// stress term vanishes); None once the fields vary.
+    pub uniform: Option<(f64, f64)>,
     adv: [Vec<f64>; 3],
     adv_prev: [Vec<f64>; 3],
     have_prev: bool,
@@ -121,7 +122,7 @@ impl FlowSolver {
             time: 0.0,
             steps: 0,
             last_dt: None,
-            uniform_viscosity: true,
+            uniform: Some((density, viscosity)),
             adv: z(),
             adv_prev: z(),
             have_prev: false,
@@ -169,19 +170,22 @@ impl FlowSolver {
         };
         let mut stats = StepStats { dt, ..Default::default() };
         for c in 0..dims {
-            let (u, rho, mu, p) = (&self.u, &self.rho, &self.mu, &self.p);
+            let (u, mu, p) = (&self.u, &self.mu, &self.p);
             let (adv, adv_prev, extra) = (&self.adv[c], &self.adv_prev[c], &self.extra[c]);
             let g = self.params.gravity[c];
-            let uniform = self.uniform_viscosity;
+            let props = match self.uniform {
+                Some((rho, mu)) => Props::Uniform { rho, mu },
+                None => Props::Field { rho: &self.rho, mu: &self.mu },
+            };
             let h2 = b.h * b.h;
             par_for_each(b, face_counts(b, c), &mut self.rhs, |_, _, _, f, out| {
                 if !dom.is_unknown(c, f) {
                     *out = 0.0;
                     return;
                 }
-                let rf = face_density(dom, rho, c, f);
-                let mut v = laplacian(dom, mu, &u[c], c, f);
-                if !uniform {
+                let rf = props.rho_face(dom, c, f);
+                let mut v = props.laplacian(dom, &u[c], c, f);
+                if matches!(props, Props::Field { .. }) {
                     // T_c = (1/h^2) sum_b [mu_b+ (u_b(f+e_b) - u_b(f+e_b-e_c)) - mu_b- (u_b(f) - u_b(f-e_c))]
                     for bb in 0..dims {
                         let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
@@ -194,8 +198,7 @@ impl FlowSolver {
                 *out = v;
             });
             self.delta[c].iter_mut().for_each(|x| *x = 0.0);
-            stats.viscous[c] =
-                self.viscous.solve(dom, &self.rho, &self.mu, c, dt, theta, &self.rhs, &mut self.delta[c]);
+            stats.viscous[c] = self.viscous.solve(dom, props, c, dt, theta, &self.rhs, &mut self.delta[c]);
             let d = &self.delta[c];
             par_for_each(b, face_counts(b, c), &mut self.u[c], |_, _, _, f, out| {
                 if dom.is_unknown(c, f) {
@@ -219,8 +222,10 @@ impl FlowSolver {
         Projection::max_divergence(&self.dom, &self.u)
     }
 
-    /// Tell the solver that `rho` was changed (the pressure operator is rebuilt).
-    pub fn density_changed(&mut self) {
+    /// Tell the solver that `rho` or `mu` were changed by hand (general kernels from now on,
+    /// and the pressure operator is rebuilt).
+    pub fn properties_changed(&mut self) {
+        self.uniform = None;
         self.projection.stale = true;
     }
 

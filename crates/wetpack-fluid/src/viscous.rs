@@ -12,7 +12,7 @@
 
 use crate::boundary::{fill_component_ghosts, viscous_row_scale};
 use crate::domain::FlowDomain;
-use crate::loops::{face_counts, par_for_each, par_max, par_sum};
+use crate::loops::{face_counts, par_for_each, par_for_each2, par_for_each_sum, par_max};
 use crate::poisson::SolveStats;
 use crate::projection::face_density;
 
@@ -42,6 +42,72 @@ pub fn laplacian(dom: &FlowDomain, mu: &[f64], x: &[f64], c: usize, f: usize) ->
     v / (dom.block.h * dom.block.h)
 }
 
+/// Density and viscosity as the viscous kernels see them: uniform values (the fast path of
+/// single-phase flow) or cell fields.
+#[derive(Debug, Clone, Copy)]
+pub enum Props<'a> {
+    /// The same density and viscosity everywhere.
+    Uniform {
+        /// Density, kg/m3.
+        rho: f64,
+        /// Dynamic viscosity, Pa s.
+        mu: f64,
+    },
+    /// Cell fields (ghosts filled).
+    Field {
+        /// Density per cell.
+        rho: &'a [f64],
+        /// Viscosity per cell.
+        mu: &'a [f64],
+    },
+}
+
+impl Props<'_> {
+    /// Face density.
+    #[inline(always)]
+    pub fn rho_face(&self, dom: &FlowDomain, c: usize, f: usize) -> f64 {
+        match *self {
+            Props::Uniform { rho, .. } => rho,
+            Props::Field { rho, .. } => face_density(dom, rho, c, f),
+        }
+    }
+
+    /// V(x) at face `f` of component `c`.
+    #[inline(always)]
+    pub fn laplacian(&self, dom: &FlowDomain, x: &[f64], c: usize, f: usize) -> f64 {
+        match *self {
+            Props::Uniform { mu, .. } => {
+                let s = dom.block.stride();
+                let mut v = 0.0;
+                for b in 0..dom.dims {
+                    v += x[f + s[b]] + x[f - s[b]] - 2.0 * x[f];
+                }
+                mu * v / (dom.block.h * dom.block.h)
+            }
+            Props::Field { mu, .. } => laplacian(dom, mu, x, c, f),
+        }
+    }
+
+    /// Sum of the viscous neighbour coefficients (Jacobi diagonal part) at face `f`.
+    #[inline(always)]
+    fn diag_sum(&self, dom: &FlowDomain, c: usize, f: usize) -> f64 {
+        let h2 = dom.block.h * dom.block.h;
+        match *self {
+            Props::Uniform { mu, .. } => 2.0 * dom.dims as f64 * mu / h2,
+            Props::Field { mu, .. } => {
+                let s = dom.block.stride();
+                (0..dom.dims)
+                    .map(|b| {
+                        let (mp, mm) = cv_viscosity(s, mu, c, b, f);
+                        mp + mm
+                    })
+                    .sum::<f64>()
+                    / h2
+            }
+        }
+    }
+}
+
 /// Solver state for the implicit viscous step (work vectors owned here).
 #[derive(Debug, Clone)]
 pub struct Viscous {
@@ -51,7 +117,6 @@ pub struct Viscous {
     pub max_iter: usize,
     scale: [Vec<f64>; 3],
     r: Vec<f64>,
-    z: Vec<f64>,
     p: Vec<f64>,
     q: Vec<f64>,
     diag: Vec<f64>,
@@ -78,7 +143,6 @@ impl Viscous {
             max_iter: 1000,
             scale,
             r: vec![0.0; len],
-            z: vec![0.0; len],
             p: vec![0.0; len],
             q: vec![0.0; len],
             diag: vec![0.0; len],
@@ -86,34 +150,26 @@ impl Viscous {
     }
 
     /// y = S [(rho_f/dt) x - theta V(x)] on the unknown faces of component `c`.
-    fn apply(
-        &self,
-        dom: &FlowDomain,
-        rho: &[f64],
-        mu: &[f64],
-        c: usize,
-        dt: f64,
-        theta: f64,
-        x: &[f64],
-        y: &mut [f64],
-    ) {
+    /// y = S [(rho_f/dt) x - theta V(x)]; returns x . y.
+    fn apply(&self, dom: &FlowDomain, props: Props, c: usize, dt: f64, theta: f64, x: &[f64], y: &mut [f64]) -> f64 {
         let b = &dom.block;
         let sc = &self.scale[c];
-        par_for_each(b, face_counts(b, c), y, |_, _, _, f, out| {
+        let inv_dt = 1.0 / dt;
+        par_for_each_sum(b, face_counts(b, c), y, |f, out| {
             *out = if dom.is_unknown(c, f) {
-                sc[f] * (face_density(dom, rho, c, f) / dt * x[f] - theta * laplacian(dom, mu, x, c, f))
+                sc[f] * (props.rho_face(dom, c, f) * inv_dt * x[f] - theta * props.laplacian(dom, x, c, f))
             } else {
                 0.0
             };
-        });
+            x[f] * *out
+        })
     }
 
     /// Solve for `delta` (zero on entry) with right-hand side `rhs` (unscaled), component `c`.
     pub fn solve(
         &mut self,
         dom: &FlowDomain,
-        rho: &[f64],
-        mu: &[f64],
+        props: Props,
         c: usize,
         dt: f64,
         theta: f64,
@@ -122,8 +178,6 @@ impl Viscous {
     ) -> SolveStats {
         let b = &dom.block;
         let counts = face_counts(b, c);
-        let s = b.stride();
-        let h2 = b.h * b.h;
         let sc = &self.scale[c];
         // Scaled right-hand side and Jacobi diagonal.
         par_for_each(b, counts, &mut self.r, |_, _, _, f, out| {
@@ -134,52 +188,46 @@ impl Viscous {
                 *out = 1.0;
                 return;
             }
-            let mut d = face_density(dom, rho, c, f) / dt;
-            for bb in 0..dom.dims {
-                let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
-                d += theta * (mp + mm) / h2;
-            }
-            *out = sc[f] * d;
+            *out = sc[f] * (props.rho_face(dom, c, f) / dt + theta * props.diag_sum(dom, c, f));
         });
         let norm = |v: &[f64]| par_max(b, counts, |_, _, _, f| v[f].abs());
-        let dot = |x: &[f64], y: &[f64]| par_sum(b, counts, |_, _, _, f| x[f] * y[f]);
         let r0 = norm(&self.r);
         let target = self.tol * r0;
         let mut st = SolveStats { iterations: 0, initial_residual: r0, final_residual: r0, converged: r0 == 0.0 };
         if st.converged {
             return st;
         }
+        // z = D^-1 r is formed on the fly; each iteration is three passes over memory.
         let (r, diag) = (&self.r, &self.diag);
-        par_for_each(b, counts, &mut self.z, |_, _, _, f, out| *out = r[f] / diag[f]);
-        self.p.copy_from_slice(&self.z);
-        let mut rz = dot(&self.r, &self.z);
+        let mut rz = par_for_each_sum(b, counts, &mut self.p, |f, out| {
+            *out = r[f] / diag[f];
+            r[f] * *out
+        });
         for it in 1..=self.max_iter {
             fill_component_ghosts(dom, c, &mut self.p, true);
             let mut q = std::mem::take(&mut self.q);
-            self.apply(dom, rho, mu, c, dt, theta, &self.p, &mut q);
+            let pq = self.apply(dom, props, c, dt, theta, &self.p, &mut q);
             self.q = q;
-            let pq = dot(&self.p, &self.q);
             if pq <= 0.0 || !pq.is_finite() {
                 break;
             }
             let alpha = rz / pq;
-            let (p, q) = (&self.p, &self.q);
-            par_for_each(b, counts, delta, |_, _, _, f, out| *out += alpha * p[f]);
-            par_for_each(b, counts, &mut self.r, |_, _, _, f, out| *out -= alpha * q[f]);
-            let rn = norm(&self.r);
+            let (p, q, diag) = (&self.p, &self.q, &self.diag);
+            let (rn, rz_new) = par_for_each2(b, counts, delta, &mut self.r, |f, d, r| {
+                *d += alpha * p[f];
+                *r -= alpha * q[f];
+                (r.abs(), *r * *r / diag[f])
+            });
             st.iterations = it;
             st.final_residual = rn;
             if rn <= target {
                 st.converged = true;
                 break;
             }
-            let (r, diag) = (&self.r, &self.diag);
-            par_for_each(b, counts, &mut self.z, |_, _, _, f, out| *out = r[f] / diag[f]);
-            let rz_new = dot(&self.r, &self.z);
             let beta = rz_new / rz;
             rz = rz_new;
-            let z = &self.z;
-            par_for_each(b, counts, &mut self.p, |_, _, _, f, out| *out = z[f] + beta * *out);
+            let (r, diag) = (&self.r, &self.diag);
+            par_for_each(b, counts, &mut self.p, |_, _, _, f, out| *out = r[f] / diag[f] + beta * *out);
         }
         st
     }

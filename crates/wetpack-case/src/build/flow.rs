@@ -33,8 +33,16 @@ pub fn build_flow(case: &Case, block: &Block, mask: &CellMask) -> Result<Option<
         inlets.push(InletSpec { face, shape, flow_rate: inlet.flow_rate });
     }
     let rim_outlet = case.domain.cylinder.is_some() && b.rim == BoundaryName::Outlet;
-    let dom = FlowDomain::new(block.clone(), FaceBoundaries(faces), b.wall_velocity.faces(), mask, rim_outlet, &inlets, p_out)
-        .map_err(|e| CaseError::invalid("inlet / boundary", "as given", e.to_string()))?;
+    let dom = FlowDomain::new(
+        block.clone(),
+        FaceBoundaries(faces),
+        b.wall_velocity.faces(),
+        mask,
+        rim_outlet,
+        &inlets,
+        p_out,
+    )
+    .map_err(|e| CaseError::invalid("inlet / boundary", "as given", e.to_string()))?;
     let t = &case.time;
     let params = FlowParams {
         gravity: case.physics.gravity,

@@ -1,5 +1,5 @@
 //! Builders that turn a case into physics objects.
 
-pub mod grain_csv;
 pub mod flow;
+pub mod grain_csv;
 pub mod grains;

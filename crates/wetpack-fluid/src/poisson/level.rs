@@ -91,6 +91,25 @@ impl Level {
         });
     }
 
+    /// y = M x like [`Level::apply`], returning x . y (one pass).
+    pub fn apply_dot(&self, x: &[f64], y: &mut [f64]) -> f64 {
+        let b = &self.block;
+        let s = b.stride();
+        let (c, diag, active, axes) = (&self.c, &self.diag, &self.active, &self.axes);
+        crate::loops::par_for_each_sum(b, b.n, y, |id, out| {
+            if !active[id] {
+                *out = 0.0;
+                return 0.0;
+            }
+            let mut v = diag[id] * x[id];
+            for &a in axes {
+                v -= c[a][id] * x[id - s[a]] + c[a][id + s[a]] * x[id + s[a]];
+            }
+            *out = v;
+            x[id] * v
+        })
+    }
+
     /// Fill the periodic ghosts of a vector of this level.
     pub fn halo(&self, x: &mut [f64]) {
         halo::periodic_cells(&self.block, self.periodic, x);
@@ -133,7 +152,10 @@ impl Level {
             if b.cells() < crate::loops::SERIAL_BELOW {
                 (0..rows).for_each(row);
             } else {
-                (0..rows).into_par_iter().with_min_len((rows / (4 * rayon::current_num_threads())).max(1)).for_each(row);
+                (0..rows)
+                    .into_par_iter()
+                    .with_min_len((rows / (4 * rayon::current_num_threads())).max(1))
+                    .for_each(row);
             }
         }
     }

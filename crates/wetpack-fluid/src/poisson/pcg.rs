@@ -3,7 +3,7 @@
 use super::level::Level;
 use super::multigrid::{coarsen, restrict_operator, v_cycle};
 use super::SolveStats;
-use crate::loops::par_for_each;
+use crate::loops::{par_for_each, par_for_each2};
 use wetpack_grid::Block;
 
 /// The Poisson solver: its level hierarchy and the CG work vectors (no allocation per solve).
@@ -91,16 +91,18 @@ impl Poisson {
         for it in 1..=self.max_iter {
             let lv = &self.levels[0];
             lv.halo(&mut self.p);
-            lv.apply(&self.p, &mut self.q);
-            let pq = lv.dot(&self.p, &self.q);
+            let pq = lv.apply_dot(&self.p, &mut self.q);
             if pq <= 0.0 || !pq.is_finite() {
                 break;
             }
             let alpha = rz / pq;
             let (p, q) = (&self.p, &self.q);
-            par_for_each(&lv.block, lv.block.n, x, |_, _, _, id, out| *out += alpha * p[id]);
-            par_for_each(&lv.block, lv.block.n, &mut self.r, |_, _, _, id, out| *out -= alpha * q[id]);
-            let mut rn = lv.max_abs(&self.r);
+            let (rmax, _) = par_for_each2(&lv.block, lv.block.n, x, &mut self.r, |id, xi, ri| {
+                *xi += alpha * p[id];
+                *ri -= alpha * q[id];
+                (ri.abs(), 0.0)
+            });
+            let mut rn = rmax;
             stats.iterations = it;
             if rn <= target {
                 // The recursive residual drifts from b - M x by round-off: confirm with the

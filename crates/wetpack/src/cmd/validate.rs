@@ -39,7 +39,11 @@ pub fn validate(full: bool, name: Option<&str>) -> anyhow::Result<ExitCode> {
     let cases: Vec<&Case> = pool.into_iter().filter(|(n, _)| name.is_none_or(|f| n.contains(f))).collect();
     if cases.is_empty() {
         let names: Vec<&str> = FAST.iter().chain(FULL).map(|c| c.0).collect();
-        anyhow::bail!("no verification case matches `{}`; cases: {} (the last ones need --full)", name.unwrap_or(""), names.join(", "));
+        anyhow::bail!(
+            "no verification case matches `{}`; cases: {} (the last ones need --full)",
+            name.unwrap_or(""),
+            names.join(", ")
+        );
     }
     println!(
         "{:22} | {:58} | {:>13} | {:>2} {:>11} | {:>9} | {:>9} | result",

@@ -12,7 +12,6 @@ use wetpack_dem::pack::{random_pack, settle, PackTarget, Region};
 use wetpack_dem::verification::material;
 use wetpack_dem::{DemParams, DemSystem, Grains, Shape, Wall};
 
-
 struct Bed {
     sys: DemSystem,
     lo: [f64; 3],

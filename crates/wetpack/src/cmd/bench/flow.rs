@@ -14,7 +14,8 @@ fn cavity(n: usize) -> FlowSolver {
     let mask = CellMask::all_open(&block);
     let mut wv = [[0.0; 3]; 6];
     wv[Face::YMax as usize] = [1.0, 0.0, 0.0];
-    let dom = FlowDomain::new(block, FaceBoundaries([BoundaryKind::Wall; 6]), wv, &mask, false, &[], 0.0).expect("domain");
+    let dom =
+        FlowDomain::new(block, FaceBoundaries([BoundaryKind::Wall; 6]), wv, &mask, false, &[], 0.0).expect("domain");
     FlowSolver::new(dom, 1.0, 1e-3, FlowParams { dt_max: 1.0, ..Default::default() })
 }
 
@@ -23,13 +24,26 @@ fn duct(n: [usize; 3]) -> FlowSolver {
     let h = 1.0 / n[1] as f64;
     let block = Block::single([n[0] as f64 * h, 1.0, n[2] as f64 * h], n, [0.0; 3]).expect("grid");
     let mask = CellMask::all_open(&block);
-    let dom = FlowDomain::new(block, FaceBoundaries([Periodic, Periodic, Wall, Wall, Wall, Wall]), [[0.0; 3]; 6], &mask, false, &[], 0.0)
-        .expect("domain");
+    let dom = FlowDomain::new(
+        block,
+        FaceBoundaries([Periodic, Periodic, Wall, Wall, Wall, Wall]),
+        [[0.0; 3]; 6],
+        &mask,
+        false,
+        &[],
+        0.0,
+    )
+    .expect("domain");
     FlowSolver::new(dom, 1.0, 0.01, FlowParams { gravity: [1.0, 0.0, 0.0], dt_max: 0.01, ..Default::default() })
 }
 
 /// Cell-steps per second of `steps` steps after `warm` warm-up steps.
-fn rate(make: &(dyn Fn() -> FlowSolver + Sync), warm: usize, steps: usize, threads: usize) -> anyhow::Result<(f64, f64, f64)> {
+fn rate(
+    make: &(dyn Fn() -> FlowSolver + Sync),
+    warm: usize,
+    steps: usize,
+    threads: usize,
+) -> anyhow::Result<(f64, f64, f64)> {
     let mut iters = (0.0, 0.0);
     let mut cells = 0.0;
     let t = best_of(threads, 2, || {
@@ -92,7 +106,9 @@ fn poisson_time(n: usize) -> (f64, usize) {
 pub fn bench_flow(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitCode> {
     let all = threads.unwrap_or_else(rayon::current_num_threads);
     let (nc, nd, steps) = if quick { (128, [32, 48, 48], 10) } else { (256, [112, 96, 96], 20) };
-    println!("bench flow: single-phase projection solver (TVD advection, implicit viscosity, MG-PCG pressure, tol 1e-8)");
+    println!(
+        "bench flow: single-phase projection solver (TVD advection, implicit viscosity, MG-PCG pressure, tol 1e-8)"
+    );
     for (name, make) in [
         (format!("cavity {nc}^2 Re 1000"), Box::new(move || cavity(nc)) as Box<dyn Fn() -> FlowSolver + Sync>),
         (format!("duct {}x{}x{} = {} cells", nd[0], nd[1], nd[2], nd[0] * nd[1] * nd[2]), Box::new(move || duct(nd))),
@@ -109,7 +125,10 @@ pub fn bench_flow(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitCod
     let pool = rayon::ThreadPoolBuilder::new().num_threads(all).build()?;
     for &n in sizes {
         let (t, it) = pool.install(|| poisson_time(n));
-        println!("pressure solve {n}^3 (density jump 1000, {all} threads): {:.1} ns per unknown, {it} iterations", t * 1e9);
+        println!(
+            "pressure solve {n}^3 (density jump 1000, {all} threads): {:.1} ns per unknown, {it} iterations",
+            t * 1e9
+        );
     }
     Ok(ExitCode::SUCCESS)
 }
