@@ -74,8 +74,11 @@ impl Check {
         }
     }
 
-    /// The error as `measure` defines it.
+    /// The error as `measure` defines it (infinite for a non-finite value).
     pub fn rel_error(&self) -> f64 {
+        if !self.value.is_finite() {
+            return f64::INFINITY;
+        }
         match self.measure {
             Measure::Relative => (self.value - self.reference).abs() / self.reference.abs(),
             Measure::Scaled(s) => (self.value - self.reference).abs() / s,
