@@ -3,21 +3,10 @@
 use wetpack_dem::verification::{self, Check};
 
 fn assert_all(checks: Vec<Check>) {
-    let mut failed = Vec::new();
     for c in &checks {
-        println!(
-            "{:22} {:48} value {:.6e} reference {:.6e} rel_error {:.2e} tolerance {:.0e}",
-            c.case,
-            c.quantity,
-            c.value,
-            c.reference,
-            c.rel_error(),
-            c.tolerance
-        );
-        if !c.passed() {
-            failed.push(format!("{} {}", c.case, c.quantity));
-        }
+        println!("{}", wetpack_verify::row(c));
     }
+    let failed = wetpack_verify::failures(&checks);
     assert!(failed.is_empty(), "failed: {failed:?}");
 }
 

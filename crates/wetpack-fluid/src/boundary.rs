@@ -27,6 +27,25 @@ impl Line<'_> {
     }
 }
 
+/// Call `f` for every grid line along axis `a`, ghost lines included (so corners are filled).
+fn for_each_line(b: &Block, a: usize, mut f: impl FnMut(Line)) {
+    let g = b.ghost.map(|v| v as isize);
+    let n = b.n.map(|v| v as isize);
+    let (t1, t2) = match a {
+        0 => (1, 2),
+        1 => (0, 2),
+        _ => (0, 1),
+    };
+    for q in -g[t2]..n[t2] + g[t2] {
+        for p in -g[t1]..n[t1] + g[t1] {
+            let mut t = [0isize; 3];
+            t[t1] = p;
+            t[t2] = q;
+            f(Line { b, a, t });
+        }
+    }
+}
+
 /// Fill every ghost value of the three velocity components (periodic wrap, then box faces).
 pub fn fill_velocity_ghosts(dom: &FlowDomain, u: &mut [Vec<f64>; 3], homogeneous: bool) {
     for c in 0..dom.dims {
@@ -44,50 +63,39 @@ pub fn fill_component_ghosts(dom: &FlowDomain, c: usize, uc: &mut [f64], homogen
         if dom.periodic[a] {
             continue;
         }
-        let (t1, t2) = match a {
-            0 => (1, 2),
-            1 => (0, 2),
-            _ => (0, 1),
-        };
         for side in 0..2 {
             let face = Face::ALL[2 * a + side];
             let kind = dom.bc.get(face);
             let w = if homogeneous { 0.0 } else { dom.wall_velocity[2 * a + side][c] };
-            for q in -g[t2]..n[t2] + g[t2] {
-                for p in -g[t1]..n[t1] + g[t1] {
-                    let mut t = [0isize; 3];
-                    t[t1] = p;
-                    t[t2] = q;
-                    let line = Line { b, a, t };
-                    if c == a {
-                        // Normal component: boundary face at 0 or n.
-                        let (bf, dir) = if side == 0 { (0, -1) } else { (n[a], 1) };
-                        let ub = uc[line.at(bf)];
-                        for m in 1..g[a] {
-                            let ghost = line.at(bf + dir * m);
-                            uc[ghost] = match kind {
-                                BoundaryKind::Outlet { .. } => ub,
-                                _ => 2.0 * ub - uc[line.at(bf - dir * m)],
-                            };
-                        }
-                    } else {
-                        // Tangential component: ghost cells mirror the first cells.
-                        let (c0, dir) = if side == 0 { (0, -1) } else { (n[a] - 1, 1) };
-                        let u0 = uc[line.at(c0)];
-                        let u1 = if n[a] > 1 { uc[line.at(c0 - dir)] } else { u0 };
-                        let (g1, g2) = match kind {
-                            BoundaryKind::Wall if n[a] > 1 => (8.0 / 3.0 * w - 2.0 * u0 + u1 / 3.0, 2.0 * w - u1),
-                            BoundaryKind::Wall => (2.0 * w - u0, 2.0 * w - u0),
-                            BoundaryKind::Slip => (u0, u1),
-                            _ => (u0, u0),
+            for_each_line(b, a, |line| {
+                if c == a {
+                    // Normal component: boundary face at 0 or n.
+                    let (bf, dir) = if side == 0 { (0, -1) } else { (n[a], 1) };
+                    let ub = uc[line.at(bf)];
+                    for m in 1..g[a] {
+                        let ghost = line.at(bf + dir * m);
+                        uc[ghost] = match kind {
+                            BoundaryKind::Outlet { .. } => ub,
+                            _ => 2.0 * ub - uc[line.at(bf - dir * m)],
                         };
-                        uc[line.at(c0 + dir)] = g1;
-                        if g[a] > 1 {
-                            uc[line.at(c0 + 2 * dir)] = g2;
-                        }
+                    }
+                } else {
+                    // Tangential component: ghost cells mirror the first cells.
+                    let (c0, dir) = if side == 0 { (0, -1) } else { (n[a] - 1, 1) };
+                    let u0 = uc[line.at(c0)];
+                    let u1 = if n[a] > 1 { uc[line.at(c0 - dir)] } else { u0 };
+                    let (g1, g2) = match kind {
+                        BoundaryKind::Wall if n[a] > 1 => (8.0 / 3.0 * w - 2.0 * u0 + u1 / 3.0, 2.0 * w - u1),
+                        BoundaryKind::Wall => (2.0 * w - u0, 2.0 * w - u0),
+                        BoundaryKind::Slip => (u0, u1),
+                        _ => (u0, u0),
+                    };
+                    uc[line.at(c0 + dir)] = g1;
+                    if g[a] > 1 {
+                        uc[line.at(c0 + 2 * dir)] = g2;
                     }
                 }
-            }
+            });
         }
     }
 }
@@ -102,24 +110,13 @@ pub fn fill_cell_ghosts(dom: &FlowDomain, f: &mut [f64]) {
         if dom.periodic[a] || g[a] == 0 {
             continue;
         }
-        let (t1, t2) = match a {
-            0 => (1, 2),
-            1 => (0, 2),
-            _ => (0, 1),
-        };
-        for q in -g[t2]..n[t2] + g[t2] {
-            for p in -g[t1]..n[t1] + g[t1] {
-                let mut t = [0isize; 3];
-                t[t1] = p;
-                t[t2] = q;
-                let line = Line { b, a, t };
-                let (lo, hi) = (f[line.at(0)], f[line.at(n[a] - 1)]);
-                for m in 1..=g[a] {
-                    f[line.at(-m)] = lo;
-                    f[line.at(n[a] - 1 + m)] = hi;
-                }
+        for_each_line(b, a, |line| {
+            let (lo, hi) = (f[line.at(0)], f[line.at(n[a] - 1)]);
+            for m in 1..=g[a] {
+                f[line.at(-m)] = lo;
+                f[line.at(n[a] - 1 + m)] = hi;
             }
-        }
+        });
     }
 }
 

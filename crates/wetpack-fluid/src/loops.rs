@@ -53,26 +53,32 @@ where
     }
 }
 
-/// Parallel sum of `f(i, j, k, idx)` over `0 <= (i, j, k) < counts`.
-pub fn par_sum<F>(b: &Block, counts: [usize; 3], f: F) -> f64
+/// Parallel reduction of `f(i, j, k, idx)` over `0 <= (i, j, k) < counts`, rows folded with
+/// `combine` from `identity`.
+fn par_reduce<F, C>(b: &Block, counts: [usize; 3], identity: f64, f: F, combine: C) -> f64
 where
     F: Fn(isize, isize, isize, usize) -> f64 + Sync + Send,
+    C: Fn(f64, f64) -> f64 + Sync + Send + Copy,
 {
     let rows = counts[1] * counts[2];
     let row = |r: usize| {
         let j = (r % counts[1]) as isize;
         let k = (r / counts[1]) as isize;
-        let mut s = 0.0;
-        for i in 0..counts[0] as isize {
-            s += f(i, j, k, b.idx(i, j, k));
-        }
-        s
+        (0..counts[0] as isize).fold(identity, |acc, i| combine(acc, f(i, j, k, b.idx(i, j, k))))
     };
     if rows * counts[0] < SERIAL_BELOW {
-        (0..rows).map(row).sum()
+        (0..rows).map(row).fold(identity, combine)
     } else {
-        (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).sum()
+        (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| identity, combine)
     }
+}
+
+/// Parallel sum of `f(i, j, k, idx)` over `0 <= (i, j, k) < counts`.
+pub fn par_sum<F>(b: &Block, counts: [usize; 3], f: F) -> f64
+where
+    F: Fn(isize, isize, isize, usize) -> f64 + Sync + Send,
+{
+    par_reduce(b, counts, 0.0, f, |x, y| x + y)
 }
 
 /// Parallel maximum of `f(i, j, k, idx)` over `0 <= (i, j, k) < counts` (0 when empty).
@@ -80,21 +86,7 @@ pub fn par_max<F>(b: &Block, counts: [usize; 3], f: F) -> f64
 where
     F: Fn(isize, isize, isize, usize) -> f64 + Sync + Send,
 {
-    let rows = counts[1] * counts[2];
-    let row = |r: usize| {
-        let j = (r % counts[1]) as isize;
-        let k = (r / counts[1]) as isize;
-        let mut m = 0.0f64;
-        for i in 0..counts[0] as isize {
-            m = m.max(f(i, j, k, b.idx(i, j, k)));
-        }
-        m
-    };
-    if rows * counts[0] < SERIAL_BELOW {
-        (0..rows).map(row).fold(0.0, f64::max)
-    } else {
-        (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| 0.0, f64::max)
-    }
+    par_reduce(b, counts, 0.0, f, f64::max)
 }
 
 /// Like [`par_for_each`] over two outputs at once; `f` returns `(m, s)` and the loop returns

@@ -102,6 +102,34 @@ impl Check {
     }
 }
 
+/// One table row: case, quantity, value, relation and reference, error, tolerance, verdict.
+pub fn row(c: &Check) -> String {
+    format!(
+        "{:22} | {:58} | {:13.6e} | {:>2} {:11.4e} | {:9.2e} | {:9.1e} | {}",
+        c.case,
+        c.quantity,
+        c.value,
+        c.relation(),
+        c.reference,
+        c.rel_error(),
+        c.tolerance,
+        if c.passed() { "PASS" } else { "FAIL" }
+    )
+}
+
+/// The table header matching [`row`].
+pub fn header() -> String {
+    format!(
+        "{:22} | {:58} | {:>13} | {:>2} {:>11} | {:>9} | {:>9} | result",
+        "name", "quantity", "value", "", "reference", "rel_error", "tolerance"
+    )
+}
+
+/// "case quantity" of every check that failed.
+pub fn failures(checks: &[Check]) -> Vec<String> {
+    checks.iter().filter(|c| !c.passed()).map(|c| format!("{} {}", c.case, c.quantity)).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

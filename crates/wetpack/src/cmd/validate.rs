@@ -45,27 +45,14 @@ pub fn validate(full: bool, name: Option<&str>) -> anyhow::Result<ExitCode> {
             names.join(", ")
         );
     }
-    println!(
-        "{:22} | {:58} | {:>13} | {:>2} {:>11} | {:>9} | {:>9} | result",
-        "name", "quantity", "value", "", "reference", "rel_error", "tolerance"
-    );
+    println!("{}", wetpack_verify::header());
     let mut failed = 0;
     for (_, f) in cases {
-        for c in f() {
-            let ok = c.passed();
-            failed += (!ok) as usize;
-            println!(
-                "{:22} | {:58} | {:13.6e} | {:>2} {:11.4e} | {:9.2e} | {:9.1e} | {}",
-                c.case,
-                c.quantity,
-                c.value,
-                c.relation(),
-                c.reference,
-                c.rel_error(),
-                c.tolerance,
-                if ok { "PASS" } else { "FAIL" }
-            );
+        let checks = f();
+        for c in &checks {
+            println!("{}", wetpack_verify::row(c));
         }
+        failed += wetpack_verify::failures(&checks).len();
     }
     Ok(if failed == 0 { ExitCode::SUCCESS } else { ExitCode::from(1) })
 }
