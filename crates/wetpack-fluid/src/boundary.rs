@@ -11,11 +11,14 @@ use crate::domain::FlowDomain;
 use crate::halo;
 use wetpack_grid::{Block, BoundaryKind, Face};
 
-/// Value access along one line of constant transverse indices.
-struct Line<'a> {
+/// One grid line along axis `a` at fixed transverse indices `t`, with unsynchronised access
+/// to the field it lies in. Lines of one axis share no element, so tasks on different lines
+/// never touch the same value.
+pub struct Line<'a> {
     b: &'a Block,
     a: usize,
     t: [isize; 3],
+    ptr: *mut f64,
 }
 
 impl Line<'_> {
@@ -25,10 +28,29 @@ impl Line<'_> {
         ijk[self.a] = i;
         self.b.idx(ijk[0], ijk[1], ijk[2])
     }
+    /// Value at index `i` along the line.
+    #[inline]
+    pub fn get(&self, i: isize) -> f64 {
+        // SAFETY: `at` is inside the padded block, which the field covers.
+        unsafe { *self.ptr.add(self.at(i)) }
+    }
+    /// Set the value at index `i` along the line.
+    #[inline]
+    pub fn set(&self, i: isize, v: f64) {
+        // SAFETY: as in `get`; only this line's task writes its own elements.
+        unsafe { *self.ptr.add(self.at(i)) = v }
+    }
 }
 
-/// Call `f` for every grid line along axis `a`, ghost lines included (so corners are filled).
-fn for_each_line(b: &Block, a: usize, mut f: impl FnMut(Line)) {
+#[derive(Clone, Copy)]
+struct FieldPtr(*mut f64);
+unsafe impl Send for FieldPtr {}
+unsafe impl Sync for FieldPtr {}
+
+/// Call `f` for every grid line of `field` along axis `a`, ghost lines included (so corners
+/// are filled), in parallel over lines on large grids.
+pub fn for_each_line(b: &Block, a: usize, field: &mut [f64], f: impl Fn(&Line) + Sync) {
+    assert_eq!(field.len(), b.len());
     let g = b.ghost.map(|v| v as isize);
     let n = b.n.map(|v| v as isize);
     let (t1, t2) = match a {
@@ -36,13 +58,21 @@ fn for_each_line(b: &Block, a: usize, mut f: impl FnMut(Line)) {
         1 => (0, 2),
         _ => (0, 1),
     };
-    for q in -g[t2]..n[t2] + g[t2] {
-        for p in -g[t1]..n[t1] + g[t1] {
-            let mut t = [0isize; 3];
-            t[t1] = p;
-            t[t2] = q;
-            f(Line { b, a, t });
-        }
+    let (w1, w2) = (n[t1] + 2 * g[t1], n[t2] + 2 * g[t2]);
+    let ptr = FieldPtr(field.as_mut_ptr());
+    let line = |l: isize| {
+        let p = ptr;
+        let mut t = [0isize; 3];
+        t[t1] = l % w1 - g[t1];
+        t[t2] = l / w1 - g[t2];
+        f(&Line { b, a, t, ptr: p.0 });
+    };
+    let lines = w1 * w2;
+    if (lines as usize) < 4096 {
+        (0..lines).for_each(line);
+    } else {
+        use rayon::prelude::*;
+        (0..lines).into_par_iter().with_min_len(256).for_each(line);
     }
 }
 
@@ -64,35 +94,34 @@ pub fn fill_component_ghosts(dom: &FlowDomain, c: usize, uc: &mut [f64], homogen
             continue;
         }
         for side in 0..2 {
-            let face = Face::ALL[2 * a + side];
-            let kind = dom.bc.get(face);
+            let kind = dom.bc.get(Face::ALL[2 * a + side]);
             let w = if homogeneous { 0.0 } else { dom.wall_velocity[2 * a + side][c] };
-            for_each_line(b, a, |line| {
+            for_each_line(b, a, uc, |line| {
                 if c == a {
                     // Normal component: boundary face at 0 or n.
                     let (bf, dir) = if side == 0 { (0, -1) } else { (n[a], 1) };
-                    let ub = uc[line.at(bf)];
+                    let ub = line.get(bf);
                     for m in 1..g[a] {
-                        let ghost = line.at(bf + dir * m);
-                        uc[ghost] = match kind {
+                        let v = match kind {
                             BoundaryKind::Outlet { .. } => ub,
-                            _ => 2.0 * ub - uc[line.at(bf - dir * m)],
+                            _ => 2.0 * ub - line.get(bf - dir * m),
                         };
+                        line.set(bf + dir * m, v);
                     }
                 } else {
                     // Tangential component: ghost cells mirror the first cells.
                     let (c0, dir) = if side == 0 { (0, -1) } else { (n[a] - 1, 1) };
-                    let u0 = uc[line.at(c0)];
-                    let u1 = if n[a] > 1 { uc[line.at(c0 - dir)] } else { u0 };
+                    let u0 = line.get(c0);
+                    let u1 = if n[a] > 1 { line.get(c0 - dir) } else { u0 };
                     let (g1, g2) = match kind {
                         BoundaryKind::Wall if n[a] > 1 => (8.0 / 3.0 * w - 2.0 * u0 + u1 / 3.0, 2.0 * w - u1),
                         BoundaryKind::Wall => (2.0 * w - u0, 2.0 * w - u0),
                         BoundaryKind::Slip => (u0, u1),
                         _ => (u0, u0),
                     };
-                    uc[line.at(c0 + dir)] = g1;
+                    line.set(c0 + dir, g1);
                     if g[a] > 1 {
-                        uc[line.at(c0 + 2 * dir)] = g2;
+                        line.set(c0 + 2 * dir, g2);
                     }
                 }
             });
@@ -110,11 +139,11 @@ pub fn fill_cell_ghosts(dom: &FlowDomain, f: &mut [f64]) {
         if dom.periodic[a] || g[a] == 0 {
             continue;
         }
-        for_each_line(b, a, |line| {
-            let (lo, hi) = (f[line.at(0)], f[line.at(n[a] - 1)]);
+        for_each_line(b, a, f, |line| {
+            let (lo, hi) = (line.get(0), line.get(n[a] - 1));
             for m in 1..=g[a] {
-                f[line.at(-m)] = lo;
-                f[line.at(n[a] - 1 + m)] = hi;
+                line.set(-m, lo);
+                line.set(n[a] - 1 + m, hi);
             }
         });
     }

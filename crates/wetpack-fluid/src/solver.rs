@@ -47,7 +47,7 @@ impl Default for FlowParams {
             dt_growth: 1.2,
             theta: 0.5,
             poisson_tol: 1e-8,
-            viscous_tol: 1e-10,
+            viscous_tol: 1e-8,
         }
     }
 }
