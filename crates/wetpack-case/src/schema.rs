@@ -335,7 +335,7 @@ fn default_pressure_tol() -> f64 {
     1e-8
 }
 fn default_viscous_tol() -> f64 {
-    1e-10
+    1e-8
 }
 fn default_theta() -> f64 {
     0.5

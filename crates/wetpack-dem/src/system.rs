@@ -36,18 +36,11 @@ impl Default for DemParams {
     }
 }
 
-/// Per-pair result of a force evaluation.
-#[derive(Debug, Clone, Copy, Default)]
-struct PairOut {
-    /// Force on the owner i (the partner j gets the opposite).
-    force: V3,
-    /// Torque on i.
-    torque_i: V3,
-    /// Torque on j.
-    torque_j: V3,
-    /// Normal force magnitude.
-    normal: f64,
-}
+/// Raw pointer to the pair histories, shared by the chunk tasks (each writes its own pairs).
+#[derive(Clone, Copy)]
+struct HistoryPtr(*mut V3);
+unsafe impl Send for HistoryPtr {}
+unsafe impl Sync for HistoryPtr {}
 
 /// Grains, walls and materials, advanced together in time.
 #[derive(Debug, Clone)]
@@ -68,7 +61,10 @@ pub struct DemSystem {
     pub steps: u64,
     table: PairTable,
     wall_history: Vec<V3>,
-    pair_out: Vec<PairOut>,
+    /// Per-chunk accumulators: force, torque, normal-force sum of every grain.
+    acc: Vec<[f64; 7]>,
+    /// Owner ranges of the chunks.
+    bounds: Vec<usize>,
     forces_valid: bool,
     order: Vec<u32>,
 }
@@ -114,7 +110,8 @@ impl DemSystem {
             steps: 0,
             table,
             wall_history: vec![[0.0; 3]; n * nw.max(1)],
-            pair_out: Vec::new(),
+            acc: Vec::new(),
+            bounds: Vec::new(),
             forces_valid: false,
             order: Vec::new(),
         })
@@ -154,8 +151,6 @@ impl DemSystem {
                 self.sort_grains();
             }
             self.neighbours.build(&self.grains.pos, &self.grains.radius);
-            self.pair_out.clear();
-            self.pair_out.resize(self.neighbours.pairs(), PairOut::default());
         }
     }
 
@@ -209,57 +204,85 @@ impl DemSystem {
         let table = &self.table;
         let opts = self.params.contact;
 
-        // Pair forces, one task per pair; each writes its own slot and history.
-        self.pair_out
-            .par_iter_mut()
-            .zip(nl.history.par_iter_mut())
-            .zip(nl.owner.par_iter().zip(nl.partner.par_iter()))
-            .for_each(|((out, xi), (&i, &j))| {
-                let (i, j) = (i as usize, j as usize);
-                let d = sub(g.pos[i], g.pos[j]);
-                let d2 = dot(d, d);
-                let sum_r = g.radius[i] + g.radius[j];
-                if d2 >= sum_r * sum_r || d2 == 0.0 {
-                    *xi = [0.0; 3];
-                    *out = PairOut::default();
-                    return;
-                }
-                let dist = d2.sqrt();
-                let overlap = sum_r - dist;
-                let n = scale(d, 1.0 / dist);
-                let ri = g.radius[i] - 0.5 * overlap;
-                let rj = g.radius[j] - 0.5 * overlap;
-                let rel_vel = sub(sub(g.vel[i], g.vel[j]), cross(add(scale(g.omega[i], ri), scale(g.omega[j], rj)), n));
-                let (mi, mj) = (g.mass[i], g.mass[j]);
-                // One division for both effective quantities.
-                let (m_star, r_star) = match (g.fixed[i], g.fixed[j]) {
-                    (false, false) => {
-                        let inv = 1.0 / ((mi + mj) * sum_r);
-                        (mi * mj * sum_r * inv, g.radius[i] * g.radius[j] * (mi + mj) * inv)
+        // Pair forces: the owners are split into contiguous chunks holding about equal numbers
+        // of pairs, one chunk per thread; each chunk accumulates force, torque and normal-force
+        // sum of both grains of its pairs into a buffer of its own, so no two tasks write the
+        // same value, and updates the histories of its own pairs.
+        let n = g.len();
+        let chunks = if n < SORT_MIN_GRAINS { 1 } else { rayon::current_num_threads().clamp(1, 8) };
+        let pairs = nl.pairs();
+        self.bounds.clear();
+        self.bounds.extend((0..=chunks).map(|c| nl.start.partition_point(|&s| s < c * pairs / chunks).min(n)));
+        self.bounds[chunks] = n;
+        self.acc.resize(chunks * n.max(1), [0.0; 7]);
+        let hist = HistoryPtr(nl.history.as_mut_ptr());
+        let (start, partner, bounds) = (&nl.start, &nl.partner, &self.bounds);
+        self.acc.par_chunks_mut(n.max(1)).enumerate().for_each(|(chunk, buf)| {
+            let h = hist;
+            buf.iter_mut().for_each(|v| *v = [0.0; 7]);
+            for i in bounds[chunk]..bounds[chunk + 1] {
+                for k in start[i]..start[i + 1] {
+                    let j = partner[k] as usize;
+                    // SAFETY: pair k belongs to owner i, which lies in this chunk only.
+                    let xi = unsafe { &mut *h.0.add(k) };
+                    let d = sub(g.pos[i], g.pos[j]);
+                    let d2 = dot(d, d);
+                    let sum_r = g.radius[i] + g.radius[j];
+                    if d2 >= sum_r * sum_r || d2 == 0.0 {
+                        *xi = [0.0; 3];
+                        continue;
                     }
-                    (true, false) => (mj, g.radius[i] * g.radius[j] / sum_r),
-                    (false, true) | (true, true) => (mi, g.radius[i] * g.radius[j] / sum_r),
-                };
-                let p = table.get(g.material[i], g.material[j]);
-                let geom = ContactGeometry { overlap, normal: n, rel_vel, r_star, m_star };
-                let c = hertz_mindlin(&geom, p, xi, dt, opts.limit_attraction);
-                let nxt = cross(n, c.tangential);
-                let mut ti = scale(nxt, -ri);
-                let mut tj = scale(nxt, -rj);
-                if opts.rolling_resistance && p.rolling_friction > 0.0 {
-                    let wr = sub(g.omega[i], g.omega[j]);
-                    let wm = norm(wr);
-                    if wm > 0.0 {
-                        let m = scale(wr, -p.rolling_friction * r_star * c.normal_magnitude.abs() / wm);
-                        ti = add(ti, m);
-                        tj = sub(tj, m);
+                    let dist = d2.sqrt();
+                    let overlap = sum_r - dist;
+                    let nrm = scale(d, 1.0 / dist);
+                    let ri = g.radius[i] - 0.5 * overlap;
+                    let rj = g.radius[j] - 0.5 * overlap;
+                    let rel_vel =
+                        sub(sub(g.vel[i], g.vel[j]), cross(add(scale(g.omega[i], ri), scale(g.omega[j], rj)), nrm));
+                    let (mi, mj) = (g.mass[i], g.mass[j]);
+                    // One division for both effective quantities.
+                    let (m_star, r_star) = match (g.fixed[i], g.fixed[j]) {
+                        (false, false) => {
+                            let inv = 1.0 / ((mi + mj) * sum_r);
+                            (mi * mj * sum_r * inv, g.radius[i] * g.radius[j] * (mi + mj) * inv)
+                        }
+                        (true, false) => (mj, g.radius[i] * g.radius[j] / sum_r),
+                        (false, true) | (true, true) => (mi, g.radius[i] * g.radius[j] / sum_r),
+                    };
+                    let p = table.get(g.material[i], g.material[j]);
+                    let geom = ContactGeometry { overlap, normal: nrm, rel_vel, r_star, m_star };
+                    let c = hertz_mindlin(&geom, p, xi, dt, opts.limit_attraction);
+                    let nxt = cross(nrm, c.tangential);
+                    let mut ti = scale(nxt, -ri);
+                    let mut tj = scale(nxt, -rj);
+                    if opts.rolling_resistance && p.rolling_friction > 0.0 {
+                        let wr = sub(g.omega[i], g.omega[j]);
+                        let wm = norm(wr);
+                        if wm > 0.0 {
+                            let m = scale(wr, -p.rolling_friction * r_star * c.normal_magnitude.abs() / wm);
+                            ti = add(ti, m);
+                            tj = sub(tj, m);
+                        }
                     }
+                    let fnm = c.normal_magnitude.abs();
+                    let bi = &mut buf[i];
+                    for a in 0..3 {
+                        bi[a] += c.force[a];
+                        bi[3 + a] += ti[a];
+                    }
+                    bi[6] += fnm;
+                    let bj = &mut buf[j];
+                    for a in 0..3 {
+                        bj[a] -= c.force[a];
+                        bj[3 + a] += tj[a];
+                    }
+                    bj[6] += fnm;
                 }
-                *out = PairOut { force: c.force, torque_i: ti, torque_j: tj, normal: c.normal_magnitude.abs() };
-            });
+            }
+        });
 
         // Gather per grain: pair forces, wall contacts, gravity, external.
-        let pair_out = &self.pair_out;
+        let acc = &self.acc;
         let walls = &self.walls;
         let nw = walls.len();
         let gravity = self.params.gravity;
@@ -267,7 +290,6 @@ impl DemSystem {
         let planar = g.shape.is_planar();
         let (pos, radius, mass, inertia, material, ext_f, ext_t, fixed) =
             (&g.pos, &g.radius, &g.mass, &g.inertia, &g.material, &g.ext_force, &g.ext_torque, &g.fixed);
-        let nl = &self.neighbours;
         let wall_hist = &mut self.wall_history;
         g.force
             .par_iter_mut()
@@ -279,16 +301,11 @@ impl DemSystem {
                 let mut force = [0.0; 3];
                 let mut torque = [0.0; 3];
                 let mut nsum = 0.0;
-                for o in &pair_out[nl.start[i]..nl.start[i + 1]] {
-                    force = add(force, o.force);
-                    torque = add(torque, o.torque_i);
-                    nsum += o.normal;
-                }
-                for &k in &nl.rev_pair[nl.rev_start[i]..nl.rev_start[i + 1]] {
-                    let o = &pair_out[k as usize];
-                    force = sub(force, o.force);
-                    torque = add(torque, o.torque_j);
-                    nsum += o.normal;
+                for c in 0..chunks {
+                    let b = &acc[c * n + i];
+                    force = add(force, [b[0], b[1], b[2]]);
+                    torque = add(torque, [b[3], b[4], b[5]]);
+                    nsum += b[6];
                 }
                 for (w, xi) in walls.iter().zip(wh.iter_mut()) {
                     let Some(wc) = w.contact(pos[i], radius[i]) else {
