@@ -9,9 +9,7 @@
 //! cells and a search of the 27 (3D) or 9 (planar) neighbouring cells.
 //!
 //! The tangential history of each pair survives rebuilds: old and new rows are both sorted, so a
-//! merge walk carries every history whose pair is still listed. A reverse index lists, for each
-//! grain, the pairs in which it is the partner `j`, so that forces can be gathered per grain in
-//! parallel without write conflicts.
+//! merge walk carries every history whose pair is still listed.
 
 use crate::vec3::V3;
 use rayon::prelude::*;
@@ -27,10 +25,6 @@ pub struct NeighbourList {
     pub partner: Vec<u32>,
     /// Tangential history of each pair (the Mindlin spring), m.
     pub history: Vec<V3>,
-    /// Row starts of the reverse index, `len = grains + 1`.
-    pub rev_start: Vec<usize>,
-    /// Pair indices in which the grain is the partner.
-    pub rev_pair: Vec<u32>,
     /// Owner `i` of each pair.
     pub owner: Vec<u32>,
     /// Number of builds so far.
@@ -199,7 +193,7 @@ impl NeighbourList {
         self.ref_pos = ref_pos;
     }
 
-    /// Owner of each pair and the reverse index, from `start` and `partner`.
+    /// Owner of each pair, from `start` and `partner`.
     fn index_pairs(&mut self, n: usize) {
         self.owner.clear();
         self.owner.resize(self.partner.len(), 0);
@@ -207,23 +201,6 @@ impl NeighbourList {
             for k in self.start[i]..self.start[i + 1] {
                 self.owner[k] = i as u32;
             }
-        }
-        self.rev_start.clear();
-        self.rev_start.resize(n + 1, 0);
-        for &j in &self.partner {
-            self.rev_start[j as usize + 1] += 1;
-        }
-        for i in 0..n {
-            self.rev_start[i + 1] += self.rev_start[i];
-        }
-        self.rev_pair.clear();
-        self.rev_pair.resize(self.partner.len(), 0);
-        self.counts.clear();
-        self.counts.extend_from_slice(&self.rev_start[..n]);
-        for (k, &j) in self.partner.iter().enumerate() {
-            let slot = &mut self.counts[j as usize];
-            self.rev_pair[*slot] = k as u32;
-            *slot += 1;
         }
     }
 
@@ -353,11 +330,10 @@ mod tests {
             }
         }
         assert_eq!(brute, nl.pairs());
-        // reverse index lists each pair once under its partner
-        for j in 0..n {
-            for &k in &nl.rev_pair[nl.rev_start[j]..nl.rev_start[j + 1]] {
-                assert_eq!(nl.partner[k as usize] as usize, j);
-            }
+        // every pair knows its owner
+        for k in 0..nl.pairs() {
+            let i = nl.owner[k] as usize;
+            assert!(nl.start[i] <= k && k < nl.start[i + 1]);
         }
     }
 
