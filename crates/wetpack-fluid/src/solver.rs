@@ -169,6 +169,7 @@ impl FlowSolver {
             _ => (1.0, 0.0),
         };
         let mut stats = StepStats { dt, ..Default::default() };
+        let u_ref = max_speed(dom, &self.u);
         for c in 0..dims {
             let (u, mu, p) = (&self.u, &self.mu, &self.p);
             let (adv, adv_prev, extra) = (&self.adv[c], &self.adv_prev[c], &self.extra[c]);
@@ -198,7 +199,7 @@ impl FlowSolver {
                 *out = v;
             });
             self.delta[c].iter_mut().for_each(|x| *x = 0.0);
-            stats.viscous[c] = self.viscous.solve(dom, props, c, dt, theta, &self.rhs, &mut self.delta[c]);
+            stats.viscous[c] = self.viscous.solve(dom, props, c, dt, theta, &self.rhs, &mut self.delta[c], u_ref);
             let d = &self.delta[c];
             par_for_each(b, face_counts(b, c), &mut self.u[c], |_, _, _, f, out| {
                 if dom.is_unknown(c, f) {

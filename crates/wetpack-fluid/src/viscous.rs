@@ -166,6 +166,9 @@ impl Viscous {
     }
 
     /// Solve for `delta` (zero on entry) with right-hand side `rhs` (unscaled), component `c`.
+    /// Stops when the residual is below `tol` times the larger of the initial residual and
+    /// `(rho/dt) u_ref`: the correction is then accurate to `tol` of the velocity scale `u_ref`
+    /// (max|u|), however small this step's change is.
     pub fn solve(
         &mut self,
         dom: &FlowDomain,
@@ -175,6 +178,7 @@ impl Viscous {
         theta: f64,
         rhs: &[f64],
         delta: &mut [f64],
+        u_ref: f64,
     ) -> SolveStats {
         let b = &dom.block;
         let counts = face_counts(b, c);
@@ -192,7 +196,11 @@ impl Viscous {
         });
         let norm = |v: &[f64]| par_max(b, counts, |_, _, _, f| v[f].abs());
         let r0 = norm(&self.r);
-        let target = self.tol * r0;
+        let rho_ref = match props {
+            Props::Uniform { rho, .. } => rho,
+            Props::Field { rho, .. } => par_max(b, b.n, |_, _, _, id| if dom.fluid[id] { rho[id] } else { 0.0 }),
+        };
+        let target = self.tol * r0.max(rho_ref / dt * u_ref);
         let mut st = SolveStats { iterations: 0, initial_residual: r0, final_residual: r0, converged: r0 == 0.0 };
         if st.converged {
             return st;
