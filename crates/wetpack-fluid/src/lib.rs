@@ -25,6 +25,7 @@ pub mod solver;
 pub mod timestep;
 pub mod verification;
 pub mod viscous;
+pub mod vof;
 
 pub use domain::{FaceKind, FlowDomain, InletShape, InletSpec};
 pub use poisson::SolveStats;

@@ -253,3 +253,145 @@ pub fn hele_shaw_radial() -> Vec<Check> {
     let _ = face_counts(b, 0);
     vec![Check::new("hele_shaw_radial", "pressure drop r = 4 -> 6 gaps (Pa)", dp, exact, 0.03)]
 }
+
+/// Advect the shape `inside(x, y)` (cell fractions by 64^2 sub-sampling) on an n x n grid of
+/// the unit square with the stream function `psi(x, y, t)` (face velocities from its
+/// differences, so the discrete divergence is zero) from 0 to `period` at CFL 0.5 of `umax`.
+/// Returns (sum |c(T) - c(0)| h^2, sum c(0) h^2, relative volume error, min c, max c).
+fn advect_shape(
+    n: usize,
+    period: f64,
+    umax: f64,
+    inside: &dyn Fn(f64, f64) -> bool,
+    psi: &dyn Fn(f64, f64, f64) -> f64,
+) -> (f64, f64, f64, f64, f64) {
+    use crate::boundary::fill_cell_ghosts;
+    use crate::vof::advect::VofAdvection;
+    use BoundaryKind::*;
+    let dom = domain([1.0, 1.0, 1.0 / n as f64], [n, n, 1], [Wall; 6]);
+    let b = dom.block.clone();
+    let h = b.h;
+    let mut c = vec![0.0; b.len()];
+    let m = 64;
+    for (i, j, k) in b.owned() {
+        let ctr = b.centre(i, j, k);
+        let mut cnt = 0usize;
+        for q in 0..m {
+            for p in 0..m {
+                let x = ctr[0] - 0.5 * h + (p as f64 + 0.5) * h / m as f64;
+                let y = ctr[1] - 0.5 * h + (q as f64 + 0.5) * h / m as f64;
+                cnt += inside(x, y) as usize;
+            }
+        }
+        c[b.idx(i, j, k)] = cnt as f64 / (m * m) as f64;
+    }
+    let c0 = c.clone();
+    let mut u = [vec![0.0; b.len()], vec![0.0; b.len()], vec![0.0; b.len()]];
+    let set_u = |u: &mut [Vec<f64>; 3], t: f64| {
+        let psi = |x: f64, y: f64| psi(x, y, t);
+        for j in 0..n as isize {
+            for i in 0..=n as isize {
+                let (x, y0, y1) = (i as f64 * h, j as f64 * h, (j + 1) as f64 * h);
+                u[0][b.idx(i, j, 0)] = -(psi(x, y1) - psi(x, y0)) / h;
+            }
+        }
+        for j in 0..=n as isize {
+            for i in 0..n as isize {
+                let (y, x0, x1) = (j as f64 * h, i as f64 * h, (i + 1) as f64 * h);
+                u[1][b.idx(i, j, 0)] = (psi(x1, y) - psi(x0, y)) / h;
+            }
+        }
+    };
+    let steps = (period * umax / (0.5 * h)).ceil() as usize;
+    let dt = period / steps as f64;
+    let mut adv = VofAdvection::new(&b);
+    let fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for s in 0..steps {
+        set_u(&mut u, (s as f64 + 0.5) * dt);
+        adv.advect(&b, 2, &mut c, &u, dt, &fill);
+        for (i, j, k) in b.owned() {
+            let v = c[b.idx(i, j, k)];
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    let (mut l1, mut v0, mut v1) = (0.0, 0.0, 0.0);
+    for (i, j, k) in b.owned() {
+        let id = b.idx(i, j, k);
+        l1 += (c[id] - c0[id]).abs() * h * h;
+        v0 += c0[id];
+        v1 += c[id];
+    }
+    (l1, v0 * h * h, (v1 - v0).abs() / v0, lo, hi)
+}
+
+/// Rider-Kothe reversed single vortex on an n x n grid: a disk of radius 0.15 at (0.5, 0.75),
+/// psi = sin^2(pi x) sin^2(pi y) cos(pi t / T) / pi, T = 3, CFL 0.5. Returns (absolute L1
+/// shape error, relative volume error, min c, max c).
+pub fn reversed_vortex_error(n: usize) -> (f64, f64, f64, f64) {
+    use std::f64::consts::PI;
+    let period = 3.0;
+    let inside = |x: f64, y: f64| (x - 0.5).powi(2) + (y - 0.75).powi(2) <= 0.15 * 0.15;
+    let psi = |x: f64, y: f64, t: f64| (PI * x).sin().powi(2) * (PI * y).sin().powi(2) / PI * (PI * t / period).cos();
+    let (l1, _, dv, lo, hi) = advect_shape(n, period, 1.0, &inside, &psi);
+    (l1, dv, lo, hi)
+}
+
+/// Zalesak's slotted disk (radius 0.15 at (0.5, 0.75), slot 0.05 wide and 0.25 deep) in solid
+/// rotation about (0.5, 0.5), one revolution, n x n cells: relative error
+/// E1 = sum |c(T) - c(0)| / sum c(0), and the volume error.
+pub fn zalesak_error(n: usize) -> (f64, f64) {
+    let inside = |x: f64, y: f64| {
+        let disk = (x - 0.5).powi(2) + (y - 0.75).powi(2) <= 0.15 * 0.15;
+        let slot = (x - 0.5).abs() <= 0.025 && y <= 0.85;
+        disk && !slot
+    };
+    let period = std::f64::consts::TAU;
+    // u = -(y - 1/2), v = x - 1/2 from psi = ((x - 1/2)^2 + (y - 1/2)^2) / 2.
+    let psi = |x: f64, y: f64, _t: f64| 0.5 * ((x - 0.5).powi(2) + (y - 0.5).powi(2));
+    let (l1, vol, dv, _, _) = advect_shape(n, period, 0.5f64.sqrt(), &inside, &psi);
+    (l1 / vol, dv)
+}
+
+/// Zalesak's disk at 200^2: E1 at most 0.02 (geometric VOF 0.014, MULES 0.06-0.21), volume
+/// conserved to 1e-12.
+pub fn zalesak() -> Vec<Check> {
+    let (e1, dv) = zalesak_error(200);
+    vec![
+        Check::at_most("zalesak", "relative E1 after one revolution at 200^2", e1, 0.02),
+        Check::at_most("zalesak", "relative volume error at 200^2", dv, 1e-12),
+    ]
+}
+
+/// Reversed vortex at 32, 64, 128 cells: L1 shape error at 128 at most 4e-4 (geometric VOF
+/// reference 3.5e-4), volume conserved to 1e-12, c within [0, 1].
+pub fn reversed_vortex() -> Vec<Check> {
+    let mut c = Vec::new();
+    for n in [32usize, 64, 128] {
+        let (l1, dv, lo, hi) = reversed_vortex_error(n);
+        let reference = match n {
+            32 => 6.1e-3,
+            64 => 1.5e-3,
+            _ => 3.5e-4,
+        };
+        if n == 128 {
+            c.push(Check::at_most("reversed_vortex", "L1 shape error at 128^2 (limit 4e-4)", l1, 4e-4));
+        } else {
+            c.push(Check::at_most(
+                "reversed_vortex",
+                &format!("L1 shape error at {n}^2 (geometric VOF {reference:.1e}, limit 2x)"),
+                l1,
+                2.0 * reference,
+            ));
+        }
+        c.push(Check::at_most("reversed_vortex", &format!("relative volume error at {n}^2"), dv, 1e-12));
+        c.push(Check::at_most(
+            "reversed_vortex",
+            &format!("overshoot max(c) - 1 + undershoot -min(c) at {n}^2"),
+            (hi - 1.0).max(0.0) + (-lo).max(0.0),
+            1e-12,
+        ));
+    }
+    c
+}

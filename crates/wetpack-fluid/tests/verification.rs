@@ -34,3 +34,13 @@ fn cavity_re100() {
 fn hele_shaw_radial() {
     assert_all(verification::hele_shaw_radial());
 }
+
+#[test]
+fn reversed_vortex_vof() {
+    assert_all(verification::reversed_vortex());
+}
+
+#[test]
+fn zalesak_disk_vof() {
+    assert_all(verification::zalesak());
+}

@@ -20,6 +20,8 @@ const FAST: &[Case] = &[
     ("taylor_green", flow::taylor_green),
     ("cavity_re100", cavity_re100),
     ("hele_shaw_radial", flow::hele_shaw_radial),
+    ("reversed_vortex", flow::reversed_vortex),
+    ("zalesak", flow::zalesak),
 ];
 
 /// Fine or long cases, run with `--full`.

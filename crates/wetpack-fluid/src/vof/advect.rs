@@ -1,0 +1,96 @@
+//! Geometric, conservative, direction-split advection of the colour (Weymouth & Yue 2010):
+//! for a sweep along d,
+//!
+//! ```text
+//! c* = c - (F_(d+1/2) - F_(d-1/2)) + c_c (u_(d+1/2) - u_(d-1/2)) dt / h,
+//! ```
+//! where F is the volume of phase 1 (in cell volumes) swept through a face in dt, cut
+//! exactly from the upwind cell's PLIC plane, and c_c = 1 where c > 1/2 at the start of the
+//! step (0 elsewhere) for every sweep. For a discretely divergence-free velocity the c_c terms
+//! of the sweeps cancel, so phase-1 volume is conserved to round-off, and with CFL <= 1/2 per
+//! sweep c stays in [0, 1]. The sweep order alternates from step to step.
+
+use super::normal::myc_normal;
+use super::plic::Plane;
+use crate::loops::{face_counts, par_for_each};
+use wetpack_grid::Block;
+
+/// Below this, a cell counts as empty; above 1 - this, as full.
+pub const EMPTY: f64 = 1e-12;
+
+/// Scratch and state of the colour advection.
+#[derive(Debug, Clone)]
+pub struct VofAdvection {
+    flux: Vec<f64>,
+    cc: Vec<f64>,
+    /// Steps advected (selects the sweep order).
+    pub steps: u64,
+}
+
+impl VofAdvection {
+    /// Work arrays for `block`.
+    pub fn new(block: &Block) -> Self {
+        VofAdvection { flux: vec![0.0; block.len()], cc: vec![0.0; block.len()], steps: 0 }
+    }
+
+    /// Advance `c` by `dt` with face velocities `u`; `fill` fills c's ghost cells.
+    pub fn advect(
+        &mut self,
+        block: &Block,
+        dims: usize,
+        c: &mut [f64],
+        u: &[Vec<f64>; 3],
+        dt: f64,
+        fill: &dyn Fn(&mut [f64]),
+    ) {
+        let h = block.h;
+        let s = block.stride();
+        par_for_each(block, block.n, &mut self.cc, |_, _, _, id, out| *out = if c[id] > 0.5 { 1.0 } else { 0.0 });
+        let k = self.steps as usize;
+        for sweep in 0..dims {
+            let d = (k + sweep) % dims;
+            fill(c);
+            // Fluxes through the faces normal to d.
+            {
+                let cr = &*c;
+                let ud = &u[d];
+                par_for_each(block, face_counts(block, d), &mut self.flux, |_, _, _, f, out| {
+                    let vel = ud[f];
+                    if vel == 0.0 {
+                        *out = 0.0;
+                        return;
+                    }
+                    let w = (vel.abs() * dt / h).min(1.0);
+                    let up = if vel > 0.0 { f - s[d] } else { f };
+                    let cu = cr[up];
+                    let vol = if cu <= EMPTY {
+                        0.0
+                    } else if cu >= 1.0 - EMPTY {
+                        w
+                    } else {
+                        let n = myc_normal(cr, up, s, dims);
+                        if n == [0.0; 3] {
+                            cu * w
+                        } else {
+                            let p = Plane::from_fraction(n, cu);
+                            let mut lo = [0.0; 3];
+                            let mut wid = [1.0; 3];
+                            lo[d] = if vel > 0.0 { 1.0 - w } else { 0.0 };
+                            wid[d] = w;
+                            p.volume_in(lo, wid)
+                        }
+                    };
+                    *out = vel.signum() * vol;
+                });
+            }
+            let (flux, cc, ud) = (&self.flux, &self.cc, &u[d]);
+            par_for_each(block, block.n, c, |_, _, _, id, out| {
+                let div = (ud[id + s[d]] - ud[id]) * dt / h;
+                let v = *out - (flux[id + s[d]] - flux[id]) + cc[id] * div;
+                *out = v.clamp(0.0, 1.0);
+            });
+        }
+        fill(c);
+        self.steps += 1;
+    }
+}
