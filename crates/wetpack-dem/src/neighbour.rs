@@ -84,6 +84,17 @@ impl NeighbourList {
         })
     }
 
+    /// Positions at the last build (empty before the first).
+    pub fn reference_positions(&self) -> &[V3] {
+        &self.ref_pos
+    }
+
+    /// True when the list must be rebuilt given the largest squared displacement since the last
+    /// build (computed by the caller while it moves the grains).
+    pub fn needs_rebuild_after(&self, n: usize, max_moved2: f64) -> bool {
+        self.ref_pos.len() != n || self.start.len() != n + 1 || max_moved2 > 0.25 * self.skin * self.skin
+    }
+
     /// Bin the grains into cells (counting sort): `cell_grains` then lists the grains cell by
     /// cell, a spatial order. Returns the low corner, the cell edge and the cell counts.
     fn bin(&mut self, pos: &[V3], radius: &[f64]) -> (V3, f64, [usize; 3]) {

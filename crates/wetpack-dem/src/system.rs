@@ -47,7 +47,7 @@ unsafe impl Sync for HistoryPtr {}
 pub struct DemSystem {
     /// The grains.
     pub grains: Grains,
-    /// The walls.
+    /// The walls (static; after editing them call [`DemSystem::invalidate_forces`]).
     pub walls: Vec<Wall>,
     /// Materials; grains and walls refer to them by index.
     pub materials: Vec<Material>,
@@ -65,6 +65,10 @@ pub struct DemSystem {
     acc: Vec<[f64; 7]>,
     /// Owner ranges of the chunks.
     bounds: Vec<usize>,
+    /// Per grain, a bit for every wall within one skin at the last list build.
+    near_walls: Vec<u64>,
+    /// Number of walls when `near_walls` was computed (None: must be recomputed).
+    marked_walls: Option<usize>,
     forces_valid: bool,
     order: Vec<u32>,
 }
@@ -112,6 +116,8 @@ impl DemSystem {
             wall_history: vec![[0.0; 3]; n * nw.max(1)],
             acc: Vec::new(),
             bounds: Vec::new(),
+            near_walls: Vec::new(),
+            marked_walls: None,
             forces_valid: false,
             order: Vec::new(),
         })
@@ -123,17 +129,19 @@ impl DemSystem {
             self.update_neighbours();
             self.compute_forces(0.0, 0.0);
         }
-        self.kick_drift(0.5 * dt, dt);
-        self.update_neighbours();
+        let moved2 = self.kick_drift(0.5 * dt, dt);
+        self.update_neighbours_after(moved2);
         // The closing half kick is fused into the force gather.
         self.compute_forces(dt, 0.5 * dt);
         self.time += dt;
         self.steps += 1;
     }
 
-    /// Mark forces stale (after positions, velocities or external forces were changed by hand).
+    /// Mark forces stale (after positions, velocities, external forces or walls were changed
+    /// by hand).
     pub fn invalidate_forces(&mut self) {
         self.forces_valid = false;
+        self.marked_walls = None;
     }
 
     /// Evaluate forces at the current state without advancing histories (for diagnostics).
@@ -143,7 +151,19 @@ impl DemSystem {
     }
 
     fn update_neighbours(&mut self) {
-        if self.neighbours.needs_rebuild(&self.grains.pos) {
+        let rebuild = self.neighbours.needs_rebuild(&self.grains.pos);
+        self.rebuild_if(rebuild);
+    }
+
+    /// As [`Self::update_neighbours`], with the largest squared displacement since the last
+    /// build already known from the drift.
+    fn update_neighbours_after(&mut self, moved2: f64) {
+        let rebuild = self.neighbours.needs_rebuild_after(self.grains.len(), moved2);
+        self.rebuild_if(rebuild);
+    }
+
+    fn rebuild_if(&mut self, rebuild: bool) {
+        if rebuild {
             if self.params.reorder
                 && self.grains.len() >= SORT_MIN_GRAINS
                 && self.neighbours.builds.is_multiple_of(SORT_EVERY_BUILDS)
@@ -151,10 +171,35 @@ impl DemSystem {
                 self.sort_grains();
             }
             self.neighbours.build(&self.grains.pos, &self.grains.radius);
+            self.mark_near_walls();
+        } else if self.marked_walls != Some(self.walls.len()) || self.near_walls.len() != self.grains.len() {
+            self.mark_near_walls();
         }
     }
 
-    /// Half kick `v += h F/m` then drift `x += dt v`, one pass over the grains.
+    /// Flag, per grain, the walls within one skin of it. Until the next list build no grain
+    /// moves more than half a skin, so an unflagged wall cannot be touched and is skipped.
+    fn mark_near_walls(&mut self) {
+        self.marked_walls = Some(self.walls.len());
+        let skin = self.neighbours.skin;
+        let walls = &self.walls;
+        let g = &self.grains;
+        if walls.len() > 64 {
+            self.near_walls.clear();
+            self.near_walls.resize(g.len(), u64::MAX);
+            return;
+        }
+        self.near_walls.resize(g.len(), 0);
+        self.near_walls.par_iter_mut().enumerate().for_each(|(i, m)| {
+            *m = 0;
+            for (k, w) in walls.iter().enumerate() {
+                if w.contact(g.pos[i], g.radius[i] + skin).is_some() {
+                    *m |= 1 << k;
+                }
+            }
+        });
+    }
+
     /// Reorder the grains in memory by neighbour-search cell, so that contact partners sit close
     /// together (fewer cache misses); histories follow their pairs and grains keep their `id`.
     fn sort_grains(&mut self) {
@@ -173,27 +218,40 @@ impl DemSystem {
         self.order = order;
     }
 
-    fn kick_drift(&mut self, h: f64, dt: f64) {
+    /// Half kick `v += h F/m` then drift `x += dt v`, one pass over the grains; returns the
+    /// largest squared displacement from the neighbour list's reference positions.
+    fn kick_drift(&mut self, h: f64, dt: f64) -> f64 {
         let g = &mut self.grains;
         let planar = g.shape.is_planar();
         let (force, torque, mass, inertia, fixed) = (&g.force, &g.torque, &g.mass, &g.inertia, &g.fixed);
-        g.pos.par_iter_mut().zip(g.vel.par_iter_mut().zip(g.omega.par_iter_mut())).enumerate().for_each(
-            |(i, (x, (v, w)))| {
+        let refs = self.neighbours.reference_positions();
+        let have_refs = refs.len() == fixed.len();
+        g.pos
+            .par_iter_mut()
+            .zip(g.vel.par_iter_mut().zip(g.omega.par_iter_mut()))
+            .enumerate()
+            .map(|(i, (x, (v, w)))| {
                 if fixed[i] {
                     *v = [0.0; 3];
                     *w = [0.0; 3];
-                    return;
+                } else {
+                    *v = axpy(*v, h / mass[i], force[i]);
+                    *w = axpy(*w, h / inertia[i], torque[i]);
+                    if planar {
+                        v[2] = 0.0;
+                        w[0] = 0.0;
+                        w[1] = 0.0;
+                    }
+                    *x = axpy(*x, dt, *v);
                 }
-                *v = axpy(*v, h / mass[i], force[i]);
-                *w = axpy(*w, h / inertia[i], torque[i]);
-                if planar {
-                    v[2] = 0.0;
-                    w[0] = 0.0;
-                    w[1] = 0.0;
+                if have_refs {
+                    let d = sub(*x, refs[i]);
+                    dot(d, d)
+                } else {
+                    f64::INFINITY
                 }
-                *x = axpy(*x, dt, *v);
-            },
-        );
+            })
+            .reduce(|| 0.0, f64::max)
     }
 
     /// Contact, gravity and external forces at the current positions; histories advance by `dt`.
@@ -283,6 +341,7 @@ impl DemSystem {
 
         // Gather per grain: pair forces, wall contacts, gravity, external.
         let acc = &self.acc;
+        let near_walls = &self.near_walls;
         let walls = &self.walls;
         let nw = walls.len();
         let gravity = self.params.gravity;
@@ -307,7 +366,11 @@ impl DemSystem {
                     torque = add(torque, [b[3], b[4], b[5]]);
                     nsum += b[6];
                 }
-                for (w, xi) in walls.iter().zip(wh.iter_mut()) {
+                let near = near_walls[i];
+                for (k, (w, xi)) in walls.iter().zip(wh.iter_mut()).enumerate() {
+                    if near & (1 << k.min(63)) == 0 {
+                        continue;
+                    }
                     let Some(wc) = w.contact(pos[i], radius[i]) else {
                         *xi = [0.0; 3];
                         continue;
