@@ -58,3 +58,21 @@ fn no_contact_missed_at_high_speed() {
     }
     assert!(checked > 0, "the test must see contacts");
 }
+
+#[test]
+fn fast_grain_from_afar_still_hits_the_wall() {
+    // Walls are only tested for grains near them at the last list build; a grain crossing
+    // many skins must still bounce off an elastic wall with its speed.
+    let mut g = Grains::new(Shape::Sphere);
+    g.push([0.0, 0.0, 0.05], 0.002, 2500.0, 0).unwrap();
+    g.push([0.5, 0.5, 0.5], 0.002, 2500.0, 0).unwrap(); // a second grain, far away
+    g.vel[0] = [0.0, 0.0, -20.0];
+    let walls = vec![wetpack_dem::Wall::Plane { point: [0.0; 3], normal: [0.0, 0.0, 1.0], material: 0 }];
+    let mut sys = DemSystem::new(g, walls, vec![material("m", 1e7, 0.3, 1.0, 0.0)], DemParams::default()).unwrap();
+    for _ in 0..20_000 {
+        sys.step(2e-7);
+    }
+    let vz = sys.grains.vel[0][2];
+    assert!((vz - 20.0).abs() < 0.2, "rebound speed {vz}");
+    assert!(sys.grains.pos[0][2] > 0.002);
+}
