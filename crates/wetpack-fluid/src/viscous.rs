@@ -108,6 +108,11 @@ impl Props<'_> {
     }
 }
 
+/// Row-scale code of a fixed face (not an unknown of the viscous solve).
+const FIXED: u8 = u8::MAX;
+/// Row scale for `k` adjacent no-slip walls: (3/4)^k.
+const SCALE: [f64; 5] = [1.0, 0.75, 0.5625, 0.421875, 0.31640625];
+
 /// Solver state for the implicit viscous step (work vectors owned here).
 #[derive(Debug, Clone)]
 pub struct Viscous {
@@ -115,25 +120,30 @@ pub struct Viscous {
     pub tol: f64,
     /// Iteration cap.
     pub max_iter: usize,
-    scale: [Vec<f64>; 3],
+    /// Per face: number of adjacent no-slip walls (the row scale is (3/4)^code), or FIXED.
+    code: [Vec<u8>; 3],
     r: Vec<f64>,
     p: Vec<f64>,
     q: Vec<f64>,
-    diag: Vec<f64>,
+    inv_diag: Vec<f64>,
 }
 
 impl Viscous {
-    /// Work vectors and row scales for `dom`.
+    /// Work vectors and row-scale codes for `dom`.
     pub fn new(dom: &FlowDomain, tol: f64) -> Self {
         let b = &dom.block;
         let len = b.len();
-        let mut scale = [vec![1.0; len], vec![1.0; len], vec![1.0; len]];
+        let mut code = [vec![FIXED; len], vec![FIXED; len], vec![FIXED; len]];
         for c in 0..dom.dims {
             let counts = face_counts(b, c);
             for k in 0..counts[2] as isize {
                 for j in 0..counts[1] as isize {
                     for i in 0..counts[0] as isize {
-                        scale[c][b.idx(i, j, k)] = viscous_row_scale(dom, c, (i, j, k));
+                        let f = b.idx(i, j, k);
+                        if dom.is_unknown(c, f) {
+                            let s = viscous_row_scale(dom, c, (i, j, k));
+                            code[c][f] = SCALE.iter().position(|&v| (v - s).abs() < 1e-12).unwrap_or(0) as u8;
+                        }
                     }
                 }
             }
@@ -141,25 +151,25 @@ impl Viscous {
         Viscous {
             tol,
             max_iter: 1000,
-            scale,
+            code,
             r: vec![0.0; len],
             p: vec![0.0; len],
             q: vec![0.0; len],
-            diag: vec![0.0; len],
+            inv_diag: vec![0.0; len],
         }
     }
 
-    /// y = S [(rho_f/dt) x - theta V(x)] on the unknown faces of component `c`.
-    /// y = S [(rho_f/dt) x - theta V(x)]; returns x . y.
+    /// y = S [(rho_f/dt) x - theta V(x)] on the unknown faces of component `c`; returns x . y.
     fn apply(&self, dom: &FlowDomain, props: Props, c: usize, dt: f64, theta: f64, x: &[f64], y: &mut [f64]) -> f64 {
         let b = &dom.block;
-        let sc = &self.scale[c];
+        let code = &self.code[c];
         let inv_dt = 1.0 / dt;
         par_for_each_sum(b, face_counts(b, c), y, |f, out| {
-            *out = if dom.is_unknown(c, f) {
-                sc[f] * (props.rho_face(dom, c, f) * inv_dt * x[f] - theta * props.laplacian(dom, x, c, f))
-            } else {
+            let k = code[f];
+            *out = if k == FIXED {
                 0.0
+            } else {
+                SCALE[k as usize] * (props.rho_face(dom, c, f) * inv_dt * x[f] - theta * props.laplacian(dom, x, c, f))
             };
             x[f] * *out
         })
@@ -182,18 +192,42 @@ impl Viscous {
     ) -> SolveStats {
         let b = &dom.block;
         let counts = face_counts(b, c);
-        let sc = &self.scale[c];
-        // Scaled right-hand side and Jacobi diagonal.
+        let code = &self.code[c];
+        // Scaled right-hand side; the inverse Jacobi diagonal is a five-entry table for uniform
+        // properties and an array otherwise.
         par_for_each(b, counts, &mut self.r, |_, _, _, f, out| {
-            *out = if dom.is_unknown(c, f) { sc[f] * rhs[f] } else { 0.0 }
+            let k = code[f];
+            *out = if k == FIXED { 0.0 } else { SCALE[k as usize] * rhs[f] };
         });
-        par_for_each(b, counts, &mut self.diag, |_, _, _, f, out| {
-            if !dom.is_unknown(c, f) {
-                *out = 1.0;
-                return;
+        let uniform_inv = match props {
+            Props::Uniform { rho, .. } => {
+                let d0 = rho / dt + theta * props.diag_sum(dom, c, 0);
+                Some(SCALE.map(|s| 1.0 / (s * d0)))
             }
-            *out = sc[f] * (props.rho_face(dom, c, f) / dt + theta * props.diag_sum(dom, c, f));
-        });
+            Props::Field { .. } => {
+                par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| {
+                    let k = code[f];
+                    *out = if k == FIXED {
+                        0.0
+                    } else {
+                        1.0 / (SCALE[k as usize] * (props.rho_face(dom, c, f) / dt + theta * props.diag_sum(dom, c, f)))
+                    };
+                });
+                None
+            }
+        };
+        let inv_diag = &self.inv_diag;
+        let inv = move |f: usize| -> f64 {
+            let k = code[f];
+            if k == FIXED {
+                0.0
+            } else {
+                match &uniform_inv {
+                    Some(t) => t[k as usize],
+                    None => inv_diag[f],
+                }
+            }
+        };
         let norm = |v: &[f64]| par_max(b, counts, |_, _, _, f| v[f].abs());
         let r0 = norm(&self.r);
         let rho_ref = match props {
@@ -206,9 +240,9 @@ impl Viscous {
             return st;
         }
         // z = D^-1 r is formed on the fly; each iteration is three passes over memory.
-        let (r, diag) = (&self.r, &self.diag);
+        let r = &self.r;
         let mut rz = par_for_each_sum(b, counts, &mut self.p, |f, out| {
-            *out = r[f] / diag[f];
+            *out = r[f] * inv(f);
             r[f] * *out
         });
         for it in 1..=self.max_iter {
@@ -220,11 +254,11 @@ impl Viscous {
                 break;
             }
             let alpha = rz / pq;
-            let (p, q, diag) = (&self.p, &self.q, &self.diag);
+            let (p, q) = (&self.p, &self.q);
             let (rn, rz_new) = par_for_each2(b, counts, delta, &mut self.r, |f, d, r| {
                 *d += alpha * p[f];
                 *r -= alpha * q[f];
-                (r.abs(), *r * *r / diag[f])
+                (r.abs(), *r * *r * inv(f))
             });
             st.iterations = it;
             st.final_residual = rn;
@@ -234,8 +268,8 @@ impl Viscous {
             }
             let beta = rz_new / rz;
             rz = rz_new;
-            let (r, diag) = (&self.r, &self.diag);
-            par_for_each(b, counts, &mut self.p, |_, _, _, f, out| *out = r[f] / diag[f] + beta * *out);
+            let r = &self.r;
+            par_for_each(b, counts, &mut self.p, |_, _, _, f, out| *out = r[f] * inv(f) + beta * *out);
         }
         st
     }
