@@ -3,11 +3,7 @@
 use wetpack_fluid::verification::{self, Check};
 
 fn assert_all(checks: Vec<Check>) {
-    for c in &checks {
-        println!("{}", wetpack_verify::row(c));
-    }
-    let failed = wetpack_verify::failures(&checks);
-    assert!(failed.is_empty(), "failed: {failed:?}");
+    wetpack_verify::assert_all(&checks);
 }
 
 #[test]

@@ -130,6 +130,15 @@ pub fn failures(checks: &[Check]) -> Vec<String> {
     checks.iter().filter(|c| !c.passed()).map(|c| format!("{} {}", c.case, c.quantity)).collect()
 }
 
+/// Print every check as a table row and panic naming the failed ones (for test suites).
+pub fn assert_all(checks: &[Check]) {
+    for c in checks {
+        println!("{}", row(c));
+    }
+    let failed = failures(checks);
+    assert!(failed.is_empty(), "failed: {failed:?}");
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
