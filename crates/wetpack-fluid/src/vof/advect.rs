@@ -94,3 +94,70 @@ impl VofAdvection {
         self.steps += 1;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::boundary::fill_cell_ghosts;
+    use crate::domain::FlowDomain;
+    use wetpack_grid::{BoundaryKind, CellMask, FaceBoundaries};
+
+    /// A sphere carried once diagonally through a periodic 3D box: the 3D PLIC and normal
+    /// paths conserve volume to round-off, stay in [0, 1] and keep the shape.
+    #[test]
+    fn sphere_translation_in_3d_conserves_volume() {
+        let n = 24;
+        let block = Block::single([1.0; 3], [n; 3], [0.0; 3]).unwrap();
+        let dom = FlowDomain::new(
+            block.clone(),
+            FaceBoundaries([BoundaryKind::Periodic; 6]),
+            [[0.0; 3]; 6],
+            &CellMask::all_open(&block),
+            false,
+            &[],
+            0.0,
+        )
+        .unwrap();
+        let h = block.h;
+        let mut c = vec![0.0; block.len()];
+        let m = 12;
+        for (i, j, k) in block.owned() {
+            let ctr = block.centre(i, j, k);
+            let mut inside = 0;
+            for q in 0..m {
+                for p in 0..m {
+                    for o in 0..m {
+                        let x = [o, p, q].map(|v| (v as f64 + 0.5) / m as f64 - 0.5);
+                        let d2: f64 = (0..3).map(|a| (ctr[a] + x[a] * h - 0.5).powi(2)).sum();
+                        inside += (d2 <= 0.2 * 0.2) as usize;
+                    }
+                }
+            }
+            c[block.idx(i, j, k)] = inside as f64 / (m * m * m) as f64;
+        }
+        let c0 = c.clone();
+        let u = [vec![1.0; block.len()], vec![1.0; block.len()], vec![1.0; block.len()]];
+        let steps = (1.0 / (0.4 * h)).ceil() as usize;
+        let dt = 1.0 / steps as f64;
+        let mut adv = VofAdvection::new(&block);
+        let fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
+        for _ in 0..steps {
+            adv.advect(&block, 3, &mut c, &u, dt, &fill);
+            for (i, j, k) in block.owned() {
+                lo = lo.min(c[block.idx(i, j, k)]);
+                hi = hi.max(c[block.idx(i, j, k)]);
+            }
+        }
+        let (mut e, mut v0, mut v1) = (0.0, 0.0, 0.0);
+        for (i, j, k) in block.owned() {
+            let id = block.idx(i, j, k);
+            e += (c[id] - c0[id]).abs();
+            v0 += c0[id];
+            v1 += c[id];
+        }
+        assert!(((v1 - v0) / v0).abs() < 1e-12, "volume error {}", (v1 - v0) / v0);
+        assert!(lo >= 0.0 && hi <= 1.0);
+        assert!(e / v0 < 0.15, "shape error E1 = {}", e / v0);
+    }
+}
