@@ -22,6 +22,7 @@ pub mod loops;
 pub mod poisson;
 pub mod projection;
 pub mod solver;
+pub mod tension;
 pub mod timestep;
 pub mod verification;
 pub mod viscous;

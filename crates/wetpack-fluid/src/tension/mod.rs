@@ -1,0 +1,3 @@
+//! Surface tension (paper eq. 8-10). So far: curvature from height functions ([`heights`]).
+
+pub mod heights;
