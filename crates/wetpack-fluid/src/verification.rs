@@ -395,3 +395,74 @@ pub fn reversed_vortex() -> Vec<Check> {
     }
     c
 }
+
+/// Laplace pressure of a 2D drop held still (Popinet's geometry: D = 0.8 in a unit box,
+/// D/h = 25.6, rho = sigma = 1, mu = 0.1): after 20 steps of dt = 1e-3 the pressure inside
+/// minus outside is sigma / R within 1 %, and the balanced-force discretisation leaves the
+/// fluid almost at rest.
+pub fn laplace_pressure_2d() -> Vec<Check> {
+    use crate::boundary::fill_cell_ghosts;
+    use crate::tension::force::surface_tension_acceleration;
+    use crate::tension::heights::curvature;
+    use BoundaryKind::*;
+    let n = 32;
+    let dom = domain([1.0, 1.0, 1.0 / n as f64], [n, n, 1], [Wall; 6]);
+    let b = dom.block.clone();
+    let r = 0.4;
+    let mut c = vec![0.0; b.len()];
+    for (i, j, k) in b.owned() {
+        c[b.idx(i, j, k)] = circle_fraction(b.centre(i, j, k), 0.5 * b.h, [0.5, 0.5], r, 16);
+    }
+    fill_cell_ghosts(&dom, &mut c);
+    let (mut kappa, mut valid) = (vec![0.0; b.len()], vec![false; b.len()]);
+    curvature(&b, 2, &c, &mut kappa, &mut valid);
+    let params = FlowParams { dt_max: 1e-3, theta: 1.0, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 1.0, 0.1, params);
+    let rho = s.rho.clone();
+    surface_tension_acceleration(&s.dom, &c, &kappa, 1.0, &rho, &mut s.extra);
+    for _ in 0..20 {
+        s.step(1e-3);
+    }
+    let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
+    for (i, j, k) in b.owned() {
+        let ctr = b.centre(i, j, k);
+        let d = ((ctr[0] - 0.5).powi(2) + (ctr[1] - 0.5).powi(2)).sqrt();
+        let p = s.p[b.idx(i, j, k)];
+        if d < r - 3.0 * b.h {
+            pin += p;
+            nin += 1.0;
+        } else if d > r + 3.0 * b.h {
+            pout += p;
+            nout += 1.0;
+        }
+    }
+    let dp = pin / nin - pout / nout;
+    let umax = crate::diagnostics::max_speed(&s.dom, &s.u);
+    vec![
+        Check::new("laplace_2d", "pressure jump inside - outside, sigma/R = 2.5 (Pa)", dp, 1.0 / r, 0.01),
+        Check::at_most("laplace_2d", "max |u| after 20 steps (m/s; balanced force)", umax, 1e-3),
+    ]
+}
+
+/// Fraction of the square (centre x, half-width w) inside the circle, by recursive bisection.
+fn circle_fraction(x: [f64; 3], w: f64, centre: [f64; 2], r: f64, depth: u32) -> f64 {
+    let near = ((x[0] - centre[0]).abs() - w).max(0.0).powi(2) + ((x[1] - centre[1]).abs() - w).max(0.0).powi(2);
+    let far = ((x[0] - centre[0]).abs() + w).powi(2) + ((x[1] - centre[1]).abs() + w).powi(2);
+    if near >= r * r {
+        return 0.0;
+    }
+    if far <= r * r {
+        return 1.0;
+    }
+    if depth == 0 {
+        return ((x[0] - centre[0]).powi(2) + (x[1] - centre[1]).powi(2) <= r * r) as u8 as f64;
+    }
+    let q = 0.5 * w;
+    let mut sum = 0.0;
+    for sy in [-1.0, 1.0] {
+        for sx in [-1.0, 1.0] {
+            sum += circle_fraction([x[0] + sx * q, x[1] + sy * q, x[2]], q, centre, r, depth - 1);
+        }
+    }
+    0.25 * sum
+}

@@ -40,3 +40,8 @@ fn reversed_vortex_vof() {
 fn zalesak_disk_vof() {
     assert_all(verification::zalesak());
 }
+
+#[test]
+fn laplace_pressure_of_a_drop() {
+    assert_all(verification::laplace_pressure_2d());
+}

@@ -22,6 +22,7 @@ const FAST: &[Case] = &[
     ("hele_shaw_radial", flow::hele_shaw_radial),
     ("reversed_vortex", flow::reversed_vortex),
     ("zalesak", flow::zalesak),
+    ("laplace_2d", flow::laplace_pressure_2d),
 ];
 
 /// Fine or long cases, run with `--full`.
