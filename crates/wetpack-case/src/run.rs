@@ -50,7 +50,7 @@ pub fn block_of(case: &Case) -> Result<Block, CaseError> {
 /// Open-fraction mask of a case (1 everywhere without a cylinder).
 pub fn mask_of(case: &Case, block: &Block) -> CellMask {
     match &case.domain.cylinder {
-        Some(c) => CellMask::cylinder_z(block, c.centre, c.radius, 16),
+        Some(c) => CellMask::cylinder_z(block, c.centre, c.radius, 8),
         None => CellMask::all_open(block),
     }
 }

@@ -10,57 +10,12 @@
 //! Overlapping grains are summed and lambda is capped at 1.
 
 use wetpack_dem::Grains;
+use wetpack_grid::geometry::ball_fraction;
 use wetpack_grid::Block;
 
 /// Reusable scratch (none needed today; kept so callers own all memory of the kernel).
 #[derive(Debug, Default)]
 pub struct SolidFractionScratch;
-
-fn frac_2d(cx: f64, cy: f64, half: f64, r: f64, depth: u32) -> f64 {
-    // Nearest and farthest distance from the grain centre (origin) to the square.
-    let nx = (cx.abs() - half).max(0.0);
-    let ny = (cy.abs() - half).max(0.0);
-    if nx * nx + ny * ny >= r * r {
-        return 0.0;
-    }
-    let fx = cx.abs() + half;
-    let fy = cy.abs() + half;
-    if fx * fx + fy * fy <= r * r {
-        return 1.0;
-    }
-    if depth == 0 {
-        return if cx * cx + cy * cy <= r * r { 1.0 } else { 0.0 };
-    }
-    let q = 0.5 * half;
-    0.25 * (frac_2d(cx - q, cy - q, q, r, depth - 1)
-        + frac_2d(cx + q, cy - q, q, r, depth - 1)
-        + frac_2d(cx - q, cy + q, q, r, depth - 1)
-        + frac_2d(cx + q, cy + q, q, r, depth - 1))
-}
-
-fn frac_3d(c: [f64; 3], half: f64, r: f64, depth: u32) -> f64 {
-    let near: f64 = c.iter().map(|v| (v.abs() - half).max(0.0).powi(2)).sum();
-    if near >= r * r {
-        return 0.0;
-    }
-    let far: f64 = c.iter().map(|v| (v.abs() + half).powi(2)).sum();
-    if far <= r * r {
-        return 1.0;
-    }
-    if depth == 0 {
-        return if c.iter().map(|v| v * v).sum::<f64>() <= r * r { 1.0 } else { 0.0 };
-    }
-    let q = 0.5 * half;
-    let mut s = 0.0;
-    for dz in [-q, q] {
-        for dy in [-q, q] {
-            for dx in [-q, q] {
-                s += frac_3d([c[0] + dx, c[1] + dy, c[2] + dz], q, r, depth - 1);
-            }
-        }
-    }
-    0.125 * s
-}
 
 /// Fill `lambda` (the block's padded layout, owned cells) with the grains' solid fraction.
 pub fn solid_fraction(block: &Block, grains: &Grains, lambda: &mut [f64], _scratch: &mut SolidFractionScratch) {
@@ -85,9 +40,9 @@ pub fn solid_fraction(block: &Block, grains: &Grains, lambda: &mut [f64], _scrat
                 for i in i0..=i1 {
                     let c = block.centre(i, j, k);
                     let f = if planar {
-                        frac_2d(c[0] - x[0], c[1] - x[1], 0.5 * h, r, 6)
+                        ball_fraction(c, 0.5 * h, x, r, 2, 6)
                     } else {
-                        frac_3d([c[0] - x[0], c[1] - x[1], c[2] - x[2]], 0.5 * h, r, 5)
+                        ball_fraction(c, 0.5 * h, x, r, 3, 5)
                     };
                     if f > 0.0 {
                         let id = block.idx(i, j, k);

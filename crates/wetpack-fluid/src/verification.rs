@@ -223,7 +223,7 @@ pub fn hele_shaw_radial() -> Vec<Check> {
     let h = 1.0 / n_gap as f64;
     let n = (2.0 * r_cell / h).round() as usize;
     let block = Block::single([2.0 * r_cell, 2.0 * r_cell, 1.0], [n, n, n_gap], [0.0; 3]).expect("grid");
-    let mask = CellMask::cylinder_z(&block, [r_cell, r_cell], r_cell, 8);
+    let mask = CellMask::cylinder_z(&block, [r_cell, r_cell], r_cell, 6);
     let inlet = InletSpec {
         face: Face::ZMin,
         shape: InletShape::Disk { centre: [r_cell, r_cell], radius: 1.0 },
@@ -411,7 +411,8 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
     let r = 0.4;
     let mut c = vec![0.0; b.len()];
     for (i, j, k) in b.owned() {
-        c[b.idx(i, j, k)] = circle_fraction(b.centre(i, j, k), 0.5 * b.h, [0.5, 0.5], r, 16);
+        c[b.idx(i, j, k)] =
+            wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, [0.5, 0.5, 0.0], r, 2, 16);
     }
     fill_cell_ghosts(&dom, &mut c);
     let (mut kappa, mut valid) = (vec![0.0; b.len()], vec![false; b.len()]);
@@ -442,27 +443,4 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
         Check::new("laplace_2d", "pressure jump inside - outside, sigma/R = 2.5 (Pa)", dp, 1.0 / r, 0.01),
         Check::at_most("laplace_2d", "max |u| after 20 steps (m/s; balanced force)", umax, 1e-3),
     ]
-}
-
-/// Fraction of the square (centre x, half-width w) inside the circle, by recursive bisection.
-fn circle_fraction(x: [f64; 3], w: f64, centre: [f64; 2], r: f64, depth: u32) -> f64 {
-    let near = ((x[0] - centre[0]).abs() - w).max(0.0).powi(2) + ((x[1] - centre[1]).abs() - w).max(0.0).powi(2);
-    let far = ((x[0] - centre[0]).abs() + w).powi(2) + ((x[1] - centre[1]).abs() + w).powi(2);
-    if near >= r * r {
-        return 0.0;
-    }
-    if far <= r * r {
-        return 1.0;
-    }
-    if depth == 0 {
-        return ((x[0] - centre[0]).powi(2) + (x[1] - centre[1]).powi(2) <= r * r) as u8 as f64;
-    }
-    let q = 0.5 * w;
-    let mut sum = 0.0;
-    for sy in [-1.0, 1.0] {
-        for sx in [-1.0, 1.0] {
-            sum += circle_fraction([x[0] + sx * q, x[1] + sy * q, x[2]], q, centre, r, depth - 1);
-        }
-    }
-    0.25 * sum
 }

@@ -15,6 +15,7 @@ pub mod block;
 pub mod boundary;
 pub mod comm;
 pub mod field;
+pub mod geometry;
 pub mod mask;
 
 pub use block::{Axis, Block};

@@ -2,9 +2,8 @@
 //!
 //! A [`CellMask`] holds, per cell, the fraction of the cell that is open to the fluid, in
 //! [0, 1]; a cell is treated as solid by the flow solver when its open fraction is below 1/2.
-//! Fractions are computed by sub-sampling each cell on an `s x s (x s)` lattice of points, with
-//! `s` chosen so that the fraction is exact to `1/s^2` (2D) or `1/s^3` (3D).
 
+use crate::geometry::ball_fraction;
 use crate::Block;
 
 /// Open (fluid) fraction of each cell.
@@ -21,38 +20,16 @@ impl CellMask {
     }
 
     /// Open inside the vertical cylinder (axis along z) of `radius` through `(cx, cy)`, solid
-    /// outside, with `samples` points per cell edge.
-    pub fn cylinder_z(block: &Block, centre: [f64; 2], radius: f64, samples: usize) -> Self {
-        let s = samples.max(1);
+    /// outside; cut cells are resolved by [`crate::geometry::ball_fraction`] to `depth` levels.
+    pub fn cylinder_z(block: &Block, centre: [f64; 2], radius: f64, depth: u32) -> Self {
         let mut open = vec![1.0; block.len()];
         let g = block.ghost.map(|v| v as isize);
-        let h = block.h;
+        let c3 = [centre[0], centre[1], 0.0];
         for k in -g[2]..(block.n[2] as isize + g[2]) {
             for j in -g[1]..(block.n[1] as isize + g[1]) {
                 for i in -g[0]..(block.n[0] as isize + g[0]) {
-                    let c = block.centre(i, j, k);
-                    let dx = c[0] - centre[0];
-                    let dy = c[1] - centre[1];
-                    let d = (dx * dx + dy * dy).sqrt();
-                    let half_diag = h * std::f64::consts::FRAC_1_SQRT_2;
-                    let f = if d + half_diag <= radius {
-                        1.0
-                    } else if d - half_diag >= radius {
-                        0.0
-                    } else {
-                        let mut inside = 0usize;
-                        for b in 0..s {
-                            for a in 0..s {
-                                let x = c[0] - 0.5 * h + (a as f64 + 0.5) * h / s as f64 - centre[0];
-                                let y = c[1] - 0.5 * h + (b as f64 + 0.5) * h / s as f64 - centre[1];
-                                if x * x + y * y <= radius * radius {
-                                    inside += 1;
-                                }
-                            }
-                        }
-                        inside as f64 / (s * s) as f64
-                    };
-                    open[block.idx(i, j, k)] = f;
+                    open[block.idx(i, j, k)] =
+                        ball_fraction(block.centre(i, j, k), 0.5 * block.h, c3, radius, 2, depth);
                 }
             }
         }
@@ -72,7 +49,7 @@ mod tests {
     #[test]
     fn cylinder_area_matches_pi_r2() {
         let b = Block::single([1.0, 1.0, 0.01], [100, 100, 1], [0.0; 3]).unwrap();
-        let m = CellMask::cylinder_z(&b, [0.5, 0.5], 0.4, 32);
+        let m = CellMask::cylinder_z(&b, [0.5, 0.5], 0.4, 10);
         let area = m.open_cells(&b) * b.h * b.h;
         let exact = std::f64::consts::PI * 0.16;
         assert!(((area - exact) / exact).abs() < 1e-4, "area {area} vs {exact}");

@@ -145,34 +145,6 @@ fn height_curvature(c: &[f64], id: usize, s: [usize; 3], dims: usize, reach: [bo
 mod tests {
     use super::*;
 
-    /// Fraction of the box (centre x, half-width w) inside the ball, by recursive bisection
-    /// of cut boxes to `depth` levels (error about (1/2)^depth per cut cell).
-    fn ball_fraction(x: [f64; 3], w: f64, centre: [f64; 3], r: f64, dims: usize, depth: u32) -> f64 {
-        let near: f64 = (0..dims).map(|a| ((x[a] - centre[a]).abs() - w).max(0.0).powi(2)).sum();
-        let far: f64 = (0..dims).map(|a| ((x[a] - centre[a]).abs() + w).powi(2)).sum();
-        if near >= r * r {
-            return 0.0;
-        }
-        if far <= r * r {
-            return 1.0;
-        }
-        if depth == 0 {
-            let d2: f64 = (0..dims).map(|a| (x[a] - centre[a]).powi(2)).sum();
-            return (d2 <= r * r) as u8 as f64;
-        }
-        let q = 0.5 * w;
-        let mut sum = 0.0;
-        let zs: &[f64] = if dims == 3 { &[-1.0, 1.0] } else { &[0.0] };
-        for &sz in zs {
-            for sy in [-1.0, 1.0] {
-                for sx in [-1.0, 1.0] {
-                    sum += ball_fraction([x[0] + sx * q, x[1] + sy * q, x[2] + sz * q], q, centre, r, dims, depth - 1);
-                }
-            }
-        }
-        sum / if dims == 3 { 8.0 } else { 4.0 }
-    }
-
     fn disk_fractions(b: &Block, centre: [f64; 3], r: f64, dims: usize) -> Vec<f64> {
         let mut c = vec![0.0; b.len()];
         let g = b.ghost.map(|v| v as isize);
@@ -180,7 +152,8 @@ mod tests {
         for k in -g[2]..b.n[2] as isize + g[2] {
             for j in -g[1]..b.n[1] as isize + g[1] {
                 for i in -g[0]..b.n[0] as isize + g[0] {
-                    c[b.idx(i, j, k)] = ball_fraction(b.centre(i, j, k), 0.5 * b.h, centre, r, dims, depth);
+                    c[b.idx(i, j, k)] =
+                        wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, centre, r, dims, depth);
                 }
             }
         }
