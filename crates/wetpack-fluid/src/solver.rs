@@ -16,8 +16,11 @@ use crate::domain::{FaceKind, FlowDomain};
 use crate::loops::{face_counts, par_for_each};
 use crate::poisson::SolveStats;
 use crate::projection::{face_gradient, Projection};
+use crate::tension::force::surface_tension_acceleration;
+use crate::tension::heights::curvature;
 use crate::timestep::next_dt;
 use crate::viscous::{cv_viscosity, Props, Viscous};
+use crate::vof::advect::VofAdvection;
 
 /// Knobs of the flow step.
 #[derive(Debug, Clone, PartialEq)]
@@ -63,6 +66,23 @@ pub struct StepStats {
     pub viscous: [SolveStats; 3],
 }
 
+/// Two immiscible fluids: the colour and the phase properties (paper eq. 5-10).
+#[derive(Debug, Clone)]
+pub struct TwoPhase {
+    /// Colour c in [0, 1] per cell (1 = phase 1, the invading fluid).
+    pub c: Vec<f64>,
+    /// Densities of phase 1 and phase 2, kg/m3.
+    pub density: [f64; 2],
+    /// Viscosities of phase 1 and phase 2, Pa s.
+    pub viscosity: [f64; 2],
+    /// Interfacial tension, N/m.
+    pub sigma: f64,
+    /// Curvature of interfacial cells, 1/m.
+    pub kappa: Vec<f64>,
+    valid: Vec<bool>,
+    advection: VofAdvection,
+}
+
 /// State and work arrays of the flow.
 #[derive(Debug, Clone)]
 pub struct FlowSolver {
@@ -96,6 +116,8 @@ pub struct FlowSolver {
     delta: [Vec<f64>; 3],
     viscous: Viscous,
     projection: Projection,
+    /// The two fluids, when the flow is two-phase.
+    pub two_phase: Option<TwoPhase>,
 }
 
 impl FlowSolver {
@@ -130,6 +152,7 @@ impl FlowSolver {
             delta: z(),
             viscous,
             projection,
+            two_phase: None,
             dom,
         };
         fill_velocity_ghosts(&s.dom, &mut s.u, false);
@@ -138,12 +161,20 @@ impl FlowSolver {
 
     /// The time step the limits allow now (`extra` is a further cap, e.g. capillary).
     pub fn stable_dt(&self, extra: f64) -> f64 {
+        let h = self.dom.block.h;
+        // Capillary limit sqrt((rho1 + rho2) h^3 / (2 pi sigma)).
+        let capillary = match &self.two_phase {
+            Some(tp) if tp.sigma > 0.0 => {
+                ((tp.density[0] + tp.density[1]) * h * h * h / (std::f64::consts::TAU * tp.sigma)).sqrt()
+            }
+            _ => f64::MAX,
+        };
         next_dt(
-            self.dom.block.h,
+            h,
             max_speed(&self.dom, &self.u),
             self.params.cfl,
             self.params.dt_max,
-            extra,
+            extra.min(capillary),
             self.params.dt_growth,
             self.last_dt,
         )
@@ -151,6 +182,9 @@ impl FlowSolver {
 
     /// Advance by `dt`.
     pub fn step(&mut self, dt: f64) -> StepStats {
+        if self.two_phase.is_some() {
+            self.advance_interface(dt);
+        }
         let dom = &self.dom;
         let b = &dom.block;
         let s = b.stride();
@@ -216,6 +250,52 @@ impl FlowSolver {
         self.time += dt;
         self.steps += 1;
         stats
+    }
+
+    /// Make the flow two-phase with colour `c` (cells, padded layout): densities, viscosities
+    /// (phase 1, phase 2) and interfacial tension. The surface-tension acceleration then
+    /// replaces `extra` at every step.
+    pub fn set_two_phase(&mut self, c: Vec<f64>, density: [f64; 2], viscosity: [f64; 2], sigma: f64) {
+        let len = self.dom.block.len();
+        assert_eq!(c.len(), len);
+        self.two_phase = Some(TwoPhase {
+            c,
+            density,
+            viscosity,
+            sigma,
+            kappa: vec![0.0; len],
+            valid: vec![false; len],
+            advection: VofAdvection::new(&self.dom.block),
+        });
+        self.update_properties();
+    }
+
+    /// rho and mu from the colour (paper eq. 6-7): rho = rho1 c + rho2 (1 - c), mu likewise.
+    fn update_properties(&mut self) {
+        let Some(tp) = &self.two_phase else { return };
+        let b = &self.dom.block;
+        let (c, [r1, r2], [m1, m2]) = (&tp.c, tp.density, tp.viscosity);
+        par_for_each(b, b.n, &mut self.rho, |_, _, _, id, out| *out = r1 * c[id] + r2 * (1.0 - c[id]));
+        par_for_each(b, b.n, &mut self.mu, |_, _, _, id, out| *out = m1 * c[id] + m2 * (1.0 - c[id]));
+        self.properties_changed();
+    }
+
+    /// Carry the colour over dt with the current velocity, then update the properties, the
+    /// curvature and the surface-tension acceleration.
+    fn advance_interface(&mut self, dt: f64) {
+        let dom = &self.dom;
+        let fill = |f: &mut [f64]| fill_cell_ghosts(dom, f);
+        fill_velocity_ghosts(dom, &mut self.u, false);
+        if let Some(tp) = &mut self.two_phase {
+            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &fill);
+        }
+        self.update_properties();
+        let dom = &self.dom;
+        fill_cell_ghosts(dom, &mut self.rho);
+        if let Some(tp) = &mut self.two_phase {
+            curvature(&dom.block, dom.dims, &tp.c, &mut tp.kappa, &mut tp.valid);
+            surface_tension_acceleration(dom, &tp.c, &tp.kappa, tp.sigma, &self.rho, &mut self.extra);
+        }
     }
 
     /// max |div u| over fluid cells, 1/s.

@@ -444,3 +444,53 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
         Check::at_most("laplace_2d", "max |u| after 20 steps (m/s; balanced force)", umax, 1e-3),
     ]
 }
+
+/// The water-air static drop of REFERENCES: a 2D drop D = 2 mm at the centre of a 10 mm box,
+/// N = 128, rho 1000/1.2, mu 1e-3/1.8e-5, sigma 0.072, no gravity, run to t = 0.1 s with the
+/// full two-phase step (VOF transport, height-function curvature, balanced-force tension).
+/// max|u| must stay below 1e-4 m/s (interFoam leaves 0.09 m/s; balanced-force height-function
+/// codes about 3e-6), and the Laplace jump sigma/R = 72 Pa holds within 2 %.
+pub fn static_drop_water_air() -> Vec<Check> {
+    use BoundaryKind::*;
+    let n = 128;
+    let l = 0.01;
+    let dom = domain([l, l, l / n as f64], [n, n, 1], [Wall; 6]);
+    let b = dom.block.clone();
+    let r = 0.001;
+    let mut c = vec![0.0; b.len()];
+    for (i, j, k) in b.owned() {
+        c[b.idx(i, j, k)] =
+            wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, [0.005, 0.005, 0.0], r, 2, 16);
+    }
+    let params = FlowParams { dt_max: 1e-3, theta: 0.5, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 1.2, 1.8e-5, params);
+    s.set_two_phase(c, [1000.0, 1.2], [1e-3, 1.8e-5], 0.072);
+    while s.time < 0.1 - 1e-12 {
+        let dt = s.stable_dt(f64::MAX).min(0.1 - s.time);
+        s.step(dt);
+    }
+    let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
+    for (i, j, k) in b.owned() {
+        let ctr = b.centre(i, j, k);
+        let d = ((ctr[0] - 0.005).powi(2) + (ctr[1] - 0.005).powi(2)).sqrt();
+        let p = s.p[b.idx(i, j, k)];
+        if d < r - 3.0 * b.h {
+            pin += p;
+            nin += 1.0;
+        } else if d > r + 3.0 * b.h {
+            pout += p;
+            nout += 1.0;
+        }
+    }
+    let final_u = crate::diagnostics::max_speed(&s.dom, &s.u);
+    vec![
+        Check::at_most("static_drop_water_air", "max |u| at t = 0.1 s, N = 128 (m/s)", final_u, 1e-4),
+        Check::new(
+            "static_drop_water_air",
+            "Laplace jump at t = 0.1 s, sigma/R = 72 Pa",
+            pin / nin - pout / nout,
+            72.0,
+            0.02,
+        ),
+    ]
+}

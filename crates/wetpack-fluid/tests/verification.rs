@@ -45,3 +45,8 @@ fn zalesak_disk_vof() {
 fn laplace_pressure_of_a_drop() {
     assert_all(verification::laplace_pressure_2d());
 }
+
+#[test]
+fn static_drop_water_air() {
+    assert_all(verification::static_drop_water_air());
+}

@@ -23,6 +23,7 @@ const FAST: &[Case] = &[
     ("reversed_vortex", flow::reversed_vortex),
     ("zalesak", flow::zalesak),
     ("laplace_2d", flow::laplace_pressure_2d),
+    ("static_drop_water_air", flow::static_drop_water_air),
 ];
 
 /// Fine or long cases, run with `--full`.
