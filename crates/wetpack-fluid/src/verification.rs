@@ -494,3 +494,54 @@ pub fn static_drop_water_air() -> Vec<Check> {
         ),
     ]
 }
+
+/// Popinet's static drop (2009; Basilisk spurious.c): D = 0.8 in a unit box, rho = sigma = 1,
+/// La = sigma rho D / mu^2 = 12000, D/h = 25.6, run to t = D^2/mu with the full two-phase step.
+/// Returns (max|u| sqrt(D/sigma) at the end, Laplace jump relative error).
+pub fn popinet_static_drop(t_end_fraction: f64) -> (f64, f64) {
+    use BoundaryKind::*;
+    let n = 32;
+    let dom = domain([1.0, 1.0, 1.0 / n as f64], [n, n, 1], [Wall; 6]);
+    let b = dom.block.clone();
+    let (d, sigma, rho) = (0.8, 1.0, 1.0);
+    let mu = (sigma * rho * d / 12000.0f64).sqrt();
+    let r = 0.5 * d;
+    let mut c = vec![0.0; b.len()];
+    for (i, j, k) in b.owned() {
+        c[b.idx(i, j, k)] =
+            wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, [0.5, 0.5, 0.0], r, 2, 16);
+    }
+    let params = FlowParams { dt_max: 1.0, theta: 0.5, ..Default::default() };
+    let mut s = FlowSolver::new(dom, rho, mu, params);
+    s.set_two_phase(c, [rho, rho], [mu, mu], sigma);
+    let t_end = t_end_fraction * d * d / mu;
+    while s.time < t_end - 1e-12 {
+        let dt = s.stable_dt(f64::MAX).min(t_end - s.time);
+        s.step(dt);
+    }
+    let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
+    for (i, j, k) in b.owned() {
+        let ctr = b.centre(i, j, k);
+        let dist = ((ctr[0] - 0.5).powi(2) + (ctr[1] - 0.5).powi(2)).sqrt();
+        let p = s.p[b.idx(i, j, k)];
+        if dist < r - 3.0 * b.h {
+            pin += p;
+            nin += 1.0;
+        } else if dist > r + 3.0 * b.h {
+            pout += p;
+            nout += 1.0;
+        }
+    }
+    let umax = crate::diagnostics::max_speed(&s.dom, &s.u);
+    (umax * (d / sigma).sqrt(), ((pin / nin - pout / nout) * r / sigma - 1.0).abs())
+}
+
+/// Popinet's static drop at t = D^2/mu: max|u| sqrt(D/sigma) below 1e-10 (best codes ~1e-14)
+/// and the Laplace jump within 1 %.
+pub fn static_drop_popinet() -> Vec<Check> {
+    let (u, e) = popinet_static_drop(1.0);
+    vec![
+        Check::at_most("static_drop_popinet", "max|u| sqrt(D/sigma) at t = D^2/mu (La 12000, D/h 25.6)", u, 1e-10),
+        Check::at_most("static_drop_popinet", "Laplace jump relative error (2 sigma/D)", e, 0.01),
+    ]
+}

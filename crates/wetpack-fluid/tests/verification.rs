@@ -50,3 +50,8 @@ fn laplace_pressure_of_a_drop() {
 fn static_drop_water_air() {
     assert_all(verification::static_drop_water_air());
 }
+
+#[test]
+fn static_drop_popinet() {
+    assert_all(verification::static_drop_popinet());
+}

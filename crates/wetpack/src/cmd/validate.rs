@@ -24,6 +24,7 @@ const FAST: &[Case] = &[
     ("zalesak", flow::zalesak),
     ("laplace_2d", flow::laplace_pressure_2d),
     ("static_drop_water_air", flow::static_drop_water_air),
+    ("static_drop_popinet", flow::static_drop_popinet),
 ];
 
 /// Fine or long cases, run with `--full`.
