@@ -409,11 +409,7 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
     let dom = domain([1.0, 1.0, 1.0 / n as f64], [n, n, 1], [Wall; 6]);
     let b = dom.block.clone();
     let r = 0.4;
-    let mut c = vec![0.0; b.len()];
-    for (i, j, k) in b.owned() {
-        c[b.idx(i, j, k)] =
-            wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, [0.5, 0.5, 0.0], r, 2, 16);
-    }
+    let mut c = disk_colour(&b, [0.5, 0.5], r);
     fill_cell_ghosts(&dom, &mut c);
     let (mut kappa, mut valid) = (vec![0.0; b.len()], vec![false; b.len()]);
     curvature(&b, 2, &c, &mut kappa, &mut valid);
@@ -424,23 +420,10 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
     for _ in 0..20 {
         s.step(1e-3);
     }
-    let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
-    for (i, j, k) in b.owned() {
-        let ctr = b.centre(i, j, k);
-        let d = ((ctr[0] - 0.5).powi(2) + (ctr[1] - 0.5).powi(2)).sqrt();
-        let p = s.p[b.idx(i, j, k)];
-        if d < r - 3.0 * b.h {
-            pin += p;
-            nin += 1.0;
-        } else if d > r + 3.0 * b.h {
-            pout += p;
-            nout += 1.0;
-        }
-    }
-    let dp = pin / nin - pout / nout;
+    let jump = laplace_jump(&b, &s.p, [0.5, 0.5], r);
     let umax = crate::diagnostics::max_speed(&s.dom, &s.u);
     vec![
-        Check::new("laplace_2d", "pressure jump inside - outside, sigma/R = 2.5 (Pa)", dp, 1.0 / r, 0.01),
+        Check::new("laplace_2d", "pressure jump inside - outside, sigma/R = 2.5 (Pa)", jump, 1.0 / r, 0.01),
         Check::at_most("laplace_2d", "max |u| after 20 steps (m/s; balanced force)", umax, 1e-3),
     ]
 }
@@ -457,41 +440,16 @@ pub fn static_drop_water_air() -> Vec<Check> {
     let dom = domain([l, l, l / n as f64], [n, n, 1], [Wall; 6]);
     let b = dom.block.clone();
     let r = 0.001;
-    let mut c = vec![0.0; b.len()];
-    for (i, j, k) in b.owned() {
-        c[b.idx(i, j, k)] =
-            wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, [0.005, 0.005, 0.0], r, 2, 16);
-    }
+    let c = disk_colour(&b, [0.005, 0.005], r);
     let params = FlowParams { dt_max: 1e-3, theta: 0.5, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1.2, 1.8e-5, params);
     s.set_two_phase(c, [1000.0, 1.2], [1e-3, 1.8e-5], 0.072);
-    while s.time < 0.1 - 1e-12 {
-        let dt = s.stable_dt(f64::MAX).min(0.1 - s.time);
-        s.step(dt);
-    }
-    let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
-    for (i, j, k) in b.owned() {
-        let ctr = b.centre(i, j, k);
-        let d = ((ctr[0] - 0.005).powi(2) + (ctr[1] - 0.005).powi(2)).sqrt();
-        let p = s.p[b.idx(i, j, k)];
-        if d < r - 3.0 * b.h {
-            pin += p;
-            nin += 1.0;
-        } else if d > r + 3.0 * b.h {
-            pout += p;
-            nout += 1.0;
-        }
-    }
+    run_until(&mut s, 0.1);
+    let jump = laplace_jump(&b, &s.p, [0.005, 0.005], r);
     let final_u = crate::diagnostics::max_speed(&s.dom, &s.u);
     vec![
         Check::at_most("static_drop_water_air", "max |u| at t = 0.1 s, N = 128 (m/s)", final_u, 1e-4),
-        Check::new(
-            "static_drop_water_air",
-            "Laplace jump at t = 0.1 s, sigma/R = 72 Pa",
-            pin / nin - pout / nout,
-            72.0,
-            0.02,
-        ),
+        Check::new("static_drop_water_air", "Laplace jump at t = 0.1 s, sigma/R = 72 Pa", jump, 72.0, 0.02),
     ]
 }
 
@@ -506,34 +464,15 @@ pub fn popinet_static_drop(t_end_fraction: f64) -> (f64, f64) {
     let (d, sigma, rho) = (0.8, 1.0, 1.0);
     let mu = (sigma * rho * d / 12000.0f64).sqrt();
     let r = 0.5 * d;
-    let mut c = vec![0.0; b.len()];
-    for (i, j, k) in b.owned() {
-        c[b.idx(i, j, k)] =
-            wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, [0.5, 0.5, 0.0], r, 2, 16);
-    }
+    let c = disk_colour(&b, [0.5, 0.5], r);
     let params = FlowParams { dt_max: 1.0, theta: 0.5, ..Default::default() };
     let mut s = FlowSolver::new(dom, rho, mu, params);
     s.set_two_phase(c, [rho, rho], [mu, mu], sigma);
     let t_end = t_end_fraction * d * d / mu;
-    while s.time < t_end - 1e-12 {
-        let dt = s.stable_dt(f64::MAX).min(t_end - s.time);
-        s.step(dt);
-    }
-    let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
-    for (i, j, k) in b.owned() {
-        let ctr = b.centre(i, j, k);
-        let dist = ((ctr[0] - 0.5).powi(2) + (ctr[1] - 0.5).powi(2)).sqrt();
-        let p = s.p[b.idx(i, j, k)];
-        if dist < r - 3.0 * b.h {
-            pin += p;
-            nin += 1.0;
-        } else if dist > r + 3.0 * b.h {
-            pout += p;
-            nout += 1.0;
-        }
-    }
+    run_until(&mut s, t_end);
+    let jump = laplace_jump(&b, &s.p, [0.5, 0.5], r);
     let umax = crate::diagnostics::max_speed(&s.dom, &s.u);
-    (umax * (d / sigma).sqrt(), ((pin / nin - pout / nout) * r / sigma - 1.0).abs())
+    (umax * (d / sigma).sqrt(), (jump * r / sigma - 1.0).abs())
 }
 
 /// Popinet's static drop at t = D^2/mu: max|u| sqrt(D/sigma) below 1e-10 (best codes ~1e-14)
@@ -544,4 +483,41 @@ pub fn static_drop_popinet() -> Vec<Check> {
         Check::at_most("static_drop_popinet", "max|u| sqrt(D/sigma) at t = D^2/mu (La 12000, D/h 25.6)", u, 1e-10),
         Check::at_most("static_drop_popinet", "Laplace jump relative error (2 sigma/D)", e, 0.01),
     ]
+}
+
+/// Colour of a disk of radius `r` about `centre` (x, y) on the owned cells of `b`.
+fn disk_colour(b: &Block, centre: [f64; 2], r: f64) -> Vec<f64> {
+    let mut c = vec![0.0; b.len()];
+    for (i, j, k) in b.owned() {
+        c[b.idx(i, j, k)] =
+            wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, [centre[0], centre[1], 0.0], r, 2, 16);
+    }
+    c
+}
+
+/// Mean pressure of the cells more than 3 cells inside a circle of radius `r` minus that of the
+/// cells more than 3 cells outside it.
+fn laplace_jump(b: &Block, p: &[f64], centre: [f64; 2], r: f64) -> f64 {
+    let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
+    for (i, j, k) in b.owned() {
+        let ctr = b.centre(i, j, k);
+        let d = ((ctr[0] - centre[0]).powi(2) + (ctr[1] - centre[1]).powi(2)).sqrt();
+        let v = p[b.idx(i, j, k)];
+        if d < r - 3.0 * b.h {
+            pin += v;
+            nin += 1.0;
+        } else if d > r + 3.0 * b.h {
+            pout += v;
+            nout += 1.0;
+        }
+    }
+    pin / nin - pout / nout
+}
+
+/// Advance `s` with its adaptive step, landing exactly on time `t`.
+fn run_until(s: &mut FlowSolver, t: f64) {
+    while s.time < t - 1e-12 {
+        let dt = s.stable_dt(f64::MAX).min(t - s.time);
+        s.step(dt);
+    }
 }
