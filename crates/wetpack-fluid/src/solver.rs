@@ -16,11 +16,12 @@ use crate::domain::{FaceKind, FlowDomain};
 use crate::loops::{face_counts, par_for_each};
 use crate::poisson::SolveStats;
 use crate::projection::{face_gradient, Projection};
+use crate::tension::curvature::curvature;
 use crate::tension::force::surface_tension_acceleration;
-use crate::tension::heights::curvature;
 use crate::timestep::next_dt;
 use crate::viscous::{cv_viscosity, Props, Viscous};
 use crate::vof::advect::VofAdvection;
+use crate::vof::contact::ColourGhosts;
 
 /// Knobs of the flow step.
 #[derive(Debug, Clone, PartialEq)]
@@ -77,10 +78,12 @@ pub struct TwoPhase {
     pub viscosity: [f64; 2],
     /// Interfacial tension, N/m.
     pub sigma: f64,
-    /// Curvature of interfacial cells, 1/m.
+    /// Curvature of interfacial cells, 1/m (NaN in cells without one).
     pub kappa: Vec<f64>,
-    valid: Vec<bool>,
+    work: Vec<f64>,
     advection: VofAdvection,
+    /// Ghost colour fill with the walls' contact angles.
+    pub ghosts: ColourGhosts,
 }
 
 /// State and work arrays of the flow.
@@ -184,6 +187,9 @@ impl FlowSolver {
     pub fn step(&mut self, dt: f64) -> StepStats {
         if self.two_phase.is_some() {
             self.advance_interface(dt);
+            if self.steps == 0 {
+                self.balance_initial_pressure();
+            }
         }
         let dom = &self.dom;
         let b = &dom.block;
@@ -264,8 +270,9 @@ impl FlowSolver {
             viscosity,
             sigma,
             kappa: vec![0.0; len],
-            valid: vec![false; len],
+            work: vec![0.0; len],
             advection: VofAdvection::new(&self.dom.block),
+            ghosts: ColourGhosts::default(),
         });
         self.update_properties();
     }
@@ -284,18 +291,44 @@ impl FlowSolver {
     /// curvature and the surface-tension acceleration.
     fn advance_interface(&mut self, dt: f64) {
         let dom = &self.dom;
-        let fill = |f: &mut [f64]| fill_cell_ghosts(dom, f);
         fill_velocity_ghosts(dom, &mut self.u, false);
         if let Some(tp) = &mut self.two_phase {
-            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &fill);
+            let ghosts = &mut tp.ghosts;
+            let mut fill = |f: &mut [f64]| ghosts.fill(dom, f);
+            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill);
         }
         self.update_properties();
         let dom = &self.dom;
         fill_cell_ghosts(dom, &mut self.rho);
         if let Some(tp) = &mut self.two_phase {
-            curvature(&dom.block, dom.dims, &tp.c, &mut tp.kappa, &mut tp.valid);
+            curvature(&dom.block, dom.dims, &tp.c, &mut tp.kappa, &mut tp.work);
             surface_tension_acceleration(dom, &tp.c, &tp.kappa, tp.sigma, &self.rho, &mut self.extra);
         }
+    }
+
+    /// Contact angles (radians, through phase 1) of the box walls, `Face::ALL` order; None
+    /// keeps 90 degrees. Needs [`FlowSolver::set_two_phase`] first.
+    pub fn set_wall_angles(&mut self, angle: [Option<f64>; 6]) {
+        if let Some(tp) = &mut self.two_phase {
+            tp.ghosts = ColourGhosts::new(angle);
+        }
+    }
+
+    /// Start from the pressure that balances the gradient part of the body and surface-tension
+    /// accelerations a = g + f: div((1/rho) grad p) = div a (a projection of a with dt = 1), so
+    /// that the first predictor does not carry the whole Laplace jump through the viscous
+    /// solve.
+    fn balance_initial_pressure(&mut self) {
+        let dom = &self.dom;
+        let b = &dom.block;
+        fill_cell_ghosts(dom, &mut self.rho);
+        for a in 0..dom.dims {
+            let (extra, g) = (&self.extra[a], self.params.gravity[a]);
+            par_for_each(b, face_counts(b, a), &mut self.delta[a], |_, _, _, f, out| {
+                *out = if dom.is_unknown(a, f) { g + extra[f] } else { 0.0 };
+            });
+        }
+        self.projection.project(dom, &mut self.delta, &mut self.p, &self.rho, 1.0);
     }
 
     /// max |div u| over fluid cells, 1/s.

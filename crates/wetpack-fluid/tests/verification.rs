@@ -55,3 +55,13 @@ fn static_drop_water_air() {
 fn static_drop_popinet() {
     assert_all(verification::static_drop_popinet());
 }
+
+#[test]
+fn static_drop_3d() {
+    assert_all(verification::drops::static_drop_3d_checks());
+}
+
+#[test]
+fn sessile_drops_2d() {
+    assert_all(verification::wetting::sessile_2d());
+}

@@ -4,8 +4,8 @@
 //! a_f = sigma kappa_f (c_R - c_L) / (h rho_f),
 //! ```
 //! the same two-point face stencil as the pressure gradient, so that a pressure jump
-//! sigma kappa balances it exactly. kappa_f is the mean curvature of the face's interfacial
-//! cells (0 < c < 1).
+//! sigma kappa balances it exactly. kappa_f is the mean curvature of the face's two cells where
+//! they have one (interfacial cells; NaN marks none), 0 where neither has.
 
 use crate::domain::FlowDomain;
 use crate::loops::{face_counts, par_for_each};
@@ -23,7 +23,6 @@ pub fn surface_tension_acceleration(
     let b = &dom.block;
     let s = b.stride();
     let h = b.h;
-    let interfacial = |v: f64| v > 1e-6 && v < 1.0 - 1e-6;
     for a in 0..dom.dims {
         par_for_each(b, face_counts(b, a), &mut out[a], |_, _, _, f, o| {
             let l = f - s[a];
@@ -32,12 +31,11 @@ pub fn surface_tension_acceleration(
                 *o = 0.0;
                 return;
             }
-            let (il, ir) = (interfacial(c[l]), interfacial(c[f]));
-            let k = match (il, ir) {
+            let k = match (kappa[l].is_finite(), kappa[f].is_finite()) {
                 (true, true) => 0.5 * (kappa[l] + kappa[f]),
                 (true, false) => kappa[l],
                 (false, true) => kappa[f],
-                (false, false) => 0.5 * (kappa[l] + kappa[f]),
+                (false, false) => 0.0,
             };
             *o = sigma * k * dc / (h * face_density(dom, rho, a, f));
         });

@@ -1,132 +1,156 @@
-//! Interface curvature from height functions (Popinet 2009, the first level of the cascade).
+//! Height functions (Popinet 2009): the first level of the curvature cascade.
 //!
-//! In an interfacial cell (0 < c < 1) the column direction d is the largest component of the
-//! interface normal. Summing c over the 7-cell columns along d through the cell and its
-//! neighbours gives heights H (in cells) of phase 1; with centred differences of H across the
-//! columns,
+//! Along a column direction d through an interfacial cell, walking from the cell towards the
+//! phase-1 side to the first full cell (index `k_f`) and towards the other side to the first
+//! empty cell (`k_e`) gives the interface position, in cells from the centre of the start cell,
+//! measured away from phase 1:
+//!
+//! ```text
+//! H = (k_f + 1/2) + sum_{k_f < k < k_e} c_k.
+//! ```
+//! With centred differences of H over the 3 (2D) or 3 x 3 (3D) columns around the cell,
 //!
 //! ```text
 //! 2D: kappa = -H'' / (1 + H'^2)^(3/2)
 //! 3D: kappa = -[H_xx (1 + H_y^2) + H_yy (1 + H_x^2) - 2 H_xy H_x H_y] / (1 + H_x^2 + H_y^2)^(3/2)
 //! ```
-//! (divided by h), positive for a drop of phase 1. A column is valid when its two end cells are
-//! pure and of opposite phases. Cells without valid heights take the mean curvature of
-//! interfacial neighbours that have them. |kappa| <= 1/h everywhere.
+//! (divided by h), positive for a drop of phase 1. A column is valid when both walks end in
+//! pure cells within `reach` cells (see [`REACHES`]) and inside the padded block.
 
-use crate::vof::normal::myc_normal;
 use wetpack_grid::Block;
 
-/// Half-length of a height column: 3 cells on each side of the centre.
-const HALF: isize = 3;
-/// Tolerance for a pure cell at a column end.
-const PURE: f64 = 1e-6;
+/// Walk lengths along a column, cells, tried in turn: a 7-cell column first, then 11 cells
+/// for interfaces that a short column does not span (thin films, 3D stencils).
+pub const REACHES: [isize; 2] = [3, 5];
+/// Tolerance for a pure cell.
+pub const PURE: f64 = 1e-6;
 
-/// Curvature of every interfacial owned cell of `b` into `kappa` (others 0), from the colour
-/// `c` (ghosts filled); `valid` marks the cells whose own heights were usable. Columns that
-/// would leave the padded block are not used.
-pub fn curvature(b: &Block, dims: usize, c: &[f64], kappa: &mut [f64], valid: &mut [bool]) {
-    let s = b.stride();
-    let h = b.h;
-    let lim = |a: usize| (-(b.ghost[a] as isize), b.n[a] as isize + b.ghost[a] as isize - 1);
-    for (i, j, k) in b.owned() {
-        let id = b.idx(i, j, k);
-        kappa[id] = 0.0;
-        valid[id] = false;
-        let v = c[id];
-        if v <= PURE || v >= 1.0 - PURE {
-            continue;
-        }
-        let ijk = [i, j, k];
-        let fits = |d: usize, reach: isize| {
-            let (lo, hi) = lim(d);
-            ijk[d] - reach >= lo && ijk[d] + reach <= hi
-        };
-        // Every axis must hold a full column (3 cells) or a transverse neighbour (1 cell).
-        if !(0..dims).all(|d| fits(d, 1)) {
-            continue;
-        }
-        let reach: [bool; 3] = [fits(0, HALF), fits(1, HALF), dims == 3 && fits(2, HALF)];
-        if let Some(k) = height_curvature(c, id, s, dims, reach) {
-            kappa[id] = (k / h).clamp(-1.0 / h, 1.0 / h);
-            valid[id] = true;
+/// True for a cell holding both phases.
+pub fn interfacial(v: f64) -> bool {
+    v > PURE && v < 1.0 - PURE
+}
+
+/// Index arithmetic on the padded block: offsets from a cell and the block's bounds.
+#[derive(Debug, Clone, Copy)]
+pub struct Stencil {
+    s: [isize; 3],
+    lo: [isize; 3],
+    hi: [isize; 3],
+}
+
+impl Stencil {
+    /// The stencil of `b`.
+    pub fn new(b: &Block) -> Self {
+        let g = b.ghost.map(|v| v as isize);
+        Stencil {
+            s: b.stride().map(|v| v as isize),
+            lo: [-g[0], -g[1], -g[2]],
+            hi: [b.n[0] as isize + g[0] - 1, b.n[1] as isize + g[1] - 1, b.n[2] as isize + g[2] - 1],
         }
     }
-    // Fallback: mean of valid interfacial neighbours.
-    let zr: std::ops::RangeInclusive<isize> = if dims == 3 { -1..=1 } else { 0..=0 };
-    for (i, j, k) in b.owned() {
-        let id = b.idx(i, j, k);
-        let ijk = [i, j, k];
-        if !(0..dims).all(|d| ijk[d] >= 1 - b.ghost[d] as isize && ijk[d] <= b.n[d] as isize + b.ghost[d] as isize - 2)
-        {
-            continue;
-        }
-        let v = c[id];
-        if valid[id] || v <= PURE || v >= 1.0 - PURE {
-            continue;
-        }
-        let (mut sum, mut n) = (0.0, 0.0);
-        for dz in zr.clone() {
-            for dy in -1..=1isize {
-                for dx in -1..=1isize {
-                    let nb = (id as isize + dx * s[0] as isize + dy * s[1] as isize + dz * s[2] as isize) as usize;
-                    if valid[nb] {
-                        sum += kappa[nb];
-                        n += 1.0;
-                    }
-                }
+
+    /// Strides of the padded layout.
+    pub fn strides(&self) -> [usize; 3] {
+        self.s.map(|v| v as usize)
+    }
+
+    /// Index of `ijk + off`, None outside the padded block.
+    pub fn at(&self, ijk: [isize; 3], off: [isize; 3]) -> Option<usize> {
+        let mut id = 0;
+        for a in 0..3 {
+            let v = ijk[a] + off[a];
+            if v < self.lo[a] || v > self.hi[a] {
+                return None;
             }
+            id += (v - self.lo[a]) * self.s[a];
         }
-        if n > 0.0 {
-            kappa[id] = sum / n;
-        }
+        Some(id as usize)
     }
 }
 
-/// Height-function curvature (in 1/cells) at cell `id`, or None when a column is not valid or
-/// would leave the block (`reach[d]` false).
-fn height_curvature(c: &[f64], id: usize, s: [usize; 3], dims: usize, reach: [bool; 3]) -> Option<f64> {
-    let n = myc_normal(c, id, s, dims);
-    let d = (0..dims).max_by(|&a, &b| n[a].abs().partial_cmp(&n[b].abs()).unwrap_or(std::cmp::Ordering::Equal))?;
-    if !reach[d] {
-        return None;
+/// Interface position H (cells, away from phase 1) of the column along `d` through `ijk + off`
+/// (off[d] = 0), phase 1 lying towards `side` (+1 or -1 along d: k cells away from phase 1 is
+/// offset `-k side`); None when the column does not
+/// end in a full and an empty cell within `reach` cells.
+pub fn column_height(
+    c: &[f64],
+    st: &Stencil,
+    ijk: [isize; 3],
+    off: [isize; 3],
+    d: usize,
+    side: isize,
+    reach: isize,
+) -> Option<f64> {
+    let cell = |k: isize| {
+        let mut o = off;
+        o[d] = -k * side;
+        st.at(ijk, o).map(|id| c[id])
+    };
+    let mut k_f = 0;
+    loop {
+        let v = cell(k_f)?;
+        if v >= 1.0 - PURE {
+            break;
+        }
+        k_f -= 1;
+        if k_f < -reach {
+            return None;
+        }
     }
+    let mut sum = 0.0;
+    let mut k = k_f + 1;
+    loop {
+        let v = cell(k)?;
+        if v <= PURE {
+            break;
+        }
+        sum += v;
+        k += 1;
+        if k > reach {
+            return None;
+        }
+    }
+    Some(k_f as f64 + 0.5 + sum)
+}
+
+/// Height-function curvature (1/cells) of the interfacial cell `ijk` with columns of up to
+/// `reach` cells each way along `d`, phase 1 towards `side`; None when a column is not valid.
+pub fn height_curvature(
+    c: &[f64],
+    st: &Stencil,
+    ijk: [isize; 3],
+    dims: usize,
+    d: usize,
+    side: isize,
+    reach: isize,
+) -> Option<f64> {
     let (a1, a2) = match d {
         0 => (1, 2),
         1 => (0, 2),
         _ => (0, 1),
     };
-    let at = |off: [isize; 3]| -> f64 {
-        let o = off[0] * s[0] as isize + off[1] * s[1] as isize + off[2] * s[2] as isize;
-        c[(id as isize + o) as usize]
-    };
-    // Height of the column at transverse offsets (p, q), None when it does not span the interface.
-    let height = |p: isize, q: isize| -> Option<f64> {
+    // Long columns must describe the interface crossing this very cell.
+    let owns = |h: f64| reach <= REACHES[0] || h.abs() <= 0.5;
+    let height = |p: isize, q: isize| {
         let mut off = [0isize; 3];
         off[a1] = p;
         off[a2] = q;
-        let mut sum = 0.0;
-        for k in -HALF..=HALF {
-            off[d] = k;
-            sum += at(off);
-        }
-        off[d] = -HALF;
-        let lo = at(off);
-        off[d] = HALF;
-        let hi = at(off);
-        let spans = (lo >= 1.0 - PURE && hi <= PURE) || (lo <= PURE && hi >= 1.0 - PURE);
-        spans.then_some(sum)
+        column_height(c, st, ijk, off, d, side, reach)
     };
     if dims == 2 {
-        let (hm, h0, hp) = (height(-1, 0)?, height(0, 0)?, height(1, 0)?);
+        let h0 = height(0, 0).filter(|h| owns(*h))?;
+        let (hm, hp) = (height(-1, 0)?, height(1, 0)?);
         let hx = 0.5 * (hp - hm);
         let hxx = hp - 2.0 * h0 + hm;
-        // Orientation: H counts phase 1 from its own side, so -H'' is the curvature of phase 1.
         Some(-hxx / (1.0 + hx * hx).powf(1.5))
     } else {
         let mut hh = [[0.0; 3]; 3];
+        hh[1][1] = height(0, 0).filter(|h| owns(*h))?;
         for (qi, q) in (-1..=1).enumerate() {
             for (pi, p) in (-1..=1).enumerate() {
-                hh[pi][qi] = height(p, q)?;
+                if p != 0 || q != 0 {
+                    hh[pi][qi] = height(p, q)?;
+                }
             }
         }
         let hx = 0.5 * (hh[2][1] - hh[0][1]);
@@ -138,66 +162,5 @@ fn height_curvature(c: &[f64], id: usize, s: [usize; 3], dims: usize, reach: [bo
             -(hxx * (1.0 + hy * hy) + hyy * (1.0 + hx * hx) - 2.0 * hxy * hx * hy)
                 / (1.0 + hx * hx + hy * hy).powf(1.5),
         )
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn disk_fractions(b: &Block, centre: [f64; 3], r: f64, dims: usize) -> Vec<f64> {
-        let mut c = vec![0.0; b.len()];
-        let g = b.ghost.map(|v| v as isize);
-        let depth = if dims == 3 { 8 } else { 16 };
-        for k in -g[2]..b.n[2] as isize + g[2] {
-            for j in -g[1]..b.n[1] as isize + g[1] {
-                for i in -g[0]..b.n[0] as isize + g[0] {
-                    c[b.idx(i, j, k)] =
-                        wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, centre, r, dims, depth);
-                }
-            }
-        }
-        c
-    }
-
-    /// Popinet's static-drop geometry: D = 0.8 in a unit box at D/h = 25.6; every interfacial
-    /// cell's curvature within 1 % of 1/R (2D).
-    #[test]
-    fn circle_curvature_within_one_percent() {
-        let b = Block::new([32, 32, 1], [32, 32, 1], [0; 3], 1.0 / 32.0, [0.0; 3], 4);
-        let r = 0.4;
-        let c = disk_fractions(&b, [0.5, 0.5, 0.0], r, 2);
-        let (mut kappa, mut valid) = (vec![0.0; b.len()], vec![false; b.len()]);
-        curvature(&b, 2, &c, &mut kappa, &mut valid);
-        let mut worst: f64 = 0.0;
-        let mut cells = 0;
-        for (i, j, k) in b.owned() {
-            let id = b.idx(i, j, k);
-            if c[id] > PURE && c[id] < 1.0 - PURE {
-                cells += 1;
-                worst = worst.max((kappa[id] * r - 1.0).abs());
-            }
-        }
-        assert!(cells > 50);
-        assert!(worst < 1e-2, "worst relative curvature error {worst}");
-    }
-
-    /// A sphere of radius 0.3 at R/h = 6: mean curvature 2/R within 5 % in every cell.
-    #[test]
-    fn sphere_curvature_3d() {
-        let n = 20;
-        let b = Block::new([n; 3], [n; 3], [0; 3], 1.0 / n as f64, [0.0; 3], 4);
-        let r = 0.3;
-        let c = disk_fractions(&b, [0.5; 3], r, 3);
-        let (mut kappa, mut valid) = (vec![0.0; b.len()], vec![false; b.len()]);
-        curvature(&b, 3, &c, &mut kappa, &mut valid);
-        let mut worst: f64 = 0.0;
-        for (i, j, k) in b.owned() {
-            let id = b.idx(i, j, k);
-            if c[id] > PURE && c[id] < 1.0 - PURE {
-                worst = worst.max((kappa[id] * r / 2.0 - 1.0).abs());
-            }
-        }
-        assert!(worst < 0.05, "worst relative curvature error {worst}");
     }
 }

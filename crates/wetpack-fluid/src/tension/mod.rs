@@ -1,5 +1,8 @@
-//! Surface tension (paper eq. 8-10): curvature from height functions ([`heights`]) and the
-//! balanced-force face acceleration ([`force`]).
+//! Surface tension (paper eq. 8-10): the curvature cascade ([`curvature`]: height functions
+//! [`heights`], neighbour means, parabola fits [`fit`]) and the balanced-force face
+//! acceleration ([`force`]).
 
+pub mod curvature;
+pub mod fit;
 pub mod force;
 pub mod heights;

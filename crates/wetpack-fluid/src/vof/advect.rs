@@ -41,7 +41,7 @@ impl VofAdvection {
         c: &mut [f64],
         u: &[Vec<f64>; 3],
         dt: f64,
-        fill: &dyn Fn(&mut [f64]),
+        fill: &mut dyn FnMut(&mut [f64]),
     ) {
         let h = block.h;
         let s = block.stride();
@@ -140,10 +140,10 @@ mod tests {
         let steps = (1.0 / (0.4 * h)).ceil() as usize;
         let dt = 1.0 / steps as f64;
         let mut adv = VofAdvection::new(&block);
-        let fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
+        let mut fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
         let (mut lo, mut hi) = (0.0f64, 1.0f64);
         for _ in 0..steps {
-            adv.advect(&block, 3, &mut c, &u, dt, &fill);
+            adv.advect(&block, 3, &mut c, &u, dt, &mut fill);
             for (i, j, k) in block.owned() {
                 lo = lo.min(c[block.idx(i, j, k)]);
                 hi = hi.max(c[block.idx(i, j, k)]);

@@ -27,7 +27,15 @@ pub fn cube_volume(m: [f64; 3], alpha: f64) -> f64 {
     }
     let mut s = m;
     s.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
-    let [m1, m2, m3] = s;
+    let [mut m1, mut m2, m3] = s;
+    // Components below 1e-9 of the largest are dropped (their effect on the volume is below
+    // 1e-9; the 1/m1 formulas would lose digits to cancellation).
+    if m1 < 1e-9 * m3 {
+        m1 = 0.0;
+    }
+    if m2 < 1e-9 * m3 {
+        m2 = 0.0;
+    }
     let m12 = m1 + m2;
     if alpha < m1 {
         alpha * alpha * alpha / (6.0 * m1 * m2 * m3)
@@ -113,6 +121,40 @@ impl Plane {
     }
 }
 
+impl Plane {
+    /// Mean of the points where the plane cuts the cell's edges (cell units; in 2D the square's
+    /// edges at z = 1/2): the interface segment's midpoint in 2D, its polygon's vertex centre in
+    /// 3D. None when the plane misses the cell.
+    pub fn interface_centre(&self, dims: usize) -> Option<[f64; 3]> {
+        let (mut sum, mut count) = ([0.0; 3], 0.0);
+        let fixed: &[f64] = if dims == 3 { &[0.0, 1.0] } else { &[0.5] };
+        for a in 0..dims {
+            if self.n[a] == 0.0 {
+                continue;
+            }
+            let (b1, b2) = ((a + 1) % 3, (a + 2) % 3);
+            for &x1 in &[0.0, 1.0] {
+                for &x2 in fixed {
+                    let (v1, v2) = if b1 == 2 { (x2, x1) } else { (x1, x2) };
+                    let mut p = [0.0; 3];
+                    p[b1] = v1;
+                    p[b2] = v2;
+                    let rest: f64 = (0..3).filter(|&i| i != a).map(|i| self.n[i] * p[i]).sum();
+                    let x = (self.alpha - rest) / self.n[a];
+                    if (0.0..=1.0).contains(&x) {
+                        p[a] = x;
+                        for i in 0..3 {
+                            sum[i] += p[i];
+                        }
+                        count += 1.0;
+                    }
+                }
+            }
+        }
+        (count > 0.0).then(|| sum.map(|v| v / count))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,6 +180,19 @@ mod tests {
                 prev = v;
             }
         }
+    }
+
+    #[test]
+    fn interface_centres() {
+        // 2D: x + y = 1 (L1 n = (1/2, 1/2), alpha 1/2) cuts the square's diagonal: midpoint (1/2, 1/2).
+        let p = Plane { n: [0.5, 0.5, 0.0], alpha: 0.5 };
+        let q = p.interface_centre(2).unwrap();
+        assert!((q[0] - 0.5).abs() < 1e-15 && (q[1] - 0.5).abs() < 1e-15 && q[2] == 0.5);
+        // 3D: z = 0.3 -> the square's centre at height 0.3.
+        let p = Plane { n: [0.0, 0.0, 1.0], alpha: 0.3 };
+        let q = p.interface_centre(3).unwrap();
+        assert!((q[0] - 0.5).abs() < 1e-15 && (q[1] - 0.5).abs() < 1e-15 && (q[2] - 0.3).abs() < 1e-15);
+        assert!(Plane { n: [0.0, 0.0, 1.0], alpha: 1.5 }.interface_centre(3).is_none());
     }
 
     #[test]

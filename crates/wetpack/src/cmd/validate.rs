@@ -25,10 +25,16 @@ const FAST: &[Case] = &[
     ("laplace_2d", flow::laplace_pressure_2d),
     ("static_drop_water_air", flow::static_drop_water_air),
     ("static_drop_popinet", flow::static_drop_popinet),
+    ("static_drop_3d", flow::drops::static_drop_3d_checks),
+    ("sessile_2d", flow::wetting::sessile_2d),
 ];
 
 /// Fine or long cases, run with `--full`.
-const FULL: &[Case] = &[("cavity_re1000", cavity_re1000)];
+const FULL: &[Case] = &[
+    ("cavity_re1000", cavity_re1000),
+    ("sessile_2d_extreme", flow::wetting::sessile_2d_extreme),
+    ("sessile_3d", flow::wetting::sessile_3d),
+];
 
 fn cavity_re100() -> Vec<Check> {
     flow::cavity(100, 128)

@@ -2,13 +2,16 @@
 //! square-duct flow, the Taylor-Green vortex's convergence order, the lid-driven cavity against
 //! Ghia, Ghia & Shin (1982), and radial flow between plates against the Hele-Shaw law.
 
+pub mod drops;
+pub mod wetting;
+
 use crate::domain::{FlowDomain, InletShape, InletSpec};
 use crate::loops::face_counts;
 use crate::solver::{FlowParams, FlowSolver};
 use wetpack_grid::{Block, BoundaryKind, CellMask, Face, FaceBoundaries};
 pub use wetpack_verify::Check;
 
-fn domain(size: [f64; 3], cells: [usize; 3], bc: [BoundaryKind; 6]) -> FlowDomain {
+pub(crate) fn domain(size: [f64; 3], cells: [usize; 3], bc: [BoundaryKind; 6]) -> FlowDomain {
     let block = Block::single(size, cells, [0.0; 3]).expect("valid grid");
     let mask = CellMask::all_open(&block);
     FlowDomain::new(block, FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[], 0.0).expect("valid domain")
@@ -305,11 +308,11 @@ fn advect_shape(
     let steps = (period * umax / (0.5 * h)).ceil() as usize;
     let dt = period / steps as f64;
     let mut adv = VofAdvection::new(&b);
-    let fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
+    let mut fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
     for s in 0..steps {
         set_u(&mut u, (s as f64 + 0.5) * dt);
-        adv.advect(&b, 2, &mut c, &u, dt, &fill);
+        adv.advect(&b, 2, &mut c, &u, dt, &mut fill);
         for (i, j, k) in b.owned() {
             let v = c[b.idx(i, j, k)];
             lo = lo.min(v);
@@ -402,17 +405,17 @@ pub fn reversed_vortex() -> Vec<Check> {
 /// fluid almost at rest.
 pub fn laplace_pressure_2d() -> Vec<Check> {
     use crate::boundary::fill_cell_ghosts;
+    use crate::tension::curvature::curvature;
     use crate::tension::force::surface_tension_acceleration;
-    use crate::tension::heights::curvature;
     use BoundaryKind::*;
     let n = 32;
     let dom = domain([1.0, 1.0, 1.0 / n as f64], [n, n, 1], [Wall; 6]);
     let b = dom.block.clone();
     let r = 0.4;
-    let mut c = disk_colour(&b, [0.5, 0.5], r);
+    let mut c = disk_colour(&b, [0.5, 0.5, 0.0], r);
     fill_cell_ghosts(&dom, &mut c);
-    let (mut kappa, mut valid) = (vec![0.0; b.len()], vec![false; b.len()]);
-    curvature(&b, 2, &c, &mut kappa, &mut valid);
+    let (mut kappa, mut work) = (vec![0.0; b.len()], vec![0.0; b.len()]);
+    curvature(&b, 2, &c, &mut kappa, &mut work);
     let params = FlowParams { dt_max: 1e-3, theta: 1.0, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1.0, 0.1, params);
     let rho = s.rho.clone();
@@ -420,7 +423,7 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
     for _ in 0..20 {
         s.step(1e-3);
     }
-    let jump = laplace_jump(&b, &s.p, [0.5, 0.5], r);
+    let jump = laplace_jump(&b, &s.p, [0.5, 0.5, 0.0], r);
     let umax = crate::diagnostics::max_speed(&s.dom, &s.u);
     vec![
         Check::new("laplace_2d", "pressure jump inside - outside, sigma/R = 2.5 (Pa)", jump, 1.0 / r, 0.01),
@@ -440,12 +443,12 @@ pub fn static_drop_water_air() -> Vec<Check> {
     let dom = domain([l, l, l / n as f64], [n, n, 1], [Wall; 6]);
     let b = dom.block.clone();
     let r = 0.001;
-    let c = disk_colour(&b, [0.005, 0.005], r);
+    let c = disk_colour(&b, [0.005, 0.005, 0.0], r);
     let params = FlowParams { dt_max: 1e-3, theta: 0.5, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1.2, 1.8e-5, params);
     s.set_two_phase(c, [1000.0, 1.2], [1e-3, 1.8e-5], 0.072);
     run_until(&mut s, 0.1);
-    let jump = laplace_jump(&b, &s.p, [0.005, 0.005], r);
+    let jump = laplace_jump(&b, &s.p, [0.005, 0.005, 0.0], r);
     let final_u = crate::diagnostics::max_speed(&s.dom, &s.u);
     vec![
         Check::at_most("static_drop_water_air", "max |u| at t = 0.1 s, N = 128 (m/s)", final_u, 1e-4),
@@ -464,13 +467,13 @@ pub fn popinet_static_drop(t_end_fraction: f64) -> (f64, f64) {
     let (d, sigma, rho) = (0.8, 1.0, 1.0);
     let mu = (sigma * rho * d / 12000.0f64).sqrt();
     let r = 0.5 * d;
-    let c = disk_colour(&b, [0.5, 0.5], r);
+    let c = disk_colour(&b, [0.5, 0.5, 0.0], r);
     let params = FlowParams { dt_max: 1.0, theta: 0.5, ..Default::default() };
     let mut s = FlowSolver::new(dom, rho, mu, params);
     s.set_two_phase(c, [rho, rho], [mu, mu], sigma);
     let t_end = t_end_fraction * d * d / mu;
     run_until(&mut s, t_end);
-    let jump = laplace_jump(&b, &s.p, [0.5, 0.5], r);
+    let jump = laplace_jump(&b, &s.p, [0.5, 0.5, 0.0], r);
     let umax = crate::diagnostics::max_speed(&s.dom, &s.u);
     (umax * (d / sigma).sqrt(), (jump * r / sigma - 1.0).abs())
 }
@@ -485,23 +488,24 @@ pub fn static_drop_popinet() -> Vec<Check> {
     ]
 }
 
-/// Colour of a disk of radius `r` about `centre` (x, y) on the owned cells of `b`.
-fn disk_colour(b: &Block, centre: [f64; 2], r: f64) -> Vec<f64> {
+/// Colour of a disk (2D) or ball (3D) of radius `r` about `centre` on the owned cells of `b`.
+pub(crate) fn disk_colour(b: &Block, centre: [f64; 3], r: f64) -> Vec<f64> {
+    let (dims, depth) = if b.is_2d() { (2, 16) } else { (3, 8) };
     let mut c = vec![0.0; b.len()];
     for (i, j, k) in b.owned() {
-        c[b.idx(i, j, k)] =
-            wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, [centre[0], centre[1], 0.0], r, 2, 16);
+        c[b.idx(i, j, k)] = wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * b.h, centre, r, dims, depth);
     }
     c
 }
 
-/// Mean pressure of the cells more than 3 cells inside a circle of radius `r` minus that of the
-/// cells more than 3 cells outside it.
-fn laplace_jump(b: &Block, p: &[f64], centre: [f64; 2], r: f64) -> f64 {
+/// Mean pressure of the cells more than 3 cells inside a circle (2D) or sphere of radius `r`
+/// minus that of the cells more than 3 cells outside it.
+pub(crate) fn laplace_jump(b: &Block, p: &[f64], centre: [f64; 3], r: f64) -> f64 {
+    let dims = if b.is_2d() { 2 } else { 3 };
     let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
     for (i, j, k) in b.owned() {
         let ctr = b.centre(i, j, k);
-        let d = ((ctr[0] - centre[0]).powi(2) + (ctr[1] - centre[1]).powi(2)).sqrt();
+        let d = (0..dims).map(|a| (ctr[a] - centre[a]).powi(2)).sum::<f64>().sqrt();
         let v = p[b.idx(i, j, k)];
         if d < r - 3.0 * b.h {
             pin += v;
@@ -515,7 +519,7 @@ fn laplace_jump(b: &Block, p: &[f64], centre: [f64; 2], r: f64) -> f64 {
 }
 
 /// Advance `s` with its adaptive step, landing exactly on time `t`.
-fn run_until(s: &mut FlowSolver, t: f64) {
+pub(crate) fn run_until(s: &mut FlowSolver, t: f64) {
     while s.time < t - 1e-12 {
         let dt = s.stable_dt(f64::MAX).min(t - s.time);
         s.step(dt);

@@ -1,0 +1,139 @@
+//! Wetting verification: sessile drops without gravity against the spherical cap (2D and 3D).
+//!
+//! A drop of phase 1 starts as a half-disk (2D) or hemisphere (3D) of radius R0 on a no-slip
+//! wall with contact angle theta and relaxes to the cap of the same volume:
+//!
+//! ```text
+//! 2D: A = R^2 (theta - sin theta cos theta) = pi R0^2 / 2,            base half-width R sin theta
+//! 3D: V = pi/3 R^3 (1 - cos theta)^2 (2 + cos theta) = 2/3 pi R0^3,   base radius R sin theta
+//! height R (1 - cos theta); rho = sigma = R0 = 1, mu = 0.1 in both phases.
+//! ```
+//! The base radius is measured from the wetted part of the wall (the PLIC plane of each
+//! boundary cell restricted to the wall face), the height from the colour summed up the column
+//! next to the axis, compared with the cap's height at that column.
+
+use super::{domain, Check};
+use crate::solver::{FlowParams, FlowSolver};
+use crate::tension::heights::interfacial;
+use crate::vof::normal::myc_normal;
+use crate::vof::plic::Plane;
+use wetpack_grid::{Block, BoundaryKind};
+
+/// The equilibrium cap radius R for contact angle `theta` (radians) of a drop of initial
+/// radius 1.
+pub fn cap_radius(dims: usize, theta: f64) -> f64 {
+    let (s, c) = theta.sin_cos();
+    if dims == 2 {
+        (std::f64::consts::FRAC_PI_2 / (theta - s * c)).sqrt()
+    } else {
+        (2.0 / ((1.0 - c).powi(2) * (2.0 + c))).cbrt()
+    }
+}
+
+/// Fraction of the low wall face (normal to `a`) of cell `id` covered by phase 1: the cell's
+/// interface turned to the contact angle `theta` as the wall condition does
+/// (n = n_w cos theta + t_w sin theta, t_w from the MYC normal), restricted to the face.
+fn wall_fraction(c: &[f64], b: &Block, dims: usize, id: usize, a: usize, theta: f64) -> f64 {
+    if !interfacial(c[id]) {
+        return c[id].round();
+    }
+    let mut t = myc_normal(c, id, b.stride(), dims);
+    t[a] = 0.0;
+    let tl = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+    if tl == 0.0 {
+        return c[id];
+    }
+    let mut m = t.map(|v| v / tl * theta.sin());
+    m[a] = theta.cos();
+    let p = Plane::from_fraction(m, c[id]);
+    let mut n = p.n;
+    n[a] = 0.0;
+    let l = n[0].abs() + n[1].abs() + n[2].abs();
+    if l == 0.0 {
+        return if p.alpha >= 0.0 { 1.0 } else { 0.0 };
+    }
+    Plane { n: n.map(|v| v / l), alpha: p.alpha / l }.volume_in([0.0; 3], [1.0; 3])
+}
+
+/// Sessile drop of initial radius 1 with `per_radius` cells per radius (of R0 and of the cap,
+/// whichever is smaller), run to time `t_end`. Returns (base radius, its exact value, height,
+/// its exact value).
+pub fn sessile_drop(dims: usize, theta_deg: f64, per_radius: f64, t_end: f64) -> [f64; 4] {
+    use BoundaryKind::*;
+    let theta = theta_deg.to_radians();
+    let r = cap_radius(dims, theta);
+    let h = r.min(1.0) / per_radius;
+    let half_extent = if theta >= std::f64::consts::FRAC_PI_2 { r } else { r * theta.sin() };
+    let top = r * (1.0 - theta.cos());
+    let cells = |len: f64| (len / h).ceil() as usize;
+    // 2D: the whole drop, centred; 3D: a quarter, symmetry planes x = 0 and y = 0.
+    let (size, n, bc, centre) = if dims == 2 {
+        let nx = 2 * cells(half_extent.max(1.0) + 0.5);
+        let ny = cells(top.max(1.0) + 0.5);
+        ([nx as f64 * h, ny as f64 * h, h], [nx, ny, 1], [Wall; 6], [0.5 * nx as f64 * h, 0.0, 0.0])
+    } else {
+        let nx = cells(half_extent.max(1.0) + 0.5);
+        let nz = cells(top.max(1.0) + 0.5);
+        ([nx as f64 * h, nx as f64 * h, nz as f64 * h], [nx, nx, nz], [Slip, Wall, Slip, Wall, Wall, Wall], [0.0; 3])
+    };
+    let dom = domain(size, n, bc);
+    let b = dom.block.clone();
+    let wall = dims - 1;
+    let c = super::disk_colour(&b, centre, 1.0);
+    let mu = 0.1;
+    let params = FlowParams { dt_max: 1.0, theta: 0.5, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 1.0, mu, params);
+    s.set_two_phase(c, [1.0, 1.0], [mu, mu], 1.0);
+    let mut angle = [None; 6];
+    angle[2 * wall] = Some(theta);
+    s.set_wall_angles(angle);
+    super::run_until(&mut s, t_end);
+    let tp = s.two_phase.as_ref().expect("two-phase");
+    let (mut wetted, mut column) = (0.0, 0.0);
+    for (i, j, k) in b.owned() {
+        let id = b.idx(i, j, k);
+        let ijk = [i, j, k];
+        if ijk[wall] == 0 {
+            wetted += wall_fraction(&tp.c, &b, dims, id, wall, theta);
+        }
+        let on_axis = if dims == 2 { i == (n[0] / 2) as isize } else { i == 0 && j == 0 };
+        if on_axis {
+            column += tp.c[id] * h;
+        }
+    }
+    // Column centre's distance from the axis: h/2 (2D), h/sqrt(2) (3D quarter).
+    let x = if dims == 2 { 0.5 * h } else { std::f64::consts::FRAC_1_SQRT_2 * h };
+    let exact_height = -r * theta.cos() + (r * r - x * x).sqrt();
+    let base = if dims == 2 { wetted * h / 2.0 } else { (4.0 * wetted * h * h / std::f64::consts::PI).sqrt() };
+    [base, r * theta.sin(), column, exact_height]
+}
+
+/// Sessile drops in 2D at 16 cells per radius, theta = 60, 90, 120: base half-width and
+/// height within 2 % of the cap.
+pub fn sessile_2d() -> Vec<Check> {
+    sessile_checks(2, &[60.0, 90.0, 120.0], 16.0, 40.0)
+}
+
+/// The extreme 2D angles at 16 cells per radius, which do not yet meet the 2 % limit (listed
+/// with the full validation): theta = 150, whose base converges at first order (+18 %, +8.5 %,
+/// +4.6 % at 8, 16, 32 cells per radius), and theta = 30, whose flat drop stops 3.4 % short of
+/// its base radius.
+pub fn sessile_2d_extreme() -> Vec<Check> {
+    sessile_checks(2, &[30.0, 150.0], 16.0, 40.0)
+}
+
+/// Sessile drops in 3D (a quarter of the drop) at 16 cells per radius, theta = 30..150.
+pub fn sessile_3d() -> Vec<Check> {
+    sessile_checks(3, &[30.0, 60.0, 90.0, 120.0, 150.0], 16.0, 40.0)
+}
+
+fn sessile_checks(dims: usize, angles: &[f64], per_radius: f64, t_end: f64) -> Vec<Check> {
+    let case = if dims == 2 { "sessile_2d" } else { "sessile_3d" };
+    let mut out = Vec::new();
+    for &theta in angles {
+        let [base, base_ref, height, height_ref] = sessile_drop(dims, theta, per_radius, t_end);
+        out.push(Check::new(case, &format!("theta {theta}: base radius R sin(theta)"), base, base_ref, 0.02));
+        out.push(Check::new(case, &format!("theta {theta}: height R (1 - cos theta)"), height, height_ref, 0.02));
+    }
+    out
+}
