@@ -131,6 +131,13 @@ pub fn fill_component_ghosts(dom: &FlowDomain, c: usize, uc: &mut [f64], homogen
 
 /// Zero-gradient ghost cells of a cell field (density, viscosity), periodic wrap first.
 pub fn fill_cell_ghosts(dom: &FlowDomain, f: &mut [f64]) {
+    extend_cells(dom, f, false);
+}
+
+/// Periodic wrap, then at every other box face either copy the boundary cell into the ghost
+/// layers (`mirror` false: `f[-m] = f[0]`) or mirror the cells next to the face
+/// (`f[-m] = f[m - 1]`, a symmetry plane).
+pub fn extend_cells(dom: &FlowDomain, f: &mut [f64], mirror: bool) {
     let b = &dom.block;
     halo::periodic_cells(b, dom.periodic, f);
     let g = b.ghost.map(|v| v as isize);
@@ -140,10 +147,10 @@ pub fn fill_cell_ghosts(dom: &FlowDomain, f: &mut [f64]) {
             continue;
         }
         for_each_line(b, a, f, |line| {
-            let (lo, hi) = (line.get(0), line.get(n[a] - 1));
             for m in 1..=g[a] {
-                line.set(-m, lo);
-                line.set(n[a] - 1 + m, hi);
+                let (lo, hi) = if mirror { (m - 1, n[a] - m) } else { (0, n[a] - 1) };
+                line.set(-m, line.get(lo));
+                line.set(n[a] - 1 + m, line.get(hi));
             }
         });
     }

@@ -15,9 +15,8 @@
 
 use super::normal::myc_normal;
 use super::plic::Plane;
-use crate::boundary::for_each_line;
+use crate::boundary::extend_cells;
 use crate::domain::FlowDomain;
-use crate::halo;
 use crate::tension::heights::interfacial;
 use wetpack_grid::{BoundaryKind, Face};
 
@@ -48,21 +47,8 @@ const REACH: isize = 3;
 /// Fill the ghost colour of every box face; `angle[face]` (radians, Face::ALL order) is the
 /// contact angle of a wall, None for 90 degrees (mirror); `updates` is scratch.
 pub fn fill_colour_ghosts(dom: &FlowDomain, angle: &[Option<f64>; 6], c: &mut [f64], updates: &mut Vec<(usize, f64)>) {
-    let b = &dom.block;
-    halo::periodic_cells(b, dom.periodic, c);
-    let g = b.ghost.map(|v| v as isize);
-    let n = b.n.map(|v| v as isize);
-    for a in 0..3 {
-        if dom.periodic[a] || g[a] == 0 {
-            continue;
-        }
-        for_each_line(b, a, c, |line| {
-            for m in 1..=g[a] {
-                line.set(-m, line.get(m - 1));
-                line.set(n[a] - 1 + m, line.get(n[a] - m));
-            }
-        });
-    }
+    extend_cells(dom, c, true);
+    let g = dom.block.ghost.map(|v| v as isize);
     for (fi, face) in Face::ALL.iter().enumerate() {
         let a = face.axis();
         let Some(theta) = angle[fi] else { continue };
