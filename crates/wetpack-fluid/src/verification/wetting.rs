@@ -15,6 +15,7 @@
 use super::{domain, Check};
 use crate::solver::{FlowParams, FlowSolver};
 use crate::tension::heights::interfacial;
+use crate::vof::contact::contact_normal;
 use crate::vof::normal::myc_normal;
 use crate::vof::plic::Plane;
 use wetpack_grid::{Block, BoundaryKind};
@@ -37,14 +38,7 @@ fn wall_fraction(c: &[f64], b: &Block, dims: usize, id: usize, a: usize, theta: 
     if !interfacial(c[id]) {
         return c[id].round();
     }
-    let mut t = myc_normal(c, id, b.stride(), dims);
-    t[a] = 0.0;
-    let tl = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
-    if tl == 0.0 {
-        return c[id];
-    }
-    let mut m = t.map(|v| v / tl * theta.sin());
-    m[a] = theta.cos();
+    let Some(m) = contact_normal(myc_normal(c, id, b.stride(), dims), a, true, theta) else { return c[id] };
     let p = Plane::from_fraction(m, c[id]);
     let mut n = p.n;
     n[a] = 0.0;

@@ -25,28 +25,40 @@ use wetpack_grid::{BoundaryKind, Face};
 pub struct ColourGhosts {
     /// Contact angle of each box face (radians, `Face::ALL` order); None: 90 degrees (mirror).
     pub angle: [Option<f64>; 6],
-    updates: Vec<(usize, f64)>,
+    planes: Vec<Option<Plane>>,
 }
 
 impl ColourGhosts {
     /// Ghost fill with these wall angles (radians).
     pub fn new(angle: [Option<f64>; 6]) -> Self {
-        ColourGhosts { angle, updates: Vec::new() }
+        ColourGhosts { angle, planes: Vec::new() }
     }
 
     /// Fill the ghost colour of every box face.
     pub fn fill(&mut self, dom: &FlowDomain, c: &mut [f64]) {
-        fill_colour_ghosts(dom, &self.angle, c, &mut self.updates);
+        fill_colour_ghosts(dom, &self.angle, c, &mut self.planes);
     }
 }
 
-/// How far along the wall (cells) a ghost cell looks for the interfacial boundary cell whose
-/// interface it extends.
-const REACH: isize = 3;
+/// The interface normal (out of phase 1) at a wall normal to axis `a`, from a cell's own normal
+/// `m`: `n = n_w cos(theta) + t_w sin(theta)`, `n_w` the unit wall normal into the fluid
+/// (`+e_a` at the low wall when `low`), `t_w` the unit tangential part of `m`; None when `m` has
+/// no tangential part.
+pub fn contact_normal(m: [f64; 3], a: usize, low: bool, theta: f64) -> Option<[f64; 3]> {
+    let mut t = m;
+    t[a] = 0.0;
+    let tl = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+    if tl == 0.0 {
+        return None;
+    }
+    let mut n = t.map(|v| v / tl * theta.sin());
+    n[a] = if low { theta.cos() } else { -theta.cos() };
+    Some(n)
+}
 
 /// Fill the ghost colour of every box face; `angle[face]` (radians, Face::ALL order) is the
-/// contact angle of a wall, None for 90 degrees (mirror); `updates` is scratch.
-pub fn fill_colour_ghosts(dom: &FlowDomain, angle: &[Option<f64>; 6], c: &mut [f64], updates: &mut Vec<(usize, f64)>) {
+/// contact angle of a wall, None for 90 degrees (mirror); `planes` is scratch.
+pub fn fill_colour_ghosts(dom: &FlowDomain, angle: &[Option<f64>; 6], c: &mut [f64], planes: &mut Vec<Option<Plane>>) {
     extend_cells(dom, c, true);
     let g = dom.block.ghost.map(|v| v as isize);
     for (fi, face) in Face::ALL.iter().enumerate() {
@@ -55,12 +67,14 @@ pub fn fill_colour_ghosts(dom: &FlowDomain, angle: &[Option<f64>; 6], c: &mut [f
         if dom.bc.get(*face) != BoundaryKind::Wall || g[a] == 0 {
             continue;
         }
-        contact_ghosts(dom, a, fi % 2 == 1, theta, c, updates);
+        contact_ghosts(dom, a, fi % 2 == 1, theta, c, planes);
     }
 }
 
-/// Contact-angle ghosts of the wall normal to `a` at the low (`high` false) or high end.
-fn contact_ghosts(dom: &FlowDomain, a: usize, high: bool, theta: f64, c: &mut [f64], updates: &mut Vec<(usize, f64)>) {
+/// Contact-angle ghosts of the wall normal to `a` at the low (`high` false) or high end: first
+/// the turned plane of every interfacial boundary cell, then each ghost column from the
+/// nearest of them (itself, then face neighbours, then diagonals).
+fn contact_ghosts(dom: &FlowDomain, a: usize, high: bool, theta: f64, c: &mut [f64], planes: &mut Vec<Option<Plane>>) {
     let b = &dom.block;
     let dims = dom.dims;
     let s = b.stride();
@@ -73,54 +87,51 @@ fn contact_ghosts(dom: &FlowDomain, a: usize, high: bool, theta: f64, c: &mut [f
     };
     let layer0 = if high { n[a] - 1 } else { 0 };
     let outward = if high { 1 } else { -1 };
-    let mut nw = [0.0; 3];
-    nw[a] = -(outward as f64);
-    let (cos_t, sin_t) = (theta.cos(), theta.sin());
-    let r2: std::ops::RangeInclusive<isize> = if dims == 3 { -REACH..=REACH } else { 0..=0 };
-    updates.clear();
+    let cell = |p: isize, q: isize| {
+        let mut ijk = [0isize; 3];
+        ijk[a] = layer0;
+        ijk[t1] = p;
+        ijk[t2] = q;
+        ijk
+    };
+    let at = |p: isize, q: isize| (q * n[t1] + p) as usize;
+    planes.clear();
+    planes.resize((n[t1] * n[t2]) as usize, None);
     for q in 0..n[t2] {
         for p in 0..n[t1] {
-            let mut ijk = [0isize; 3];
-            ijk[a] = layer0;
-            ijk[t1] = p;
-            ijk[t2] = q;
-            // Nearest interfacial boundary cell: itself, then face neighbours, then diagonals.
-            let mut best: Option<([isize; 3], isize)> = None;
-            for dq in r2.clone() {
-                for dp in -REACH..=REACH {
-                    let mut o = ijk;
-                    o[t1] += dp;
-                    o[t2] += dq;
-                    if o[t1] < 0 || o[t1] >= n[t1] || o[t2] < 0 || o[t2] >= n[t2] {
-                        continue;
-                    }
-                    let dist = dp * dp + dq * dq;
-                    if interfacial(c[b.idx(o[0], o[1], o[2])]) && best.is_none_or(|(_, d)| dist < d) {
-                        best = Some((o, dist));
-                    }
-                }
-            }
-            let Some((src, _)) = best else { continue };
-            let sid = b.idx(src[0], src[1], src[2]);
-            let m = myc_normal(c, sid, s, dims);
-            let along = m[a] * nw[a];
-            let mut t = m;
-            t[a] -= along * nw[a];
-            let tl = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
-            if tl == 0.0 {
-                continue;
-            }
-            let nc = [0, 1, 2].map(|i| nw[i] * cos_t + t[i] / tl * sin_t);
-            let plane = Plane::from_fraction(nc, c[sid]);
-            for layer in 1..=g {
-                let mut gi = ijk;
-                gi[a] = layer0 + outward * layer;
-                let off = [0, 1, 2].map(|i| (gi[i] - src[i]) as f64);
-                updates.push((b.idx(gi[0], gi[1], gi[2]), plane.volume_in(off, [1.0; 3])));
+            let ijk = cell(p, q);
+            let id = b.idx(ijk[0], ijk[1], ijk[2]);
+            if interfacial(c[id]) {
+                planes[at(p, q)] = contact_normal(myc_normal(c, id, s, dims), a, !high, theta)
+                    .map(|nc| Plane::from_fraction(nc, c[id]));
             }
         }
     }
-    for &(id, v) in updates.iter() {
-        c[id] = v;
+    let r2: std::ops::RangeInclusive<isize> = if dims == 3 { -1..=1 } else { 0..=0 };
+    for q in 0..n[t2] {
+        for p in 0..n[t1] {
+            let mut best: Option<(isize, isize, isize)> = None;
+            for dq in r2.clone() {
+                for dp in -1..=1isize {
+                    let (sp, sq) = (p + dp, q + dq);
+                    if sp < 0 || sp >= n[t1] || sq < 0 || sq >= n[t2] || planes[at(sp, sq)].is_none() {
+                        continue;
+                    }
+                    let dist = dp * dp + dq * dq;
+                    if best.is_none_or(|(_, _, d)| dist < d) {
+                        best = Some((sp, sq, dist));
+                    }
+                }
+            }
+            let Some((sp, sq, _)) = best else { continue };
+            let Some(plane) = planes[at(sp, sq)] else { continue };
+            let src = cell(sp, sq);
+            for layer in 1..=g {
+                let mut gi = cell(p, q);
+                gi[a] = layer0 + outward * layer;
+                let off = [0, 1, 2].map(|i| (gi[i] - src[i]) as f64);
+                c[b.idx(gi[0], gi[1], gi[2])] = plane.volume_in(off, [1.0; 3]);
+            }
+        }
     }
 }
