@@ -84,6 +84,14 @@ impl Writer {
         let lam = b.owned().map(|(i, j, k)| self.lambda[b.idx(i, j, k)]).collect::<Vec<_>>();
         let open = b.owned().map(|(i, j, k)| self.mask.open[b.idx(i, j, k)]).collect::<Vec<_>>();
         let (mut vel, mut pres, mut div) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut colour, mut kappa) = (Vec::new(), Vec::new());
+        if let Some(tp) = sim.flow.as_ref().and_then(|f| f.two_phase.as_ref()) {
+            for (i, j, k) in b.owned() {
+                let c = b.idx(i, j, k);
+                colour.push(tp.c[c]);
+                kappa.push(if tp.kappa[c].is_finite() { tp.kappa[c] } else { 0.0 });
+            }
+        }
         if let Some(f) = &sim.flow {
             let s = b.stride();
             for (i, j, k) in b.owned() {
@@ -111,6 +119,12 @@ impl Writer {
                 "divergence" if sim.flow.is_some() => {
                     arrays.push(CellArray { name: "divergence", components: 1, values: &div })
                 }
+                "colour" if !colour.is_empty() => {
+                    arrays.push(CellArray { name: "colour", components: 1, values: &colour })
+                }
+                "curvature" if !kappa.is_empty() => {
+                    arrays.push(CellArray { name: "curvature", components: 1, values: &kappa })
+                }
                 _ => {}
             }
         }
@@ -133,6 +147,17 @@ impl Writer {
             write_top_view(&p, &format!("void fraction, t = {time:.4e} s"), b.n, &void, Some((0.0, 1.0)))
                 .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
         }
+        if case.output.images && !colour.is_empty() {
+            let p = self.out.join(format!("images/volume_fraction_{k:05}.png"));
+            write_top_view(
+                &p,
+                &format!("volume fraction of phase 1, t = {time:.4e} s"),
+                b.n,
+                &colour,
+                Some((0.0, 1.0)),
+            )
+            .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
+        }
         if case.output.images && sim.flow.is_some() {
             let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
             for (name, values) in [("pressure", &pres), ("speed", &speed)] {
@@ -151,6 +176,8 @@ struct Sim {
     grains: Option<BuiltGrains>,
     flow: Option<FlowSolver>,
     last: Option<StepStats>,
+    /// Phase-1 volume at the start, m3, and the rate its inlets inject, m3/s.
+    phase1: (f64, f64),
 }
 
 /// Series row of the current state.
@@ -180,6 +207,13 @@ fn row_of(time: f64, steps: u64, dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
             set(&mut row, "injection_pressure", p);
         }
         set(&mut row, "max_speed", max_speed(&f.dom, &f.u));
+        if f.two_phase.is_some() {
+            // Expected: the start volume plus what the inlets injected (until phase 1 leaves).
+            let v = f.phase_volume();
+            let expected = sim.phase1.0 + sim.phase1.1 * time;
+            set(&mut row, "invading_volume", v);
+            set(&mut row, "volume_error", (v - expected) / expected.max(f64::MIN_POSITIVE));
+        }
         set(&mut row, "max_divergence", f.max_divergence());
         if let Some(st) = &sim.last {
             set(&mut row, "pressure_iterations", st.pressure.iterations as f64);
@@ -203,9 +237,13 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
     let mask = mask_of(case, &block);
     let grains = build_grains(case, &loaded.base_dir)?;
     let flow = build_flow(case, &block, &mask)?;
-    if flow.is_some() {
-        obs.warn("two-phase transport is not in this version: the domain and the inlets carry the defending fluid");
-    }
+    let phase1 = match &flow {
+        Some(f) if f.two_phase.is_some() => {
+            let injected: f64 = case.inlet.iter().filter(|i| i.phase == 1).map(|i| i.flow_rate).sum();
+            (f.phase_volume(), injected)
+        }
+        _ => (0.0, 0.0),
+    };
     if let Some(g) = &grains {
         if let Some(est) = g.estimates {
             if est.too_large(g.dt) {
@@ -219,7 +257,7 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
             obs.warn(&format!("settled the pack in {} grain steps", g.settle_steps));
         }
     }
-    let mut sim = Sim { grains, flow, last: None };
+    let mut sim = Sim { grains, flow, last: None, phase1 };
     let series = SeriesWriter::create(&out.join("series.csv")).map_err(io(&out.join("series.csv")))?;
     let width = if case.output.precision == Precision::F64 { FloatWidth::F64 } else { FloatWidth::F32 };
     let lambda = vec![0.0; block.len()];

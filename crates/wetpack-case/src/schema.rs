@@ -20,6 +20,9 @@ pub struct Case {
     pub inlet: Vec<Inlet>,
     /// The two fluids; absent for a grains-only run.
     pub fluids: Option<Fluids>,
+    /// Regions that start filled with phase 1 (their union); the rest is phase 2.
+    #[serde(default)]
+    pub initial_phase: Vec<PhaseRegion>,
     /// Contact angles, degrees, measured through phase 1.
     #[serde(default)]
     pub wetting: Wetting,
@@ -230,6 +233,44 @@ pub struct Fluids {
     /// Interfacial tension, N/m.
     #[serde(default)]
     pub surface_tension: f64,
+}
+
+/// A region of phase 1 at the start.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
+pub enum PhaseRegion {
+    /// Ball |x - centre| <= radius (a disk in the x-y plane on a 2D grid).
+    Sphere {
+        /// Centre, m.
+        centre: [f64; 3],
+        /// Radius, m.
+        radius: f64,
+    },
+    /// Axis-aligned box min <= x <= max.
+    Box {
+        /// Lower corner, m.
+        min: [f64; 3],
+        /// Upper corner, m.
+        max: [f64; 3],
+    },
+    /// Cylinder along z: (x - cx)^2 + (y - cy)^2 <= radius^2, z_range[0] <= z <= z_range[1]
+    /// (the whole box height when absent).
+    Cylinder {
+        /// Axis position (x, y), m.
+        centre: [f64; 2],
+        /// Radius, m.
+        radius: f64,
+        /// Extent along z, m.
+        #[serde(default)]
+        z_range: Option<[f64; 2]>,
+    },
+    /// Half-space (x - point) . normal <= 0: phase 1 lies behind the normal.
+    HalfSpace {
+        /// A point on the plane, m.
+        point: [f64; 3],
+        /// Normal pointing out of phase 1 (any length).
+        normal: [f64; 3],
+    },
 }
 
 /// Contact angles in degrees, measured through phase 1.
@@ -580,13 +621,22 @@ impl Default for Output {
 }
 
 /// Cell fields a run can write today.
-pub const FIELD_NAMES: &[&str] = &["solid_fraction", "open", "velocity", "pressure", "divergence"];
+pub const FIELD_NAMES: &[&str] =
+    &["solid_fraction", "open", "velocity", "pressure", "divergence", "colour", "curvature"];
 
 impl Case {
+    /// Two fluids are transported: a `[fluids]` section with initial phase-1 regions or an
+    /// inlet injecting phase 1. Otherwise a fluid run carries the defending fluid alone.
+    pub fn is_two_phase(&self) -> bool {
+        self.fluids.is_some() && (!self.initial_phase.is_empty() || self.inlet.iter().any(|i| i.phase == 1))
+    }
+
     /// Fill defaults that depend on other sections (the output fields).
     pub fn resolve_defaults(&mut self) {
         if self.output.fields.is_empty() {
-            self.output.fields = if self.fluids.is_some() {
+            self.output.fields = if self.is_two_phase() {
+                vec!["colour".into(), "velocity".into(), "pressure".into(), "curvature".into(), "open".into()]
+            } else if self.fluids.is_some() {
                 vec!["velocity".into(), "pressure".into(), "open".into()]
             } else {
                 vec!["solid_fraction".into(), "open".into()]

@@ -149,6 +149,44 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
         }
         non_negative("fluids.surface_tension", fl.surface_tension)?;
     }
+    for (k, r) in case.initial_phase.iter().enumerate() {
+        let key = |s: &str| format!("initial_phase[{k}].{s}");
+        if case.fluids.is_none() {
+            return Err(CaseError::invalid(
+                format!("initial_phase[{k}]"),
+                "a region",
+                "phase regions need a [fluids] section",
+            ));
+        }
+        match r {
+            PhaseRegion::Sphere { radius, .. } | PhaseRegion::Cylinder { radius, .. } => {
+                positive(&key("radius"), *radius)?
+            }
+            PhaseRegion::Box { min, max } => {
+                if (0..3).any(|a| min[a] >= max[a]) {
+                    return Err(CaseError::invalid(
+                        key("max"),
+                        format!("{max:?}"),
+                        format!("above min = {min:?} on every axis"),
+                    ));
+                }
+            }
+            PhaseRegion::HalfSpace { normal, .. } => {
+                if normal.iter().all(|v| *v == 0.0) || normal.iter().any(|v| !v.is_finite()) {
+                    return Err(CaseError::invalid(key("normal"), format!("{normal:?}"), "a finite, non-zero vector"));
+                }
+            }
+        }
+        if let PhaseRegion::Cylinder { z_range: Some(z), .. } = r {
+            if z[0] >= z[1] {
+                return Err(CaseError::invalid(
+                    key("z_range"),
+                    format!("{z:?}"),
+                    "[z_low, z_high] with z_low < z_high",
+                ));
+            }
+        }
+    }
     if !case.inlet.is_empty() && case.fluids.is_none() {
         return Err(CaseError::invalid(
             "inlet",
@@ -235,6 +273,13 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
     let o = &case.output;
     positive("output.interval", o.interval)?;
     for f in &o.fields {
+        if matches!(f.as_str(), "colour" | "curvature") && !case.is_two_phase() {
+            return Err(CaseError::invalid(
+                "output.fields",
+                f,
+                "colour and curvature need two phases: [fluids] with initial_phase regions or a phase-1 inlet",
+            ));
+        }
         let fluid_field = matches!(f.as_str(), "velocity" | "pressure" | "divergence");
         if fluid_field && case.fluids.is_none() {
             return Err(CaseError::invalid(

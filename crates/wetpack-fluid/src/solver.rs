@@ -310,8 +310,24 @@ impl FlowSolver {
     /// keeps 90 degrees. Needs [`FlowSolver::set_two_phase`] first.
     pub fn set_wall_angles(&mut self, angle: [Option<f64>; 6]) {
         if let Some(tp) = &mut self.two_phase {
-            tp.ghosts = ColourGhosts::new(angle);
+            tp.ghosts.angle = angle;
         }
+    }
+
+    /// The phase each inlet injects, as a colour (1 phase 1, 0 phase 2), in the order of
+    /// `dom.inlets`. Needs [`FlowSolver::set_two_phase`] first.
+    pub fn set_inlet_colours(&mut self, colour: &[f64]) {
+        if let Some(tp) = &mut self.two_phase {
+            tp.ghosts.set_inlets(&self.dom, colour);
+        }
+    }
+
+    /// Volume of phase 1 in the fluid cells, m3 (a 2D grid counts a depth of one cell).
+    pub fn phase_volume(&self) -> f64 {
+        let Some(tp) = &self.two_phase else { return 0.0 };
+        let b = &self.dom.block;
+        let fluid = &self.dom.fluid;
+        crate::loops::par_sum(b, b.n, |_, _, _, id| if fluid[id] { tp.c[id] } else { 0.0 }) * b.h.powi(3)
     }
 
     /// Start from the pressure that balances the gradient part of the body and surface-tension

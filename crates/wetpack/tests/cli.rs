@@ -192,3 +192,45 @@ fn fluid_run_writes_velocity_pressure_and_injection_pressure() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("`inlet`"), "{}", String::from_utf8_lossy(&o.stderr));
 }
+
+#[test]
+fn two_phase_run_injects_the_invading_fluid_and_writes_its_colour() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("inj");
+    let st = wetpack()
+        .args(["run", "--quiet", "--set", "time.end=0.1", "--set", "output.interval=0.05", "--out"])
+        .arg(&out)
+        .arg(repo().join("cases/injection.toml"))
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
+    let last: Vec<&str> = series.lines().last().unwrap().split(',').collect();
+    let col = |n: &str| last[header.iter().position(|h| *h == n).unwrap()].parse::<f64>().unwrap();
+    // Injected: flow_rate x t = 5e-9 m3/s x 0.1 s. The colour transport conserves volume up to
+    // the projection's tolerance (pressure_tol 1e-8).
+    assert!((col("invading_volume") / 5e-10 - 1.0).abs() < 1e-8, "{}", col("invading_volume"));
+    assert!(col("volume_error").abs() < 1e-8, "{}", col("volume_error"));
+    assert!(col("injection_pressure") > 0.0);
+    assert!(out.join("images/volume_fraction_00002.png").exists());
+    let vti = String::from_utf8_lossy(&std::fs::read(out.join("fields/fields_00002.vti")).unwrap()).into_owned();
+    assert!(vti.contains("Name=\"colour\"") && vti.contains("Name=\"curvature\""));
+
+    // Bad regions and fields name their key.
+    let text = std::fs::read_to_string(repo().join("cases/sessile.toml")).unwrap();
+    for (bad, key) in [
+        (text.replace("radius = 1.0e-3", "radius = -1.0"), "initial_phase[0].radius"),
+        (text.replace("shape = \"sphere\"", "shape = \"cone\""), "initial_phase"),
+        (
+            std::fs::read_to_string(repo().join("cases/cavity.toml")).unwrap() + "fields = [\"colour\"]\n",
+            "output.fields",
+        ),
+    ] {
+        let p = write_case(dir.path(), &bad);
+        let o = wetpack().arg("check").arg(&p).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains(key), "{key}: {err}");
+    }
+}

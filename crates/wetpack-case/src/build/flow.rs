@@ -1,14 +1,15 @@
 //! Flow solver from a case: domain, boundaries, mask, inlets, fluid properties.
 
+use crate::build::phase::initial_colour;
 use crate::error::CaseError;
 use crate::schema::*;
 use wetpack_fluid::{FlowDomain, FlowParams, FlowSolver, InletShape, InletSpec};
 use wetpack_grid::{Block, BoundaryKind, CellMask, Face, FaceBoundaries};
 
-/// The flow solver of a case with a `[fluids]` section (None without one).
-///
-/// Two-phase transport is not in this version: the domain is filled with the defending fluid,
-/// and inlets inject that fluid.
+/// The flow solver of a case with a `[fluids]` section (None without one). A two-phase case
+/// ([`Case::is_two_phase`]) starts with phase 1 in its `initial_phase` regions, injects each
+/// inlet's phase and carries the walls' contact angles; otherwise the defending fluid fills
+/// the domain.
 pub fn build_flow(case: &Case, block: &Block, mask: &CellMask) -> Result<Option<FlowSolver>, CaseError> {
     let Some(fl) = &case.fluids else { return Ok(None) };
     let b = &case.boundary;
@@ -53,5 +54,35 @@ pub fn build_flow(case: &Case, block: &Block, mask: &CellMask) -> Result<Option<
         poisson_tol: case.solver.pressure_tol,
         viscous_tol: case.solver.viscous_tol,
     };
-    Ok(Some(FlowSolver::new(dom, fl.defending.density, fl.defending.viscosity, params)))
+    let mut solver = FlowSolver::new(dom, fl.defending.density, fl.defending.viscosity, params);
+    if case.is_two_phase() {
+        let mut c = initial_colour(block, &case.initial_phase);
+        for (v, fluid) in c.iter_mut().zip(&solver.dom.fluid) {
+            if !fluid {
+                *v = 0.0;
+            }
+        }
+        solver.set_two_phase(
+            c,
+            [fl.invading.density, fl.defending.density],
+            [fl.invading.viscosity, fl.defending.viscosity],
+            fl.surface_tension,
+        );
+        solver.set_wall_angles(wall_angles(case));
+        let colours: Vec<f64> = case.inlet.iter().map(|i| if i.phase == 1 { 1.0 } else { 0.0 }).collect();
+        solver.set_inlet_colours(&colours);
+    }
+    Ok(Some(solver))
+}
+
+/// Contact angle of each box face in radians (`Face::ALL` order): the face's override or
+/// `wetting.walls` on wall faces, None where it is 90 degrees or the face is not a wall.
+pub fn wall_angles(case: &Case) -> [Option<f64>; 6] {
+    let w = &case.wetting;
+    let over = [w.x_min, w.x_max, w.y_min, w.y_max, w.z_min, w.z_max];
+    let faces = case.boundary.faces();
+    std::array::from_fn(|f| {
+        let deg = over[f].unwrap_or(w.walls);
+        (faces[f] == BoundaryName::Wall && deg != 90.0).then(|| deg.to_radians())
+    })
 }

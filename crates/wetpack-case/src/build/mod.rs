@@ -3,3 +3,4 @@
 pub mod flow;
 pub mod grain_csv;
 pub mod grains;
+pub mod phase;

@@ -25,18 +25,40 @@ use wetpack_grid::{BoundaryKind, Face};
 pub struct ColourGhosts {
     /// Contact angle of each box face (radians, `Face::ALL` order); None: 90 degrees (mirror).
     pub angle: [Option<f64>; 6],
+    /// Ghost cells behind inlet faces and the colour of the phase they inject.
+    pub inlet: Vec<(usize, f64)>,
     planes: Vec<Option<Plane>>,
 }
 
 impl ColourGhosts {
     /// Ghost fill with these wall angles (radians).
     pub fn new(angle: [Option<f64>; 6]) -> Self {
-        ColourGhosts { angle, planes: Vec::new() }
+        ColourGhosts { angle, inlet: Vec::new(), planes: Vec::new() }
     }
 
-    /// Fill the ghost colour of every box face.
+    /// Fill the ghost colour of every box face; behind inlets, the injected phase.
     pub fn fill(&mut self, dom: &FlowDomain, c: &mut [f64]) {
         fill_colour_ghosts(dom, &self.angle, c, &mut self.planes);
+        for &(id, v) in &self.inlet {
+            c[id] = v;
+        }
+    }
+
+    /// Inject colour `colour[k]` (1 phase 1, 0 phase 2) through inlet `k` of `dom`: every ghost
+    /// layer behind its faces holds it, so the upwind fluxes carry that phase in.
+    pub fn set_inlets(&mut self, dom: &FlowDomain, colour: &[f64]) {
+        self.inlet.clear();
+        let s = dom.block.stride();
+        for (patch, &v) in dom.inlets.iter().zip(colour) {
+            let a = patch.face.axis();
+            for &f in &patch.faces {
+                for m in 0..dom.block.ghost[a] {
+                    // Face f sits between cells f - s[a] and f.
+                    let id = if patch.face.is_max() { f + m * s[a] } else { f - (m + 1) * s[a] };
+                    self.inlet.push((id, v));
+                }
+            }
+        }
     }
 }
 
