@@ -65,3 +65,8 @@ fn static_drop_3d() {
 fn sessile_drops_2d() {
     assert_all(verification::wetting::sessile_2d());
 }
+
+#[test]
+fn capillary_rise_between_plates() {
+    assert_all(verification::wetting::capillary_rise_checks());
+}

@@ -4,8 +4,9 @@
 //! coarse cell then has one child). A coarse face coefficient is the mean of the fine face
 //! coefficients it covers, scaled by (h_f / h_c)^2 along the face normal, so a face partly
 //! closed by a wall or mask is partly closed on the coarse level too; Dirichlet coefficients
-//! coarsen the same way. Restriction averages the children's residuals, prolongation injects
-//! the coarse correction into every child (the two are transposes up to a constant), and the
+//! coarsen the same way. Restriction sums the children's residuals with the weight 2^-k (k the
+//! coarsened axes; a plain mean would weigh a lone edge child double), prolongation injects the
+//! coarse correction into every child (the two are transposes up to that constant), and the
 //! smoother is red-black Gauss-Seidel with the colours reversed after the coarse correction,
 //! so the cycle is a symmetric operator, as conjugate gradients needs.
 
@@ -148,18 +149,21 @@ fn restrict_residual(fine: &Level, r: &[f64], coarse: &mut Level) {
     let fb = &fine.block;
     let cb = coarse.block.clone();
     let active = &coarse.active;
+    // A fixed weight 2^-k (k coarsened axes) keeps restriction the transpose of injection up to
+    // that constant also for the single-child cells at odd edges, so the V-cycle stays a
+    // symmetric preconditioner.
+    let coarsened = (0..3).filter(|&a| fb.n[a] > 1).count() as i32;
+    let w = 0.5f64.powi(coarsened);
     par_for_each(&cb, cb.n, &mut coarse.b, |i, j, k, id, out| {
         if !active[id] {
             *out = 0.0;
             return;
         }
         let mut s = 0.0;
-        let mut n = 0.0;
         for ch in children(fb, [i, j, k]) {
             s += r[fb.idx(ch[0], ch[1], ch[2])];
-            n += 1.0;
         }
-        *out = s / n;
+        *out = w * s;
     });
 }
 

@@ -131,3 +131,70 @@ fn sessile_checks(dims: usize, angles: &[f64], per_radius: f64, t_end: f64) -> V
     }
     out
 }
+
+/// Capillary rise between plates (OpenFOAM's capillaryRise setup): a slit d = 1 mm wide and
+/// 20 mm tall, `across` cells over d and 20 `across` along it, water (1000 kg/m3, 1e-3 Pa s)
+/// under air (1 kg/m3, 1.48e-5 Pa s), sigma 0.0707106 N/m, g = 10 m/s2, theta = 45 degrees on
+/// both plates, water up to 8 mm at the start, pressure outlets (p = 0) at both ends, run to
+/// `t_end`. The mean water height V / d is the one Jurin's h = 2 sigma cos(theta) / (drho g d)
+/// = 10.01 mm gives: the weight of the column balances the pull of the two contact lines. The
+/// top outlet's pressure neglects the 0.2 Pa of the air column (0.2 % of the capillary
+/// pressure).
+pub fn capillary_rise(across: usize, t_end: f64) -> CapillaryRise {
+    use BoundaryKind::*;
+    let (d, len) = (1e-3, 20e-3);
+    let (sigma, theta, g) = (0.0707106, 45f64.to_radians(), 10.0);
+    let (rho, mu) = ([1000.0, 1.0], [1e-3, 1.48e-5]);
+    let n = [across, 20 * across, 1];
+    let h = d / across as f64;
+    let dom = domain([d, len, h], n, [Wall, Wall, Outlet { pressure: 0.0 }, Outlet { pressure: 0.0 }, Wall, Wall]);
+    let b = dom.block.clone();
+    let mut c = vec![0.0; b.len()];
+    for (i, j, k) in b.owned() {
+        let y = b.centre(i, j, k)[1];
+        c[b.idx(i, j, k)] = ((8e-3 - (y - 0.5 * h)) / h).clamp(0.0, 1.0);
+    }
+    let params = FlowParams { gravity: [0.0, -g, 0.0], dt_max: 1e-3, theta: 0.5, ..Default::default() };
+    let mut s = FlowSolver::new(dom, rho[1], mu[1], params);
+    s.set_two_phase(c, rho, mu, sigma);
+    s.set_wall_angles([Some(theta), Some(theta), None, None, None, None]);
+    let mut history = Vec::new();
+    let samples = (t_end / 0.05).round().max(1.0) as usize;
+    for k in 1..=samples {
+        super::run_until(&mut s, t_end * k as f64 / samples as f64);
+        history.push((s.time, s.phase_volume() / (d * h)));
+    }
+    CapillaryRise {
+        history,
+        jurin: 2.0 * sigma * theta.cos() / ((rho[0] - rho[1]) * g * d),
+        max_speed: crate::diagnostics::max_speed(&s.dom, &s.u),
+        steps: s.steps,
+    }
+}
+
+/// What a capillary-rise run gives.
+#[derive(Debug, Clone)]
+pub struct CapillaryRise {
+    /// (time s, mean water height m), every 0.05 s.
+    pub history: Vec<(f64, f64)>,
+    /// Jurin's height, m.
+    pub jurin: f64,
+    /// max|u| at the end, m/s (spurious once the column rests).
+    pub max_speed: f64,
+    /// Flow steps taken.
+    pub steps: u64,
+}
+
+impl CapillaryRise {
+    /// Mean water height at the end, m.
+    pub fn height(&self) -> f64 {
+        self.history.last().map_or(f64::NAN, |p| p.1)
+    }
+}
+
+/// Capillary rise at 10 cells across the slit, run to t = 0.8 s (at rest from about 0.6 s):
+/// mean height within 3 % of Jurin's.
+pub fn capillary_rise_checks() -> Vec<Check> {
+    let r = capillary_rise(10, 0.8);
+    vec![Check::new("capillary_rise", "mean height at t = 0.8 s, 10 cells across (m)", r.height(), r.jurin, 0.03)]
+}

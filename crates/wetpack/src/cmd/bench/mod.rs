@@ -1,5 +1,6 @@
 //! `wetpack bench NAME`: speed figures and ratios against peer runs, printed.
 
+mod capillary;
 mod dem;
 mod flow;
 
@@ -11,7 +12,8 @@ pub fn bench(name: &str, threads: Option<usize>, quick: bool) -> anyhow::Result<
     match name {
         "dem" => dem::bench_dem(threads, quick),
         "flow" => flow::bench_flow(threads, quick),
-        other => bail!("unknown benchmark `{other}`; available: dem, flow"),
+        "capillary-rise" => capillary::bench_capillary(quick),
+        other => bail!("unknown benchmark `{other}`; available: dem, flow, capillary-rise"),
     }
 }
 
