@@ -2,6 +2,7 @@
 //! square-duct flow, the Taylor-Green vortex's convergence order, the lid-driven cavity against
 //! Ghia, Ghia & Shin (1982), and radial flow between plates against the Hele-Shaw law.
 
+pub mod bubble;
 pub mod drops;
 pub mod wetting;
 

@@ -35,6 +35,7 @@ const FULL: &[Case] = &[
     ("cavity_re1000", cavity_re1000),
     ("sessile_2d_extreme", flow::wetting::sessile_2d_extreme),
     ("sessile_3d", flow::wetting::sessile_3d),
+    ("hysing_case2", flow::bubble::hysing_case2_checks),
 ];
 
 fn cavity_re100() -> Vec<Check> {
