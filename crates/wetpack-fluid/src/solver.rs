@@ -301,7 +301,8 @@ impl FlowSolver {
         let dom = &self.dom;
         fill_cell_ghosts(dom, &mut self.rho);
         if let Some(tp) = &mut self.two_phase {
-            curvature(&dom.block, dom.dims, &tp.c, &mut tp.kappa, &mut tp.work);
+            let contact = tp.ghosts.angle.map(|a| a.is_some());
+            curvature(&dom.block, dom.dims, &tp.c, contact, &mut tp.kappa, &mut tp.work);
             surface_tension_acceleration(dom, &tp.c, &tp.kappa, tp.sigma, &self.rho, &mut self.extra);
         }
     }

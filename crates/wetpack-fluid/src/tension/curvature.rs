@@ -67,9 +67,10 @@ fn neighbour_mean(
 }
 
 /// Curvature of every owned interfacial cell of `b` into `kappa` (NaN elsewhere), from the
-/// colour `c` (ghosts filled); `work` is scratch of the same length.
-pub fn curvature(b: &Block, dims: usize, c: &[f64], kappa: &mut [f64], work: &mut [f64]) {
-    let st = Stencil::new(b);
+/// colour `c` (ghosts filled); `contact` marks the box faces with a contact angle
+/// (`Face::ALL` order); `work` is scratch of the same length.
+pub fn curvature(b: &Block, dims: usize, c: &[f64], contact: [bool; 6], kappa: &mut [f64], work: &mut [f64]) {
+    let st = Stencil::new(b).with_contact(contact);
     let inv_h = 1.0 / b.h;
     let clamp = |k: f64| (k * inv_h).clamp(-inv_h, inv_h);
     kappa.fill(f64::NAN);
@@ -147,7 +148,7 @@ mod tests {
     /// Worst |kappa / exact - 1| over the interfacial cells, their count and the cascade use.
     fn worst(b: &Block, dims: usize, c: &[f64], exact: f64) -> (f64, usize, CascadeStats) {
         let (mut kappa, mut work) = (vec![0.0; b.len()], vec![0.0; b.len()]);
-        curvature(b, dims, c, &mut kappa, &mut work);
+        curvature(b, dims, c, [false; 6], &mut kappa, &mut work);
         let (mut w, mut cells) = (0.0f64, 0);
         for (i, j, k) in b.owned() {
             let id = b.idx(i, j, k);

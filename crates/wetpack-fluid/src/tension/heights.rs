@@ -36,6 +36,8 @@ pub struct Stencil {
     s: [isize; 3],
     lo: [isize; 3],
     hi: [isize; 3],
+    n: [isize; 3],
+    contact: [bool; 6],
 }
 
 impl Stencil {
@@ -46,7 +48,23 @@ impl Stencil {
             s: b.stride().map(|v| v as isize),
             lo: [-g[0], -g[1], -g[2]],
             hi: [b.n[0] as isize + g[0] - 1, b.n[1] as isize + g[1] - 1, b.n[2] as isize + g[2] - 1],
+            n: b.n.map(|v| v as isize),
+            contact: [false; 6],
         }
+    }
+
+    /// The same, with the box faces (`Face::ALL` order) that carry a contact angle.
+    pub fn with_contact(mut self, contact: [bool; 6]) -> Self {
+        self.contact = contact;
+        self
+    }
+
+    /// Whether `ijk` lies within a long column's reach of a face with a contact angle.
+    pub fn near_contact(&self, ijk: [isize; 3]) -> bool {
+        (0..3).any(|a| {
+            (self.contact[2 * a] && ijk[a] < REACHES[1])
+                || (self.contact[2 * a + 1] && ijk[a] >= self.n[a] - REACHES[1])
+        })
     }
 
     /// Strides of the padded layout.
@@ -129,8 +147,9 @@ pub fn height_curvature(
         1 => (0, 2),
         _ => (0, 1),
     };
-    // Long columns must describe the interface crossing this very cell.
-    let owns = |h: f64| reach <= REACHES[0] || h.abs() <= 0.5;
+    // Long columns must describe the interface crossing this very cell, except near a wall
+    // with a contact angle, where they run into the ghost extension of the contact line.
+    let owns = |h: f64| reach <= REACHES[0] || h.abs() <= 0.5 || st.near_contact(ijk);
     let height = |p: isize, q: isize| {
         let mut off = [0isize; 3];
         off[a1] = p;

@@ -416,7 +416,7 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
     let mut c = disk_colour(&b, [0.5, 0.5, 0.0], r);
     fill_cell_ghosts(&dom, &mut c);
     let (mut kappa, mut work) = (vec![0.0; b.len()], vec![0.0; b.len()]);
-    curvature(&b, 2, &c, &mut kappa, &mut work);
+    curvature(&b, 2, &c, [false; 6], &mut kappa, &mut work);
     let params = FlowParams { dt_max: 1e-3, theta: 1.0, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1.0, 0.1, params);
     let rho = s.rho.clone();

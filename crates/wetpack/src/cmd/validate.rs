@@ -33,7 +33,7 @@ const FAST: &[Case] = &[
 /// Fine or long cases, run with `--full`.
 const FULL: &[Case] = &[
     ("cavity_re1000", cavity_re1000),
-    ("sessile_2d_extreme", flow::wetting::sessile_2d_extreme),
+    ("sessile_2d_150", flow::wetting::sessile_2d_150),
     ("sessile_3d", flow::wetting::sessile_3d),
     ("hysing_case2", flow::bubble::hysing_case2_checks),
 ];
