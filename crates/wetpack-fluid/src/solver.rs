@@ -315,6 +315,14 @@ impl FlowSolver {
         }
     }
 
+    /// Contact angle `theta` (radians, through phase 1) on the masked solid, whose surface
+    /// normal into the fluid at a point `x` is `normal(x)`. Needs [`FlowSolver::set_two_phase`].
+    pub fn set_solid_angle(&mut self, theta: f64, normal: &dyn Fn([f64; 3]) -> [f64; 3]) {
+        if let Some(tp) = &mut self.two_phase {
+            tp.ghosts.set_solid(&self.dom, theta, normal);
+        }
+    }
+
     /// The phase each inlet injects, as a colour (1 phase 1, 0 phase 2), in the order of
     /// `dom.inlets`. Needs [`FlowSolver::set_two_phase`] first.
     pub fn set_inlet_colours(&mut self, colour: &[f64]) {

@@ -70,3 +70,8 @@ fn sessile_drops_2d() {
 fn capillary_rise_between_plates() {
     assert_all(verification::wetting::capillary_rise_checks());
 }
+
+#[test]
+fn sessile_drops_on_a_masked_solid() {
+    assert_all(verification::wetting::sessile_on_mask());
+}

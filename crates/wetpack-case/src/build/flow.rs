@@ -69,6 +69,18 @@ pub fn build_flow(case: &Case, block: &Block, mask: &CellMask) -> Result<Option<
             fl.surface_tension,
         );
         solver.set_wall_angles(wall_angles(case));
+        // The rim of a cylindrical cell, when it is a wall: normal towards the axis.
+        if let (Some(cyl), BoundaryName::Wall) = (&case.domain.cylinder, case.boundary.rim) {
+            let deg = case.wetting.rim.unwrap_or(case.wetting.walls);
+            if deg != 90.0 {
+                let centre = cyl.centre;
+                solver.set_solid_angle(deg.to_radians(), &|x| {
+                    let (dx, dy) = (centre[0] - x[0], centre[1] - x[1]);
+                    let l = (dx * dx + dy * dy).sqrt().max(f64::MIN_POSITIVE);
+                    [dx / l, dy / l, 0.0]
+                });
+            }
+        }
         let colours: Vec<f64> = case.inlet.iter().map(|i| if i.phase == 1 { 1.0 } else { 0.0 }).collect();
         solver.set_inlet_colours(&colours);
     }

@@ -13,12 +13,13 @@
 //! next to the axis, compared with the cap's height at that column.
 
 use super::{domain, Check};
+use crate::domain::FlowDomain;
 use crate::solver::{FlowParams, FlowSolver};
 use crate::tension::heights::interfacial;
 use crate::vof::contact::contact_normal;
 use crate::vof::normal::myc_normal;
 use crate::vof::plic::Plane;
-use wetpack_grid::{Block, BoundaryKind};
+use wetpack_grid::{Block, BoundaryKind, CellMask, FaceBoundaries};
 
 /// The equilibrium cap radius R for contact angle `theta` (radians) of a drop of initial
 /// radius 1.
@@ -53,6 +54,16 @@ fn wall_fraction(c: &[f64], b: &Block, dims: usize, id: usize, a: usize, theta: 
 /// whichever is smaller), run to time `t_end`. Returns (base radius, its exact value, height,
 /// its exact value).
 pub fn sessile_drop(dims: usize, theta_deg: f64, per_radius: f64, t_end: f64) -> [f64; 4] {
+    sessile(dims, theta_deg, per_radius, t_end, 0)
+}
+
+/// The 2D sessile drop on a masked solid floor of `floor` cell rows (the box wall below it
+/// without an angle), the contact angle set on the mask.
+pub fn sessile_drop_on_mask(theta_deg: f64, per_radius: f64, t_end: f64) -> [f64; 4] {
+    sessile(2, theta_deg, per_radius, t_end, 4)
+}
+
+fn sessile(dims: usize, theta_deg: f64, per_radius: f64, t_end: f64, floor: usize) -> [f64; 4] {
     use BoundaryKind::*;
     let theta = theta_deg.to_radians();
     let r = cap_radius(dims, theta);
@@ -61,16 +72,25 @@ pub fn sessile_drop(dims: usize, theta_deg: f64, per_radius: f64, t_end: f64) ->
     let top = r * (1.0 - theta.cos());
     let cells = |len: f64| (len / h).ceil() as usize;
     // 2D: the whole drop, centred; 3D: a quarter, symmetry planes x = 0 and y = 0.
+    let y0 = floor as f64 * h;
     let (size, n, bc, centre) = if dims == 2 {
         let nx = 2 * cells(half_extent.max(1.0) + 0.5);
-        let ny = cells(top.max(1.0) + 0.5);
-        ([nx as f64 * h, ny as f64 * h, h], [nx, ny, 1], [Wall; 6], [0.5 * nx as f64 * h, 0.0, 0.0])
+        let ny = cells(top.max(1.0) + 0.5) + floor;
+        ([nx as f64 * h, ny as f64 * h, h], [nx, ny, 1], [Wall; 6], [0.5 * nx as f64 * h, y0, 0.0])
     } else {
         let nx = cells(half_extent.max(1.0) + 0.5);
         let nz = cells(top.max(1.0) + 0.5);
         ([nx as f64 * h, nx as f64 * h, nz as f64 * h], [nx, nx, nz], [Slip, Wall, Slip, Wall, Wall, Wall], [0.0; 3])
     };
-    let dom = domain(size, n, bc);
+    let block = Block::single(size, n, [0.0; 3]).expect("valid grid");
+    let mut mask = CellMask::all_open(&block);
+    for (id, open) in mask.open.iter_mut().enumerate() {
+        let j = (id / block.stride()[1]) % (n[1] + 2 * block.ghost[1]);
+        if (j as isize - block.ghost[1] as isize) < floor as isize {
+            *open = 0.0;
+        }
+    }
+    let dom = FlowDomain::new(block, FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[], 0.0).expect("valid domain");
     let b = dom.block.clone();
     let wall = dims - 1;
     let c = super::disk_colour(&b, centre, 1.0);
@@ -78,20 +98,24 @@ pub fn sessile_drop(dims: usize, theta_deg: f64, per_radius: f64, t_end: f64) ->
     let params = FlowParams { dt_max: 1.0, theta: 0.5, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1.0, mu, params);
     s.set_two_phase(c, [1.0, 1.0], [mu, mu], 1.0);
-    let mut angle = [None; 6];
-    angle[2 * wall] = Some(theta);
-    s.set_wall_angles(angle);
+    if floor == 0 {
+        let mut angle = [None; 6];
+        angle[2 * wall] = Some(theta);
+        s.set_wall_angles(angle);
+    } else {
+        s.set_solid_angle(theta, &|_| [0.0, 1.0, 0.0]);
+    }
     super::run_until(&mut s, t_end);
     let tp = s.two_phase.as_ref().expect("two-phase");
     let (mut wetted, mut column) = (0.0, 0.0);
     for (i, j, k) in b.owned() {
         let id = b.idx(i, j, k);
         let ijk = [i, j, k];
-        if ijk[wall] == 0 {
+        if ijk[wall] == floor as isize {
             wetted += wall_fraction(&tp.c, &b, dims, id, wall, theta);
         }
         let on_axis = if dims == 2 { i == (n[0] / 2) as isize } else { i == 0 && j == 0 };
-        if on_axis {
+        if on_axis && ijk[wall] >= floor as isize {
             column += tp.c[id] * h;
         }
     }
@@ -118,6 +142,19 @@ pub fn sessile_2d_150() -> Vec<Check> {
 /// Sessile drops in 3D (a quarter of the drop) at 16 cells per radius, theta = 30..150.
 pub fn sessile_3d() -> Vec<Check> {
     sessile_checks(3, &[30.0, 60.0, 90.0, 120.0, 150.0], 16.0, 40.0)
+}
+
+/// Sessile drops in 2D on a masked solid floor (contact angle on the mask) at 16 cells per
+/// radius, theta = 30, 60, 120: base half-width and height within 2 % of the cap.
+pub fn sessile_on_mask() -> Vec<Check> {
+    let mut out = Vec::new();
+    for theta in [30.0, 60.0, 120.0] {
+        let [base, base_ref, height, height_ref] = sessile_drop_on_mask(theta, 16.0, 40.0);
+        let case = "sessile_mask_2d";
+        out.push(Check::new(case, &format!("theta {theta}: base radius R sin(theta)"), base, base_ref, 0.02));
+        out.push(Check::new(case, &format!("theta {theta}: height R (1 - cos theta)"), height, height_ref, 0.02));
+    }
+    out
 }
 
 fn sessile_checks(dims: usize, angles: &[f64], per_radius: f64, t_end: f64) -> Vec<Check> {

@@ -11,7 +11,9 @@
 //! n = n_w cos(theta) + t_w sin(theta),
 //! ```
 //! n_w the wall normal into the fluid and t_w the unit tangential part of S's own MYC normal.
-//! Normals, heights and curvature near the wall then see the contact angle.
+//! Normals, heights and curvature near the wall then see the contact angle. Masked solid cells
+//! next to the fluid are filled the same way about the solid's surface normal
+//! ([`ColourGhosts::set_solid`]).
 
 use super::normal::myc_normal;
 use super::plic::Plane;
@@ -27,13 +29,26 @@ pub struct ColourGhosts {
     pub angle: [Option<f64>; 6],
     /// Ghost cells behind inlet faces and the colour of the phase they inject.
     pub inlet: Vec<(usize, f64)>,
+    /// Contact angle on masked solid cells.
+    pub solid: Option<SolidWetting>,
     planes: Vec<Option<Plane>>,
+    updates: Vec<(usize, f64)>,
+}
+
+/// A contact angle on the masked solid: the solid cells within two cells of the fluid, with the
+/// unit normal of the solid surface there (pointing into the fluid).
+#[derive(Debug, Clone)]
+pub struct SolidWetting {
+    /// Contact angle, radians, through phase 1.
+    pub theta: f64,
+    /// (solid cell, its (i, j, k), surface normal into the fluid).
+    pub cells: Vec<(usize, [isize; 3], [f64; 3])>,
 }
 
 impl ColourGhosts {
     /// Ghost fill with these wall angles (radians).
     pub fn new(angle: [Option<f64>; 6]) -> Self {
-        ColourGhosts { angle, inlet: Vec::new(), planes: Vec::new() }
+        ColourGhosts { angle, ..Default::default() }
     }
 
     /// Fill the ghost colour of every box face; behind inlets, the injected phase.
@@ -42,6 +57,32 @@ impl ColourGhosts {
         for &(id, v) in &self.inlet {
             c[id] = v;
         }
+        if let Some(sw) = &self.solid {
+            solid_contact(dom, sw, c, &mut self.updates);
+        }
+    }
+
+    /// Put a contact angle `theta` (radians) on the masked solid of `dom`, whose surface normal
+    /// (into the fluid) at a solid cell centre `x` is `normal(x)`.
+    pub fn set_solid(&mut self, dom: &FlowDomain, theta: f64, normal: &dyn Fn([f64; 3]) -> [f64; 3]) {
+        let b = &dom.block;
+        let st = crate::tension::heights::Stencil::new(b);
+        let zr: std::ops::RangeInclusive<isize> = if dom.dims == 3 { -2..=2 } else { 0..=0 };
+        let mut cells = Vec::new();
+        for (i, j, k) in b.owned() {
+            let id = b.idx(i, j, k);
+            if dom.fluid[id] {
+                continue;
+            }
+            let near = zr.clone().any(|dz| {
+                (-2..=2isize)
+                    .any(|dy| (-2..=2isize).any(|dx| st.at([i, j, k], [dx, dy, dz]).is_some_and(|nb| dom.fluid[nb])))
+            });
+            if near {
+                cells.push((id, [i, j, k], normal(b.centre(i, j, k))));
+            }
+        }
+        self.solid = Some(SolidWetting { theta, cells });
     }
 
     /// Inject colour `colour[k]` (1 phase 1, 0 phase 2) through inlet `k` of `dom`: every ghost
@@ -155,5 +196,60 @@ fn contact_ghosts(dom: &FlowDomain, a: usize, high: bool, theta: f64, c: &mut [f
                 c[b.idx(gi[0], gi[1], gi[2])] = plane.volume_in(off, [1.0; 3]);
             }
         }
+    }
+}
+
+/// Colour of the solid cells next to the fluid (see [`ColourGhosts::set_solid`]): from the
+/// nearest interfacial fluid cell within two cells, its interface turned to the contact angle
+/// about the solid's normal and cut from the solid cell; where no interface is near, the mean
+/// colour of the fluid neighbours. Updates are gathered first so the result does not depend on
+/// the order of the cells.
+fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], updates: &mut Vec<(usize, f64)>) {
+    let b = &dom.block;
+    let dims = dom.dims;
+    let st = crate::tension::heights::Stencil::new(b);
+    let s = b.stride();
+    let zr = |r: isize| if dims == 3 { -r..=r } else { 0..=0 };
+    updates.clear();
+    for &(id, ijk, nw) in &sw.cells {
+        let mut best: Option<(usize, [isize; 3], isize)> = None;
+        let (mut sum, mut count) = (0.0, 0.0);
+        for dz in zr(2) {
+            for dy in -2..=2isize {
+                for dx in -2..=2isize {
+                    let Some(nb) = st.at(ijk, [dx, dy, dz]) else { continue };
+                    if !dom.fluid[nb] {
+                        continue;
+                    }
+                    if dx.abs() <= 1 && dy.abs() <= 1 && dz.abs() <= 1 {
+                        sum += c[nb];
+                        count += 1.0;
+                    }
+                    let dist = dx * dx + dy * dy + dz * dz;
+                    if interfacial(c[nb]) && best.is_none_or(|(_, _, d)| dist < d) {
+                        best = Some((nb, [dx, dy, dz], dist));
+                    }
+                }
+            }
+        }
+        let turned = best.and_then(|(nb, off, _)| {
+            let m = myc_normal(c, nb, s, dims);
+            let along: f64 = (0..3).map(|a| m[a] * nw[a]).sum();
+            let t = [0, 1, 2].map(|a| m[a] - along * nw[a]);
+            let tl = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+            (tl > 0.0).then(|| {
+                let n = [0, 1, 2].map(|a| nw[a] * sw.theta.cos() + t[a] / tl * sw.theta.sin());
+                // The solid cell sits at -off from the source.
+                Plane::from_fraction(n, c[nb]).volume_in(off.map(|v| -v as f64), [1.0; 3])
+            })
+        });
+        if let Some(v) = turned {
+            updates.push((id, v));
+        } else if count > 0.0 {
+            updates.push((id, sum / count));
+        }
+    }
+    for &(id, v) in updates.iter() {
+        c[id] = v;
     }
 }

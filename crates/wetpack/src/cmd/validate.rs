@@ -27,6 +27,7 @@ const FAST: &[Case] = &[
     ("static_drop_popinet", flow::static_drop_popinet),
     ("static_drop_3d", flow::drops::static_drop_3d_checks),
     ("sessile_2d", flow::wetting::sessile_2d),
+    ("sessile_mask_2d", flow::wetting::sessile_on_mask),
     ("capillary_rise", flow::wetting::capillary_rise_checks),
 ];
 
