@@ -118,6 +118,7 @@ pub fn bench_capillary(quick: bool) -> anyhow::Result<ExitCode> {
             100.0 * (height / jurin - 1.0)
         );
     };
+    println!("wetpack runs on {} threads, interFoam as 1 process", rayon::current_num_threads());
     row("wetpack", wall, ours.height(), ours.max_speed);
     match run_interfoam(t_end, 20e-3)? {
         None => println!(
