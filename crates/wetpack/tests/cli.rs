@@ -159,21 +159,29 @@ fn vtk_files_open_in_vtk() {
     assert_eq!(v["point_data"]["velocity"].as_array().unwrap().len(), 2);
 }
 
+/// Run the repository case `case` to `end` with outputs every `interval` into `out`; the last
+/// series.csv row by column name.
+fn run_to_last_row(case: &str, end: &str, interval: &str, out: &Path) -> std::collections::HashMap<String, String> {
+    let st = wetpack()
+        .args(["run", "--quiet", "--set", &format!("time.end={end}"), "--set", &format!("output.interval={interval}")])
+        .arg("--out")
+        .arg(out)
+        .arg(repo().join(case))
+        .status()
+        .unwrap();
+    assert!(st.success(), "{case} failed");
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    let header = series.lines().next().unwrap().split(',');
+    let last = series.lines().last().unwrap().split(',');
+    header.zip(last).map(|(h, v)| (h.to_string(), v.to_string())).collect()
+}
+
 #[test]
 fn fluid_run_writes_velocity_pressure_and_injection_pressure() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("cav");
-    let st = wetpack()
-        .args(["run", "--quiet", "--set", "time.end=0.5", "--set", "output.interval=0.25", "--out"])
-        .arg(&out)
-        .arg(repo().join("cases/cavity.toml"))
-        .status()
-        .unwrap();
-    assert!(st.success());
-    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
-    let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
-    let last: Vec<&str> = series.lines().last().unwrap().split(',').collect();
-    let col = |n: &str| last[header.iter().position(|h| *h == n).unwrap()];
+    let last = run_to_last_row("cases/cavity.toml", "0.5", "0.25", &out);
+    let col = |n: &str| last[n].as_str();
     assert!(col("max_speed").parse::<f64>().unwrap() > 0.5, "the lid drives the flow");
     let div: f64 = col("max_divergence").parse().unwrap();
     let umax: f64 = col("max_speed").parse().unwrap();
@@ -197,17 +205,8 @@ fn fluid_run_writes_velocity_pressure_and_injection_pressure() {
 fn two_phase_run_injects_the_invading_fluid_and_writes_its_colour() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("inj");
-    let st = wetpack()
-        .args(["run", "--quiet", "--set", "time.end=0.1", "--set", "output.interval=0.05", "--out"])
-        .arg(&out)
-        .arg(repo().join("cases/injection.toml"))
-        .status()
-        .unwrap();
-    assert!(st.success());
-    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
-    let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
-    let last: Vec<&str> = series.lines().last().unwrap().split(',').collect();
-    let col = |n: &str| last[header.iter().position(|h| *h == n).unwrap()].parse::<f64>().unwrap();
+    let last = run_to_last_row("cases/injection.toml", "0.1", "0.05", &out);
+    let col = |n: &str| last[n].parse::<f64>().unwrap();
     // Injected: flow_rate x t = 5e-9 m3/s x 0.1 s. The colour transport conserves volume up to
     // the projection's tolerance (pressure_tol 1e-8).
     assert!((col("invading_volume") / 5e-10 - 1.0).abs() < 1e-8, "{}", col("invading_volume"));
