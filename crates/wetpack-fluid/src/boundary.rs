@@ -9,72 +9,8 @@
 
 use crate::domain::FlowDomain;
 use crate::halo;
-use wetpack_grid::{Block, BoundaryKind, Face};
-
-/// One grid line along axis `a` at fixed transverse indices `t`, with unsynchronised access
-/// to the field it lies in. Lines of one axis share no element, so tasks on different lines
-/// never touch the same value.
-pub struct Line<'a> {
-    b: &'a Block,
-    a: usize,
-    t: [isize; 3],
-    ptr: *mut f64,
-}
-
-impl Line<'_> {
-    #[inline]
-    fn at(&self, i: isize) -> usize {
-        let mut ijk = self.t;
-        ijk[self.a] = i;
-        self.b.idx(ijk[0], ijk[1], ijk[2])
-    }
-    /// Value at index `i` along the line.
-    #[inline]
-    pub fn get(&self, i: isize) -> f64 {
-        // SAFETY: `at` is inside the padded block, which the field covers.
-        unsafe { *self.ptr.add(self.at(i)) }
-    }
-    /// Set the value at index `i` along the line.
-    #[inline]
-    pub fn set(&self, i: isize, v: f64) {
-        // SAFETY: as in `get`; only this line's task writes its own elements.
-        unsafe { *self.ptr.add(self.at(i)) = v }
-    }
-}
-
-#[derive(Clone, Copy)]
-struct FieldPtr(*mut f64);
-unsafe impl Send for FieldPtr {}
-unsafe impl Sync for FieldPtr {}
-
-/// Call `f` for every grid line of `field` along axis `a`, ghost lines included (so corners
-/// are filled), in parallel over lines on large grids.
-pub fn for_each_line(b: &Block, a: usize, field: &mut [f64], f: impl Fn(&Line) + Sync) {
-    assert_eq!(field.len(), b.len());
-    let g = b.ghost.map(|v| v as isize);
-    let n = b.n.map(|v| v as isize);
-    let (t1, t2) = match a {
-        0 => (1, 2),
-        1 => (0, 2),
-        _ => (0, 1),
-    };
-    let (w1, w2) = (n[t1] + 2 * g[t1], n[t2] + 2 * g[t2]);
-    let ptr = FieldPtr(field.as_mut_ptr());
-    let line = |l: isize| {
-        let p = ptr;
-        let mut t = [0isize; 3];
-        t[t1] = l % w1 - g[t1];
-        t[t2] = l / w1 - g[t2];
-        f(&Line { b, a, t, ptr: p.0 });
-    };
-    let lines = w1 * w2;
-    if (lines as usize) < 4096 {
-        (0..lines).for_each(line);
-    } else {
-        use rayon::prelude::*;
-        (0..lines).into_par_iter().with_min_len(256).for_each(line);
-    }
-}
+use crate::layers::{self, LayerOp, LayerOps};
+use wetpack_grid::{BoundaryKind, Face};
 
 /// Fill every ghost value of the three velocity components (periodic wrap, then box faces).
 pub fn fill_velocity_ghosts(dom: &FlowDomain, u: &mut [Vec<f64>; 3], homogeneous: bool) {
@@ -83,48 +19,57 @@ pub fn fill_velocity_ghosts(dom: &FlowDomain, u: &mut [Vec<f64>; 3], homogeneous
     }
 }
 
+/// Ghost rules of velocity component `c` at box face `2 a + side` (not periodic), as layer
+/// assignments along `a`; `homogeneous` takes the wall velocity as zero.
+fn component_ops(dom: &FlowDomain, c: usize, a: usize, side: usize, homogeneous: bool) -> LayerOps {
+    let b = &dom.block;
+    let g = b.ghost[a] as isize;
+    let n = b.n[a] as isize;
+    let kind = dom.bc.get(Face::ALL[2 * a + side]);
+    let w = if homogeneous { 0.0 } else { dom.wall_velocity[2 * a + side][c] };
+    let mut ops = LayerOps::default();
+    if c == a {
+        // Normal component: boundary face at 0 or n.
+        let (bf, dir) = if side == 0 { (0, -1) } else { (n, 1) };
+        for m in 1..g {
+            ops.push(match kind {
+                BoundaryKind::Outlet { .. } => LayerOp::copy(bf + dir * m, bf),
+                _ => LayerOp { dst: bf + dir * m, src: [(bf, 2.0), (bf - dir * m, -1.0)], w: 0.0 },
+            });
+        }
+    } else if g > 0 {
+        // Tangential component: ghost cells from the first cells.
+        let (c0, dir) = if side == 0 { (0, -1) } else { (n - 1, 1) };
+        let c1 = if n > 1 { c0 - dir } else { c0 };
+        let (g1, g2) = match kind {
+            BoundaryKind::Wall if n > 1 => ([(c0, -2.0), (c1, 1.0 / 3.0)], 8.0 / 3.0 * w),
+            BoundaryKind::Wall => ([(c0, -1.0), (c0, 0.0)], 2.0 * w),
+            BoundaryKind::Slip => ([(c0, 1.0), (c0, 0.0)], 0.0),
+            _ => ([(c0, 1.0), (c0, 0.0)], 0.0),
+        };
+        ops.push(LayerOp { dst: c0 + dir, src: g1, w: g2 });
+        if g > 1 {
+            ops.push(match kind {
+                BoundaryKind::Wall if n > 1 => LayerOp { dst: c0 + 2 * dir, src: [(c1, -1.0), (c1, 0.0)], w: 2.0 * w },
+                BoundaryKind::Wall => LayerOp { dst: c0 + 2 * dir, src: [(c0, -1.0), (c0, 0.0)], w: 2.0 * w },
+                BoundaryKind::Slip => LayerOp::copy(c0 + 2 * dir, c1),
+                _ => LayerOp::copy(c0 + 2 * dir, c0),
+            });
+        }
+    }
+    ops
+}
+
 /// Fill the ghost values of velocity component `c` (periodic wrap, then box faces).
 pub fn fill_component_ghosts(dom: &FlowDomain, c: usize, uc: &mut [f64], homogeneous: bool) {
     let b = &dom.block;
     halo::periodic_faces(b, dom.periodic, c, uc);
-    let g = b.ghost.map(|v| v as isize);
-    let n = b.n.map(|v| v as isize);
     for a in 0..dom.dims {
         if dom.periodic[a] {
             continue;
         }
         for side in 0..2 {
-            let kind = dom.bc.get(Face::ALL[2 * a + side]);
-            let w = if homogeneous { 0.0 } else { dom.wall_velocity[2 * a + side][c] };
-            for_each_line(b, a, uc, |line| {
-                if c == a {
-                    // Normal component: boundary face at 0 or n.
-                    let (bf, dir) = if side == 0 { (0, -1) } else { (n[a], 1) };
-                    let ub = line.get(bf);
-                    for m in 1..g[a] {
-                        let v = match kind {
-                            BoundaryKind::Outlet { .. } => ub,
-                            _ => 2.0 * ub - line.get(bf - dir * m),
-                        };
-                        line.set(bf + dir * m, v);
-                    }
-                } else {
-                    // Tangential component: ghost cells mirror the first cells.
-                    let (c0, dir) = if side == 0 { (0, -1) } else { (n[a] - 1, 1) };
-                    let u0 = line.get(c0);
-                    let u1 = if n[a] > 1 { line.get(c0 - dir) } else { u0 };
-                    let (g1, g2) = match kind {
-                        BoundaryKind::Wall if n[a] > 1 => (8.0 / 3.0 * w - 2.0 * u0 + u1 / 3.0, 2.0 * w - u1),
-                        BoundaryKind::Wall => (2.0 * w - u0, 2.0 * w - u0),
-                        BoundaryKind::Slip => (u0, u1),
-                        _ => (u0, u0),
-                    };
-                    line.set(c0 + dir, g1);
-                    if g[a] > 1 {
-                        line.set(c0 + 2 * dir, g2);
-                    }
-                }
-            });
+            layers::apply(b, a, uc, &component_ops(dom, c, a, side, homogeneous));
         }
     }
 }
@@ -146,13 +91,13 @@ pub fn extend_cells(dom: &FlowDomain, f: &mut [f64], mirror: bool) {
         if dom.periodic[a] || g[a] == 0 {
             continue;
         }
-        for_each_line(b, a, f, |line| {
-            for m in 1..=g[a] {
-                let (lo, hi) = if mirror { (m - 1, n[a] - m) } else { (0, n[a] - 1) };
-                line.set(-m, line.get(lo));
-                line.set(n[a] - 1 + m, line.get(hi));
-            }
-        });
+        let mut ops = LayerOps::default();
+        for m in 1..=g[a] {
+            let (lo, hi) = if mirror { (m - 1, n[a] - m) } else { (0, n[a] - 1) };
+            ops.push(LayerOp::copy(-m, lo));
+            ops.push(LayerOp::copy(n[a] - 1 + m, hi));
+        }
+        layers::apply(b, a, f, &ops);
     }
 }
 

@@ -27,11 +27,5 @@ pub fn periodic_faces(b: &Block, periodic: [bool; 3], axis: usize, f: &mut [f64]
 /// Copy along axis `a` with period `n`: every index below 0 or from `n` on takes the value at
 /// `i mod n` (for faces along `a`, index `n` is the image of face 0).
 fn wrap(b: &Block, a: usize, f: &mut [f64]) {
-    let n = b.n[a] as isize;
-    let g = b.ghost[a] as isize;
-    crate::boundary::for_each_line(b, a, f, |line| {
-        for t in (-g..0).chain(n..n + g) {
-            line.set(t, line.get(t.rem_euclid(n)));
-        }
-    });
+    crate::layers::apply(b, a, f, &crate::layers::LayerOps::wrap(b.n[a] as isize, b.ghost[a] as isize));
 }

@@ -18,6 +18,7 @@ pub mod boundary;
 pub mod diagnostics;
 pub mod domain;
 pub mod halo;
+pub mod layers;
 pub mod loops;
 pub mod poisson;
 pub mod projection;
