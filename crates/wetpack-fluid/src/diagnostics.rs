@@ -1,7 +1,7 @@
 //! Flow diagnostics: injection pressure, extreme speeds, centred velocities.
 
 use crate::domain::FlowDomain;
-use crate::loops::{face_counts, par_max};
+use crate::loops::{face_counts, max_abs, par_rows_max};
 
 /// Injection pressure: mean pressure of the cells behind every inlet patch minus the outlet
 /// pressure, Pa (None without inlets).
@@ -16,7 +16,7 @@ pub fn injection_pressure(dom: &FlowDomain, p: &[f64]) -> Option<f64> {
 /// Largest |u| over all faces of all components, m/s.
 pub fn max_speed(dom: &FlowDomain, u: &[Vec<f64>; 3]) -> f64 {
     let b = &dom.block;
-    (0..dom.dims).map(|a| par_max(b, face_counts(b, a), |_, _, _, f| u[a][f].abs())).fold(0.0, f64::max)
+    (0..dom.dims).map(|a| par_rows_max(b, face_counts(b, a), |st, n| max_abs(&u[a][st..st + n]))).fold(0.0, f64::max)
 }
 
 /// Cell-centred velocity of owned cell `c` (mean of the two faces per axis).

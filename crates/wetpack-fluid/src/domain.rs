@@ -95,6 +95,9 @@ pub struct FlowDomain {
     pub inlets: Vec<InletPatch>,
     /// 2 for a 2D grid, 3 otherwise.
     pub dims: usize,
+    /// The outlet faces normal to each axis (flat indices), for kernels that treat interior
+    /// faces in bulk and then correct these.
+    pub outlets: [Vec<usize>; 3],
 }
 
 impl FlowDomain {
@@ -192,6 +195,7 @@ impl FlowDomain {
             outlet_pressure,
             inlets: vec![],
             dims,
+            outlets: [vec![], vec![], vec![]],
         };
         for (index, spec) in inlets.iter().enumerate() {
             let patch = dom.inlet_patch(spec).ok_or(FluidError::EmptyInlet { index, face: spec.face.name() })?;
@@ -199,6 +203,9 @@ impl FlowDomain {
                 dom.kind[spec.face.axis()][f] = FaceKind::Inlet;
             }
             dom.inlets.push(patch);
+        }
+        for a in 0..3 {
+            dom.outlets[a] = (0..len).filter(|&f| dom.kind[a][f] == FaceKind::Outlet).collect();
         }
         let q: f64 = dom.inlets.iter().map(|p| p.flow_rate).sum();
         let has_outlet = dom.kind.iter().any(|k| k.contains(&FaceKind::Outlet));

@@ -157,3 +157,121 @@ where
         out.par_chunks_mut(s[1]).with_min_len(min_rows(rows)).enumerate().map(body).sum()
     }
 }
+
+/// Visit the owned rows of `counts` in `out` (rows of `stride[1]` values): `body(start, row)`
+/// gets the flat index of `i = 0` and the slice `out[start..start + counts[0]]`; the row
+/// results are folded with `join` from `zero`.
+fn rows<T, F, J>(b: &Block, counts: [usize; 3], out: &mut [f64], zero: T, body: F, join: J) -> T
+where
+    T: Copy + Send + Sync,
+    F: Fn(usize, &mut [f64]) -> T + Sync + Send,
+    J: Fn(T, T) -> T + Sync + Send,
+{
+    let s = b.stride();
+    let g = b.ghost;
+    let py = s[2] / s[1];
+    let row = |(r, chunk): (usize, &mut [f64])| -> T {
+        let j = (r % py) as isize - g[1] as isize;
+        let k = (r / py) as isize - g[2] as isize;
+        if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
+            return zero;
+        }
+        body(r * s[1] + g[0], &mut chunk[g[0]..g[0] + counts[0]])
+    };
+    if out.len() < SERIAL_BELOW {
+        out.chunks_mut(s[1]).enumerate().map(row).fold(zero, join)
+    } else {
+        let n = out.len() / s[1];
+        out.par_chunks_mut(s[1]).with_min_len(min_rows(n)).enumerate().map(row).reduce(|| zero, join)
+    }
+}
+
+/// Row form of [`par_for_each_sum`]: `f(start, row)` fills `row = out[start..start + counts[0]]`
+/// (an owned row) and returns its contribution to the sum. Row kernels index plain slices, so
+/// they vectorise.
+pub fn par_rows_sum<F>(b: &Block, counts: [usize; 3], out: &mut [f64], f: F) -> f64
+where
+    F: Fn(usize, &mut [f64]) -> f64 + Sync + Send,
+{
+    rows(b, counts, out, 0.0, f, |x, y| x + y)
+}
+
+/// Row form over two outputs (`o1` and `o2` share the layout): `f(start, row1, row2)` returns
+/// `(m, s)`; the loop returns `(max of m, sum of s)`.
+pub fn par_rows2<F>(b: &Block, counts: [usize; 3], o1: &mut [f64], o2: &mut [f64], f: F) -> (f64, f64)
+where
+    F: Fn(usize, &mut [f64], &mut [f64]) -> (f64, f64) + Sync + Send,
+{
+    assert_eq!(o1.len(), o2.len());
+    let p2 = SharedMut(o2.as_mut_ptr());
+    let n0 = counts[0];
+    rows(
+        b,
+        counts,
+        o1,
+        (0.0, 0.0),
+        move |start, r1| {
+            let p = p2;
+            // SAFETY: rows are disjoint and `o2` has the layout of `o1`, so each task borrows
+            // its own row of `o2` exactly once.
+            let r2 = unsafe { std::slice::from_raw_parts_mut(p.0.add(start), n0) };
+            f(start, r1, r2)
+        },
+        |x, y| (x.0.max(y.0), x.1 + y.1),
+    )
+}
+
+/// A raw pointer that row tasks share to reach their own disjoint rows.
+#[derive(Clone, Copy)]
+struct SharedMut(*mut f64);
+unsafe impl Send for SharedMut {}
+unsafe impl Sync for SharedMut {}
+
+/// Sum of `a[i] * b[i]`, eight lanes at a time.
+#[inline(always)]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; 8];
+    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for l in 0..8 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    let mut s: f64 = acc.iter().sum();
+    for (x, y) in ra.iter().zip(rb) {
+        s += x * y;
+    }
+    s
+}
+
+/// Largest `|a[i]|`, eight lanes at a time (0 when empty).
+#[inline(always)]
+pub fn max_abs(a: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 8];
+    let c = a.chunks_exact(8);
+    let r = c.remainder();
+    for x in c {
+        for l in 0..8 {
+            acc[l] = acc[l].max(x[l].abs());
+        }
+    }
+    r.iter().fold(acc.iter().fold(0.0, |m, &v| m.max(v)), |m, &v| m.max(v.abs()))
+}
+
+/// Largest `f(start, n)` over the owned rows of `counts` (`start`: flat index of `i = 0`,
+/// `n = counts[0]`); 0 when empty. For read-only row kernels.
+pub fn par_rows_max<F>(b: &Block, counts: [usize; 3], f: F) -> f64
+where
+    F: Fn(usize, usize) -> f64 + Sync + Send,
+{
+    let rows = counts[1] * counts[2];
+    let row = |r: usize| f(b.idx(0, (r % counts[1]) as isize, (r / counts[1]) as isize), counts[0]);
+    if rows * counts[0] < SERIAL_BELOW {
+        (0..rows).map(row).fold(0.0, f64::max)
+    } else {
+        (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| 0.0, f64::max)
+    }
+}

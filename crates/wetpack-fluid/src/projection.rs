@@ -8,8 +8,9 @@
 //! gradient stencil here is the one the momentum predictor uses for grad p, so the discrete
 //! projection is exact.
 
+use crate::diagnostics::max_speed;
 use crate::domain::{FaceKind, FlowDomain};
-use crate::loops::{face_counts, par_for_each, par_max};
+use crate::loops::{face_counts, par_for_each, par_max, par_rows_sum};
 use crate::poisson::{Poisson, SolveStats};
 
 /// Face density: the mean of the two cells, or the fluid cell's at an outlet.
@@ -110,12 +111,14 @@ impl Projection {
     }
 
     /// Project `u` (in: u*, out: divergence-free) and add phi to `p`. Coefficients must be set.
+    /// `uniform_rho` is the density when it is the same everywhere (whole-row kernels).
     pub fn project(
         &mut self,
         dom: &FlowDomain,
         u: &mut [Vec<f64>; 3],
         p: &mut [f64],
         rho: &[f64],
+        uniform_rho: Option<f64>,
         dt: f64,
     ) -> SolveStats {
         if self.stale {
@@ -128,35 +131,65 @@ impl Projection {
         {
             let fluid = &dom.fluid;
             let uu = &*u;
-            par_for_each(b, b.n, &mut self.rhs, |_, _, _, c, out| {
-                if !fluid[c] {
-                    *out = 0.0;
-                    return;
+            let k = -1.0 / (h * dt);
+            par_rows_sum(b, b.n, &mut self.rhs, |st, out| {
+                let n = out.len();
+                let (ux, uxe) = (&uu[0][st..st + n], &uu[0][st + 1..st + 1 + n]);
+                let (uy, uyn) = (&uu[1][st..st + n], &uu[1][st + s[1]..st + s[1] + n]);
+                let fl = &fluid[st..st + n];
+                if dims == 3 {
+                    let (uz, uzt) = (&uu[2][st..st + n], &uu[2][st + s[2]..st + s[2] + n]);
+                    for i in 0..n {
+                        let div = (uxe[i] - ux[i]) + (uyn[i] - uy[i]) + (uzt[i] - uz[i]);
+                        out[i] = if fl[i] { k * div } else { 0.0 };
+                    }
+                } else {
+                    for i in 0..n {
+                        let div = (uxe[i] - ux[i]) + (uyn[i] - uy[i]);
+                        out[i] = if fl[i] { k * div } else { 0.0 };
+                    }
                 }
-                let mut div = 0.0;
-                for a in 0..dims {
-                    div += uu[a][c + s[a]] - uu[a][c];
-                }
-                *out = -div / (h * dt);
+                0.0
             });
         }
-        let umax = (0..dims).map(|a| par_max(b, face_counts(b, a), |_, _, _, f| u[a][f].abs())).fold(0.0, f64::max);
+        let umax = max_speed(dom, u);
         self.phi.iter_mut().for_each(|v| *v = 0.0);
         // Residual r = -div(u_new) / dt: stop when max|div u| <= tol max|u*| / h.
         let stats = self.poisson.solve(&mut self.rhs, &mut self.phi, (umax / (h * dt)).max(1e-300));
         let phi = &self.phi;
         for a in 0..dims {
-            par_for_each(b, face_counts(b, a), &mut u[a], |_, _, _, f, out| {
-                if dom.is_unknown(a, f) {
-                    *out -= dt / face_density(dom, rho, a, f) * face_gradient(dom, phi, 0.0, a, f);
+            match uniform_rho {
+                Some(r) => {
+                    // Interior faces on whole rows, then the outlets one by one.
+                    let (kind, sa, coef) = (&dom.kind[a], s[a], dt / (r * h));
+                    par_rows_sum(b, face_counts(b, a), &mut u[a], |st, out| {
+                        let n = out.len();
+                        let (pc, pl, kd) = (&phi[st..st + n], &phi[st - sa..st - sa + n], &kind[st..st + n]);
+                        for i in 0..n {
+                            let du = coef * (pc[i] - pl[i]);
+                            out[i] -= if kd[i] == FaceKind::Interior { du } else { 0.0 };
+                        }
+                        0.0
+                    });
+                    for &f in &dom.outlets[a] {
+                        u[a][f] -= dt / r * face_gradient(dom, phi, 0.0, a, f);
+                    }
                 }
-            });
+                None => par_for_each(b, face_counts(b, a), &mut u[a], |_, _, _, f, out| {
+                    if dom.is_unknown(a, f) {
+                        *out -= dt / face_density(dom, rho, a, f) * face_gradient(dom, phi, 0.0, a, f);
+                    }
+                }),
+            }
         }
         let fluid = &dom.fluid;
-        par_for_each(b, b.n, p, |_, _, _, c, out| {
-            if fluid[c] {
-                *out += phi[c];
+        par_rows_sum(b, b.n, p, |st, out| {
+            let n = out.len();
+            let (ph, fl) = (&phi[st..st + n], &fluid[st..st + n]);
+            for i in 0..n {
+                out[i] += if fl[i] { ph[i] } else { 0.0 };
             }
+            0.0
         });
         stats
     }

@@ -13,7 +13,7 @@ use crate::advect::advection;
 use crate::boundary::{fill_cell_ghosts, fill_velocity_ghosts};
 use crate::diagnostics::max_speed;
 use crate::domain::{FaceKind, FlowDomain};
-use crate::loops::{face_counts, par_for_each};
+use crate::loops::{face_counts, par_for_each, par_rows_sum};
 use crate::poisson::SolveStats;
 use crate::projection::{face_gradient, Projection};
 use crate::tension::curvature::curvature;
@@ -196,8 +196,10 @@ impl FlowSolver {
         let s = b.stride();
         let dims = dom.dims;
         let theta = self.params.theta;
-        fill_cell_ghosts(dom, &mut self.rho);
-        fill_cell_ghosts(dom, &mut self.mu);
+        if self.uniform.is_none() {
+            fill_cell_ghosts(dom, &mut self.rho);
+            fill_cell_ghosts(dom, &mut self.mu);
+        }
         fill_cell_ghosts(dom, &mut self.p);
         fill_velocity_ghosts(dom, &mut self.u, false);
         advection(dom, &self.u, &mut self.adv);
@@ -219,11 +221,8 @@ impl FlowSolver {
                 None => Props::Field { rho: &self.rho, mu: &self.mu },
             };
             let h2 = b.h * b.h;
-            par_for_each(b, face_counts(b, c), &mut self.rhs, |_, _, _, f, out| {
-                if !dom.is_unknown(c, f) {
-                    *out = 0.0;
-                    return;
-                }
+            // Right-hand side of the viscous solve at one unknown face.
+            let face_rhs = |f: usize| {
                 let rf = props.rho_face(dom, c, f);
                 let mut v = props.laplacian(dom, &u[c], c, f);
                 if matches!(props, Props::Field { .. }) {
@@ -235,9 +234,39 @@ impl FlowSolver {
                     }
                 }
                 v += rf * (-(w1 * adv[f] + w0 * adv_prev[f]) + g + extra[f]);
-                v -= face_gradient(dom, p, dom.outlet_pressure, c, f);
-                *out = v;
-            });
+                v - face_gradient(dom, p, dom.outlet_pressure, c, f)
+            };
+            match props {
+                Props::Uniform { rho, mu } => {
+                    // Interior faces on whole rows, then the outlet faces one by one.
+                    let (m, inv_h, sc, three) = (mu / h2, 1.0 / b.h, s[c], dims == 3);
+                    let (uc, kind) = (&u[c], &dom.kind[c]);
+                    par_rows_sum(b, face_counts(b, c), &mut self.rhs, |st, out| {
+                        let n = out.len();
+                        let x = &uc[st..st + n];
+                        let (xw, xe) = (&uc[st - 1..st - 1 + n], &uc[st + 1..st + 1 + n]);
+                        let (xs, xn) = (&uc[st - s[1]..st - s[1] + n], &uc[st + s[1]..st + s[1] + n]);
+                        let (xb, xt) =
+                            if three { (&uc[st - s[2]..st - s[2] + n], &uc[st + s[2]..st + s[2] + n]) } else { (x, x) };
+                        let (a, ap, ex) = (&adv[st..st + n], &adv_prev[st..st + n], &extra[st..st + n]);
+                        let (pc, pl, kd) = (&p[st..st + n], &p[st - sc..st - sc + n], &kind[st..st + n]);
+                        for i in 0..n {
+                            let lap = (xw[i] + xe[i]) + (xs[i] + xn[i]) + (xb[i] + xt[i]) - 6.0 * x[i];
+                            let v = m * lap + rho * (g + ex[i] - (w1 * a[i] + w0 * ap[i])) - (pc[i] - pl[i]) * inv_h;
+                            out[i] = if kd[i] == FaceKind::Interior { v } else { 0.0 };
+                        }
+                        0.0
+                    });
+                    for &f in &dom.outlets[c] {
+                        self.rhs[f] = face_rhs(f);
+                    }
+                }
+                Props::Field { .. } => {
+                    par_for_each(b, face_counts(b, c), &mut self.rhs, |_, _, _, f, out| {
+                        *out = if dom.is_unknown(c, f) { face_rhs(f) } else { 0.0 };
+                    });
+                }
+            }
             self.delta[c].iter_mut().for_each(|x| *x = 0.0);
             stats.viscous[c] = self.viscous.solve(dom, props, c, dt, theta, &self.rhs, &mut self.delta[c], u_ref);
             let d = &self.delta[c];
@@ -248,7 +277,8 @@ impl FlowSolver {
             });
         }
         fill_velocity_ghosts(dom, &mut self.u, false);
-        stats.pressure = self.projection.project(dom, &mut self.u, &mut self.p, &self.rho, dt);
+        stats.pressure =
+            self.projection.project(dom, &mut self.u, &mut self.p, &self.rho, self.uniform.map(|(r, _)| r), dt);
         fill_velocity_ghosts(dom, &mut self.u, false);
         std::mem::swap(&mut self.adv, &mut self.adv_prev);
         self.have_prev = true;
@@ -353,7 +383,7 @@ impl FlowSolver {
                 *out = if dom.is_unknown(a, f) { g + extra[f] } else { 0.0 };
             });
         }
-        self.projection.project(dom, &mut self.delta, &mut self.p, &self.rho, 1.0);
+        self.projection.project(dom, &mut self.delta, &mut self.p, &self.rho, None, 1.0);
     }
 
     /// max |div u| over fluid cells, 1/s.

@@ -12,7 +12,7 @@
 
 use crate::boundary::{fill_component_ghosts, viscous_row_scale};
 use crate::domain::FlowDomain;
-use crate::loops::{face_counts, par_for_each, par_for_each2, par_for_each_sum, par_max};
+use crate::loops::{dot, face_counts, max_abs, par_for_each, par_for_each_sum, par_max, par_rows2, par_rows_sum};
 use crate::poisson::SolveStats;
 use crate::projection::face_density;
 
@@ -108,10 +108,11 @@ impl Props<'_> {
     }
 }
 
-/// Row-scale code of a fixed face (not an unknown of the viscous solve).
-const FIXED: u8 = u8::MAX;
-/// Row scale for `k` adjacent no-slip walls: (3/4)^k.
-const SCALE: [f64; 5] = [1.0, 0.75, 0.5625, 0.421875, 0.31640625];
+/// Row-scale code of a fixed face (not an unknown of the viscous solve); its scale is 0.
+const FIXED: u8 = 5;
+/// Row scale for `k` adjacent no-slip walls: (3/4)^k, then 0 for [`FIXED`] (and padding, so
+/// that `code & 7` indexes it).
+const SCALE: [f64; 8] = [1.0, 0.75, 0.5625, 0.421875, 0.31640625, 0.0, 0.0, 0.0];
 
 /// Solver state for the implicit viscous step (work vectors owned here).
 #[derive(Debug, Clone)]
@@ -164,13 +165,32 @@ impl Viscous {
         let b = &dom.block;
         let code = &self.code[c];
         let inv_dt = 1.0 / dt;
+        if let Props::Uniform { rho, mu } = props {
+            // Seven-point stencil on whole rows: y = S (d x_C - m sum of the six neighbours),
+            // d = rho/dt + 6 m, m = theta mu / h^2. In 2D the two z neighbours are x_C itself,
+            // which cancels the extra 2 m of d.
+            let s = b.stride();
+            let m = theta * mu / (b.h * b.h);
+            let d = rho * inv_dt + 6.0 * m;
+            let three = dom.dims == 3;
+            return par_rows_sum(b, face_counts(b, c), y, |st, out| {
+                let n = out.len();
+                let xc = &x[st..st + n];
+                let (xw, xe) = (&x[st - 1..st - 1 + n], &x[st + 1..st + 1 + n]);
+                let (xs, xn) = (&x[st - s[1]..st - s[1] + n], &x[st + s[1]..st + s[1] + n]);
+                let (xb, xt) =
+                    if three { (&x[st - s[2]..st - s[2] + n], &x[st + s[2]..st + s[2] + n]) } else { (xc, xc) };
+                let cd = &code[st..st + n];
+                for i in 0..n {
+                    let nb = (xw[i] + xe[i]) + (xs[i] + xn[i]) + (xb[i] + xt[i]);
+                    out[i] = SCALE[(cd[i] & 7) as usize] * (d * xc[i] - m * nb);
+                }
+                dot(xc, out)
+            });
+        }
         par_for_each_sum(b, face_counts(b, c), y, |f, out| {
-            let k = code[f];
-            *out = if k == FIXED {
-                0.0
-            } else {
-                SCALE[k as usize] * (props.rho_face(dom, c, f) * inv_dt * x[f] - theta * props.laplacian(dom, x, c, f))
-            };
+            *out = SCALE[(code[f] & 7) as usize]
+                * (props.rho_face(dom, c, f) * inv_dt * x[f] - theta * props.laplacian(dom, x, c, f));
             x[f] * *out
         })
     }
@@ -199,10 +219,12 @@ impl Viscous {
             let k = code[f];
             *out = if k == FIXED { 0.0 } else { SCALE[k as usize] * rhs[f] };
         });
-        let uniform_inv = match props {
+        // Inverse Jacobi diagonal (0 on fixed faces).
+        match props {
             Props::Uniform { rho, .. } => {
                 let d0 = rho / dt + theta * props.diag_sum(dom, c, 0);
-                Some(SCALE.map(|s| 1.0 / (s * d0)))
+                let table = SCALE.map(|s| if s > 0.0 { 1.0 / (s * d0) } else { 0.0 });
+                par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| *out = table[(code[f] & 7) as usize]);
             }
             Props::Field { .. } => {
                 par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| {
@@ -213,21 +235,9 @@ impl Viscous {
                         1.0 / (SCALE[k as usize] * (props.rho_face(dom, c, f) / dt + theta * props.diag_sum(dom, c, f)))
                     };
                 });
-                None
             }
-        };
+        }
         let inv_diag = &self.inv_diag;
-        let inv = move |f: usize| -> f64 {
-            let k = code[f];
-            if k == FIXED {
-                0.0
-            } else {
-                match &uniform_inv {
-                    Some(t) => t[k as usize],
-                    None => inv_diag[f],
-                }
-            }
-        };
         let norm = |v: &[f64]| par_max(b, counts, |_, _, _, f| v[f].abs());
         let r0 = norm(&self.r);
         let rho_ref = match props {
@@ -241,9 +251,13 @@ impl Viscous {
         }
         // z = D^-1 r is formed on the fly; each iteration is three passes over memory.
         let r = &self.r;
-        let mut rz = par_for_each_sum(b, counts, &mut self.p, |f, out| {
-            *out = r[f] * inv(f);
-            r[f] * *out
+        let mut rz = par_rows_sum(b, counts, &mut self.p, |st, p| {
+            let n = p.len();
+            let (r, inv) = (&r[st..st + n], &inv_diag[st..st + n]);
+            for i in 0..n {
+                p[i] = r[i] * inv[i];
+            }
+            dot(r, p)
         });
         for it in 1..=self.max_iter {
             fill_component_ghosts(dom, c, &mut self.p, true);
@@ -255,10 +269,18 @@ impl Viscous {
             }
             let alpha = rz / pq;
             let (p, q) = (&self.p, &self.q);
-            let (rn, rz_new) = par_for_each2(b, counts, delta, &mut self.r, |f, d, r| {
-                *d += alpha * p[f];
-                *r -= alpha * q[f];
-                (r.abs(), *r * *r * inv(f))
+            let (rn, rz_new) = par_rows2(b, counts, delta, &mut self.r, |st, d, r| {
+                let n = d.len();
+                let (p, q, inv) = (&p[st..st + n], &q[st..st + n], &inv_diag[st..st + n]);
+                let mut rz = 0.0;
+                for i in 0..n {
+                    d[i] += alpha * p[i];
+                    r[i] -= alpha * q[i];
+                }
+                for i in 0..n {
+                    rz += r[i] * r[i] * inv[i];
+                }
+                (max_abs(r), rz)
             });
             st.iterations = it;
             st.final_residual = rn;
@@ -269,7 +291,14 @@ impl Viscous {
             let beta = rz_new / rz;
             rz = rz_new;
             let r = &self.r;
-            par_for_each(b, counts, &mut self.p, |_, _, _, f, out| *out = r[f] * inv(f) + beta * *out);
+            par_rows_sum(b, counts, &mut self.p, |st, p| {
+                let n = p.len();
+                let (r, inv) = (&r[st..st + n], &inv_diag[st..st + n]);
+                for i in 0..n {
+                    p[i] = r[i] * inv[i] + beta * p[i];
+                }
+                0.0
+            });
         }
         st
     }

@@ -2,7 +2,7 @@
 //! the stencil kernels (apply, red-black Gauss-Seidel sweep) over them.
 
 use crate::halo;
-use crate::loops::{par_for_each, par_sum};
+use crate::loops::{dot, par_for_each, par_rows_sum, par_sum};
 use wetpack_grid::Block;
 
 /// A raw pointer shared by the tasks of one colour sweep.
@@ -75,38 +75,40 @@ impl Level {
 
     /// y = M x on the owned cells (x's periodic ghosts must be filled).
     pub fn apply(&self, x: &[f64], y: &mut [f64]) {
-        let b = &self.block;
-        let s = b.stride();
-        let (c, diag, active, axes) = (&self.c, &self.diag, &self.active, &self.axes);
-        par_for_each(b, b.n, y, |_, _, _, id, out| {
-            if !active[id] {
-                *out = 0.0;
-                return;
+        self.apply_dot(x, y);
+    }
+
+    /// One row of y = M x: `out = y[st..st + n]`, each axis added in its own pass over the
+    /// row (the row stays in cache, every pass vectorises).
+    #[inline(always)]
+    fn apply_row(&self, x: &[f64], st: usize, out: &mut [f64]) {
+        let s = self.block.stride();
+        let n = out.len();
+        let (xc, dg, act) = (&x[st..st + n], &self.diag[st..st + n], &self.active[st..st + n]);
+        for i in 0..n {
+            out[i] = dg[i] * xc[i];
+        }
+        for &a in &self.axes {
+            let sa = s[a];
+            let (cl, ch) = (&self.c[a][st..st + n], &self.c[a][st + sa..st + sa + n]);
+            let (xl, xh) = (&x[st - sa..st - sa + n], &x[st + sa..st + sa + n]);
+            for i in 0..n {
+                out[i] -= cl[i] * xl[i] + ch[i] * xh[i];
             }
-            let mut v = diag[id] * x[id];
-            for &a in axes {
-                v -= c[a][id] * x[id - s[a]] + c[a][id + s[a]] * x[id + s[a]];
+        }
+        for i in 0..n {
+            if !act[i] {
+                out[i] = 0.0;
             }
-            *out = v;
-        });
+        }
     }
 
     /// y = M x like [`Level::apply`], returning x . y (one pass).
     pub fn apply_dot(&self, x: &[f64], y: &mut [f64]) -> f64 {
         let b = &self.block;
-        let s = b.stride();
-        let (c, diag, active, axes) = (&self.c, &self.diag, &self.active, &self.axes);
-        crate::loops::par_for_each_sum(b, b.n, y, |id, out| {
-            if !active[id] {
-                *out = 0.0;
-                return 0.0;
-            }
-            let mut v = diag[id] * x[id];
-            for &a in axes {
-                v -= c[a][id] * x[id - s[a]] + c[a][id + s[a]] * x[id + s[a]];
-            }
-            *out = v;
-            x[id] * v
+        par_rows_sum(b, b.n, y, |st, out| {
+            self.apply_row(x, st, out);
+            dot(&x[st..st + out.len()], out)
         })
     }
 
@@ -162,11 +164,15 @@ impl Level {
 
     /// r = rhs - M x.
     pub fn residual(&self, x: &[f64], rhs: &[f64], r: &mut [f64]) {
-        self.apply(x, r);
         let b = &self.block;
-        let active = &self.active;
-        par_for_each(b, b.n, r, |_, _, _, id, out| {
-            *out = if active[id] { rhs[id] - *out } else { 0.0 };
+        par_rows_sum(b, b.n, r, |st, out| {
+            self.apply_row(x, st, out);
+            let n = out.len();
+            let (f, act) = (&rhs[st..st + n], &self.active[st..st + n]);
+            for i in 0..n {
+                out[i] = if act[i] { f[i] - out[i] } else { 0.0 };
+            }
+            0.0
         });
     }
 
