@@ -72,6 +72,11 @@ fn capillary_rise_between_plates() {
 }
 
 #[test]
+fn prosperetti_capillary_wave() {
+    assert_all(verification::capillary_wave::capillary_wave_checks());
+}
+
+#[test]
 fn sessile_drops_on_a_masked_solid() {
     assert_all(verification::wetting::sessile_on_mask());
 }

@@ -2,7 +2,9 @@
 //! square-duct flow, the Taylor-Green vortex's convergence order, the lid-driven cavity against
 //! Ghia, Ghia & Shin (1982), and radial flow between plates against the Hele-Shaw law.
 
+pub mod analytic;
 pub mod bubble;
+pub mod capillary_wave;
 pub mod drops;
 pub mod wetting;
 

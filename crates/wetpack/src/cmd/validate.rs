@@ -29,6 +29,7 @@ const FAST: &[Case] = &[
     ("sessile_2d", flow::wetting::sessile_2d),
     ("sessile_mask_2d", flow::wetting::sessile_on_mask),
     ("capillary_rise", flow::wetting::capillary_rise_checks),
+    ("capillary_wave", flow::capillary_wave::capillary_wave_checks),
 ];
 
 /// Fine or long cases, run with `--full`.

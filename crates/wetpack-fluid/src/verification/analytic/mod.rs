@@ -1,0 +1,5 @@
+//! Exact solutions that the verification cases are measured against.
+
+pub mod complex;
+pub mod faddeeva;
+pub mod prosperetti;
