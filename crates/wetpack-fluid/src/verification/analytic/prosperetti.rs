@@ -7,11 +7,14 @@
 //!         + sum_i z_i / Z_i  w0^2 / (z_i^2 - nu k^2)  exp((z_i^2 - nu k^2) t) erfc(z_i sqrt t)
 //! ```
 //! with `z_i` the four roots of
-//! `z^4 - 4 beta (k^2 nu)^(1/2) z^3 + 2 (1 - 6 beta) k^2 nu z^2 + 4 (1 - 3 beta) (k^2 nu)^(3/2) z
-//!  + (1 - 4 beta) nu^2 k^4 + w0^2 = 0`, `Z_1 = (z_2 - z_1)(z_3 - z_1)(z_4 - z_1)` and so on,
-//! `beta = rho1 rho2 / (rho1 + rho2)^2`, `w0^2 = sigma k^3 / (rho1 + rho2)`. Each term is
-//! evaluated as `exp(-nu k^2 t) w(i z_i sqrt t)`, which equals `exp((z^2 - nu k^2) t) erfc(z sqrt t)`
-//! and never overflows.
+//!
+//! ```text
+//! z^4 - 4 beta (k^2 nu)^(1/2) z^3 + 2 (1 - 6 beta) k^2 nu z^2 + 4 (1 - 3 beta) (k^2 nu)^(3/2) z
+//!     + (1 - 4 beta) nu^2 k^4 + w0^2 = 0,
+//! ```
+//! `Z_1 = (z_2 - z_1)(z_3 - z_1)(z_4 - z_1)` and so on, `beta = rho1 rho2 / (rho1 + rho2)^2`,
+//! `w0^2 = sigma k^3 / (rho1 + rho2)`. Each term is evaluated as `exp(-nu k^2 t) w(i z_i sqrt t)`,
+//! which equals `exp((z^2 - nu k^2) t) erfc(z sqrt t)` and never overflows.
 
 use super::complex::{c64, C64};
 use super::faddeeva::{erfc, faddeeva};
