@@ -26,6 +26,9 @@ pub struct Level {
     pub d: [Vec<f64>; 3],
     /// Diagonal.
     pub diag: Vec<f64>,
+    /// 1 / diagonal on active cells with a positive diagonal, 0 elsewhere (the sweep's
+    /// multiplier: no division in the smoother).
+    pub inv_diag: Vec<f64>,
     /// Axes with neighbours (more than one cell and a ghost layer).
     pub axes: Vec<usize>,
     /// Work vectors of coarse levels: solution, right-hand side, residual.
@@ -47,6 +50,7 @@ impl Level {
             c: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
             d: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
             diag: vec![0.0; len],
+            inv_diag: vec![0.0; len],
             axes,
             x: vec![0.0; len],
             b: vec![0.0; len],
@@ -70,6 +74,10 @@ impl Level {
                 v += c[a][id] + c[a][id + s[a]];
             }
             *out = v;
+        });
+        let (diag, active) = (&self.diag, &self.active);
+        par_for_each(b, b.n, &mut self.inv_diag, |_, _, _, id, out| {
+            *out = if active[id] && diag[id] > 0.0 { 1.0 / diag[id] } else { 0.0 };
         });
     }
 
@@ -125,7 +133,7 @@ impl Level {
         for colour in colours {
             self.halo(x);
             let ptr = SweepPtr(x.as_mut_ptr());
-            let (c, diag, active, axes) = (&self.c, &self.diag, &self.active, &self.axes);
+            let (c, inv_diag, axes) = (&self.c, &self.inv_diag, &self.axes);
             let rows = b.n[1] * b.n[2];
             use rayon::prelude::*;
             let row = |r: usize| {
@@ -133,22 +141,59 @@ impl Level {
                 let j = (r % b.n[1]) as isize;
                 let k = (r / b.n[1]) as isize;
                 let start = ((j + k) as usize + parity0 + colour) % 2;
-                let mut i = start as isize;
-                while i < b.n[0] as isize {
-                    let id = b.idx(i, j, k);
-                    if active[id] && diag[id] > 0.0 {
-                        // SAFETY: cells of one colour are never neighbours (periodic neighbours
-                        // are read from ghost copies made before the sweep), so this task alone
-                        // writes `id` and reads only cells no task writes in this colour.
-                        unsafe {
-                            let mut v = rhs[id];
-                            for &a in axes {
-                                v += c[a][id] * *p.0.add(id - s[a]) + c[a][id + s[a]] * *p.0.add(id + s[a]);
+                let base = b.idx(0, j, k);
+                // SAFETY: cells of one colour are never neighbours (periodic neighbours are read
+                // from ghost copies made before the sweep), so this task alone writes `id` and
+                // reads only cells no task writes in this colour; every index is a cell of the
+                // row or its face neighbour, inside the padded block that all fields cover.
+                unsafe {
+                    let x = p.0;
+                    let at = |v: &[f64], i: usize| *v.get_unchecked(i);
+                    // One cell: rhs + sum over the listed axes of both neighbours, times 1/diag.
+                    macro_rules! update {
+                        ($id:expr, $($a:expr),+) => {{
+                            let id = $id;
+                            let inv = at(inv_diag, id);
+                            if inv != 0.0 {
+                                let mut v = at(rhs, id);
+                                $(
+                                    let sa = s[$a];
+                                    v += at(&c[$a], id) * *x.add(id - sa) + at(&c[$a], id + sa) * *x.add(id + sa);
+                                )+
+                                *x.add(id) = v * inv;
                             }
-                            *p.0.add(id) = v / diag[id];
+                        }};
+                    }
+                    let mut i = start;
+                    match axes[..] {
+                        [a0, a1] => {
+                            while i < b.n[0] {
+                                update!(base + i, a0, a1);
+                                i += 2;
+                            }
+                        }
+                        [a0, a1, a2] => {
+                            while i < b.n[0] {
+                                update!(base + i, a0, a1, a2);
+                                i += 2;
+                            }
+                        }
+                        _ => {
+                            while i < b.n[0] {
+                                let id = base + i;
+                                let inv = at(inv_diag, id);
+                                if inv != 0.0 {
+                                    let mut v = at(rhs, id);
+                                    for &a in axes {
+                                        v += at(&c[a], id) * *x.add(id - s[a])
+                                            + at(&c[a], id + s[a]) * *x.add(id + s[a]);
+                                    }
+                                    *x.add(id) = v * inv;
+                                }
+                                i += 2;
+                            }
                         }
                     }
-                    i += 2;
                 }
             };
             if b.cells() < crate::loops::SERIAL_BELOW {
