@@ -128,36 +128,6 @@ where
     }
 }
 
-/// Like [`par_for_each`], with `f` also returning a contribution to a sum that is returned.
-pub fn par_for_each_sum<F>(b: &Block, counts: [usize; 3], out: &mut [f64], f: F) -> f64
-where
-    F: Fn(usize, &mut f64) -> f64 + Sync + Send,
-{
-    let s = b.stride();
-    let g = b.ghost;
-    let py = s[2] / s[1];
-    let body = |(row, chunk): (usize, &mut [f64])| -> f64 {
-        let j = (row % py) as isize - g[1] as isize;
-        let k = (row / py) as isize - g[2] as isize;
-        if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
-            return 0.0;
-        }
-        let base = row * s[1];
-        let mut sum = 0.0;
-        for i in 0..counts[0] {
-            let local = i + g[0];
-            sum += f(base + local, &mut chunk[local]);
-        }
-        sum
-    };
-    if out.len() < SERIAL_BELOW {
-        out.chunks_mut(s[1]).enumerate().map(body).sum()
-    } else {
-        let rows = out.len() / s[1];
-        out.par_chunks_mut(s[1]).with_min_len(min_rows(rows)).enumerate().map(body).sum()
-    }
-}
-
 /// Visit the owned rows of `counts` in `out` (rows of `stride[1]` values): `body(start, row)`
 /// gets the flat index of `i = 0` and the slice `out[start..start + counts[0]]`; the row
 /// results are folded with `join` from `zero`.
@@ -186,7 +156,7 @@ where
     }
 }
 
-/// Row form of [`par_for_each_sum`]: `f(start, row)` fills `row = out[start..start + counts[0]]`
+/// Row loop with a sum: `f(start, row)` fills `row = out[start..start + counts[0]]`
 /// (an owned row) and returns its contribution to the sum. Row kernels index plain slices, so
 /// they vectorise.
 pub fn par_rows_sum<F>(b: &Block, counts: [usize; 3], out: &mut [f64], f: F) -> f64
@@ -273,5 +243,35 @@ where
         (0..rows).map(row).fold(0.0, f64::max)
     } else {
         (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| 0.0, f64::max)
+    }
+}
+
+/// Like [`par_for_each`] over a field of any element type (packed per-face records):
+/// `f(idx, &mut out[idx])` for every index of `counts`.
+pub fn par_for_each_packed<T, F>(b: &Block, counts: [usize; 3], out: &mut [T], f: F)
+where
+    T: Send,
+    F: Fn(usize, &mut T) + Sync + Send,
+{
+    let s = b.stride();
+    let g = b.ghost;
+    let py = s[2] / s[1];
+    let body = |(row, chunk): (usize, &mut [T])| {
+        let j = (row % py) as isize - g[1] as isize;
+        let k = (row / py) as isize - g[2] as isize;
+        if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
+            return;
+        }
+        let base = row * s[1];
+        for i in 0..counts[0] {
+            let local = i + g[0];
+            f(base + local, &mut chunk[local]);
+        }
+    };
+    if out.len() < SERIAL_BELOW {
+        out.chunks_mut(s[1]).enumerate().for_each(body);
+    } else {
+        let rows = out.len() / s[1];
+        out.par_chunks_mut(s[1]).with_min_len(min_rows(rows)).enumerate().for_each(body);
     }
 }

@@ -12,7 +12,7 @@
 
 use crate::boundary::{fill_component_ghosts, viscous_row_scale};
 use crate::domain::FlowDomain;
-use crate::loops::{dot, face_counts, max_abs, par_for_each, par_for_each_sum, par_max, par_rows2, par_rows_sum};
+use crate::loops::{dot, face_counts, max_abs, par_for_each, par_max, par_rows2, par_rows_sum};
 use crate::poisson::SolveStats;
 use crate::projection::face_density;
 
@@ -127,6 +127,10 @@ pub struct Viscous {
     p: Vec<f64>,
     q: Vec<f64>,
     inv_diag: Vec<f64>,
+    /// Variable properties: per face, the row-scaled operator `S [d, k+_x, k-_x, k+_y, k-_y,
+    /// k+_z, k-_z]` with `k+-_b = theta mu_b+- / h^2` and `d = rho_f/dt + sum of the k`, set
+    /// once per solve (sized on the first variable-property solve).
+    coef: Vec<[f64; 7]>,
 }
 
 impl Viscous {
@@ -157,6 +161,7 @@ impl Viscous {
             p: vec![0.0; len],
             q: vec![0.0; len],
             inv_diag: vec![0.0; len],
+            coef: Vec::new(),
         }
     }
 
@@ -188,10 +193,23 @@ impl Viscous {
                 dot(xc, out)
             });
         }
-        par_for_each_sum(b, face_counts(b, c), y, |f, out| {
-            *out = SCALE[(code[f] & 7) as usize]
-                * (props.rho_face(dom, c, f) * inv_dt * x[f] - theta * props.laplacian(dom, x, c, f));
-            x[f] * *out
+        // Variable properties: the seven stored coefficients of each face.
+        let (coef, s, three) = (&self.coef, b.stride(), dom.dims == 3);
+        par_rows_sum(b, face_counts(b, c), y, |st, out| {
+            let n = out.len();
+            let xc = &x[st..st + n];
+            let (xw, xe) = (&x[st - 1..st - 1 + n], &x[st + 1..st + 1 + n]);
+            let (xs, xn) = (&x[st - s[1]..st - s[1] + n], &x[st + s[1]..st + s[1] + n]);
+            let (xb, xt) = if three { (&x[st - s[2]..st - s[2] + n], &x[st + s[2]..st + s[2] + n]) } else { (xc, xc) };
+            let k = &coef[st..st + n];
+            for i in 0..n {
+                let q = &k[i];
+                out[i] = q[0] * xc[i]
+                    - (q[1] * xe[i] + q[2] * xw[i])
+                    - (q[3] * xn[i] + q[4] * xs[i])
+                    - (q[5] * xt[i] + q[6] * xb[i]);
+            }
+            dot(xc, out)
         })
     }
 
@@ -226,14 +244,31 @@ impl Viscous {
                 let table = SCALE.map(|s| if s > 0.0 { 1.0 / (s * d0) } else { 0.0 });
                 par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| *out = table[(code[f] & 7) as usize]);
             }
-            Props::Field { .. } => {
+            Props::Field { mu, .. } => {
+                if self.coef.len() != b.len() {
+                    self.coef = vec![[0.0; 7]; b.len()];
+                }
+                let (s, k_mu) = (b.stride(), theta / (b.h * b.h));
+                crate::loops::par_for_each_packed(b, counts, &mut self.coef, |f, q| {
+                    let sc = SCALE[(code[f] & 7) as usize];
+                    if sc == 0.0 {
+                        *q = [0.0; 7];
+                        return;
+                    }
+                    let mut d = props.rho_face(dom, c, f) / dt;
+                    *q = [0.0; 7];
+                    for bb in 0..dom.dims {
+                        let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
+                        q[1 + 2 * bb] = sc * k_mu * mp;
+                        q[2 + 2 * bb] = sc * k_mu * mm;
+                        d += k_mu * (mp + mm);
+                    }
+                    q[0] = sc * d;
+                });
+                let coef = &self.coef;
                 par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| {
-                    let k = code[f];
-                    *out = if k == FIXED {
-                        0.0
-                    } else {
-                        1.0 / (SCALE[k as usize] * (props.rho_face(dom, c, f) / dt + theta * props.diag_sum(dom, c, f)))
-                    };
+                    let d = coef[f][0];
+                    *out = if d > 0.0 { 1.0 / d } else { 0.0 };
                 });
             }
         }
