@@ -368,8 +368,17 @@ pub struct Solver {
     #[serde(default = "default_viscous_tol")]
     pub viscous_tol: f64,
     /// Implicitness of viscosity: 0.5 Crank-Nicolson (second order) to 1 backward Euler.
-    #[serde(default = "default_theta")]
-    pub viscous_theta: f64,
+    /// Unset: 0.5 for one fluid, 1 for two (Crank-Nicolson rings on the stiff viscous modes of
+    /// a light phase next to a viscous one, once dt nu / h^2 >> 1).
+    #[serde(default)]
+    pub viscous_theta: Option<f64>,
+}
+
+impl Solver {
+    /// The viscous theta in effect: the one set, else 0.5 for one fluid and 1 for two.
+    pub fn theta(&self, two_phase: bool) -> f64 {
+        self.viscous_theta.unwrap_or(if two_phase { 1.0 } else { 0.5 })
+    }
 }
 
 fn default_pressure_tol() -> f64 {
@@ -378,17 +387,10 @@ fn default_pressure_tol() -> f64 {
 fn default_viscous_tol() -> f64 {
     1e-8
 }
-fn default_theta() -> f64 {
-    0.5
-}
 
 impl Default for Solver {
     fn default() -> Self {
-        Solver {
-            pressure_tol: default_pressure_tol(),
-            viscous_tol: default_viscous_tol(),
-            viscous_theta: default_theta(),
-        }
+        Solver { pressure_tol: default_pressure_tol(), viscous_tol: default_viscous_tol(), viscous_theta: None }
     }
 }
 

@@ -244,8 +244,8 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
             return Err(CaseError::invalid(k, v, "must lie in (0, 1)"));
         }
     }
-    if !(0.5..=1.0).contains(&sv.viscous_theta) {
-        return Err(CaseError::invalid("solver.viscous_theta", sv.viscous_theta, "must lie in [0.5, 1]"));
+    if let Some(theta) = sv.viscous_theta.filter(|t| !(0.5..=1.0).contains(t)) {
+        return Err(CaseError::invalid("solver.viscous_theta", theta, "must lie in [0.5, 1]"));
     }
     for (n, v) in names.iter().zip(b.wall_velocity.faces()) {
         if v.iter().any(|x| !x.is_finite()) {

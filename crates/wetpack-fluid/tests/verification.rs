@@ -72,6 +72,11 @@ fn capillary_rise_between_plates() {
 }
 
 #[test]
+fn hysing_rising_bubble_case_2() {
+    assert_all(verification::bubble::hysing_case2_checks());
+}
+
+#[test]
 fn prosperetti_capillary_wave() {
     assert_all(verification::capillary_wave::capillary_wave_checks());
 }

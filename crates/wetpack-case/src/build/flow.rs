@@ -50,7 +50,7 @@ pub fn build_flow(case: &Case, block: &Block, mask: &CellMask) -> Result<Option<
         cfl: t.cfl,
         dt_max: t.dt_max,
         dt_growth: t.dt_growth,
-        theta: case.solver.viscous_theta,
+        theta: case.solver.theta(case.is_two_phase()),
         poisson_tol: case.solver.pressure_tol,
         viscous_tol: case.solver.viscous_tol,
     };

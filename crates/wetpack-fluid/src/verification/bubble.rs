@@ -11,16 +11,25 @@ use crate::diagnostics::centred_velocity;
 use crate::solver::{FlowParams, FlowSolver};
 use wetpack_grid::BoundaryKind;
 
-/// Rising-bubble run at `per_unit` cells per unit length to t = 3: (first maximum of the rise
-/// velocity, its time, centroid height at t = 3), the velocity sampled every step.
+/// Rising-bubble run at `per_unit` cells per unit length to t = 3 with dt <= 0.01 and
+/// backward-Euler viscosity: (first maximum of the rise velocity, its time, centroid height at
+/// t = 3), the velocity sampled every step.
 pub fn hysing_case2(per_unit: usize) -> (f64, f64, f64) {
+    hysing_case2_dt(per_unit, 0.01, 1.0)
+}
+
+/// [`hysing_case2`] with the largest time step `dt_max` and viscous implicitness `theta`.
+/// Crank-Nicolson (`theta` 0.5) at dt = 0.01 leaves the stiff viscous modes of the light
+/// bubble ringing (dt nu / h^2 = 64 inside it at h = 1/80): the rise velocity then overshoots
+/// (0.2561 at t = 0.858 with dt 0.002); it needs dt <= 0.001 to match backward Euler at 0.01.
+pub fn hysing_case2_dt(per_unit: usize, dt_max: f64, theta: f64) -> (f64, f64, f64) {
     use BoundaryKind::*;
     let n = [per_unit, 2 * per_unit, 1];
     let h = 1.0 / per_unit as f64;
     let dom = domain([1.0, 2.0, h], n, [Slip, Slip, Wall, Wall, Wall, Wall]);
     let b = dom.block.clone();
     let c = disk_colour(&b, [0.5, 0.5, 0.0], 0.25);
-    let params = FlowParams { gravity: [0.0, -0.98, 0.0], dt_max: 0.01, theta: 0.5, ..Default::default() };
+    let params = FlowParams { gravity: [0.0, -0.98, 0.0], dt_max, theta, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1000.0, 10.0, params);
     s.set_two_phase(c, [1.0, 1000.0], [0.1, 10.0], 1.96);
     let means = |s: &FlowSolver| {

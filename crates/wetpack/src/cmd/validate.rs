@@ -30,6 +30,7 @@ const FAST: &[Case] = &[
     ("sessile_mask_2d", flow::wetting::sessile_on_mask),
     ("capillary_rise", flow::wetting::capillary_rise_checks),
     ("capillary_wave", flow::capillary_wave::capillary_wave_checks),
+    ("hysing_case2", flow::bubble::hysing_case2_checks),
 ];
 
 /// Fine or long cases, run with `--full`.
@@ -37,7 +38,6 @@ const FULL: &[Case] = &[
     ("cavity_re1000", cavity_re1000),
     ("sessile_2d_150", flow::wetting::sessile_2d_150),
     ("sessile_3d", flow::wetting::sessile_3d),
-    ("hysing_case2", flow::bubble::hysing_case2_checks),
 ];
 
 fn cavity_re100() -> Vec<Check> {
