@@ -323,8 +323,8 @@ impl FlowSolver {
         let dom = &self.dom;
         fill_velocity_ghosts(dom, &mut self.u, false);
         if let Some(tp) = &mut self.two_phase {
-            let ghosts = &mut tp.ghosts;
-            let mut fill = |f: &mut [f64]| ghosts.fill(dom, f);
+            let (ghosts, kappa) = (&mut tp.ghosts, &tp.kappa);
+            let mut fill = |f: &mut [f64]| ghosts.fill(dom, f, kappa);
             tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill);
         }
         self.update_properties();

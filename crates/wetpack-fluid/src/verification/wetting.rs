@@ -126,17 +126,10 @@ fn sessile(dims: usize, theta_deg: f64, per_radius: f64, t_end: f64, floor: usiz
     [base, r * theta.sin(), column, exact_height]
 }
 
-/// Sessile drops in 2D at 16 cells per radius, theta = 30, 60, 90, 120: base half-width and
-/// height within 2 % of the cap.
+/// Sessile drops in 2D at 16 cells per radius, theta = 30, 60, 90, 120, 150: base half-width
+/// and height within 2 % of the cap.
 pub fn sessile_2d() -> Vec<Check> {
-    sessile_checks(2, &[30.0, 60.0, 90.0, 120.0], 16.0, 40.0)
-}
-
-/// The strongly non-wetting 2D drop, theta = 150, at 16 cells per radius, which does not yet
-/// meet the 2 % limit (listed with the full validation): its base converges at first order
-/// (+18 %, +8.5 %, +4.6 % at 8, 16, 32 cells per radius).
-pub fn sessile_2d_150() -> Vec<Check> {
-    sessile_checks(2, &[150.0], 16.0, 40.0)
+    sessile_checks(2, &[30.0, 60.0, 90.0, 120.0, 150.0], 16.0, 40.0)
 }
 
 /// Sessile drops in 3D (a quarter of the drop) at 16 cells per radius, theta = 30..150.

@@ -11,7 +11,14 @@
 //! n = n_w cos(theta) + t_w sin(theta),
 //! ```
 //! n_w the wall normal into the fluid and t_w the unit tangential part of S's own MYC normal.
-//! Normals, heights and curvature near the wall then see the contact angle. Masked solid cells
+//! Below the wall the interface is continued as a curve, not as that plane: a ghost cell whose
+//! centre lies an arc length `s` beyond the contact line (along the interface, into the wall)
+//! takes the plane through S's contact line at the chord angle `theta + kappa s / 2`, with
+//! `kappa` S's curvature from the previous step (positive for a convex phase 1). A straight
+//! continuation would impose the angle half a column or more away from the contact line, which
+//! shifts the line by O(kappa h) and makes the angle first-order (-2.5 degrees at 150 degrees
+//! and 16 cells per radius). Normals, heights and curvature near the wall then see the contact
+//! angle. Masked solid cells
 //! next to the fluid are filled the same way about the solid's surface normal
 //! ([`ColourGhosts::set_solid`]).
 
@@ -31,7 +38,7 @@ pub struct ColourGhosts {
     pub inlet: Vec<(usize, f64)>,
     /// Contact angle on masked solid cells.
     pub solid: Option<SolidWetting>,
-    planes: Vec<Option<Plane>>,
+    planes: Vec<Option<Wetting>>,
     updates: Vec<(usize, f64)>,
 }
 
@@ -51,9 +58,11 @@ impl ColourGhosts {
         ColourGhosts { angle, ..Default::default() }
     }
 
-    /// Fill the ghost colour of every box face; behind inlets, the injected phase.
-    pub fn fill(&mut self, dom: &FlowDomain, c: &mut [f64]) {
-        fill_colour_ghosts(dom, &self.angle, c, &mut self.planes);
+    /// Fill the ghost colour of every box face; behind inlets, the injected phase. `kappa` is
+    /// the latest curvature per cell (NaN or an empty slice: none), which bends the interface's
+    /// continuation below contact-angle walls.
+    pub fn fill(&mut self, dom: &FlowDomain, c: &mut [f64], kappa: &[f64]) {
+        fill_colour_ghosts(dom, &self.angle, c, kappa, &mut self.planes);
         for &(id, v) in &self.inlet {
             c[id] = v;
         }
@@ -119,9 +128,72 @@ pub fn contact_normal(m: [f64; 3], a: usize, low: bool, theta: f64) -> Option<[f
     Some(n)
 }
 
+/// The interface of an interfacial boundary cell S turned to meet its wall at the contact
+/// angle, in S's cell coordinates, and how it is continued below the wall.
+#[derive(Debug, Clone, Copy)]
+pub struct Wetting {
+    /// Wall normal into the fluid (a unit axis vector).
+    n_w: [f64; 3],
+    /// Unit tangential direction out of phase 1.
+    t_w: [f64; 3],
+    /// Contact angle, radians.
+    theta: f64,
+    /// A point of the contact line (on the wall face of S), cell units.
+    line: [f64; 3],
+    /// Curvature times the cell size (positive for a convex phase 1).
+    kappa_h: f64,
+}
+
+impl Wetting {
+    /// From S's own normal `m`, its wall (axis `a`, the low face when `low`), the angle, S's
+    /// colour and curvature times h. None when `m` has no tangential part.
+    pub fn new(m: [f64; 3], a: usize, low: bool, theta: f64, colour: f64, kappa_h: f64) -> Option<Self> {
+        let n = contact_normal(m, a, low, theta)?;
+        let mut n_w = [0.0; 3];
+        n_w[a] = if low { 1.0 } else { -1.0 };
+        let st = theta.sin();
+        if st.abs() < 1e-12 {
+            return None;
+        }
+        let t_w = [0, 1, 2].map(|i| (n[i] - n_w[i] * theta.cos()) / st);
+        // The plane of S: n . x = alpha (unit n), through the contact line at the wall face.
+        let pl = Plane::from_fraction(n, colour);
+        let l1 = n[0].abs() + n[1].abs() + n[2].abs();
+        let alpha = pl.alpha * l1;
+        let mut face = [0.5; 3];
+        face[a] = if low { 0.0 } else { 1.0 };
+        let nf = n[0] * face[0] + n[1] * face[1] + n[2] * face[2];
+        let lambda = (alpha - nf) / st;
+        let line = [0, 1, 2].map(|i| face[i] + lambda * t_w[i]);
+        Some(Wetting { n_w, t_w, theta, line, kappa_h })
+    }
+
+    /// Phase-1 fraction of the ghost cell at offset `off` (cell units) from S: the plane through
+    /// the contact line at the chord angle theta + kappa s / 2, s the arc length from the line
+    /// to the cell centre along the interface, continued into the wall.
+    pub fn ghost_fraction(&self, off: [f64; 3]) -> f64 {
+        let (ct, st) = (self.theta.cos(), self.theta.sin());
+        // Interface tangent in the (n_w, t_w) plane, pointing into the wall.
+        let tau = [0, 1, 2].map(|i| self.t_w[i] * ct - self.n_w[i] * st);
+        let centre = [0, 1, 2].map(|i| off[i] + 0.5 - self.line[i]);
+        let arc = (centre[0] * tau[0] + centre[1] * tau[1] + centre[2] * tau[2]).max(0.0);
+        let th = (self.theta + 0.5 * self.kappa_h * arc).clamp(1e-6, std::f64::consts::PI - 1e-6);
+        let n = [0, 1, 2].map(|i| self.n_w[i] * th.cos() + self.t_w[i] * th.sin());
+        let alpha = n[0] * self.line[0] + n[1] * self.line[1] + n[2] * self.line[2];
+        let l1 = n[0].abs() + n[1].abs() + n[2].abs();
+        Plane { n: n.map(|v| v / l1), alpha: alpha / l1 }.volume_in(off, [1.0; 3])
+    }
+}
+
 /// Fill the ghost colour of every box face; `angle[face]` (radians, Face::ALL order) is the
 /// contact angle of a wall, None for 90 degrees (mirror); `planes` is scratch.
-pub fn fill_colour_ghosts(dom: &FlowDomain, angle: &[Option<f64>; 6], c: &mut [f64], planes: &mut Vec<Option<Plane>>) {
+pub fn fill_colour_ghosts(
+    dom: &FlowDomain,
+    angle: &[Option<f64>; 6],
+    c: &mut [f64],
+    kappa: &[f64],
+    planes: &mut Vec<Option<Wetting>>,
+) {
     extend_cells(dom, c, true);
     let g = dom.block.ghost.map(|v| v as isize);
     for (fi, face) in Face::ALL.iter().enumerate() {
@@ -130,14 +202,22 @@ pub fn fill_colour_ghosts(dom: &FlowDomain, angle: &[Option<f64>; 6], c: &mut [f
         if dom.bc.get(*face) != BoundaryKind::Wall || g[a] == 0 {
             continue;
         }
-        contact_ghosts(dom, a, fi % 2 == 1, theta, c, planes);
+        contact_ghosts(dom, a, fi % 2 == 1, theta, c, kappa, planes);
     }
 }
 
 /// Contact-angle ghosts of the wall normal to `a` at the low (`high` false) or high end: first
 /// the turned plane of every interfacial boundary cell, then each ghost column from the
 /// nearest of them (itself, then face neighbours, then diagonals).
-fn contact_ghosts(dom: &FlowDomain, a: usize, high: bool, theta: f64, c: &mut [f64], planes: &mut Vec<Option<Plane>>) {
+fn contact_ghosts(
+    dom: &FlowDomain,
+    a: usize,
+    high: bool,
+    theta: f64,
+    c: &mut [f64],
+    kappa: &[f64],
+    planes: &mut Vec<Option<Wetting>>,
+) {
     let b = &dom.block;
     let dims = dom.dims;
     let s = b.stride();
@@ -165,8 +245,8 @@ fn contact_ghosts(dom: &FlowDomain, a: usize, high: bool, theta: f64, c: &mut [f
             let ijk = cell(p, q);
             let id = b.idx(ijk[0], ijk[1], ijk[2]);
             if interfacial(c[id]) {
-                planes[at(p, q)] = contact_normal(myc_normal(c, id, s, dims), a, !high, theta)
-                    .map(|nc| Plane::from_fraction(nc, c[id]));
+                let k = kappa.get(id).copied().filter(|k| k.is_finite()).unwrap_or(0.0);
+                planes[at(p, q)] = Wetting::new(myc_normal(c, id, s, dims), a, !high, theta, c[id], k * b.h);
             }
         }
     }
@@ -187,13 +267,13 @@ fn contact_ghosts(dom: &FlowDomain, a: usize, high: bool, theta: f64, c: &mut [f
                 }
             }
             let Some((sp, sq, _)) = best else { continue };
-            let Some(plane) = planes[at(sp, sq)] else { continue };
+            let Some(w) = planes[at(sp, sq)] else { continue };
             let src = cell(sp, sq);
             for layer in 1..=g {
                 let mut gi = cell(p, q);
                 gi[a] = layer0 + outward * layer;
                 let off = [0, 1, 2].map(|i| (gi[i] - src[i]) as f64);
-                c[b.idx(gi[0], gi[1], gi[2])] = plane.volume_in(off, [1.0; 3]);
+                c[b.idx(gi[0], gi[1], gi[2])] = w.ghost_fraction(off);
             }
         }
     }
@@ -251,5 +331,38 @@ fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], updates: &m
     }
     for &(id, v) in updates.iter() {
         c[id] = v;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Without curvature the continuation is S's turned plane itself; with curvature it follows
+    /// the circle the interface belongs to.
+    #[test]
+    fn ghost_continuation_is_the_turned_plane_bent_by_the_curvature() {
+        let m = [0.6, -0.8, 0.0];
+        for theta in [30f64, 90.0, 150.0].map(f64::to_radians) {
+            let c = 0.4;
+            let straight = Wetting::new(m, 1, true, theta, c, 0.0).expect("tangential part");
+            let plane = Plane::from_fraction(contact_normal(m, 1, true, theta).expect("normal"), c);
+            for off in [[0.0, -1.0, 0.0], [-1.0, -1.0, 0.0], [1.0, -2.0, 0.0], [-1.0, -2.0, 0.0]] {
+                let (a, b) = (straight.ghost_fraction(off), plane.volume_in(off, [1.0; 3]));
+                assert!((a - b).abs() < 1e-12, "theta {theta}: {a} vs {b} at {off:?}");
+            }
+            // The contact line of the plane lies on the wall face (y = 0) and in the plane.
+            assert!(straight.line[1].abs() < 1e-12);
+        }
+        // A 90 degree contact of a circle of radius 10 cells centred on the wall at
+        // (0.5 - 10, 0): below the wall the circle bends back, x = 0.5 - y^2 / 20, so the two
+        // ghost cells under S hold 0.5 - 1/60 and 0.5 - 7/60; the bent continuation must be
+        // far closer to that than the straight one (0.5 both).
+        let r = 10.0;
+        let bent = Wetting::new([1.0, 0.0, 0.0], 1, true, 90f64.to_radians(), 0.5, 1.0 / r).expect("normal");
+        for (layer, exact) in [(1.0, 0.5 - 1.0 / 60.0), (2.0, 0.5 - 7.0 / 60.0)] {
+            let v = bent.ghost_fraction([0.0, -layer, 0.0]);
+            assert!((v - exact).abs() < 0.3 * (0.5 - exact), "layer {layer}: {v} vs circle {exact}");
+        }
     }
 }

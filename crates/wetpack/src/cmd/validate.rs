@@ -34,11 +34,7 @@ const FAST: &[Case] = &[
 ];
 
 /// Fine or long cases, run with `--full`.
-const FULL: &[Case] = &[
-    ("cavity_re1000", cavity_re1000),
-    ("sessile_2d_150", flow::wetting::sessile_2d_150),
-    ("sessile_3d", flow::wetting::sessile_3d),
-];
+const FULL: &[Case] = &[("cavity_re1000", cavity_re1000), ("sessile_3d", flow::wetting::sessile_3d)];
 
 fn cavity_re100() -> Vec<Check> {
     flow::cavity(100, 128)
