@@ -67,7 +67,7 @@ impl ColourGhosts {
             c[id] = v;
         }
         if let Some(sw) = &self.solid {
-            solid_contact(dom, sw, c, &mut self.updates);
+            solid_contact(dom, sw, c, kappa, &mut self.updates);
         }
     }
 
@@ -148,23 +148,40 @@ impl Wetting {
     /// From S's own normal `m`, its wall (axis `a`, the low face when `low`), the angle, S's
     /// colour and curvature times h. None when `m` has no tangential part.
     pub fn new(m: [f64; 3], a: usize, low: bool, theta: f64, colour: f64, kappa_h: f64) -> Option<Self> {
-        let n = contact_normal(m, a, low, theta)?;
         let mut n_w = [0.0; 3];
         n_w[a] = if low { 1.0 } else { -1.0 };
+        let mut face = [0.5; 3];
+        face[a] = if low { 0.0 } else { 1.0 };
+        Wetting::on_surface(m, n_w, face, theta, colour, kappa_h)
+    }
+
+    /// As [`Wetting::new`] for any solid surface: unit normal `n_w` into the fluid and a point
+    /// `p_w` of the surface, in S's cell coordinates.
+    pub fn on_surface(
+        m: [f64; 3],
+        n_w: [f64; 3],
+        p_w: [f64; 3],
+        theta: f64,
+        colour: f64,
+        kappa_h: f64,
+    ) -> Option<Self> {
+        let along = m[0] * n_w[0] + m[1] * n_w[1] + m[2] * n_w[2];
+        let t = [0, 1, 2].map(|i| m[i] - along * n_w[i]);
+        let tl = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
         let st = theta.sin();
-        if st.abs() < 1e-12 {
+        if tl == 0.0 || st.abs() < 1e-12 {
             return None;
         }
-        let t_w = [0, 1, 2].map(|i| (n[i] - n_w[i] * theta.cos()) / st);
-        // The plane of S: n . x = alpha (unit n), through the contact line at the wall face.
+        let t_w = t.map(|v| v / tl);
+        let n = [0, 1, 2].map(|i| n_w[i] * theta.cos() + t_w[i] * st);
+        // The plane of S: n . x = alpha (unit n); the contact line is where it meets the
+        // surface, reached from p_w along t_w.
         let pl = Plane::from_fraction(n, colour);
         let l1 = n[0].abs() + n[1].abs() + n[2].abs();
         let alpha = pl.alpha * l1;
-        let mut face = [0.5; 3];
-        face[a] = if low { 0.0 } else { 1.0 };
-        let nf = n[0] * face[0] + n[1] * face[1] + n[2] * face[2];
-        let lambda = (alpha - nf) / st;
-        let line = [0, 1, 2].map(|i| face[i] + lambda * t_w[i]);
+        let np = n[0] * p_w[0] + n[1] * p_w[1] + n[2] * p_w[2];
+        let lambda = (alpha - np) / st;
+        let line = [0, 1, 2].map(|i| p_w[i] + lambda * t_w[i]);
         Some(Wetting { n_w, t_w, theta, line, kappa_h })
     }
 
@@ -284,7 +301,7 @@ fn contact_ghosts(
 /// about the solid's normal and cut from the solid cell; where no interface is near, the mean
 /// colour of the fluid neighbours. Updates are gathered first so the result does not depend on
 /// the order of the cells.
-fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], updates: &mut Vec<(usize, f64)>) {
+fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], kappa: &[f64], updates: &mut Vec<(usize, f64)>) {
     let b = &dom.block;
     let dims = dom.dims;
     let st = crate::tension::heights::Stencil::new(b);
@@ -313,15 +330,13 @@ fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], updates: &m
             }
         }
         let turned = best.and_then(|(nb, off, _)| {
-            let m = myc_normal(c, nb, s, dims);
-            let along: f64 = (0..3).map(|a| m[a] * nw[a]).sum();
-            let t = [0, 1, 2].map(|a| m[a] - along * nw[a]);
-            let tl = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
-            (tl > 0.0).then(|| {
-                let n = [0, 1, 2].map(|a| nw[a] * sw.theta.cos() + t[a] / tl * sw.theta.sin());
-                // The solid cell sits at -off from the source.
-                Plane::from_fraction(n, c[nb]).volume_in(off.map(|v| -v as f64), [1.0; 3])
-            })
+            // The solid cell sits at -off from the source; its surface is taken half a cell
+            // from its centre along the normal.
+            let centre = off.map(|v| 0.5 - v as f64);
+            let p_w = [0, 1, 2].map(|a| centre[a] + 0.5 * nw[a]);
+            let k = kappa.get(nb).copied().filter(|k| k.is_finite()).unwrap_or(0.0);
+            let w = Wetting::on_surface(myc_normal(c, nb, s, dims), nw, p_w, sw.theta, c[nb], k * b.h)?;
+            Some(w.ghost_fraction(off.map(|v| -v as f64)))
         });
         if let Some(v) = turned {
             updates.push((id, v));
