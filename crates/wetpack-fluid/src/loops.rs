@@ -275,3 +275,16 @@ where
         out.par_chunks_mut(s[1]).with_min_len(min_rows(rows)).enumerate().for_each(body);
     }
 }
+
+/// The row `x[st..st + n]` and its six face-neighbour rows `[centre, -x, +x, -y, +y, -z, +z]`
+/// (strides `s`); in 2D (`three` false) the z pair is the row itself.
+#[inline(always)]
+pub fn stencil_rows(x: &[f64], st: usize, n: usize, s: [usize; 3], three: bool) -> [&[f64]; 7] {
+    let row = |o: isize| {
+        let a = (st as isize + o) as usize;
+        &x[a..a + n]
+    };
+    let (sy, sz) = (s[1] as isize, s[2] as isize);
+    let (zm, zp) = if three { (row(-sz), row(sz)) } else { (row(0), row(0)) };
+    [row(0), row(-1), row(1), row(-sy), row(sy), zm, zp]
+}

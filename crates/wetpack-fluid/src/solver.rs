@@ -13,7 +13,7 @@ use crate::advect::advection;
 use crate::boundary::{fill_cell_ghosts, fill_velocity_ghosts};
 use crate::diagnostics::max_speed;
 use crate::domain::{FaceKind, FlowDomain};
-use crate::loops::{face_counts, par_for_each, par_rows_sum};
+use crate::loops::{face_counts, par_for_each, par_rows_sum, stencil_rows};
 use crate::poisson::SolveStats;
 use crate::projection::{face_gradient, Projection};
 use crate::tension::curvature::curvature;
@@ -243,11 +243,7 @@ impl FlowSolver {
                     let (uc, kind) = (&u[c], &dom.kind[c]);
                     par_rows_sum(b, face_counts(b, c), &mut self.rhs, |st, out| {
                         let n = out.len();
-                        let x = &uc[st..st + n];
-                        let (xw, xe) = (&uc[st - 1..st - 1 + n], &uc[st + 1..st + 1 + n]);
-                        let (xs, xn) = (&uc[st - s[1]..st - s[1] + n], &uc[st + s[1]..st + s[1] + n]);
-                        let (xb, xt) =
-                            if three { (&uc[st - s[2]..st - s[2] + n], &uc[st + s[2]..st + s[2] + n]) } else { (x, x) };
+                        let [x, xw, xe, xs, xn, xb, xt] = stencil_rows(uc, st, n, s, three);
                         let (a, ap, ex) = (&adv[st..st + n], &adv_prev[st..st + n], &extra[st..st + n]);
                         let (pc, pl, kd) = (&p[st..st + n], &p[st - sc..st - sc + n], &kind[st..st + n]);
                         for i in 0..n {

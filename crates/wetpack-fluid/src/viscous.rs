@@ -12,7 +12,7 @@
 
 use crate::boundary::{fill_component_ghosts, viscous_row_scale};
 use crate::domain::FlowDomain;
-use crate::loops::{dot, face_counts, max_abs, par_for_each, par_max, par_rows2, par_rows_sum};
+use crate::loops::{dot, face_counts, max_abs, par_for_each, par_max, par_rows2, par_rows_sum, stencil_rows};
 use crate::poisson::SolveStats;
 use crate::projection::face_density;
 
@@ -180,11 +180,7 @@ impl Viscous {
             let three = dom.dims == 3;
             return par_rows_sum(b, face_counts(b, c), y, |st, out| {
                 let n = out.len();
-                let xc = &x[st..st + n];
-                let (xw, xe) = (&x[st - 1..st - 1 + n], &x[st + 1..st + 1 + n]);
-                let (xs, xn) = (&x[st - s[1]..st - s[1] + n], &x[st + s[1]..st + s[1] + n]);
-                let (xb, xt) =
-                    if three { (&x[st - s[2]..st - s[2] + n], &x[st + s[2]..st + s[2] + n]) } else { (xc, xc) };
+                let [xc, xw, xe, xs, xn, xb, xt] = stencil_rows(x, st, n, s, three);
                 let cd = &code[st..st + n];
                 for i in 0..n {
                     let nb = (xw[i] + xe[i]) + (xs[i] + xn[i]) + (xb[i] + xt[i]);
@@ -197,10 +193,7 @@ impl Viscous {
         let (coef, s, three) = (&self.coef, b.stride(), dom.dims == 3);
         par_rows_sum(b, face_counts(b, c), y, |st, out| {
             let n = out.len();
-            let xc = &x[st..st + n];
-            let (xw, xe) = (&x[st - 1..st - 1 + n], &x[st + 1..st + 1 + n]);
-            let (xs, xn) = (&x[st - s[1]..st - s[1] + n], &x[st + s[1]..st + s[1] + n]);
-            let (xb, xt) = if three { (&x[st - s[2]..st - s[2] + n], &x[st + s[2]..st + s[2] + n]) } else { (xc, xc) };
+            let [xc, xw, xe, xs, xn, xb, xt] = stencil_rows(x, st, n, s, three);
             let k = &coef[st..st + n];
             for i in 0..n {
                 let q = &k[i];
