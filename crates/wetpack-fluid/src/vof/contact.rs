@@ -310,7 +310,9 @@ fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], kappa: &[f6
     updates.clear();
     for &(id, ijk, nw) in &sw.cells {
         let mut best: Option<(usize, [isize; 3], isize)> = None;
-        let (mut sum, mut count) = (0.0, 0.0);
+        // Fluid colour sums within one cell and within two (the fallback without an
+        // interface nearby for the second solid layer, which has no fluid within one cell).
+        let (mut sum, mut count, mut sum2, mut count2) = (0.0, 0.0, 0.0, 0.0);
         for dz in zr(2) {
             for dy in -2..=2isize {
                 for dx in -2..=2isize {
@@ -322,6 +324,8 @@ fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], kappa: &[f6
                         sum += c[nb];
                         count += 1.0;
                     }
+                    sum2 += c[nb];
+                    count2 += 1.0;
                     let dist = dx * dx + dy * dy + dz * dz;
                     if interfacial(c[nb]) && best.is_none_or(|(_, _, d)| dist < d) {
                         best = Some((nb, [dx, dy, dz], dist));
@@ -342,6 +346,8 @@ fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], kappa: &[f6
             updates.push((id, v));
         } else if count > 0.0 {
             updates.push((id, sum / count));
+        } else if count2 > 0.0 {
+            updates.push((id, sum2 / count2));
         }
     }
     for &(id, v) in updates.iter() {
