@@ -132,7 +132,10 @@ pub fn sessile_2d() -> Vec<Check> {
     sessile_checks(2, &[30.0, 60.0, 90.0, 120.0, 150.0], 16.0, 40.0)
 }
 
-/// Sessile drops in 3D (a quarter of the drop) at 16 cells per radius, theta = 30..150.
+/// Sessile drops in 3D (a quarter of the drop) at 16 cells per radius, theta = 30..150 (about
+/// 12 minutes on two threads). Measured: 60, 90, 120 and 150 degrees within 1.5 %; the 30 degree
+/// drop stops spreading at a base 5.4 % short and a height 11 % too tall (the same at t = 80
+/// and without the curved ghost continuation), so it fails.
 pub fn sessile_3d() -> Vec<Check> {
     sessile_checks(3, &[30.0, 60.0, 90.0, 120.0, 150.0], 16.0, 40.0)
 }
