@@ -25,15 +25,17 @@ pub fn face_counts(b: &Block, axis: usize) -> [usize; 3] {
 }
 
 /// Call `f(i, j, k, idx, &mut out[idx])` for every `(i, j, k)` with `0 <= (i, j, k) < counts`,
-/// in parallel over rows.
-pub fn par_for_each<F>(b: &Block, counts: [usize; 3], out: &mut [f64], f: F)
+/// in parallel over rows. `out` is a field of any element type in the padded layout (values, or
+/// packed per-face records).
+pub fn par_for_each<T, F>(b: &Block, counts: [usize; 3], out: &mut [T], f: F)
 where
-    F: Fn(isize, isize, isize, usize, &mut f64) + Sync + Send,
+    T: Send,
+    F: Fn(isize, isize, isize, usize, &mut T) + Sync + Send,
 {
     let s = b.stride();
     let g = b.ghost;
     let py = s[2] / s[1];
-    let body = |(row, chunk): (usize, &mut [f64])| {
+    let body = |(row, chunk): (usize, &mut [T])| {
         let j = (row % py) as isize - g[1] as isize;
         let k = (row / py) as isize - g[2] as isize;
         if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
@@ -243,36 +245,6 @@ where
         (0..rows).map(row).fold(0.0, f64::max)
     } else {
         (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| 0.0, f64::max)
-    }
-}
-
-/// Like [`par_for_each`] over a field of any element type (packed per-face records):
-/// `f(idx, &mut out[idx])` for every index of `counts`.
-pub fn par_for_each_packed<T, F>(b: &Block, counts: [usize; 3], out: &mut [T], f: F)
-where
-    T: Send,
-    F: Fn(usize, &mut T) + Sync + Send,
-{
-    let s = b.stride();
-    let g = b.ghost;
-    let py = s[2] / s[1];
-    let body = |(row, chunk): (usize, &mut [T])| {
-        let j = (row % py) as isize - g[1] as isize;
-        let k = (row / py) as isize - g[2] as isize;
-        if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
-            return;
-        }
-        let base = row * s[1];
-        for i in 0..counts[0] {
-            let local = i + g[0];
-            f(base + local, &mut chunk[local]);
-        }
-    };
-    if out.len() < SERIAL_BELOW {
-        out.chunks_mut(s[1]).enumerate().for_each(body);
-    } else {
-        let rows = out.len() / s[1];
-        out.par_chunks_mut(s[1]).with_min_len(min_rows(rows)).enumerate().for_each(body);
     }
 }
 

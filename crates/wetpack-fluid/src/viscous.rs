@@ -242,7 +242,7 @@ impl Viscous {
                     self.coef = vec![[0.0; 7]; b.len()];
                 }
                 let (s, k_mu) = (b.stride(), theta / (b.h * b.h));
-                crate::loops::par_for_each_packed(b, counts, &mut self.coef, |f, q| {
+                par_for_each(b, counts, &mut self.coef, |_, _, _, f, q| {
                     let sc = SCALE[(code[f] & 7) as usize];
                     if sc == 0.0 {
                         *q = [0.0; 7];
