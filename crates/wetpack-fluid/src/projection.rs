@@ -52,6 +52,8 @@ pub struct Projection {
     pub poisson: Poisson,
     rhs: Vec<f64>,
     phi: Vec<f64>,
+    /// Step of the increment held in `phi` (0 before the first projection).
+    phi_dt: f64,
     /// True when the coefficients must be rebuilt before the next projection.
     pub stale: bool,
 }
@@ -69,6 +71,7 @@ impl Projection {
             poisson: Poisson::new(b.clone(), dom.periodic, &active, tol),
             rhs: vec![0.0; b.len()],
             phi: vec![0.0; b.len()],
+            phi_dt: 0.0,
             stale: true,
         }
     }
@@ -153,7 +156,11 @@ impl Projection {
             });
         }
         let umax = max_speed(dom, u);
-        self.phi.iter_mut().for_each(|v| *v = 0.0);
+        // The last increment, rescaled to this step (phi ~ dt dp/dt), is the initial guess: in
+        // a slowly changing flow it leaves a smaller residual than zero does.
+        let guess = if self.phi_dt > 0.0 { dt / self.phi_dt } else { 0.0 };
+        self.phi.iter_mut().for_each(|v| *v *= guess);
+        self.phi_dt = dt;
         // Residual r = -div(u_new) / dt: stop when max|div u| <= tol max|u*| / h.
         let stats = self.poisson.solve(&mut self.rhs, &mut self.phi, (umax / (h * dt)).max(1e-300));
         let phi = &self.phi;

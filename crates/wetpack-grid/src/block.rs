@@ -123,6 +123,14 @@ impl Block {
             + self.stride[2] * (k + g[2] as isize) as usize
     }
 
+    /// Local `(j, k)` of the row that holds flat index `id` (`id = idx(i, j, k)` for some `i`).
+    #[inline(always)]
+    pub fn row_of(&self, id: usize) -> (isize, isize) {
+        let row = id / self.stride[1];
+        let py = self.stride[2] / self.stride[1];
+        ((row % py) as isize - self.ghost[1] as isize, (row / py) as isize - self.ghost[2] as isize)
+    }
+
     /// Centre of local cell `(i, j, k)`, m.
     pub fn centre(&self, i: isize, j: isize, k: isize) -> [f64; 3] {
         let h = self.h;

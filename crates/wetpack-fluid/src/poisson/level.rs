@@ -11,6 +11,12 @@ struct SweepPtr(*mut f64);
 unsafe impl Send for SweepPtr {}
 unsafe impl Sync for SweepPtr {}
 
+/// A read-only raw pointer shared by the tasks of one colour sweep.
+#[derive(Clone, Copy)]
+struct ConstPtr(*const f64);
+unsafe impl Send for ConstPtr {}
+unsafe impl Sync for ConstPtr {}
+
 /// Operator on one level.
 #[derive(Debug, Clone)]
 pub struct Level {
@@ -133,64 +139,71 @@ impl Level {
         for colour in colours {
             self.halo(x);
             let ptr = SweepPtr(x.as_mut_ptr());
-            let (c, inv_diag, axes) = (&self.c, &self.inv_diag, &self.axes);
+            // Raw pointers held in locals: the stores through `x` cannot then be taken to
+            // alias the vectors' own pointers, so nothing is reloaded per cell.
+            let cp = [ConstPtr(self.c[0].as_ptr()), ConstPtr(self.c[1].as_ptr()), ConstPtr(self.c[2].as_ptr())];
+            let (inv_diag, rhs_p) = (ConstPtr(self.inv_diag.as_ptr()), ConstPtr(rhs.as_ptr()));
+            assert!(rhs.len() >= self.inv_diag.len() && x.len() >= self.inv_diag.len());
+            let axes = &self.axes;
             let rows = b.n[1] * b.n[2];
             use rayon::prelude::*;
             let row = |r: usize| {
-                let p = ptr;
+                let (p, cp, inv_diag, rhs_p) = (ptr, cp, inv_diag, rhs_p);
                 let j = (r % b.n[1]) as isize;
                 let k = (r / b.n[1]) as isize;
                 let start = ((j + k) as usize + parity0 + colour) % 2;
                 let base = b.idx(0, j, k);
+                let end = base + b.n[0];
                 // SAFETY: cells of one colour are never neighbours (periodic neighbours are read
                 // from ghost copies made before the sweep), so this task alone writes `id` and
                 // reads only cells no task writes in this colour; every index is a cell of the
-                // row or its face neighbour, inside the padded block that all fields cover.
+                // row or its face neighbour, inside the padded block that all fields cover
+                // (the lengths are asserted above).
                 unsafe {
                     let x = p.0;
-                    let at = |v: &[f64], i: usize| *v.get_unchecked(i);
                     // One cell: rhs + sum over the listed axes of both neighbours, times 1/diag.
+                    // (`$s`, `$c`: stride and coefficient pointer of each axis, held in locals.)
                     macro_rules! update {
-                        ($id:expr, $($a:expr),+) => {{
+                        ($id:expr, $(($s:expr, $c:expr)),+) => {{
                             let id = $id;
-                            let inv = at(inv_diag, id);
+                            let inv = *inv_diag.0.add(id);
                             if inv != 0.0 {
-                                let mut v = at(rhs, id);
+                                let mut v = *rhs_p.0.add(id);
                                 $(
-                                    let sa = s[$a];
-                                    v += at(&c[$a], id) * *x.add(id - sa) + at(&c[$a], id + sa) * *x.add(id + sa);
+                                    v += *$c.add(id) * *x.add(id - $s) + *$c.add(id + $s) * *x.add(id + $s);
                                 )+
                                 *x.add(id) = v * inv;
                             }
                         }};
                     }
-                    let mut i = start;
+                    let mut id = base + start;
                     match axes[..] {
                         [a0, a1] => {
-                            while i < b.n[0] {
-                                update!(base + i, a0, a1);
-                                i += 2;
+                            let (s0, c0, s1, c1) = (s[a0], cp[a0].0, s[a1], cp[a1].0);
+                            while id < end {
+                                update!(id, (s0, c0), (s1, c1));
+                                id += 2;
                             }
                         }
                         [a0, a1, a2] => {
-                            while i < b.n[0] {
-                                update!(base + i, a0, a1, a2);
-                                i += 2;
+                            let (s0, c0, s1, c1, s2, c2) = (s[a0], cp[a0].0, s[a1], cp[a1].0, s[a2], cp[a2].0);
+                            while id < end {
+                                update!(id, (s0, c0), (s1, c1), (s2, c2));
+                                id += 2;
                             }
                         }
                         _ => {
-                            while i < b.n[0] {
-                                let id = base + i;
-                                let inv = at(inv_diag, id);
+                            while id < end {
+                                let inv = *inv_diag.0.add(id);
                                 if inv != 0.0 {
-                                    let mut v = at(rhs, id);
+                                    let mut v = *rhs_p.0.add(id);
                                     for &a in axes {
-                                        v += at(&c[a], id) * *x.add(id - s[a])
-                                            + at(&c[a], id + s[a]) * *x.add(id + s[a]);
+                                        let (sa, ca) = (s[a], cp[a].0);
+                                        v += *ca.add(id) * *x.add(id - sa) + *ca.add(id + sa) * *x.add(id + sa);
                                     }
                                     *x.add(id) = v * inv;
                                 }
-                                i += 2;
+                                id += 2;
                             }
                         }
                     }

@@ -11,7 +11,7 @@
 //! so the cycle is a symmetric operator, as conjugate gradients needs.
 
 use super::level::Level;
-use crate::loops::par_for_each;
+use crate::loops::{par_for_each, par_rows_sum};
 use wetpack_grid::Block;
 
 /// Smoothing sweeps before and after the coarse correction.
@@ -154,16 +154,30 @@ fn restrict_residual(fine: &Level, r: &[f64], coarse: &mut Level) {
     // symmetric preconditioner.
     let coarsened = (0..3).filter(|&a| fb.n[a] > 1).count() as i32;
     let w = 0.5f64.powi(coarsened);
-    par_for_each(&cb, cb.n, &mut coarse.b, |i, j, k, id, out| {
-        if !active[id] {
-            *out = 0.0;
-            return;
+    let pair_x = fb.n[0] > 1;
+    par_rows_sum(&cb, cb.n, &mut coarse.b, |st, out| {
+        let (j, k) = cb.row_of(st);
+        out.iter_mut().for_each(|v| *v = 0.0);
+        // Fine rows (j', k') that are children of the coarse row, each added in one pass.
+        for fk in child_range(fb, 2, k) {
+            for fj in child_range(fb, 1, j) {
+                let fst = fb.idx(0, fj, fk);
+                let row = &r[fst..fst + fb.n[0]];
+                if pair_x {
+                    for (i, o) in out.iter_mut().enumerate() {
+                        *o += row[2 * i] + row.get(2 * i + 1).copied().unwrap_or(0.0);
+                    }
+                } else {
+                    for (o, v) in out.iter_mut().zip(row) {
+                        *o += v;
+                    }
+                }
+            }
         }
-        let mut s = 0.0;
-        for ch in children(fb, [i, j, k]) {
-            s += r[fb.idx(ch[0], ch[1], ch[2])];
+        for (o, &a) in out.iter_mut().zip(&active[st..st + cb.n[0]]) {
+            *o = if a { w * *o } else { 0.0 };
         }
-        *out = w * s;
+        0.0
     });
 }
 
@@ -172,15 +186,27 @@ fn prolong_add(fine: &Level, coarse: &Level, cx: &[f64], x: &mut [f64]) {
     let cb = &coarse.block;
     let active = &fine.active;
     let coarsened: [bool; 3] = [fb.n[0] > 1, fb.n[1] > 1, fb.n[2] > 1];
-    par_for_each(fb, fb.n, x, |i, j, k, id, out| {
-        if !active[id] {
-            return;
+    par_rows_sum(fb, fb.n, x, |st, out| {
+        let (j, k) = fb.row_of(st);
+        let cj = if coarsened[1] { j / 2 } else { j };
+        let ck = if coarsened[2] { k / 2 } else { k };
+        let cst = cb.idx(0, cj, ck);
+        let n = out.len();
+        let act = &active[st..st + n];
+        if coarsened[0] {
+            let crow = &cx[cst..cst + cb.n[0]];
+            for (i, (o, &a)) in out.iter_mut().zip(act).enumerate() {
+                if a {
+                    *o += crow[i / 2];
+                }
+            }
+        } else {
+            for ((o, &a), &v) in out.iter_mut().zip(act).zip(&cx[cst..cst + n]) {
+                if a {
+                    *o += v;
+                }
+            }
         }
-        let ijk = [i, j, k];
-        let mut c = [0isize; 3];
-        for a in 0..3 {
-            c[a] = if coarsened[a] { ijk[a] / 2 } else { ijk[a] };
-        }
-        *out += cx[cb.idx(c[0], c[1], c[2])];
+        0.0
     });
 }
