@@ -42,6 +42,12 @@ struct HistoryPtr(*mut V3);
 unsafe impl Send for HistoryPtr {}
 unsafe impl Sync for HistoryPtr {}
 
+/// One grain's pair sums in a chunk buffer: force, torque, normal-force sum (and a pad), one
+/// cache line.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
+struct Acc([f64; 8]);
+
 /// Grains, walls and materials, advanced together in time.
 #[derive(Debug, Clone)]
 pub struct DemSystem {
@@ -62,7 +68,7 @@ pub struct DemSystem {
     table: PairTable,
     wall_history: Vec<V3>,
     /// Per-chunk accumulators: force, torque, normal-force sum of every grain.
-    acc: Vec<[f64; 7]>,
+    acc: Vec<Acc>,
     /// Owner ranges of the chunks.
     bounds: Vec<usize>,
     /// Per grain, a bit for every wall within one skin at the last list build.
@@ -71,6 +77,8 @@ pub struct DemSystem {
     marked_walls: Option<usize>,
     forces_valid: bool,
     order: Vec<u32>,
+    /// Per chunk, the pairs in contact this step (scratch, reused).
+    touching: Vec<Vec<u32>>,
 }
 
 /// Grains are reordered in memory only in systems at least this large.
@@ -120,21 +128,34 @@ impl DemSystem {
             marked_walls: None,
             forces_valid: false,
             order: Vec::new(),
+            touching: Vec::new(),
         })
     }
 
     /// Advance all free grains by `dt` with one velocity-Verlet step.
     pub fn step(&mut self, dt: f64) {
+        self.advance(dt, 1);
+    }
+
+    /// Take `steps` velocity-Verlet steps of `dt`. Within the run, each step's closing half
+    /// kick, the next step's opening half kick and its drift share one pass over the grains
+    /// (the same operations in the same order as separate steps, so the same numbers).
+    pub fn advance(&mut self, dt: f64, steps: usize) {
+        if steps == 0 {
+            return;
+        }
         if !self.forces_valid {
             self.update_neighbours();
-            self.compute_forces(0.0, 0.0);
+            self.compute_forces(0.0, 0.0, None);
         }
-        let moved2 = self.kick_drift(0.5 * dt, dt);
-        self.update_neighbours_after(moved2);
-        // The closing half kick is fused into the force gather.
-        self.compute_forces(dt, 0.5 * dt);
-        self.time += dt;
-        self.steps += 1;
+        let mut moved2 = self.kick_drift(0.5 * dt, dt);
+        for s in 1..=steps {
+            self.update_neighbours_after(moved2);
+            let next = (s < steps).then_some(dt);
+            moved2 = self.compute_forces(dt, 0.5 * dt, next);
+            self.time += dt;
+            self.steps += 1;
+        }
     }
 
     /// Mark forces stale (after positions, velocities, external forces or walls were changed
@@ -147,7 +168,7 @@ impl DemSystem {
     /// Evaluate forces at the current state without advancing histories (for diagnostics).
     pub fn refresh_forces(&mut self) {
         self.update_neighbours();
-        self.compute_forces(0.0, 0.0);
+        self.compute_forces(0.0, 0.0, None);
     }
 
     fn update_neighbours(&mut self) {
@@ -255,41 +276,62 @@ impl DemSystem {
     }
 
     /// Contact, gravity and external forces at the current positions; histories advance by `dt`.
-    /// With `kick > 0` each free grain's velocities then get the half kick `v += kick F/m`.
-    fn compute_forces(&mut self, dt: f64, kick: f64) {
+    /// With `kick > 0` each free grain's velocities then get the half kick `v += kick F/m`; with
+    /// `drift = Some(dt')` the next step's half kick and drift `x += dt' v` follow, and the
+    /// largest squared displacement from the list's reference positions is returned (else 0).
+    fn compute_forces(&mut self, dt: f64, kick: f64, drift: Option<f64>) -> f64 {
         let g = &self.grains;
         let nl = &mut self.neighbours;
         let table = &self.table;
         let opts = self.params.contact;
 
         // Pair forces: the owners are split into contiguous chunks holding about equal numbers
-        // of pairs, one chunk per thread; each chunk accumulates force, torque and normal-force
-        // sum of both grains of its pairs into a buffer of its own, so no two tasks write the
-        // same value, and updates the histories of its own pairs.
+        // of pairs, one chunk per thread. A chunk first tests all its pairs without branching
+        // and lists those in contact, then evaluates only those (no mispredicted branch per
+        // pair). Each chunk accumulates force, torque and normal-force sum of both grains of
+        // its pairs into a buffer of its own, so no two tasks write the same value, and updates
+        // the histories of its own pairs.
         let n = g.len();
         let chunks = if n < SORT_MIN_GRAINS { 1 } else { rayon::current_num_threads().clamp(1, 8) };
         let pairs = nl.pairs();
         self.bounds.clear();
         self.bounds.extend((0..=chunks).map(|c| nl.start.partition_point(|&s| s < c * pairs / chunks).min(n)));
         self.bounds[chunks] = n;
-        self.acc.resize(chunks * n.max(1), [0.0; 7]);
+        self.acc.resize(chunks * n.max(1), Acc([0.0; 8]));
         let hist = HistoryPtr(nl.history.as_mut_ptr());
-        let (start, partner, bounds) = (&nl.start, &nl.partner, &self.bounds);
-        self.acc.par_chunks_mut(n.max(1)).enumerate().for_each(|(chunk, buf)| {
-            let h = hist;
-            buf.iter_mut().for_each(|v| *v = [0.0; 7]);
-            for i in bounds[chunk]..bounds[chunk + 1] {
-                for k in start[i]..start[i + 1] {
-                    let j = partner[k] as usize;
+        let (start, partner, owner, bounds) = (&nl.start, &nl.partner, &nl.owner, &self.bounds);
+        self.touching.resize_with(chunks, Vec::new);
+        self.acc.par_chunks_mut(n.max(1)).zip(self.touching.par_iter_mut()).enumerate().for_each(
+            |(chunk, (buf, touching))| {
+                let h = hist;
+                buf.iter_mut().for_each(|v| *v = Acc([0.0; 8]));
+                // Pass 1, branch-free: every pair's distance test; pairs apart lose their history,
+                // pairs in contact are listed (the index is written always, kept when touching).
+                let (k0, k1) = (start[bounds[chunk]], start[bounds[chunk + 1]]);
+                touching.resize(k1 - k0 + 1, 0);
+                let mut count = 0;
+                for k in k0..k1 {
+                    let (i, j) = (owner[k] as usize, partner[k] as usize);
+                    let d = sub(g.pos[i], g.pos[j]);
+                    let d2 = dot(d, d);
+                    let sum_r = g.radius[i] + g.radius[j];
+                    let touch = d2 < sum_r * sum_r && d2 > 0.0;
                     // SAFETY: pair k belongs to owner i, which lies in this chunk only.
+                    let xi = unsafe { &mut *h.0.add(k) };
+                    let keep = touch as u8 as f64;
+                    *xi = scale(*xi, keep);
+                    touching[count] = k as u32;
+                    count += touch as usize;
+                }
+                // Pass 2: the contacts.
+                for &k in &touching[..count] {
+                    let k = k as usize;
+                    let (i, j) = (owner[k] as usize, partner[k] as usize);
+                    // SAFETY: as above.
                     let xi = unsafe { &mut *h.0.add(k) };
                     let d = sub(g.pos[i], g.pos[j]);
                     let d2 = dot(d, d);
                     let sum_r = g.radius[i] + g.radius[j];
-                    if d2 >= sum_r * sum_r || d2 == 0.0 {
-                        *xi = [0.0; 3];
-                        continue;
-                    }
                     let dist = d2.sqrt();
                     let overlap = sum_r - dist;
                     let nrm = scale(d, 1.0 / dist);
@@ -323,21 +365,21 @@ impl DemSystem {
                         }
                     }
                     let fnm = c.normal_magnitude.abs();
-                    let bi = &mut buf[i];
+                    let bi = &mut buf[i].0;
                     for a in 0..3 {
                         bi[a] += c.force[a];
                         bi[3 + a] += ti[a];
                     }
                     bi[6] += fnm;
-                    let bj = &mut buf[j];
+                    let bj = &mut buf[j].0;
                     for a in 0..3 {
                         bj[a] -= c.force[a];
                         bj[3 + a] += tj[a];
                     }
                     bj[6] += fnm;
                 }
-            }
-        });
+            },
+        );
 
         // Gather per grain: pair forces, wall contacts, gravity, external.
         let acc = &self.acc;
@@ -347,21 +389,25 @@ impl DemSystem {
         let gravity = self.params.gravity;
         let g = &mut self.grains;
         let planar = g.shape.is_planar();
-        let (pos, radius, mass, inertia, material, ext_f, ext_t, fixed) =
-            (&g.pos, &g.radius, &g.mass, &g.inertia, &g.material, &g.ext_force, &g.ext_torque, &g.fixed);
+        let (radius, mass, inertia, material, ext_f, ext_t, fixed) =
+            (&g.radius, &g.mass, &g.inertia, &g.material, &g.ext_force, &g.ext_torque, &g.fixed);
         let wall_hist = &mut self.wall_history;
-        g.force
+        let refs = self.neighbours.reference_positions();
+        let have_refs = refs.len() == n;
+        let moved2 = g
+            .force
             .par_iter_mut()
             .zip(g.torque.par_iter_mut())
             .zip(g.contact_force.par_iter_mut().zip(g.normal_force_sum.par_iter_mut()))
             .zip(wall_hist.par_chunks_mut(nw.max(1)).zip(g.vel.par_iter_mut().zip(g.omega.par_iter_mut())))
+            .zip(g.pos.par_iter_mut())
             .enumerate()
-            .for_each(|(i, (((f, t), (fc, fnsum)), (wh, (vel_i, omega_i))))| {
+            .map(|(i, ((((f, t), (fc, fnsum)), (wh, (vel_i, omega_i))), pos_i))| {
                 let mut force = [0.0; 3];
                 let mut torque = [0.0; 3];
                 let mut nsum = 0.0;
                 for c in 0..chunks {
-                    let b = &acc[c * n + i];
+                    let b = &acc[c * n + i].0;
                     force = add(force, [b[0], b[1], b[2]]);
                     torque = add(torque, [b[3], b[4], b[5]]);
                     nsum += b[6];
@@ -371,7 +417,7 @@ impl DemSystem {
                     if near & (1 << k.min(63)) == 0 {
                         continue;
                     }
-                    let Some(wc) = w.contact(pos[i], radius[i]) else {
+                    let Some(wc) = w.contact(*pos_i, radius[i]) else {
                         *xi = [0.0; 3];
                         continue;
                     };
@@ -413,8 +459,30 @@ impl DemSystem {
                         *omega_i = axpy(*omega_i, kick / inertia[i], torque);
                     }
                 }
-            });
+                let Some(dt_next) = drift else {
+                    return 0.0;
+                };
+                // The next step's opening half kick and drift (as in `kick_drift`).
+                if !fixed[i] {
+                    *vel_i = axpy(*vel_i, 0.5 * dt_next / mass[i], force);
+                    *omega_i = axpy(*omega_i, 0.5 * dt_next / inertia[i], torque);
+                    if planar {
+                        vel_i[2] = 0.0;
+                        omega_i[0] = 0.0;
+                        omega_i[1] = 0.0;
+                    }
+                    *pos_i = axpy(*pos_i, dt_next, *vel_i);
+                }
+                if have_refs {
+                    let d = sub(*pos_i, refs[i]);
+                    dot(d, d)
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .reduce(|| 0.0, f64::max);
         self.forces_valid = true;
+        moved2
     }
 
     /// Elastic energy stored in the Hertz normal springs, sum of 8/15 E* sqrt(R*) d^(5/2), J.

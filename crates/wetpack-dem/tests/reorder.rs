@@ -64,3 +64,23 @@ fn reordering_keeps_ids_histories_and_trajectories() {
     }
     assert!(worst < 1e-12, "positions differ by {worst} m");
 }
+
+#[test]
+fn advance_over_many_steps_equals_single_steps() {
+    // advance() fuses each step's closing half kick with the next step's opening kick and
+    // drift; it must give the very same numbers as separate steps, list rebuilds and
+    // reorderings included.
+    let (mut a, _) = system();
+    let (mut b, _) = system();
+    a.advance(5e-6, 3000);
+    for _ in 0..3000 {
+        b.step(5e-6);
+    }
+    assert!(a.neighbours.builds >= 2, "the run must rebuild the list");
+    assert_eq!(a.steps, b.steps);
+    assert_eq!(a.time, b.time);
+    assert_eq!(a.grains.pos, b.grains.pos);
+    assert_eq!(a.grains.vel, b.grains.vel);
+    assert_eq!(a.grains.omega, b.grains.omega);
+    assert_eq!(a.grains.force, b.grains.force);
+}

@@ -62,14 +62,16 @@ pub fn hertz_mindlin(g: &ContactGeometry, p: &PairProps, xi: &mut V3, dt: f64, l
     }
     let v_t = axpy(g.rel_vel, -v_n, n);
 
-    // Rotate the stored history onto the current tangent plane, keeping its magnitude.
+    // Rotate the stored history onto the current tangent plane, keeping its magnitude:
+    // xi <- (xi - (xi.n) n) / sqrt(1 - eps), eps = (xi.n)^2 / |xi|^2.
     let old2 = dot(*xi, *xi);
     if old2 > 0.0 {
+        // 1/|xi|^2 needs only the stored history, so it is computed off the critical path.
+        let inv_old2 = 1.0 / old2;
         let xn = dot(*xi, n);
         if xn != 0.0 {
             let proj = axpy(*xi, -xn, n);
-            let p2 = dot(proj, proj);
-            *xi = if p2 > 0.0 { scale(proj, (old2 / p2).sqrt()) } else { [0.0; 3] };
+            *xi = scale(proj, rescale_factor(xn * xn * inv_old2));
         }
     }
     *xi = axpy(*xi, dt, v_t);
@@ -90,4 +92,34 @@ pub fn hertz_mindlin(g: &ContactGeometry, p: &PairProps, xi: &mut V3, dt: f64, l
         *xi = [0.0; 3];
     }
     ContactForce { force: axpy(f_t, f_n, n), tangential: f_t, normal_magnitude: f_n }
+}
+
+/// `1 / sqrt(1 - eps)`, the factor that restores the history's length after its normal part is
+/// removed (`eps` = that part's share of the squared length; 0 when nothing is left). The normal
+/// turns little in one step, so eps is tiny, and the series `1 + eps/2 + 3 eps^2/8 + 5 eps^3/16`
+/// (error below `0.28 eps^4`, under 3e-13 for eps < 1e-3) replaces a division and a square root
+/// on the critical path of the contact.
+#[inline(always)]
+fn rescale_factor(eps: f64) -> f64 {
+    if eps < 1e-3 {
+        1.0 + eps * (0.5 + eps * (0.375 + eps * 0.3125))
+    } else if eps < 1.0 {
+        (1.0 / (1.0 - eps)).sqrt()
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rescale_factor;
+
+    #[test]
+    fn rescale_factor_is_inverse_root_of_one_minus_eps() {
+        for eps in [0.0f64, 1e-12, 1e-6, 1e-4, 9.99e-4, 1e-3, 0.1, 0.5, 0.99] {
+            let exact = 1.0 / (1.0 - eps).sqrt();
+            assert!((rescale_factor(eps) - exact).abs() <= 3e-13 * exact, "eps {eps}");
+        }
+        assert_eq!(rescale_factor(1.0), 0.0);
+    }
 }

@@ -55,9 +55,7 @@ fn time_steps(sys: &DemSystem, steps: usize, threads: usize) -> anyhow::Result<f
         let t = pool.install(|| {
             s.step(1e-5); // warm-up: forces and list
             let t0 = Instant::now();
-            for _ in 0..steps {
-                s.step(1e-5);
-            }
+            s.advance(1e-5, steps);
             t0.elapsed().as_secs_f64()
         });
         best = best.min(t);
