@@ -85,7 +85,7 @@ pub fn apply(b: &Block, a: usize, field: &mut [f64], ops: &LayerOps) {
                     r[at(op.dst)] = v;
                 }
             };
-            if field.len() < SERIAL_BELOW * 8 {
+            if b.cells() < SERIAL_BELOW * 8 {
                 field.chunks_mut(s[1]).for_each(row);
             } else {
                 field.par_chunks_mut(s[1]).with_min_len(64).for_each(row);

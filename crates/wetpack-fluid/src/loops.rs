@@ -6,9 +6,15 @@
 use rayon::prelude::*;
 use wetpack_grid::Block;
 
-/// Below this many values a loop runs on the calling thread: waking the pool costs more
-/// than the work.
+/// Below this many owned values (cells or faces, not counting ghost padding) a loop runs on
+/// the calling thread: waking the pool costs more than the work.
 pub const SERIAL_BELOW: usize = 32_768;
+
+/// True when a loop over `counts` is too small to be worth splitting between threads.
+#[inline(always)]
+pub fn serial(counts: [usize; 3]) -> bool {
+    counts[0] * counts[1] * counts[2] < SERIAL_BELOW
+}
 
 /// Rows per parallel task so that each thread gets a few tasks.
 fn min_rows(rows: usize) -> usize {
@@ -47,7 +53,7 @@ where
             f(i, j, k, base + local, &mut chunk[local]);
         }
     };
-    if out.len() < SERIAL_BELOW {
+    if serial(counts) {
         out.chunks_mut(s[1]).enumerate().for_each(body);
     } else {
         let rows = out.len() / s[1];
@@ -68,7 +74,7 @@ where
         let k = (r / counts[1]) as isize;
         (0..counts[0] as isize).fold(identity, |acc, i| combine(acc, f(i, j, k, b.idx(i, j, k))))
     };
-    if rows * counts[0] < SERIAL_BELOW {
+    if serial(counts) {
         (0..rows).map(row).fold(identity, combine)
     } else {
         (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| identity, combine)
@@ -117,7 +123,7 @@ where
         (m, sum)
     };
     let join = |x: (f64, f64), y: (f64, f64)| (x.0.max(y.0), x.1 + y.1);
-    if o1.len() < SERIAL_BELOW {
+    if serial(counts) {
         o1.chunks_mut(s[1]).zip(o2.chunks_mut(s[1])).enumerate().map(body).fold((0.0, 0.0), join)
     } else {
         let rows = o1.len() / s[1];
@@ -150,7 +156,7 @@ where
         }
         body(r * s[1] + g[0], &mut chunk[g[0]..g[0] + counts[0]])
     };
-    if out.len() < SERIAL_BELOW {
+    if serial(counts) {
         out.chunks_mut(s[1]).enumerate().map(row).fold(zero, join)
     } else {
         let n = out.len() / s[1];
@@ -241,7 +247,7 @@ where
 {
     let rows = counts[1] * counts[2];
     let row = |r: usize| f(b.idx(0, (r % counts[1]) as isize, (r / counts[1]) as isize), counts[0]);
-    if rows * counts[0] < SERIAL_BELOW {
+    if serial(counts) {
         (0..rows).map(row).fold(0.0, f64::max)
     } else {
         (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| 0.0, f64::max)
