@@ -81,6 +81,31 @@ pub struct DemSystem {
     touching: Vec<Vec<u32>>,
 }
 
+/// Half kick `v += (h/m) F`, `w += (h/I) T` (in the plane for disks) and drift `x += dt v` of one
+/// grain; `free` holds `(h/m, h/I)`, None for a fixed grain, which is held at rest.
+#[inline(always)]
+fn kick_drift_one(
+    (x, v, w): (&mut V3, &mut V3, &mut V3),
+    (f, t): (V3, V3),
+    free: Option<(f64, f64)>,
+    dt: f64,
+    planar: bool,
+) {
+    let Some((h_m, h_i)) = free else {
+        *v = [0.0; 3];
+        *w = [0.0; 3];
+        return;
+    };
+    *v = axpy(*v, h_m, f);
+    *w = axpy(*w, h_i, t);
+    if planar {
+        v[2] = 0.0;
+        w[0] = 0.0;
+        w[1] = 0.0;
+    }
+    *x = axpy(*x, dt, *v);
+}
+
 /// Grains are reordered in memory only in systems at least this large.
 const SORT_MIN_GRAINS: usize = 1024;
 /// Reorder the grains at every this many neighbour-list builds.
@@ -252,19 +277,8 @@ impl DemSystem {
             .zip(g.vel.par_iter_mut().zip(g.omega.par_iter_mut()))
             .enumerate()
             .map(|(i, (x, (v, w)))| {
-                if fixed[i] {
-                    *v = [0.0; 3];
-                    *w = [0.0; 3];
-                } else {
-                    *v = axpy(*v, h / mass[i], force[i]);
-                    *w = axpy(*w, h / inertia[i], torque[i]);
-                    if planar {
-                        v[2] = 0.0;
-                        w[0] = 0.0;
-                        w[1] = 0.0;
-                    }
-                    *x = axpy(*x, dt, *v);
-                }
+                let free = (!fixed[i]).then_some((h / mass[i], h / inertia[i]));
+                kick_drift_one((x, v, w), (force[i], torque[i]), free, dt, planar);
                 if have_refs {
                     let d = sub(*x, refs[i]);
                     dot(d, d)
@@ -463,16 +477,9 @@ impl DemSystem {
                     return 0.0;
                 };
                 // The next step's opening half kick and drift (as in `kick_drift`).
-                if !fixed[i] {
-                    *vel_i = axpy(*vel_i, 0.5 * dt_next / mass[i], force);
-                    *omega_i = axpy(*omega_i, 0.5 * dt_next / inertia[i], torque);
-                    if planar {
-                        vel_i[2] = 0.0;
-                        omega_i[0] = 0.0;
-                        omega_i[1] = 0.0;
-                    }
-                    *pos_i = axpy(*pos_i, dt_next, *vel_i);
-                }
+                let h = 0.5 * dt_next;
+                let free = (!fixed[i]).then_some((h / mass[i], h / inertia[i]));
+                kick_drift_one((pos_i, vel_i, omega_i), (force, torque), free, dt_next, planar);
                 if have_refs {
                     let d = sub(*pos_i, refs[i]);
                     dot(d, d)
