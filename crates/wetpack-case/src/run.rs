@@ -24,6 +24,9 @@ use wetpack_fluid::diagnostics::{centred_velocity, injection_pressure, max_speed
 use wetpack_fluid::{FlowSolver, StepStats};
 use wetpack_grid::{Block, CellMask};
 
+/// Most grain steps taken in one fused run between progress reports in a grains-only case.
+const GRAIN_BATCH: usize = 1000;
+
 /// Receives progress and warnings of a run (the binary draws a progress bar).
 pub trait RunObserver {
     /// The run starts; it will end at simulated time `end`.
@@ -291,8 +294,20 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
         dt = sim.flow.as_ref().map(|f| f.stable_dt(f64::MAX)).unwrap_or(grain_dt);
         // Land exactly on output times and on the end time.
         let h = dt.min(end - time).min((next_output - time).max(1e-3 * dt));
+        // Grains alone: the whole steps that fit before the next output go in one fused run
+        // (at most `GRAIN_BATCH`, so the progress report and the divergence check still come).
+        let batch = if sim.flow.is_none() && h == dt {
+            let room = (next_output.min(end) - time) / dt;
+            (room.floor() as usize).clamp(1, GRAIN_BATCH)
+        } else {
+            1
+        };
         if let Some(g) = sim.grains.as_mut() {
-            g.system.step(h);
+            g.system.advance(h, batch);
+        }
+        for _ in 1..batch {
+            time += h;
+            steps += 1;
         }
         if let Some(f) = sim.flow.as_mut() {
             let st = f.step(h);
