@@ -2,7 +2,7 @@
 //! the stencil kernels (apply, red-black Gauss-Seidel sweep) over them.
 
 use crate::halo;
-use crate::loops::{dot, par_for_each, par_rows_sum, par_sum};
+use crate::loops::{dot, par_for_each, par_rows2, par_rows_sum, par_sum};
 use wetpack_grid::Block;
 
 /// A raw pointer shared by the tasks of one colour sweep.
@@ -65,25 +65,29 @@ impl Level {
         }
     }
 
-    /// Recompute the diagonal from `c` and `d`.
+    /// Recompute the diagonal from `c` and `d`, and 1/diag, in one pass over whole rows.
     pub fn update_diag(&mut self) {
         let b = &self.block;
         let s = b.stride();
         let (c, d, active, axes) = (&self.c, &self.d, &self.active, &self.axes);
-        par_for_each(b, b.n, &mut self.diag, |_, _, _, id, out| {
-            if !active[id] {
-                *out = 0.0;
-                return;
+        let inv = &mut self.inv_diag;
+        par_rows2(b, b.n, &mut self.diag, inv, |st, dg, iv| {
+            let n = dg.len();
+            for i in 0..n {
+                dg[i] = d[0][st + i] + d[1][st + i] + d[2][st + i];
             }
-            let mut v = d[0][id] + d[1][id] + d[2][id];
             for &a in axes {
-                v += c[a][id] + c[a][id + s[a]];
+                let (lo, hi) = (&c[a][st..st + n], &c[a][st + s[a]..st + s[a] + n]);
+                for i in 0..n {
+                    dg[i] += lo[i] + hi[i];
+                }
             }
-            *out = v;
-        });
-        let (diag, active) = (&self.diag, &self.active);
-        par_for_each(b, b.n, &mut self.inv_diag, |_, _, _, id, out| {
-            *out = if active[id] && diag[id] > 0.0 { 1.0 / diag[id] } else { 0.0 };
+            for i in 0..n {
+                let on = active[st + i];
+                dg[i] = if on { dg[i] } else { 0.0 };
+                iv[i] = if on && dg[i] > 0.0 { 1.0 / dg[i] } else { 0.0 };
+            }
+            (0.0, 0.0)
         });
     }
 

@@ -11,7 +11,7 @@
 //! so the cycle is a symmetric operator, as conjugate gradients needs.
 
 use super::level::Level;
-use crate::loops::{par_for_each, par_rows_sum};
+use crate::loops::par_rows_sum;
 use wetpack_grid::Block;
 
 /// Smoothing sweeps before and after the coarse correction.
@@ -59,55 +59,89 @@ fn children(fb: &Block, ijk: [isize; 3]) -> impl Iterator<Item = [isize; 3]> + '
     })
 }
 
-/// Coarse coefficients from the fine level's.
+/// Coarse coefficients from the fine level's, one coarse row at a time: the fine rows below it
+/// are added in order, each over its x children.
 pub fn restrict_operator(fine: &Level, coarse: &mut Level) {
     let fb = fine.block.clone();
     let cb = coarse.block.clone();
     let coarsened: [bool; 3] = [fb.n[0] > 1, fb.n[1] > 1, fb.n[2] > 1];
+    let fnx = fb.n[0];
+    // Fine x children of coarse x index i: (first, second if any).
+    let x_children = |i: usize| -> (usize, Option<usize>) {
+        if coarsened[0] {
+            (2 * i, (2 * i + 1 < fnx).then_some(2 * i + 1))
+        } else {
+            (i, None)
+        }
+    };
     for a in 0..3 {
         let scale = if coarsened[a] { 0.25 } else { 1.0 };
         let mut counts = cb.n;
         counts[a] += 1;
-        let fine_c = &fine.c[a];
-        let fine_d = &fine.d[a];
-        par_for_each(&cb, counts, &mut coarse.c[a], |i, j, k, _, out| {
-            let ijk = [i, j, k];
-            // Fine face index along a for coarse face ijk[a]; the transverse children span it.
-            let fa = if coarsened[a] { (2 * ijk[a]).min(fb.n[a] as isize) } else { ijk[a] };
-            let mut r = [0..0, 0..0, 0..0];
-            for b in 0..3 {
-                r[b] = if b == a { fa..fa + 1 } else { child_range(&fb, b, ijk[b]) };
+        let (fine_c, fine_d) = (&fine.c[a], &fine.d[a]);
+        // Fine rows under the coarse face row (j, k) normal to `a`: along `a` the one fine face
+        // at the coarse face, across it the children.
+        let face_rows = |b: usize, c: isize| {
+            if b == a {
+                let f = if coarsened[b] { (2 * c).min(fb.n[b] as isize) } else { c };
+                f..f + 1
+            } else {
+                child_range(&fb, b, c)
             }
-            let mut sum = 0.0;
-            let mut cnt = 0.0;
-            for fk in r[2].clone() {
-                for fj in r[1].clone() {
-                    for fi in r[0].clone() {
-                        sum += fine_c[fb.idx(fi, fj, fk)];
-                        cnt += 1.0;
+        };
+        par_rows_sum(&cb, counts, &mut coarse.c[a], |st, out| {
+            let (j, k) = cb.row_of(st);
+            let (rj, rk) = (face_rows(1, j), face_rows(2, k));
+            let rows = (rj.len() * rk.len()) as f64;
+            out.iter_mut().for_each(|v| *v = 0.0);
+            for fk in rk {
+                for fj in rj.clone() {
+                    let fst = fb.idx(0, fj, fk);
+                    for (i, o) in out.iter_mut().enumerate() {
+                        if a == 0 {
+                            *o += fine_c[fst + if coarsened[0] { (2 * i).min(fnx) } else { i }];
+                        } else {
+                            let (f0, f1) = x_children(i);
+                            *o += fine_c[fst + f0];
+                            if let Some(f1) = f1 {
+                                *o += fine_c[fst + f1];
+                            }
+                        }
                     }
                 }
             }
-            *out = if cnt > 0.0 { scale * sum / cnt } else { 0.0 };
+            for (i, o) in out.iter_mut().enumerate() {
+                let xc = if a == 0 || x_children(i).1.is_none() { 1.0 } else { 2.0 };
+                *o = scale * *o / (rows * xc);
+            }
+            0.0
         });
         let active = &coarse.active;
-        par_for_each(&cb, cb.n, &mut coarse.d[a], |i, j, k, id, out| {
-            if !active[id] {
-                *out = 0.0;
-                return;
-            }
-            let ijk = [i, j, k];
-            let mut sum = 0.0;
-            let mut transverse = 1.0;
-            for b in 0..3 {
-                if b != a {
-                    transverse *= child_range(&fb, b, ijk[b]).len() as f64;
+        par_rows_sum(&cb, cb.n, &mut coarse.d[a], |st, out| {
+            let (j, k) = cb.row_of(st);
+            let (rj, rk) = (child_range(&fb, 1, j), child_range(&fb, 2, k));
+            out.iter_mut().for_each(|v| *v = 0.0);
+            for fk in rk.clone() {
+                for fj in rj.clone() {
+                    let fst = fb.idx(0, fj, fk);
+                    for (i, o) in out.iter_mut().enumerate() {
+                        let (f0, f1) = x_children(i);
+                        *o += fine_d[fst + f0];
+                        if let Some(f1) = f1 {
+                            *o += fine_d[fst + f1];
+                        }
+                    }
                 }
             }
-            for ch in children(&fb, ijk) {
-                sum += fine_d[fb.idx(ch[0], ch[1], ch[2])];
+            // The children across `a` share the face; the mean over them, scaled.
+            let across = |b: usize, len: usize| if b == a { 1.0 } else { len as f64 };
+            let transverse_yz = across(1, rj.len()) * across(2, rk.len());
+            for (i, o) in out.iter_mut().enumerate() {
+                let xc = if x_children(i).1.is_some() { 2 } else { 1 };
+                let transverse = across(0, xc) * transverse_yz;
+                *o = if active[st + i] { scale * *o / transverse } else { 0.0 };
             }
-            *out = scale * sum / transverse;
+            0.0
         });
     }
     coarse.update_diag();
