@@ -59,6 +59,34 @@ fn children(fb: &Block, ijk: [isize; 3]) -> impl Iterator<Item = [isize; 3]> + '
     })
 }
 
+/// Fine x children of coarse x index `i`: the first, and the second where there is one.
+#[inline(always)]
+fn x_children(fb: &Block, i: usize) -> (usize, Option<usize>) {
+    if fb.n[0] > 1 {
+        (2 * i, (2 * i + 1 < fb.n[0]).then_some(2 * i + 1))
+    } else {
+        (i, None)
+    }
+}
+
+/// `out[i]` = sum of `fine` over the fine children of coarse cell `(i, j, k)`, added child by
+/// child (z, then y, then x children).
+fn sum_children(fb: &Block, fine: &[f64], j: isize, k: isize, out: &mut [f64]) {
+    out.iter_mut().for_each(|v| *v = 0.0);
+    for fk in child_range(fb, 2, k) {
+        for fj in child_range(fb, 1, j) {
+            let fst = fb.idx(0, fj, fk);
+            for (i, o) in out.iter_mut().enumerate() {
+                let (f0, f1) = x_children(fb, i);
+                *o += fine[fst + f0];
+                if let Some(f1) = f1 {
+                    *o += fine[fst + f1];
+                }
+            }
+        }
+    }
+}
+
 /// Coarse coefficients from the fine level's, one coarse row at a time: the fine rows below it
 /// are added in order, each over its x children.
 pub fn restrict_operator(fine: &Level, coarse: &mut Level) {
@@ -66,14 +94,6 @@ pub fn restrict_operator(fine: &Level, coarse: &mut Level) {
     let cb = coarse.block.clone();
     let coarsened: [bool; 3] = [fb.n[0] > 1, fb.n[1] > 1, fb.n[2] > 1];
     let fnx = fb.n[0];
-    // Fine x children of coarse x index i: (first, second if any).
-    let x_children = |i: usize| -> (usize, Option<usize>) {
-        if coarsened[0] {
-            (2 * i, (2 * i + 1 < fnx).then_some(2 * i + 1))
-        } else {
-            (i, None)
-        }
-    };
     for a in 0..3 {
         let scale = if coarsened[a] { 0.25 } else { 1.0 };
         let mut counts = cb.n;
@@ -101,7 +121,7 @@ pub fn restrict_operator(fine: &Level, coarse: &mut Level) {
                         if a == 0 {
                             *o += fine_c[fst + if coarsened[0] { (2 * i).min(fnx) } else { i }];
                         } else {
-                            let (f0, f1) = x_children(i);
+                            let (f0, f1) = x_children(&fb, i);
                             *o += fine_c[fst + f0];
                             if let Some(f1) = f1 {
                                 *o += fine_c[fst + f1];
@@ -111,7 +131,7 @@ pub fn restrict_operator(fine: &Level, coarse: &mut Level) {
                 }
             }
             for (i, o) in out.iter_mut().enumerate() {
-                let xc = if a == 0 || x_children(i).1.is_none() { 1.0 } else { 2.0 };
+                let xc = if a == 0 || x_children(&fb, i).1.is_none() { 1.0 } else { 2.0 };
                 *o = scale * *o / (rows * xc);
             }
             0.0
@@ -120,24 +140,12 @@ pub fn restrict_operator(fine: &Level, coarse: &mut Level) {
         par_rows_sum(&cb, cb.n, &mut coarse.d[a], |st, out| {
             let (j, k) = cb.row_of(st);
             let (rj, rk) = (child_range(&fb, 1, j), child_range(&fb, 2, k));
-            out.iter_mut().for_each(|v| *v = 0.0);
-            for fk in rk.clone() {
-                for fj in rj.clone() {
-                    let fst = fb.idx(0, fj, fk);
-                    for (i, o) in out.iter_mut().enumerate() {
-                        let (f0, f1) = x_children(i);
-                        *o += fine_d[fst + f0];
-                        if let Some(f1) = f1 {
-                            *o += fine_d[fst + f1];
-                        }
-                    }
-                }
-            }
+            sum_children(&fb, fine_d, j, k, out);
             // The children across `a` share the face; the mean over them, scaled.
             let across = |b: usize, len: usize| if b == a { 1.0 } else { len as f64 };
             let transverse_yz = across(1, rj.len()) * across(2, rk.len());
             for (i, o) in out.iter_mut().enumerate() {
-                let xc = if x_children(i).1.is_some() { 2 } else { 1 };
+                let xc = if x_children(&fb, i).1.is_some() { 2 } else { 1 };
                 let transverse = across(0, xc) * transverse_yz;
                 *o = if active[st + i] { scale * *o / transverse } else { 0.0 };
             }
@@ -188,26 +196,9 @@ fn restrict_residual(fine: &Level, r: &[f64], coarse: &mut Level) {
     // symmetric preconditioner.
     let coarsened = (0..3).filter(|&a| fb.n[a] > 1).count() as i32;
     let w = 0.5f64.powi(coarsened);
-    let pair_x = fb.n[0] > 1;
     par_rows_sum(&cb, cb.n, &mut coarse.b, |st, out| {
         let (j, k) = cb.row_of(st);
-        out.iter_mut().for_each(|v| *v = 0.0);
-        // Fine rows (j', k') that are children of the coarse row, each added in one pass.
-        for fk in child_range(fb, 2, k) {
-            for fj in child_range(fb, 1, j) {
-                let fst = fb.idx(0, fj, fk);
-                let row = &r[fst..fst + fb.n[0]];
-                if pair_x {
-                    for (i, o) in out.iter_mut().enumerate() {
-                        *o += row[2 * i] + row.get(2 * i + 1).copied().unwrap_or(0.0);
-                    }
-                } else {
-                    for (o, v) in out.iter_mut().zip(row) {
-                        *o += v;
-                    }
-                }
-            }
-        }
+        sum_children(fb, r, j, k, out);
         for (o, &a) in out.iter_mut().zip(&active[st..st + cb.n[0]]) {
             *o = if a { w * *o } else { 0.0 };
         }
