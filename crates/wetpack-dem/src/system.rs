@@ -8,9 +8,9 @@
 //! contact forces (damping, friction) use the half-step velocities, as LIGGGHTS does. The
 //! external force and torque (the fluid's, set by the coupling) are held constant over the step.
 
-use crate::contact::{hertz_mindlin, ContactGeometry, ContactOptions};
+use crate::contact::{hertz_mindlin, ContactBatch, ContactGeometry, ContactOptions, LANES};
 use crate::grains::Grains;
-use crate::material::{Material, PairTable};
+use crate::material::{Material, PairProps, PairTable};
 use crate::neighbour::NeighbourList;
 use crate::vec3::{add, axpy, cross, dot, norm, scale, sub, V3};
 use crate::walls::Wall;
@@ -79,6 +79,14 @@ pub struct DemSystem {
     order: Vec<u32>,
     /// Per chunk, the pairs in contact this step (scratch, reused).
     touching: Vec<Vec<u32>>,
+    /// Per chunk, the batch the contact law is evaluated on (scratch).
+    batches: Vec<Box<ContactBatch>>,
+    /// Per listed pair, the effective mass m* and radius R* (they change only with the list).
+    pair_mr: Vec<[f64; 2]>,
+    /// The pair properties when every grain has the same material.
+    uniform_props: Option<PairProps>,
+    /// Whether `pair_mr` and `uniform_props` match the list and the grains.
+    pair_consts_valid: bool,
 }
 
 /// Half kick `v += (h/m) F`, `w += (h/I) T` (in the plane for disks) and drift `x += dt v` of one
@@ -154,6 +162,10 @@ impl DemSystem {
             forces_valid: false,
             order: Vec::new(),
             touching: Vec::new(),
+            batches: Vec::new(),
+            pair_mr: Vec::new(),
+            uniform_props: None,
+            pair_consts_valid: false,
         })
     }
 
@@ -188,6 +200,7 @@ impl DemSystem {
     pub fn invalidate_forces(&mut self) {
         self.forces_valid = false;
         self.marked_walls = None;
+        self.pair_consts_valid = false;
     }
 
     /// Evaluate forces at the current state without advancing histories (for diagnostics).
@@ -218,9 +231,40 @@ impl DemSystem {
             }
             self.neighbours.build(&self.grains.pos, &self.grains.radius);
             self.mark_near_walls();
-        } else if self.marked_walls != Some(self.walls.len()) || self.near_walls.len() != self.grains.len() {
+            self.pair_consts();
+        } else if !self.pair_consts_valid {
+            self.pair_consts();
+        }
+        if self.marked_walls != Some(self.walls.len()) || self.near_walls.len() != self.grains.len() {
             self.mark_near_walls();
         }
+    }
+
+    /// The per-pair effective mass and radius, and the uniform pair properties, for the current
+    /// list. A fixed grain counts as infinitely heavy: m* is then the free grain's mass (the
+    /// first grain's when both are fixed).
+    fn pair_consts(&mut self) {
+        let g = &self.grains;
+        let nl = &self.neighbours;
+        self.pair_mr.clear();
+        self.pair_mr.extend(nl.owner.iter().zip(&nl.partner).map(|(&i, &j)| {
+            let (i, j) = (i as usize, j as usize);
+            let (ri, rj) = (g.radius[i], g.radius[j]);
+            let sum_r = ri + rj;
+            let (mi, mj) = (g.mass[i], g.mass[j]);
+            // One division for both effective quantities.
+            match (g.fixed[i], g.fixed[j]) {
+                (false, false) => {
+                    let inv = 1.0 / ((mi + mj) * sum_r);
+                    [mi * mj * sum_r * inv, ri * rj * (mi + mj) * inv]
+                }
+                (true, false) => [mj, ri * rj / sum_r],
+                (false, true) | (true, true) => [mi, ri * rj / sum_r],
+            }
+        }));
+        let first = g.material.first().copied();
+        self.uniform_props = first.filter(|&m| g.material.iter().all(|&x| x == m)).map(|m| *self.table.get(m, m));
+        self.pair_consts_valid = true;
     }
 
     /// Flag, per grain, the walls within one skin of it. Until the next list build no grain
@@ -314,86 +358,106 @@ impl DemSystem {
         self.acc.resize(chunks * n.max(1), Acc([0.0; 8]));
         let hist = HistoryPtr(nl.history.as_mut_ptr());
         let (start, partner, owner, bounds) = (&nl.start, &nl.partner, &nl.owner, &self.bounds);
+        let (pair_mr, uniform) = (&self.pair_mr, self.uniform_props);
         self.touching.resize_with(chunks, Vec::new);
-        self.acc.par_chunks_mut(n.max(1)).zip(self.touching.par_iter_mut()).enumerate().for_each(
-            |(chunk, (buf, touching))| {
-                let h = hist;
-                buf.iter_mut().for_each(|v| *v = Acc([0.0; 8]));
-                // Pass 1, branch-free: every pair's distance test; pairs apart lose their history,
-                // pairs in contact are listed (the index is written always, kept when touching).
-                let (k0, k1) = (start[bounds[chunk]], start[bounds[chunk + 1]]);
-                touching.resize(k1 - k0 + 1, 0);
-                let mut count = 0;
-                for k in k0..k1 {
+        self.batches.resize_with(chunks, Default::default);
+        let scratch = self.touching.par_iter_mut().zip(self.batches.par_iter_mut());
+        self.acc.par_chunks_mut(n.max(1)).zip(scratch).enumerate().for_each(|(chunk, (buf, (touching, batch)))| {
+            let h = hist;
+            buf.iter_mut().for_each(|v| *v = Acc([0.0; 8]));
+            let (k0, k1) = (start[bounds[chunk]], start[bounds[chunk + 1]]);
+            if let Some(p) = uniform {
+                batch.e_star = [p.e_star; LANES];
+                batch.g_star = [p.g_star; LANES];
+                batch.damp_n = [p.damp_n; LANES];
+                batch.damp_t = [p.damp_t; LANES];
+                batch.friction = [p.friction; LANES];
+            }
+            // Pass 1, branch-free: every pair's distance test; pairs apart lose their history,
+            // pairs in contact are listed (the index is written always, kept when touching).
+            touching.resize(k1 - k0 + 1, 0);
+            let mut count = 0;
+            for k in k0..k1 {
+                let (i, j) = (owner[k] as usize, partner[k] as usize);
+                let d = sub(g.pos[i], g.pos[j]);
+                let d2 = dot(d, d);
+                let sum_r = g.radius[i] + g.radius[j];
+                let touch = d2 < sum_r * sum_r && d2 > 0.0;
+                // SAFETY: pair k belongs to owner i, which lies in this chunk only.
+                let xi = unsafe { &mut *h.0.add(k) };
+                let keep = touch as u8 as f64;
+                *xi = scale(*xi, keep);
+                touching[count] = k as u32;
+                count += touch as usize;
+            }
+            // Pass 2: the contacts, LANES at a time: gather them into a batch, evaluate the
+            // law on all lanes at once, scatter forces, torques and histories.
+            for block in touching[..count].chunks(LANES) {
+                for (e, &k) in block.iter().enumerate() {
+                    let k = k as usize;
                     let (i, j) = (owner[k] as usize, partner[k] as usize);
-                    let d = sub(g.pos[i], g.pos[j]);
-                    let d2 = dot(d, d);
-                    let sum_r = g.radius[i] + g.radius[j];
-                    let touch = d2 < sum_r * sum_r && d2 > 0.0;
+                    let (d, dv) = (sub(g.pos[i], g.pos[j]), sub(g.vel[i], g.vel[j]));
+                    let [m_star, r_star] = pair_mr[k];
+                    if uniform.is_none() {
+                        let p = table.get(g.material[i], g.material[j]);
+                        batch.e_star[e] = p.e_star;
+                        batch.g_star[e] = p.g_star;
+                        batch.damp_n[e] = p.damp_n;
+                        batch.damp_t[e] = p.damp_t;
+                        batch.friction[e] = p.friction;
+                    }
                     // SAFETY: pair k belongs to owner i, which lies in this chunk only.
-                    let xi = unsafe { &mut *h.0.add(k) };
-                    let keep = touch as u8 as f64;
-                    *xi = scale(*xi, keep);
-                    touching[count] = k as u32;
-                    count += touch as usize;
+                    let xi = unsafe { *h.0.add(k) };
+                    for a in 0..3 {
+                        batch.d[a][e] = d[a];
+                        batch.dv[a][e] = dv[a];
+                        batch.wi[a][e] = g.omega[i][a];
+                        batch.wj[a][e] = g.omega[j][a];
+                        batch.xi[a][e] = xi[a];
+                    }
+                    batch.radius[0][e] = g.radius[i];
+                    batch.radius[1][e] = g.radius[j];
+                    batch.r_star[e] = r_star;
+                    batch.m_star[e] = m_star;
                 }
-                // Pass 2: the contacts.
-                for &k in &touching[..count] {
+                if block.len() < LANES {
+                    batch.pad(block.len());
+                }
+                batch.evaluate(dt, opts.limit_attraction);
+                for (e, &k) in block.iter().enumerate() {
                     let k = k as usize;
                     let (i, j) = (owner[k] as usize, partner[k] as usize);
                     // SAFETY: as above.
-                    let xi = unsafe { &mut *h.0.add(k) };
-                    let d = sub(g.pos[i], g.pos[j]);
-                    let d2 = dot(d, d);
-                    let sum_r = g.radius[i] + g.radius[j];
-                    let dist = d2.sqrt();
-                    let overlap = sum_r - dist;
-                    let nrm = scale(d, 1.0 / dist);
-                    let ri = g.radius[i] - 0.5 * overlap;
-                    let rj = g.radius[j] - 0.5 * overlap;
-                    let rel_vel =
-                        sub(sub(g.vel[i], g.vel[j]), cross(add(scale(g.omega[i], ri), scale(g.omega[j], rj)), nrm));
-                    let (mi, mj) = (g.mass[i], g.mass[j]);
-                    // One division for both effective quantities.
-                    let (m_star, r_star) = match (g.fixed[i], g.fixed[j]) {
-                        (false, false) => {
-                            let inv = 1.0 / ((mi + mj) * sum_r);
-                            (mi * mj * sum_r * inv, g.radius[i] * g.radius[j] * (mi + mj) * inv)
-                        }
-                        (true, false) => (mj, g.radius[i] * g.radius[j] / sum_r),
-                        (false, true) | (true, true) => (mi, g.radius[i] * g.radius[j] / sum_r),
-                    };
-                    let p = table.get(g.material[i], g.material[j]);
-                    let geom = ContactGeometry { overlap, normal: nrm, rel_vel, r_star, m_star };
-                    let c = hertz_mindlin(&geom, p, xi, dt, opts.limit_attraction);
-                    let nxt = cross(nrm, c.tangential);
-                    let mut ti = scale(nxt, -ri);
-                    let mut tj = scale(nxt, -rj);
-                    if opts.rolling_resistance && p.rolling_friction > 0.0 {
+                    unsafe { *h.0.add(k) = [batch.xi_new[0][e], batch.xi_new[1][e], batch.xi_new[2][e]] };
+                    let force = [batch.force[0][e], batch.force[1][e], batch.force[2][e]];
+                    let mut ti = [batch.ti[0][e], batch.ti[1][e], batch.ti[2][e]];
+                    let mut tj = [batch.tj[0][e], batch.tj[1][e], batch.tj[2][e]];
+                    let fnm = batch.f_n[e].abs();
+                    if opts.rolling_resistance {
+                        let p = table.get(g.material[i], g.material[j]);
                         let wr = sub(g.omega[i], g.omega[j]);
                         let wm = norm(wr);
-                        if wm > 0.0 {
-                            let m = scale(wr, -p.rolling_friction * r_star * c.normal_magnitude.abs() / wm);
+                        if p.rolling_friction > 0.0 && wm > 0.0 {
+                            let m = scale(wr, -p.rolling_friction * batch.r_star[e] * fnm / wm);
                             ti = add(ti, m);
                             tj = sub(tj, m);
                         }
                     }
-                    let fnm = c.normal_magnitude.abs();
                     let bi = &mut buf[i].0;
                     for a in 0..3 {
-                        bi[a] += c.force[a];
+                        bi[a] += force[a];
                         bi[3 + a] += ti[a];
                     }
                     bi[6] += fnm;
                     let bj = &mut buf[j].0;
                     for a in 0..3 {
-                        bj[a] -= c.force[a];
+                        bj[a] -= force[a];
                         bj[3 + a] += tj[a];
                     }
                     bj[6] += fnm;
                 }
-            },
-        );
+            }
+        });
 
         // Gather per grain: pair forces, wall contacts, gravity, external.
         let acc = &self.acc;

@@ -1,7 +1,9 @@
 //! Contact laws between two grains or a grain and a wall.
 
+pub mod batch;
 pub mod hertz_mindlin;
 
+pub use batch::{ContactBatch, LANES};
 pub use hertz_mindlin::{hertz_mindlin, ContactForce, ContactGeometry};
 
 /// Switches of the contact law.
