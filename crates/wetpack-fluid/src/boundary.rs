@@ -31,7 +31,7 @@ fn component_ops(dom: &FlowDomain, c: usize, a: usize, side: usize, homogeneous:
     if c == a {
         // Normal component: boundary face at 0 or n.
         let (bf, dir) = if side == 0 { (0, -1) } else { (n, 1) };
-        for m in 1..g {
+        for m in 1..g.min(FLOW_GHOST) {
             ops.push(match kind {
                 BoundaryKind::Outlet { .. } => LayerOp::copy(bf + dir * m, bf),
                 _ => LayerOp { dst: bf + dir * m, src: [(bf, 2.0), (bf - dir * m, -1.0)], w: 0.0 },
@@ -74,15 +74,30 @@ pub fn fill_component_ghosts(dom: &FlowDomain, c: usize, uc: &mut [f64], homogen
     }
 }
 
-/// Zero-gradient ghost cells of a cell field (density, viscosity), periodic wrap first.
+/// Ghost layers the flow fields (velocity, pressure, density, viscosity) use: their stencils
+/// reach two cells past a face. The block has more for the colour's height functions.
+pub const FLOW_GHOST: isize = 2;
+
+/// Zero-gradient ghost cells of a cell field, periodic wrap first: every ghost layer.
 pub fn fill_cell_ghosts(dom: &FlowDomain, f: &mut [f64]) {
-    extend_cells(dom, f, false);
+    extend_cells_to(dom, f, false, isize::MAX);
+}
+
+/// Zero-gradient ghost cells of a flow field (pressure, density, viscosity): the first
+/// [`FLOW_GHOST`] layers.
+pub fn fill_flow_ghosts(dom: &FlowDomain, f: &mut [f64]) {
+    extend_cells_to(dom, f, false, FLOW_GHOST);
 }
 
 /// Periodic wrap, then at every other box face either copy the boundary cell into the ghost
 /// layers (`mirror` false: `f[-m] = f[0]`) or mirror the cells next to the face
 /// (`f[-m] = f[m - 1]`, a symmetry plane).
 pub fn extend_cells(dom: &FlowDomain, f: &mut [f64], mirror: bool) {
+    extend_cells_to(dom, f, mirror, isize::MAX);
+}
+
+/// As [`extend_cells`], the first `depth` ghost layers only (periodic wraps fill all).
+fn extend_cells_to(dom: &FlowDomain, f: &mut [f64], mirror: bool, depth: isize) {
     let b = &dom.block;
     halo::periodic_cells(b, dom.periodic, f);
     let g = b.ghost.map(|v| v as isize);
@@ -92,7 +107,7 @@ pub fn extend_cells(dom: &FlowDomain, f: &mut [f64], mirror: bool) {
             continue;
         }
         let mut ops = LayerOps::default();
-        for m in 1..=g[a] {
+        for m in 1..=g[a].min(depth) {
             let (lo, hi) = if mirror { (m - 1, n[a] - m) } else { (0, n[a] - 1) };
             ops.push(LayerOp::copy(-m, lo));
             ops.push(LayerOp::copy(n[a] - 1 + m, hi));

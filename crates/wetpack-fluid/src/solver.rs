@@ -10,7 +10,7 @@
 //! order. `f` is an optional extra face acceleration (surface tension, grain forcing).
 
 use crate::advect::advection;
-use crate::boundary::{fill_cell_ghosts, fill_velocity_ghosts};
+use crate::boundary::{fill_flow_ghosts, fill_velocity_ghosts};
 use crate::diagnostics::max_speed;
 use crate::domain::{FaceKind, FlowDomain};
 use crate::loops::{face_counts, par_for_each, par_rows_sum, stencil_rows};
@@ -197,10 +197,10 @@ impl FlowSolver {
         let dims = dom.dims;
         let theta = self.params.theta;
         if self.uniform.is_none() {
-            fill_cell_ghosts(dom, &mut self.rho);
-            fill_cell_ghosts(dom, &mut self.mu);
+            fill_flow_ghosts(dom, &mut self.rho);
+            fill_flow_ghosts(dom, &mut self.mu);
         }
-        fill_cell_ghosts(dom, &mut self.p);
+        fill_flow_ghosts(dom, &mut self.p);
         fill_velocity_ghosts(dom, &mut self.u, false);
         advection(dom, &self.u, &mut self.adv);
         let (w1, w0) = match (self.have_prev, self.last_dt) {
@@ -325,7 +325,7 @@ impl FlowSolver {
         }
         self.update_properties();
         let dom = &self.dom;
-        fill_cell_ghosts(dom, &mut self.rho);
+        fill_flow_ghosts(dom, &mut self.rho);
         if let Some(tp) = &mut self.two_phase {
             let contact = tp.ghosts.angle.map(|a| a.is_some());
             curvature(&dom.block, dom.dims, &tp.c, contact, &mut tp.kappa, &mut tp.work);
@@ -372,7 +372,7 @@ impl FlowSolver {
     fn balance_initial_pressure(&mut self) {
         let dom = &self.dom;
         let b = &dom.block;
-        fill_cell_ghosts(dom, &mut self.rho);
+        fill_flow_ghosts(dom, &mut self.rho);
         for a in 0..dom.dims {
             let (extra, g) = (&self.extra[a], self.params.gravity[a]);
             par_for_each(b, face_counts(b, a), &mut self.delta[a], |_, _, _, f, out| {

@@ -67,6 +67,11 @@ fn sessile_drops_2d() {
 }
 
 #[test]
+fn sessile_drop_3d_at_30_degrees() {
+    assert_all(verification::wetting::sessile_3d_30());
+}
+
+#[test]
 fn capillary_rise_between_plates() {
     assert_all(verification::wetting::capillary_rise_checks());
 }

@@ -50,8 +50,9 @@ pub struct Block {
 }
 
 impl Block {
-    /// Default ghost width: two cells, as the PLIC and height-function stencils need.
-    pub const DEFAULT_GHOST: usize = 2;
+    /// Default ghost width: three cells. The 7-cell height-function columns of the cells next to
+    /// a wall reach three cells past it, into the ghost continuation of the contact line.
+    pub const DEFAULT_GHOST: usize = 3;
 
     /// The single block covering a box of `size` metres with `cells` cubic cells.
     pub fn single(size: [f64; 3], cells: [usize; 3], origin: [f64; 3]) -> Result<Self, GridError> {
@@ -184,7 +185,8 @@ mod tests {
     fn two_d_has_no_z_ghosts() {
         let b = Block::single([1.0, 1.0, 0.1], [10, 10, 1], [0.0; 3]).unwrap();
         assert!(b.is_2d());
-        assert_eq!(b.len(), 14 * 14);
+        let side = 10 + 2 * Block::DEFAULT_GHOST;
+        assert_eq!(b.len(), side * side);
     }
 
     #[test]

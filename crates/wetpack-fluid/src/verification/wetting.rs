@@ -133,18 +133,25 @@ pub fn sessile_2d() -> Vec<Check> {
 }
 
 /// Sessile drops in 3D (a quarter of the drop) at 16 cells per radius, theta = 30..150 (about
-/// 12 minutes on two threads). Measured: 60, 90, 120 and 150 degrees within 1.5 %; the 30 degree
-/// drop stops spreading at a base 5.4 % short and a height 11 % too tall (the same at t = 80
-/// and without the curved ghost continuation), so it fails.
+/// 17 minutes on two threads): base radius and height within 2 % of the cap. Measured: 30 to
+/// 120 degrees within 1.1 %. The 150 degree drop fails: its base recedes from the hemisphere's
+/// along the grid axes and stops short (a rounded-square footprint, base -16 % at t = 40), where
+/// the contact-line cells' curvature matches the bulk's and so no longer feels the angle.
 pub fn sessile_3d() -> Vec<Check> {
     sessile_checks(3, &[30.0, 60.0, 90.0, 120.0, 150.0], 16.0, 40.0)
 }
 
+/// The thinnest of the 3D sessile drops, theta = 30 degrees at 16 cells per radius (7 cells
+/// tall; about 2 minutes on two threads): base radius and height within 2 % of the cap.
+pub fn sessile_3d_30() -> Vec<Check> {
+    sessile_checks(3, &[30.0], 16.0, 40.0)
+}
+
 /// Sessile drops in 2D on a masked solid floor (contact angle on the mask) at 16 cells per
-/// radius, theta = 30, 60, 120: base half-width and height within 2 % of the cap.
+/// radius, theta = 30, 60, 90, 120, 150: base half-width and height within 2 % of the cap.
 pub fn sessile_on_mask() -> Vec<Check> {
     let mut out = Vec::new();
-    for theta in [30.0, 60.0, 120.0] {
+    for theta in [30.0, 60.0, 90.0, 120.0, 150.0] {
         let [base, base_ref, height, height_ref] = sessile_drop_on_mask(theta, 16.0, 40.0);
         let case = "sessile_mask_2d";
         out.push(Check::new(case, &format!("theta {theta}: base radius R sin(theta)"), base, base_ref, 0.02));

@@ -3,23 +3,30 @@
 //! Periodic faces wrap. Every other face first mirrors the colour into its ghost layers
 //! (`c[-m] = c[m - 1]`: a symmetry plane, and a 90 degree angle at a wall). At a wall with a
 //! contact angle theta (measured through phase 1), each ghost cell then takes the volume of
-//! phase 1 that the interface of the nearest interfacial boundary cell S (itself, or a
-//! tangential neighbour) cuts from it when that interface is turned to meet the wall at theta:
-//! the plane through S holding S's colour, with the normal (out of phase 1)
+//! phase 1 that the interface of the nearest interfacial boundary cell S (itself, or one within
+//! [`REACH`] cells along the wall) cuts from it when that interface is turned to meet the wall at
+//! theta: the plane through S holding S's colour, with the normal (out of phase 1)
 //!
 //! ```text
 //! n = n_w cos(theta) + t_w sin(theta),
 //! ```
 //! n_w the wall normal into the fluid and t_w the unit tangential part of S's own MYC normal.
-//! Below the wall the interface is continued as a curve, not as that plane: a ghost cell whose
+//! Ghost columns with no such S continue their (pure) boundary cell. Below the wall the
+//! interface is continued as a curve, not as that plane: a ghost cell whose
 //! centre lies an arc length `s` beyond the contact line (along the interface, into the wall)
 //! takes the plane through S's contact line at the chord angle `theta + kappa s / 2`, with
 //! `kappa` S's curvature from the previous step (positive for a convex phase 1). A straight
 //! continuation would impose the angle half a column or more away from the contact line, which
 //! shifts the line by O(kappa h) and makes the angle first-order (-2.5 degrees at 150 degrees
-//! and 16 cells per radius). Normals, heights and curvature near the wall then see the contact
-//! angle. Masked solid cells
-//! next to the fluid are filled the same way about the solid's surface normal
+//! and 16 cells per radius).
+//!
+//! All three ghost layers and two columns either side of the contact line are filled because
+//! the height columns of the contact-line cells reach that far: a 7-cell column from a cell next
+//! to the wall ends three cells below it, and at shallow angles the continued interface lies
+//! under the neighbouring columns. Where those columns could not close, the contact-line cells
+//! fell back on their neighbours' curvature and never felt the angle, so the line stuck: a 3D
+//! drop at 30 degrees stopped spreading with its base 5.4 % short. Masked solid cells next to
+//! the fluid are filled the same way about the solid's surface normal, to the same depth
 //! ([`ColourGhosts::set_solid`]).
 
 use super::normal::myc_normal;
@@ -28,6 +35,10 @@ use crate::boundary::extend_cells;
 use crate::domain::FlowDomain;
 use crate::tension::heights::interfacial;
 use wetpack_grid::{BoundaryKind, Face};
+
+/// How far along a wall (cells) a ghost column looks for the interfacial boundary cell whose
+/// turned interface it continues.
+const REACH: isize = 2;
 
 /// The contact angles of the box walls and the scratch of the ghost fill.
 #[derive(Debug, Clone, Default)]
@@ -39,17 +50,40 @@ pub struct ColourGhosts {
     /// Contact angle on masked solid cells.
     pub solid: Option<SolidWetting>,
     planes: Vec<Option<Wetting>>,
-    updates: Vec<(usize, f64)>,
+    nearest: Vec<(usize, isize)>,
+    values: Vec<f64>,
+    sources: Vec<Option<(Wetting, [isize; 3])>>,
 }
 
-/// A contact angle on the masked solid: the solid cells within two cells of the fluid, with the
-/// unit normal of the solid surface there (pointing into the fluid).
+/// A contact angle on the masked solid: the solid cells within [`SOLID_DEPTH`] cells of the
+/// fluid (Chebyshev distance), nearest first, with the unit normal of the solid surface there
+/// (pointing into the fluid).
 #[derive(Debug, Clone)]
 pub struct SolidWetting {
     /// Contact angle, radians, through phase 1.
     pub theta: f64,
-    /// (solid cell, its (i, j, k), surface normal into the fluid).
-    pub cells: Vec<(usize, [isize; 3], [f64; 3])>,
+    /// The solid cells, in order of depth.
+    pub cells: Vec<SolidCell>,
+}
+
+/// How deep into a masked solid (cells) the colour is continued: as deep as the ghost layers
+/// of a box wall, so height columns that start next to the solid close inside it.
+pub const SOLID_DEPTH: isize = 3;
+
+/// One solid cell of a [`SolidWetting`].
+#[derive(Debug, Clone, Copy)]
+pub struct SolidCell {
+    /// Index in the padded layout.
+    pub id: usize,
+    /// Local (i, j, k).
+    pub ijk: [isize; 3],
+    /// Unit surface normal into the fluid.
+    pub normal: [f64; 3],
+    /// Chebyshev distance to the nearest fluid cell, 1..=SOLID_DEPTH.
+    pub depth: isize,
+    /// For depth > 1: the index (in `cells`) of the neighbour one cell shallower that lies
+    /// furthest along the normal; the deeper cell continues its interface.
+    pub parent: Option<usize>,
 }
 
 impl ColourGhosts {
@@ -62,12 +96,12 @@ impl ColourGhosts {
     /// the latest curvature per cell (NaN or an empty slice: none), which bends the interface's
     /// continuation below contact-angle walls.
     pub fn fill(&mut self, dom: &FlowDomain, c: &mut [f64], kappa: &[f64]) {
-        fill_colour_ghosts(dom, &self.angle, c, kappa, &mut self.planes);
+        fill_colour_ghosts(dom, &self.angle, c, kappa, &mut self.planes, &mut self.nearest);
         for &(id, v) in &self.inlet {
             c[id] = v;
         }
         if let Some(sw) = &self.solid {
-            solid_contact(dom, sw, c, kappa, &mut self.updates);
+            solid_contact(dom, sw, c, kappa, &mut self.values, &mut self.sources);
         }
     }
 
@@ -76,19 +110,47 @@ impl ColourGhosts {
     pub fn set_solid(&mut self, dom: &FlowDomain, theta: f64, normal: &dyn Fn([f64; 3]) -> [f64; 3]) {
         let b = &dom.block;
         let st = crate::tension::heights::Stencil::new(b);
-        let zr: std::ops::RangeInclusive<isize> = if dom.dims == 3 { -2..=2 } else { 0..=0 };
-        let mut cells = Vec::new();
-        for (i, j, k) in b.owned() {
-            let id = b.idx(i, j, k);
-            if dom.fluid[id] {
-                continue;
-            }
-            let near = zr.clone().any(|dz| {
-                (-2..=2isize)
-                    .any(|dy| (-2..=2isize).any(|dx| st.at([i, j, k], [dx, dy, dz]).is_some_and(|nb| dom.fluid[nb])))
-            });
-            if near {
-                cells.push((id, [i, j, k], normal(b.centre(i, j, k))));
+        let dims = dom.dims;
+        let block = |r: isize| {
+            let zr = if dims == 3 { -r..=r } else { 0..=0 };
+            zr.flat_map(move |dz| (-r..=r).flat_map(move |dy| (-r..=r).map(move |dx| [dx, dy, dz])))
+        };
+        // Index in `cells` of each listed solid cell (usize::MAX: not listed).
+        let mut listed = vec![usize::MAX; b.len()];
+        let mut cells: Vec<SolidCell> = Vec::new();
+        for d in 1..=SOLID_DEPTH {
+            for (i, j, k) in b.owned() {
+                let id = b.idx(i, j, k);
+                let ijk = [i, j, k];
+                if dom.fluid[id] || listed[id] != usize::MAX {
+                    continue;
+                }
+                let near = |off: [isize; 3]| st.at(ijk, off).is_some_and(|nb| dom.fluid[nb]);
+                if !block(d).any(near) {
+                    continue;
+                }
+                let n = normal(b.centre(i, j, k));
+                // The shallower neighbour furthest along the normal (cells are ordered by
+                // depth, so it is already listed).
+                let parent = (d > 1)
+                    .then(|| {
+                        block(1)
+                            .filter_map(|off| {
+                                let nb = st.at(ijk, off)?;
+                                let at = listed[nb];
+                                if at == usize::MAX || cells[at].depth != d - 1 {
+                                    return None;
+                                }
+                                let len = ((off[0] * off[0] + off[1] * off[1] + off[2] * off[2]) as f64).sqrt();
+                                let along = (off[0] as f64 * n[0] + off[1] as f64 * n[1] + off[2] as f64 * n[2]) / len;
+                                Some((at, along))
+                            })
+                            .max_by(|a, b| a.1.total_cmp(&b.1))
+                            .map(|(at, _)| at)
+                    })
+                    .flatten();
+                listed[id] = cells.len();
+                cells.push(SolidCell { id, ijk, normal: n, depth: d, parent });
             }
         }
         self.solid = Some(SolidWetting { theta, cells });
@@ -210,6 +272,7 @@ pub fn fill_colour_ghosts(
     c: &mut [f64],
     kappa: &[f64],
     planes: &mut Vec<Option<Wetting>>,
+    nearest: &mut Vec<(usize, isize)>,
 ) {
     extend_cells(dom, c, true);
     let g = dom.block.ghost.map(|v| v as isize);
@@ -219,7 +282,7 @@ pub fn fill_colour_ghosts(
         if dom.bc.get(*face) != BoundaryKind::Wall || g[a] == 0 {
             continue;
         }
-        contact_ghosts(dom, a, fi % 2 == 1, theta, c, kappa, planes);
+        contact_ghosts(dom, a, fi % 2 == 1, theta, c, kappa, planes, nearest);
     }
 }
 
@@ -234,6 +297,7 @@ fn contact_ghosts(
     c: &mut [f64],
     kappa: &[f64],
     planes: &mut Vec<Option<Wetting>>,
+    nearest: &mut Vec<(usize, isize)>,
 ) {
     let b = &dom.block;
     let dims = dom.dims;
@@ -267,27 +331,50 @@ fn contact_ghosts(
             }
         }
     }
-    let r2: std::ops::RangeInclusive<isize> = if dims == 3 { -1..=1 } else { 0..=0 };
-    for q in 0..n[t2] {
-        for p in 0..n[t1] {
-            let mut best: Option<(isize, isize, isize)> = None;
+    // Each ghost column takes the nearest source within REACH cells along the wall (ties: the
+    // first in scan order); columns without one continue their boundary cell's pure colour.
+    nearest.clear();
+    nearest.resize(planes.len(), (usize::MAX, isize::MAX));
+    let r2: std::ops::RangeInclusive<isize> = if dims == 3 { -REACH..=REACH } else { 0..=0 };
+    for sq in 0..n[t2] {
+        for sp in 0..n[t1] {
+            let src = at(sp, sq);
+            if planes[src].is_none() {
+                continue;
+            }
             for dq in r2.clone() {
-                for dp in -1..=1isize {
-                    let (sp, sq) = (p + dp, q + dq);
-                    if sp < 0 || sp >= n[t1] || sq < 0 || sq >= n[t2] || planes[at(sp, sq)].is_none() {
+                for dp in -REACH..=REACH {
+                    let (p, q) = (sp + dp, sq + dq);
+                    if p < 0 || p >= n[t1] || q < 0 || q >= n[t2] {
                         continue;
                     }
                     let dist = dp * dp + dq * dq;
-                    if best.is_none_or(|(_, _, d)| dist < d) {
-                        best = Some((sp, sq, dist));
+                    let slot = &mut nearest[at(p, q)];
+                    if dist < slot.1 {
+                        *slot = (src, dist);
                     }
                 }
             }
-            let Some((sp, sq, _)) = best else { continue };
-            let Some(w) = planes[at(sp, sq)] else { continue };
+        }
+    }
+    for q in 0..n[t2] {
+        for p in 0..n[t1] {
+            let (src, _) = nearest[at(p, q)];
+            let own = cell(p, q);
+            if src == usize::MAX {
+                let v = c[b.idx(own[0], own[1], own[2])];
+                for layer in 1..=g {
+                    let mut gi = own;
+                    gi[a] = layer0 + outward * layer;
+                    c[b.idx(gi[0], gi[1], gi[2])] = v;
+                }
+                continue;
+            }
+            let Some(w) = planes[src] else { continue };
+            let (sp, sq) = (src as isize % n[t1], src as isize / n[t1]);
             let src = cell(sp, sq);
             for layer in 1..=g {
-                let mut gi = cell(p, q);
+                let mut gi = own;
                 gi[a] = layer0 + outward * layer;
                 let off = [0, 1, 2].map(|i| (gi[i] - src[i]) as f64);
                 c[b.idx(gi[0], gi[1], gi[2])] = w.ghost_fraction(off);
@@ -296,23 +383,41 @@ fn contact_ghosts(
     }
 }
 
-/// Colour of the solid cells next to the fluid (see [`ColourGhosts::set_solid`]): from the
-/// nearest interfacial fluid cell within two cells, its interface turned to the contact angle
-/// about the solid's normal and cut from the solid cell; where no interface is near, the mean
-/// colour of the fluid neighbours. Updates are gathered first so the result does not depend on
-/// the order of the cells.
-fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], kappa: &[f64], updates: &mut Vec<(usize, f64)>) {
+/// Colour of the solid cells next to the fluid (see [`ColourGhosts::set_solid`]). A cell one
+/// cell from the fluid takes the interface of the nearest interfacial fluid cell within two
+/// cells, turned to the contact angle about the solid's normal and cut from the solid cell;
+/// where no interface is near, the mean colour of its fluid neighbours. A deeper cell continues
+/// the interface of its parent (the same source plane, cut from the deeper cell), or its
+/// parent's colour when the parent had none. Values are gathered first so the result does not
+/// depend on the order of the cells.
+fn solid_contact(
+    dom: &FlowDomain,
+    sw: &SolidWetting,
+    c: &mut [f64],
+    kappa: &[f64],
+    values: &mut Vec<f64>,
+    sources: &mut Vec<Option<(Wetting, [isize; 3])>>,
+) {
     let b = &dom.block;
     let dims = dom.dims;
     let st = crate::tension::heights::Stencil::new(b);
     let s = b.stride();
     let zr = |r: isize| if dims == 3 { -r..=r } else { 0..=0 };
-    updates.clear();
-    for &(id, ijk, nw) in &sw.cells {
+    values.clear();
+    sources.clear();
+    for cell in &sw.cells {
+        let (ijk, nw) = (cell.ijk, cell.normal);
+        if let Some(p) = cell.parent {
+            let v = match sources[p] {
+                Some((w, src)) => w.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src[a]) as f64)),
+                None => values[p],
+            };
+            values.push(v);
+            sources.push(sources[p]);
+            continue;
+        }
         let mut best: Option<(usize, [isize; 3], isize)> = None;
-        // Fluid colour sums within one cell and within two (the fallback without an
-        // interface nearby for the second solid layer, which has no fluid within one cell).
-        let (mut sum, mut count, mut sum2, mut count2) = (0.0, 0.0, 0.0, 0.0);
+        let (mut sum, mut count) = (0.0, 0.0);
         for dz in zr(2) {
             for dy in -2..=2isize {
                 for dx in -2..=2isize {
@@ -324,8 +429,6 @@ fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], kappa: &[f6
                         sum += c[nb];
                         count += 1.0;
                     }
-                    sum2 += c[nb];
-                    count2 += 1.0;
                     let dist = dx * dx + dy * dy + dz * dz;
                     if interfacial(c[nb]) && best.is_none_or(|(_, _, d)| dist < d) {
                         best = Some((nb, [dx, dy, dz], dist));
@@ -340,24 +443,67 @@ fn solid_contact(dom: &FlowDomain, sw: &SolidWetting, c: &mut [f64], kappa: &[f6
             let p_w = [0, 1, 2].map(|a| centre[a] + 0.5 * nw[a]);
             let k = kappa.get(nb).copied().filter(|k| k.is_finite()).unwrap_or(0.0);
             let w = Wetting::on_surface(myc_normal(c, nb, s, dims), nw, p_w, sw.theta, c[nb], k * b.h)?;
-            Some(w.ghost_fraction(off.map(|v| -v as f64)))
+            Some((w, [0, 1, 2].map(|a| ijk[a] + off[a])))
         });
-        if let Some(v) = turned {
-            updates.push((id, v));
-        } else if count > 0.0 {
-            updates.push((id, sum / count));
-        } else if count2 > 0.0 {
-            updates.push((id, sum2 / count2));
-        }
+        let v = match turned {
+            Some((w, src)) => w.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src[a]) as f64)),
+            None if count > 0.0 => sum / count,
+            None => c[cell.id],
+        };
+        values.push(v);
+        sources.push(turned);
     }
-    for &(id, v) in updates.iter() {
-        c[id] = v;
+    for (cell, &v) in sw.cells.iter().zip(values.iter()) {
+        c[cell.id] = v;
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A straight interface meeting the floor at exactly the wall's angle is its own
+    /// continuation: every ghost cell within REACH columns of the contact-line cells, in all
+    /// three layers, holds the cut of that line; columns further away continue their pure
+    /// boundary cell.
+    #[test]
+    fn ghost_columns_continue_the_contact_line_within_reach() {
+        use wetpack_grid::BoundaryKind::Wall;
+        let theta = 30f64.to_radians();
+        let dom = crate::verification::domain([24.0, 8.0, 1.0], [24, 8, 1], [Wall; 6]);
+        let b = &dom.block;
+        // Phase 1 below the line through (x0, 0) at 30 degrees: n . x <= n . (x0, 0).
+        let x0 = 8.3;
+        let n = [theta.sin(), theta.cos(), 0.0];
+        let l1 = n[0] + n[1];
+        let line = Plane { n: n.map(|v| v / l1), alpha: n[0] * x0 / l1 };
+        let cut = |i: isize, j: isize| {
+            let off = [i as f64, j as f64, 0.0];
+            Plane { n: line.n, alpha: line.alpha - line.n[0] * off[0] - line.n[1] * off[1] }
+                .volume_in([0.0; 3], [1.0; 3])
+        };
+        let mut c = vec![0.0; b.len()];
+        for (i, j, k) in b.owned() {
+            c[b.idx(i, j, k)] = cut(i, j);
+        }
+        let mut angle = [None; 6];
+        angle[2] = Some(theta);
+        let (mut planes, mut nearest) = (Vec::new(), Vec::new());
+        fill_colour_ghosts(&dom, &angle, &mut c, &[], &mut planes, &mut nearest);
+        let contact: Vec<isize> = (0..24).filter(|&i| interfacial(c[b.idx(i, 0, 0)])).collect();
+        assert_eq!(contact, vec![6, 7, 8]);
+        assert_eq!(b.ghost[1], 3);
+        for i in 0..24isize {
+            for layer in 1..=3isize {
+                let v = c[b.idx(i, -layer, 0)];
+                let want = if (6 - REACH..=8 + REACH).contains(&i) { cut(i, -layer) } else { c[b.idx(i, 0, 0)] };
+                assert!((v - want).abs() < 1e-12, "ghost ({i}, {}): {v} vs {want}", -layer);
+            }
+        }
+        // Column 10, two beyond the last contact-line cell, is cut by the line in its second
+        // layer: a reach of one column would miss it.
+        assert!(interfacial(cut(10, -2)));
+    }
 
     /// Without curvature the continuation is S's turned plane itself; with curvature it follows
     /// the circle the interface belongs to.

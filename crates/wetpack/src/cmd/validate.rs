@@ -28,6 +28,7 @@ const FAST: &[Case] = &[
     ("static_drop_3d", flow::drops::static_drop_3d_checks),
     ("sessile_2d", flow::wetting::sessile_2d),
     ("sessile_mask_2d", flow::wetting::sessile_on_mask),
+    ("sessile_thin_3d", flow::wetting::sessile_3d_30),
     ("capillary_rise", flow::wetting::capillary_rise_checks),
     ("capillary_wave", flow::capillary_wave::capillary_wave_checks),
     ("hysing_case2", flow::bubble::hysing_case2_checks),
