@@ -212,7 +212,8 @@ impl ContactBatch {
             let cap = self.friction[e] * f_n.abs();
             let stick = self.friction[e] > 0.0;
             self.rare[e] = (rotate && eps >= 1e-3) | (stick & (ft2 > cap * cap));
-            let (f0, f1, f2, x0, x1, x2) = if stick { (f0, f1, f2, x0, x1, x2) } else { (0.0, 0.0, 0.0, 0.0, 0.0, 0.0) };
+            let (f0, f1, f2, x0, x1, x2) =
+                if stick { (f0, f1, f2, x0, x1, x2) } else { (0.0, 0.0, 0.0, 0.0, 0.0, 0.0) };
 
             let (m0, m1, m2) = (f2 * n1 - f1 * n2, f0 * n2 - f2 * n0, f1 * n0 - f0 * n1);
             self.xi_new[0][e] = x0;
