@@ -83,10 +83,14 @@ pub struct DemSystem {
     batches: Vec<Box<ContactBatch>>,
     /// Per listed pair, the effective mass m* and radius R* (they change only with the list).
     pair_mr: Vec<[f64; 2]>,
+    /// Per listed pair, the squared contact distance (r_i + r_j)^2.
+    pair_reach2: Vec<f64>,
     /// The pair properties when every grain has the same material.
     uniform_props: Option<PairProps>,
-    /// Whether `pair_mr` and `uniform_props` match the list and the grains.
+    /// Whether `pair_mr`, `uniform_props` and the inverses below match the list and the grains.
     pair_consts_valid: bool,
+    /// Per grain 1/m and 1/I (zero for fixed grains, which are held at rest).
+    inv_mass: Vec<[f64; 2]>,
 }
 
 /// Half kick `v += (h/m) F`, `w += (h/I) T` (in the plane for disks) and drift `x += dt v` of one
@@ -164,8 +168,10 @@ impl DemSystem {
             touching: Vec::new(),
             batches: Vec::new(),
             pair_mr: Vec::new(),
+            pair_reach2: Vec::new(),
             uniform_props: None,
             pair_consts_valid: false,
+            inv_mass: Vec::new(),
         })
     }
 
@@ -262,9 +268,22 @@ impl DemSystem {
                 (false, true) | (true, true) => [mi, ri * rj / sum_r],
             }
         }));
+        self.pair_reach2.clear();
+        self.pair_reach2.extend(nl.owner.iter().zip(&nl.partner).map(|(&i, &j)| {
+            let sum_r = g.radius[i as usize] + g.radius[j as usize];
+            sum_r * sum_r
+        }));
         let first = g.material.first().copied();
         self.uniform_props = first.filter(|&m| g.material.iter().all(|&x| x == m)).map(|m| *self.table.get(m, m));
+        self.grain_consts();
         self.pair_consts_valid = true;
+    }
+
+    /// Per grain 1/m and 1/I, so the kicks multiply instead of divide.
+    fn grain_consts(&mut self) {
+        let g = &self.grains;
+        self.inv_mass.clear();
+        self.inv_mass.extend((0..g.len()).map(|i| [1.0 / g.mass[i], 1.0 / g.inertia[i]]));
     }
 
     /// Flag, per grain, the walls within one skin of it. Until the next list build no grain
@@ -311,9 +330,13 @@ impl DemSystem {
     /// Half kick `v += h F/m` then drift `x += dt v`, one pass over the grains; returns the
     /// largest squared displacement from the neighbour list's reference positions.
     fn kick_drift(&mut self, h: f64, dt: f64) -> f64 {
+        if self.inv_mass.len() != self.grains.len() {
+            self.grain_consts();
+        }
+        let inv_mass = &self.inv_mass;
         let g = &mut self.grains;
         let planar = g.shape.is_planar();
-        let (force, torque, mass, inertia, fixed) = (&g.force, &g.torque, &g.mass, &g.inertia, &g.fixed);
+        let (force, torque, fixed) = (&g.force, &g.torque, &g.fixed);
         let refs = self.neighbours.reference_positions();
         let have_refs = refs.len() == fixed.len();
         g.pos
@@ -321,7 +344,7 @@ impl DemSystem {
             .zip(g.vel.par_iter_mut().zip(g.omega.par_iter_mut()))
             .enumerate()
             .map(|(i, (x, (v, w)))| {
-                let free = (!fixed[i]).then_some((h / mass[i], h / inertia[i]));
+                let free = (!fixed[i]).then_some((h * inv_mass[i][0], h * inv_mass[i][1]));
                 kick_drift_one((x, v, w), (force[i], torque[i]), free, dt, planar);
                 if have_refs {
                     let d = sub(*x, refs[i]);
@@ -338,6 +361,9 @@ impl DemSystem {
     /// `drift = Some(dt')` the next step's half kick and drift `x += dt' v` follow, and the
     /// largest squared displacement from the list's reference positions is returned (else 0).
     fn compute_forces(&mut self, dt: f64, kick: f64, drift: Option<f64>) -> f64 {
+        if self.inv_mass.len() != self.grains.len() {
+            self.grain_consts();
+        }
         let g = &self.grains;
         let nl = &mut self.neighbours;
         let table = &self.table;
@@ -358,7 +384,7 @@ impl DemSystem {
         self.acc.resize(chunks * n.max(1), Acc([0.0; 8]));
         let hist = HistoryPtr(nl.history.as_mut_ptr());
         let (start, partner, owner, bounds) = (&nl.start, &nl.partner, &nl.owner, &self.bounds);
-        let (pair_mr, uniform) = (&self.pair_mr, self.uniform_props);
+        let (pair_mr, reach2, uniform) = (&self.pair_mr, &self.pair_reach2, self.uniform_props);
         self.touching.resize_with(chunks, Vec::new);
         self.batches.resize_with(chunks, Default::default);
         let scratch = self.touching.par_iter_mut().zip(self.batches.par_iter_mut());
@@ -381,8 +407,7 @@ impl DemSystem {
                 let (i, j) = (owner[k] as usize, partner[k] as usize);
                 let d = sub(g.pos[i], g.pos[j]);
                 let d2 = dot(d, d);
-                let sum_r = g.radius[i] + g.radius[j];
-                let touch = d2 < sum_r * sum_r && d2 > 0.0;
+                let touch = d2 < reach2[k] && d2 > 0.0;
                 // SAFETY: pair k belongs to owner i, which lies in this chunk only.
                 let xi = unsafe { &mut *h.0.add(k) };
                 let keep = touch as u8 as f64;
@@ -467,9 +492,10 @@ impl DemSystem {
         let gravity = self.params.gravity;
         let g = &mut self.grains;
         let planar = g.shape.is_planar();
-        let (radius, mass, inertia, material, ext_f, ext_t, fixed) =
-            (&g.radius, &g.mass, &g.inertia, &g.material, &g.ext_force, &g.ext_torque, &g.fixed);
+        let (radius, mass, material, ext_f, ext_t, fixed) =
+            (&g.radius, &g.mass, &g.material, &g.ext_force, &g.ext_torque, &g.fixed);
         let wall_hist = &mut self.wall_history;
+        let inv_mass = &self.inv_mass;
         let refs = self.neighbours.reference_positions();
         let have_refs = refs.len() == n;
         let moved2 = g
@@ -533,8 +559,8 @@ impl DemSystem {
                         *vel_i = [0.0; 3];
                         *omega_i = [0.0; 3];
                     } else {
-                        *vel_i = axpy(*vel_i, kick / mass[i], force);
-                        *omega_i = axpy(*omega_i, kick / inertia[i], torque);
+                        *vel_i = axpy(*vel_i, kick * inv_mass[i][0], force);
+                        *omega_i = axpy(*omega_i, kick * inv_mass[i][1], torque);
                     }
                 }
                 let Some(dt_next) = drift else {
@@ -542,7 +568,7 @@ impl DemSystem {
                 };
                 // The next step's opening half kick and drift (as in `kick_drift`).
                 let h = 0.5 * dt_next;
-                let free = (!fixed[i]).then_some((h / mass[i], h / inertia[i]));
+                let free = (!fixed[i]).then_some((h * inv_mass[i][0], h * inv_mass[i][1]));
                 kick_drift_one((pos_i, vel_i, omega_i), (force, torque), free, dt_next, planar);
                 if have_refs {
                     let d = sub(*pos_i, refs[i]);
