@@ -202,7 +202,8 @@ impl DemSystem {
     }
 
     /// Mark forces stale (after positions, velocities, external forces or walls were changed
-    /// by hand).
+    /// by hand), and the cached per-pair and per-grain constants too (after masses, radii,
+    /// materials or fixed flags were changed, or grains added).
     pub fn invalidate_forces(&mut self) {
         self.forces_valid = false;
         self.marked_walls = None;
