@@ -15,6 +15,7 @@
 //! (j receives its negative), the torques `-r'_i n x F_t` on i and `-r'_j n x F_t` on j, the
 //! signed normal force and the advanced tangential history.
 
+use super::hertz_mindlin::{rescale_series, RESCALE_SERIES_MAX};
 use super::{hertz_mindlin, ContactGeometry};
 use crate::material::PairProps;
 use crate::vec3::{add, cross, scale, sub};
@@ -195,7 +196,7 @@ impl ContactBatch {
             let inv_old2 = 1.0 / old2;
             let xn = x0 * n0 + x1 * n1 + x2 * n2;
             let eps = xn * xn * inv_old2;
-            let factor = 1.0 + eps * (0.5 + eps * (0.375 + eps * 0.3125));
+            let factor = rescale_series(eps);
             let rotate = old2 > 0.0 && xn != 0.0;
             let (x0, x1, x2) = if rotate {
                 ((x0 + -xn * n0) * factor, (x1 + -xn * n1) * factor, (x2 + -xn * n2) * factor)
@@ -211,7 +212,7 @@ impl ContactBatch {
             let ft2 = f0 * f0 + f1 * f1 + f2 * f2;
             let cap = self.friction[e] * f_n.abs();
             let stick = self.friction[e] > 0.0;
-            self.rare[e] = (rotate && eps >= 1e-3) | (stick & (ft2 > cap * cap));
+            self.rare[e] = (rotate && eps >= RESCALE_SERIES_MAX) | (stick & (ft2 > cap * cap));
             let (f0, f1, f2, x0, x1, x2) =
                 if stick { (f0, f1, f2, x0, x1, x2) } else { (0.0, 0.0, 0.0, 0.0, 0.0, 0.0) };
 

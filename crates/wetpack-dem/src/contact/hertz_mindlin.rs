@@ -101,13 +101,22 @@ pub fn hertz_mindlin(g: &ContactGeometry, p: &PairProps, xi: &mut V3, dt: f64, l
 /// on the critical path of the contact.
 #[inline(always)]
 fn rescale_factor(eps: f64) -> f64 {
-    if eps < 1e-3 {
-        1.0 + eps * (0.5 + eps * (0.375 + eps * 0.3125))
+    if eps < RESCALE_SERIES_MAX {
+        rescale_series(eps)
     } else if eps < 1.0 {
         (1.0 / (1.0 - eps)).sqrt()
     } else {
         0.0
     }
+}
+
+/// Largest `eps` for which [`rescale_series`] replaces the exact factor.
+pub(crate) const RESCALE_SERIES_MAX: f64 = 1e-3;
+
+/// The series `1 + eps/2 + 3 eps^2/8 + 5 eps^3/16` for `1 / sqrt(1 - eps)` (see `rescale_factor`).
+#[inline(always)]
+pub(crate) fn rescale_series(eps: f64) -> f64 {
+    1.0 + eps * (0.5 + eps * (0.375 + eps * 0.3125))
 }
 
 #[cfg(test)]
