@@ -79,6 +79,8 @@ pub struct DemSystem {
     order: Vec<u32>,
     /// Per chunk, the pairs in contact this step (scratch, reused).
     touching: Vec<Vec<u32>>,
+    /// Per chunk, the grains its pair sums cover (`lo..hi`).
+    ranges: Vec<(usize, usize)>,
     /// Per chunk, the batch the contact law is evaluated on (scratch).
     batches: Vec<Box<ContactBatch>>,
     /// Per listed pair, the effective mass m* and radius R* (they change only with the list).
@@ -167,6 +169,7 @@ impl DemSystem {
             order: Vec::new(),
             touching: Vec::new(),
             batches: Vec::new(),
+            ranges: Vec::new(),
             pair_mr: Vec::new(),
             pair_reach2: Vec::new(),
             uniform_props: None,
@@ -388,105 +391,113 @@ impl DemSystem {
         let (pair_mr, reach2, uniform) = (&self.pair_mr, &self.pair_reach2, self.uniform_props);
         self.touching.resize_with(chunks, Vec::new);
         self.batches.resize_with(chunks, Default::default);
-        let scratch = self.touching.par_iter_mut().zip(self.batches.par_iter_mut());
-        self.acc.par_chunks_mut(n.max(1)).zip(scratch).enumerate().for_each(|(chunk, (buf, (touching, batch)))| {
-            let h = hist;
-            buf.iter_mut().for_each(|v| *v = Acc([0.0; 8]));
-            let (k0, k1) = (start[bounds[chunk]], start[bounds[chunk + 1]]);
-            if let Some(p) = uniform {
-                batch.e_star = [p.e_star; LANES];
-                batch.g_star = [p.g_star; LANES];
-                batch.damp_n = [p.damp_n; LANES];
-                batch.damp_t = [p.damp_t; LANES];
-                batch.friction = [p.friction; LANES];
-            }
-            // Pass 1, branch-free: every pair's distance test; pairs apart lose their history,
-            // pairs in contact are listed (the index is written always, kept when touching).
-            touching.resize(k1 - k0 + 1, 0);
-            let mut count = 0;
-            for k in k0..k1 {
-                let (i, j) = (owner[k] as usize, partner[k] as usize);
-                let d = sub(g.pos[i], g.pos[j]);
-                let d2 = dot(d, d);
-                let touch = d2 < reach2[k] && d2 > 0.0;
-                // SAFETY: pair k belongs to owner i, which lies in this chunk only.
-                let xi = unsafe { &mut *h.0.add(k) };
-                let keep = touch as u8 as f64;
-                *xi = scale(*xi, keep);
-                touching[count] = k as u32;
-                count += touch as usize;
-            }
-            // Pass 2: the contacts, LANES at a time: gather them into a batch, evaluate the
-            // law on all lanes at once, scatter forces, torques and histories.
-            for block in touching[..count].chunks(LANES) {
-                for (e, &k) in block.iter().enumerate() {
-                    let k = k as usize;
+        self.ranges.resize(chunks, (0, 0));
+        let scratch = self.touching.par_iter_mut().zip(self.batches.par_iter_mut().zip(self.ranges.par_iter_mut()));
+        self.acc.par_chunks_mut(n.max(1)).zip(scratch).enumerate().for_each(
+            |(chunk, (buf, (touching, (batch, range))))| {
+                let h = hist;
+                let (k0, k1) = (start[bounds[chunk]], start[bounds[chunk + 1]]);
+                if let Some(p) = uniform {
+                    batch.e_star = [p.e_star; LANES];
+                    batch.g_star = [p.g_star; LANES];
+                    batch.damp_n = [p.damp_n; LANES];
+                    batch.damp_t = [p.damp_t; LANES];
+                    batch.friction = [p.friction; LANES];
+                }
+                // Pass 1, branch-free: every pair's distance test; pairs apart lose their history,
+                // pairs in contact are listed (the index is written always, kept when touching).
+                touching.resize(k1 - k0 + 1, 0);
+                let (mut count, mut last) = (0, 0);
+                for k in k0..k1 {
                     let (i, j) = (owner[k] as usize, partner[k] as usize);
-                    let (d, dv) = (sub(g.pos[i], g.pos[j]), sub(g.vel[i], g.vel[j]));
-                    let [m_star, r_star] = pair_mr[k];
-                    if uniform.is_none() {
-                        let p = table.get(g.material[i], g.material[j]);
-                        batch.e_star[e] = p.e_star;
-                        batch.g_star[e] = p.g_star;
-                        batch.damp_n[e] = p.damp_n;
-                        batch.damp_t[e] = p.damp_t;
-                        batch.friction[e] = p.friction;
-                    }
+                    let d = sub(g.pos[i], g.pos[j]);
+                    let d2 = dot(d, d);
+                    let touch = d2 < reach2[k] && d2 > 0.0;
                     // SAFETY: pair k belongs to owner i, which lies in this chunk only.
-                    let xi = unsafe { *h.0.add(k) };
-                    for a in 0..3 {
-                        batch.d[a][e] = d[a];
-                        batch.dv[a][e] = dv[a];
-                        batch.wi[a][e] = g.omega[i][a];
-                        batch.wj[a][e] = g.omega[j][a];
-                        batch.xi[a][e] = xi[a];
-                    }
-                    batch.radius[0][e] = g.radius[i];
-                    batch.radius[1][e] = g.radius[j];
-                    batch.r_star[e] = r_star;
-                    batch.m_star[e] = m_star;
+                    let xi = unsafe { &mut *h.0.add(k) };
+                    let keep = touch as u8 as f64;
+                    *xi = scale(*xi, keep);
+                    touching[count] = k as u32;
+                    count += touch as usize;
+                    last = last.max(j);
                 }
-                if block.len() < LANES {
-                    batch.pad(block.len());
-                }
-                batch.evaluate(dt, opts.limit_attraction);
-                for (e, &k) in block.iter().enumerate() {
-                    let k = k as usize;
-                    let (i, j) = (owner[k] as usize, partner[k] as usize);
-                    // SAFETY: as above.
-                    unsafe { *h.0.add(k) = [batch.xi_new[0][e], batch.xi_new[1][e], batch.xi_new[2][e]] };
-                    let force = [batch.force[0][e], batch.force[1][e], batch.force[2][e]];
-                    let mut ti = [batch.ti[0][e], batch.ti[1][e], batch.ti[2][e]];
-                    let mut tj = [batch.tj[0][e], batch.tj[1][e], batch.tj[2][e]];
-                    let fnm = batch.f_n[e].abs();
-                    if opts.rolling_resistance {
-                        let p = table.get(g.material[i], g.material[j]);
-                        let wr = sub(g.omega[i], g.omega[j]);
-                        let wm = norm(wr);
-                        if p.rolling_friction > 0.0 && wm > 0.0 {
-                            let m = scale(wr, -p.rolling_friction * batch.r_star[e] * fnm / wm);
-                            ti = add(ti, m);
-                            tj = sub(tj, m);
+                // The chunk's pairs involve grains lo..=last only (owners from lo, partners above
+                // their owners): only those sums are cleared here and read in the gather.
+                let lo = bounds[chunk];
+                *range = if k1 > k0 { (lo, last + 1) } else { (lo, lo) };
+                buf[range.0..range.1].iter_mut().for_each(|v| *v = Acc([0.0; 8]));
+                // Pass 2: the contacts, LANES at a time: gather them into a batch, evaluate the
+                // law on all lanes at once, scatter forces, torques and histories.
+                for block in touching[..count].chunks(LANES) {
+                    for (e, &k) in block.iter().enumerate() {
+                        let k = k as usize;
+                        let (i, j) = (owner[k] as usize, partner[k] as usize);
+                        let (d, dv) = (sub(g.pos[i], g.pos[j]), sub(g.vel[i], g.vel[j]));
+                        let [m_star, r_star] = pair_mr[k];
+                        if uniform.is_none() {
+                            let p = table.get(g.material[i], g.material[j]);
+                            batch.e_star[e] = p.e_star;
+                            batch.g_star[e] = p.g_star;
+                            batch.damp_n[e] = p.damp_n;
+                            batch.damp_t[e] = p.damp_t;
+                            batch.friction[e] = p.friction;
                         }
+                        // SAFETY: pair k belongs to owner i, which lies in this chunk only.
+                        let xi = unsafe { *h.0.add(k) };
+                        for a in 0..3 {
+                            batch.d[a][e] = d[a];
+                            batch.dv[a][e] = dv[a];
+                            batch.wi[a][e] = g.omega[i][a];
+                            batch.wj[a][e] = g.omega[j][a];
+                            batch.xi[a][e] = xi[a];
+                        }
+                        batch.radius[0][e] = g.radius[i];
+                        batch.radius[1][e] = g.radius[j];
+                        batch.r_star[e] = r_star;
+                        batch.m_star[e] = m_star;
                     }
-                    let bi = &mut buf[i].0;
-                    for a in 0..3 {
-                        bi[a] += force[a];
-                        bi[3 + a] += ti[a];
+                    if block.len() < LANES {
+                        batch.pad(block.len());
                     }
-                    bi[6] += fnm;
-                    let bj = &mut buf[j].0;
-                    for a in 0..3 {
-                        bj[a] -= force[a];
-                        bj[3 + a] += tj[a];
+                    batch.evaluate(dt, opts.limit_attraction);
+                    for (e, &k) in block.iter().enumerate() {
+                        let k = k as usize;
+                        let (i, j) = (owner[k] as usize, partner[k] as usize);
+                        // SAFETY: as above.
+                        unsafe { *h.0.add(k) = [batch.xi_new[0][e], batch.xi_new[1][e], batch.xi_new[2][e]] };
+                        let force = [batch.force[0][e], batch.force[1][e], batch.force[2][e]];
+                        let mut ti = [batch.ti[0][e], batch.ti[1][e], batch.ti[2][e]];
+                        let mut tj = [batch.tj[0][e], batch.tj[1][e], batch.tj[2][e]];
+                        let fnm = batch.f_n[e].abs();
+                        if opts.rolling_resistance {
+                            let p = table.get(g.material[i], g.material[j]);
+                            let wr = sub(g.omega[i], g.omega[j]);
+                            let wm = norm(wr);
+                            if p.rolling_friction > 0.0 && wm > 0.0 {
+                                let m = scale(wr, -p.rolling_friction * batch.r_star[e] * fnm / wm);
+                                ti = add(ti, m);
+                                tj = sub(tj, m);
+                            }
+                        }
+                        let bi = &mut buf[i].0;
+                        for a in 0..3 {
+                            bi[a] += force[a];
+                            bi[3 + a] += ti[a];
+                        }
+                        bi[6] += fnm;
+                        let bj = &mut buf[j].0;
+                        for a in 0..3 {
+                            bj[a] -= force[a];
+                            bj[3 + a] += tj[a];
+                        }
+                        bj[6] += fnm;
                     }
-                    bj[6] += fnm;
                 }
-            }
-        });
+            },
+        );
 
         // Gather per grain: pair forces, wall contacts, gravity, external.
-        let acc = &self.acc;
+        let (acc, ranges) = (&self.acc, &self.ranges);
         let near_walls = &self.near_walls;
         let walls = &self.walls;
         let nw = walls.len();
@@ -511,7 +522,10 @@ impl DemSystem {
                 let mut force = [0.0; 3];
                 let mut torque = [0.0; 3];
                 let mut nsum = 0.0;
-                for c in 0..chunks {
+                for (c, &(lo, hi)) in ranges.iter().enumerate() {
+                    if i < lo || i >= hi {
+                        continue;
+                    }
                     let b = &acc[c * n + i].0;
                     force = add(force, [b[0], b[1], b[2]]);
                     torque = add(torque, [b[3], b[4], b[5]]);
