@@ -91,7 +91,7 @@ pub struct DemSystem {
     uniform_props: Option<PairProps>,
     /// Whether `pair_mr`, `uniform_props` and the inverses below match the list and the grains.
     pair_consts_valid: bool,
-    /// Per grain 1/m and 1/I (zero for fixed grains, which are held at rest).
+    /// Per grain 1/m and 1/I (unused for fixed grains, which are held at rest).
     inv_mass: Vec<[f64; 2]>,
 }
 
@@ -250,33 +250,31 @@ impl DemSystem {
         }
     }
 
-    /// The per-pair effective mass and radius, and the uniform pair properties, for the current
+    /// The per-pair effective mass, radius and squared contact distance, the uniform pair
+    /// properties and the per-grain inverses, for the current
     /// list. A fixed grain counts as infinitely heavy: m* is then the free grain's mass (the
     /// first grain's when both are fixed).
     fn pair_consts(&mut self) {
         let g = &self.grains;
         let nl = &self.neighbours;
         self.pair_mr.clear();
-        self.pair_mr.extend(nl.owner.iter().zip(&nl.partner).map(|(&i, &j)| {
+        self.pair_reach2.clear();
+        for (&i, &j) in nl.owner.iter().zip(&nl.partner) {
             let (i, j) = (i as usize, j as usize);
             let (ri, rj) = (g.radius[i], g.radius[j]);
             let sum_r = ri + rj;
             let (mi, mj) = (g.mass[i], g.mass[j]);
             // One division for both effective quantities.
-            match (g.fixed[i], g.fixed[j]) {
+            self.pair_mr.push(match (g.fixed[i], g.fixed[j]) {
                 (false, false) => {
                     let inv = 1.0 / ((mi + mj) * sum_r);
                     [mi * mj * sum_r * inv, ri * rj * (mi + mj) * inv]
                 }
                 (true, false) => [mj, ri * rj / sum_r],
                 (false, true) | (true, true) => [mi, ri * rj / sum_r],
-            }
-        }));
-        self.pair_reach2.clear();
-        self.pair_reach2.extend(nl.owner.iter().zip(&nl.partner).map(|(&i, &j)| {
-            let sum_r = g.radius[i as usize] + g.radius[j as usize];
-            sum_r * sum_r
-        }));
+            });
+            self.pair_reach2.push(sum_r * sum_r);
+        }
         let first = g.material.first().copied();
         self.uniform_props = first.filter(|&m| g.material.iter().all(|&x| x == m)).map(|m| *self.table.get(m, m));
         self.grain_consts();

@@ -37,11 +37,11 @@ pub struct ContactBatch {
     pub wi: [[f64; LANES]; 3],
     /// Spin of j, rad/s.
     pub wj: [[f64; LANES]; 3],
-    /// Effective radius R* and mass m*.
+    /// Effective radius R*, m.
     pub r_star: [f64; LANES],
     /// Effective mass m*, kg.
     pub m_star: [f64; LANES],
-    /// Pair properties: E*, G*, damping factors, friction (see `PairProps`).
+    /// Effective Young's modulus E*, Pa (the pair properties follow, see `PairProps`).
     pub e_star: [f64; LANES],
     /// Effective shear modulus G*, Pa.
     pub g_star: [f64; LANES],
