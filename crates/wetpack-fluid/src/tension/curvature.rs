@@ -7,6 +7,13 @@
 //! 3. where there are none, a parabola fitted to mixed heights or interface centres
 //!    ([`fit_curvature`]).
 //!
+//! Contact-line cells (the cell layer next to a wall with a contact angle) skip level 2: where
+//! their columns do not close, the fit, whose points include the interface continued into the
+//! wall's ghost cells, still feels the angle, while the neighbours' mean is the bulk curvature
+//! whatever the angle. With the mean, a 3D drop receding from 90 to 150 degrees at 12 cells
+//! per radius stopped with its base 73 % too wide; with the fit it came within 6.5 % (and within
+//! 2 % once the continuation bends by the normal curvature, see `vof::contact`).
+//!
 //! Results are in 1/m, clamped to |kappa| <= 1/h; cells without curvature (pure cells, and
 //! interfacial cells where every level fails) hold NaN.
 
@@ -89,6 +96,12 @@ pub fn curvature(b: &Block, dims: usize, c: &[f64], contact: [bool; 6], kappa: &
             return;
         }
         let ijk = [i, j, k];
+        if st.on_contact(ijk) {
+            if let Some(k) = fit_curvature(c, &st, ijk, dims) {
+                *out = clamp(k);
+                return;
+            }
+        }
         if let Some(m) = neighbour_mean(c, &st, ijk, dims, |nb| hf[nb].is_finite().then_some(hf[nb])) {
             *out = m;
         } else if let Some(k) = fit_curvature(c, &st, ijk, dims) {

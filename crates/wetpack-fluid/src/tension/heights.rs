@@ -67,6 +67,11 @@ impl Stencil {
         })
     }
 
+    /// Whether `ijk` is in the cell layer next to a face with a contact angle.
+    pub fn on_contact(&self, ijk: [isize; 3]) -> bool {
+        (0..3).any(|a| (self.contact[2 * a] && ijk[a] == 0) || (self.contact[2 * a + 1] && ijk[a] == self.n[a] - 1))
+    }
+
     /// Strides of the padded layout.
     pub fn strides(&self) -> [usize; 3] {
         self.s.map(|v| v as usize)

@@ -133,10 +133,9 @@ pub fn sessile_2d() -> Vec<Check> {
 }
 
 /// Sessile drops in 3D (a quarter of the drop) at 16 cells per radius, theta = 30..150 (about
-/// 17 minutes on two threads): base radius and height within 2 % of the cap. Measured: 30 to
-/// 120 degrees within 1.1 %. The 150 degree drop fails: its base recedes from the hemisphere's
-/// along the grid axes and stops short (a rounded-square footprint, base -16 % at t = 40), where
-/// the contact-line cells' curvature matches the bulk's and so no longer feels the angle.
+/// 17 minutes on two threads): base radius and height within 2 % of the cap. Measured (base /
+/// height): 30 degrees +0.53 / -0.95 %, 60 -0.39 / +0.45 %, 90 -0.45 / +0.34 %, 120 +1.01 /
+/// -0.55 %, 150 +1.43 / -0.18 %.
 pub fn sessile_3d() -> Vec<Check> {
     sessile_checks(3, &[30.0, 60.0, 90.0, 120.0, 150.0], 16.0, 40.0)
 }

@@ -14,8 +14,9 @@
 //! Ghost columns with no such S continue their (pure) boundary cell. Below the wall the
 //! interface is continued as a curve, not as that plane: a ghost cell whose
 //! centre lies an arc length `s` beyond the contact line (along the interface, into the wall)
-//! takes the plane through S's contact line at the chord angle `theta + kappa s / 2`, with
-//! `kappa` S's curvature from the previous step (positive for a convex phase 1). A straight
+//! takes the plane through S's contact line at the chord angle `theta + kappa_n s / 2`, with
+//! `kappa_n` the curvature of the interface's trace in that plane, from S's mean curvature of the
+//! previous step ([`normal_curvature`]; positive for a convex phase 1). A straight
 //! continuation would impose the angle half a column or more away from the contact line, which
 //! shifts the line by O(kappa h) and makes the angle first-order (-2.5 degrees at 150 degrees
 //! and 16 cells per radius).
@@ -33,6 +34,7 @@ use super::normal::myc_normal;
 use super::plic::Plane;
 use crate::boundary::extend_cells;
 use crate::domain::FlowDomain;
+use crate::layers::{LayerOp, LayerOps};
 use crate::tension::heights::interfacial;
 use wetpack_grid::{BoundaryKind, Face};
 
@@ -174,6 +176,19 @@ impl ColourGhosts {
     }
 }
 
+/// Curvature of the interface's trace in the plane of the wall normal and the interface normal
+/// (the plane the continuation below the wall bends in), estimated from the mean curvature
+/// `kappa` (the sum of the principal curvatures) as that of an umbilic surface:
+/// `kappa_n = kappa / (dims - 1)`. In 3D, bending by the full sum bent a spherical cap's
+/// continuation twice too hard and held a 150 degree drop at about 152.5 degrees.
+pub fn normal_curvature(kappa: f64, dims: usize) -> f64 {
+    if dims == 3 {
+        0.5 * kappa
+    } else {
+        kappa
+    }
+}
+
 /// The interface normal (out of phase 1) at a wall normal to axis `a`, from a cell's own normal
 /// `m`: `n = n_w cos(theta) + t_w sin(theta)`, `n_w` the unit wall normal into the fluid
 /// (`+e_a` at the low wall when `low`), `t_w` the unit tangential part of `m`; None when `m` has
@@ -202,13 +217,15 @@ pub struct Wetting {
     theta: f64,
     /// A point of the contact line (on the wall face of S), cell units.
     line: [f64; 3],
-    /// Curvature times the cell size (positive for a convex phase 1).
+    /// Curvature of the interface's trace in the (n_w, t_w) plane times the cell size
+    /// (positive for a convex phase 1; see [`normal_curvature`]).
     kappa_h: f64,
 }
 
 impl Wetting {
     /// From S's own normal `m`, its wall (axis `a`, the low face when `low`), the angle, S's
-    /// colour and curvature times h. None when `m` has no tangential part.
+    /// colour and the curvature of its trace in the (n_w, t_w) plane times h. None when `m` has
+    /// no tangential part.
     pub fn new(m: [f64; 3], a: usize, low: bool, theta: f64, colour: f64, kappa_h: f64) -> Option<Self> {
         let mut n_w = [0.0; 3];
         n_w[a] = if low { 1.0 } else { -1.0 };
@@ -276,13 +293,45 @@ pub fn fill_colour_ghosts(
 ) {
     extend_cells(dom, c, true);
     let g = dom.block.ghost.map(|v| v as isize);
+    let wets = |fi: usize| {
+        let face = Face::ALL[fi];
+        angle[fi].is_some() && dom.bc.get(face) == BoundaryKind::Wall && g[face.axis()] > 0
+    };
+    if !(0..6).any(wets) {
+        return;
+    }
     for (fi, face) in Face::ALL.iter().enumerate() {
-        let a = face.axis();
-        let Some(theta) = angle[fi] else { continue };
-        if dom.bc.get(*face) != BoundaryKind::Wall || g[a] == 0 {
+        if let (true, Some(theta)) = (wets(fi), angle[fi]) {
+            contact_ghosts(dom, face.axis(), fi % 2 == 1, theta, c, kappa, planes, nearest);
+        }
+    }
+    refresh_corners(dom, c, &wets);
+}
+
+/// Fill the ghost layers of the faces without a contact angle again, whole padded planes, so
+/// the corners they share with a contact-angle wall's ghost layers continue the contact fill:
+/// the mirror of the first pass had copied the wall's layers before they were set, which left
+/// the columns along a symmetry plane without a closing height column (and so without the
+/// angle) all along the contact line.
+fn refresh_corners(dom: &FlowDomain, c: &mut [f64], wets: &dyn Fn(usize) -> bool) {
+    let b = &dom.block;
+    let g = b.ghost.map(|v| v as isize);
+    let n = b.n.map(|v| v as isize);
+    crate::halo::periodic_cells(b, dom.periodic, c);
+    for a in 0..3 {
+        if dom.periodic[a] || g[a] == 0 {
             continue;
         }
-        contact_ghosts(dom, a, fi % 2 == 1, theta, c, kappa, planes, nearest);
+        let mut ops = LayerOps::default();
+        for m in 1..=g[a] {
+            if !wets(2 * a) {
+                ops.push(LayerOp::copy(-m, m - 1));
+            }
+            if !wets(2 * a + 1) {
+                ops.push(LayerOp::copy(n[a] - 1 + m, n[a] - m));
+            }
+        }
+        crate::layers::apply(b, a, c, &ops);
     }
 }
 
@@ -327,7 +376,8 @@ fn contact_ghosts(
             let id = b.idx(ijk[0], ijk[1], ijk[2]);
             if interfacial(c[id]) {
                 let k = kappa.get(id).copied().filter(|k| k.is_finite()).unwrap_or(0.0);
-                planes[at(p, q)] = Wetting::new(myc_normal(c, id, s, dims), a, !high, theta, c[id], k * b.h);
+                planes[at(p, q)] =
+                    Wetting::new(myc_normal(c, id, s, dims), a, !high, theta, c[id], normal_curvature(k, dims) * b.h);
             }
         }
     }
@@ -442,7 +492,8 @@ fn solid_contact(
             let centre = off.map(|v| 0.5 - v as f64);
             let p_w = [0, 1, 2].map(|a| centre[a] + 0.5 * nw[a]);
             let k = kappa.get(nb).copied().filter(|k| k.is_finite()).unwrap_or(0.0);
-            let w = Wetting::on_surface(myc_normal(c, nb, s, dims), nw, p_w, sw.theta, c[nb], k * b.h)?;
+            let kh = normal_curvature(k, dims) * b.h;
+            let w = Wetting::on_surface(myc_normal(c, nb, s, dims), nw, p_w, sw.theta, c[nb], kh)?;
             Some((w, [0, 1, 2].map(|a| ijk[a] + off[a])))
         });
         let v = match turned {
@@ -503,6 +554,43 @@ mod tests {
         // Column 10, two beyond the last contact-line cell, is cut by the line in its second
         // layer: a reach of one column would miss it.
         assert!(interfacial(cut(10, -2)));
+    }
+
+    /// Where a symmetry plane meets a contact-angle floor, the corner ghosts (behind both) hold
+    /// the floor's contact fill mirrored across the symmetry plane, in all three layers, so the
+    /// height columns of the contact-line cells next to the plane close.
+    #[test]
+    fn corner_ghosts_mirror_the_contact_fill() {
+        use wetpack_grid::BoundaryKind::{Slip, Wall};
+        let theta = 150f64.to_radians();
+        let dom = crate::verification::domain([12.0, 6.0, 6.0], [12, 6, 6], [Wall, Wall, Slip, Wall, Wall, Wall]);
+        let b = &dom.block;
+        // Phase 1 above the plane through x = 5.3 on the floor, at 150 degrees in the x-z plane.
+        let n = [theta.sin(), 0.0, theta.cos()];
+        let l1 = n[0].abs() + n[2].abs();
+        let plane = |i: isize, k: isize| {
+            let alpha = (n[0] * (5.3 - i as f64) - n[2] * k as f64) / l1;
+            Plane { n: n.map(|v| v / l1), alpha }.volume_in([0.0; 3], [1.0; 3])
+        };
+        let mut c = vec![0.0; b.len()];
+        for (i, j, k) in b.owned() {
+            c[b.idx(i, j, k)] = plane(i, k);
+        }
+        let mut angle = [None; 6];
+        angle[4] = Some(theta);
+        let (mut planes, mut nearest) = (Vec::new(), Vec::new());
+        fill_colour_ghosts(&dom, &angle, &mut c, &[], &mut planes, &mut nearest);
+        let mut filled = 0;
+        for i in 0..12isize {
+            for layer in 1..=3isize {
+                let (wall, corner) = (c[b.idx(i, 0, -layer)], c[b.idx(i, -1, -layer)]);
+                assert_eq!(corner.to_bits(), wall.to_bits(), "corner ({i}, -1, {}): {corner} vs {wall}", -layer);
+                filled += usize::from(interfacial(wall));
+            }
+        }
+        // The floor's ghosts do continue the interface (they are not a plain mirror).
+        assert!(filled >= 3, "{filled} interfacial ghost cells");
+        assert!((c[b.idx(3, 0, -1)] - c[b.idx(3, 0, 0)]).abs() > 1e-3);
     }
 
     /// Without curvature the continuation is S's turned plane itself; with curvature it follows
