@@ -83,4 +83,30 @@ fn advance_over_many_steps_equals_single_steps() {
     assert_eq!(a.grains.vel, b.grains.vel);
     assert_eq!(a.grains.omega, b.grains.omega);
     assert_eq!(a.grains.force, b.grains.force);
+    // The per-grain outputs are stored only at a run's last step, so they must match too.
+    assert_eq!(a.grains.torque, b.grains.torque);
+    assert_eq!(a.grains.contact_force, b.grains.contact_force);
+    assert_eq!(a.grains.normal_force_sum, b.grains.normal_force_sum);
+    assert!(a.grains.normal_force_sum.iter().any(|&v| v > 0.0));
+    // External loads (read only when some are set) enter both the same way.
+    for s in [&mut a, &mut b] {
+        s.grains.ext_force[3] = [1e-4, 0.0, 2e-4];
+        s.grains.ext_torque[5] = [0.0, 1e-7, 0.0];
+        s.invalidate_forces();
+    }
+    a.advance(5e-6, 200);
+    for _ in 0..200 {
+        b.step(5e-6);
+    }
+    assert_eq!(a.grains.pos, b.grains.pos);
+    assert_eq!(a.grains.omega, b.grains.omega);
+    assert_eq!(a.grains.force, b.grains.force);
+    assert_eq!(a.grains.torque, b.grains.torque);
+    let g = &a.grains;
+    let k = (0..g.len()).find(|&k| g.ext_force[k][0] != 0.0).expect("the loaded grain");
+    let gravity = a.params.gravity;
+    for c in 0..3 {
+        let load = g.force[k][c] - g.contact_force[k][c] - g.mass[k] * gravity[c];
+        assert!((load - g.ext_force[k][c]).abs() < 1e-12, "external force {c}: {load}");
+    }
 }
