@@ -120,6 +120,18 @@ fn kick_drift_one(
     *x = axpy(*x, dt, *v);
 }
 
+/// `v[i]` without a bounds check.
+///
+/// # Safety
+/// `i < v.len()`. The neighbour list holds only indices of the grains it was built for, and it
+/// is rebuilt whenever the grain count changes (`NeighbourList::needs_rebuild`), so every
+/// listed owner and partner is a valid grain index when forces are evaluated.
+#[inline(always)]
+unsafe fn grain<T: Copy>(v: &[T], i: usize) -> T {
+    debug_assert!(i < v.len());
+    unsafe { *v.get_unchecked(i) }
+}
+
 /// Grains are reordered in memory only in systems at least this large.
 const SORT_MIN_GRAINS: usize = 1024;
 /// Reorder the grains at every this many neighbour-list builds.
@@ -415,16 +427,19 @@ impl DemSystem {
                 // pairs in contact are listed (the index is written always, kept when touching).
                 touching.resize(k1 - k0 + 1, 0);
                 let (mut count, mut last) = (0, 0);
-                for k in k0..k1 {
-                    let (i, j) = (owner[k] as usize, partner[k] as usize);
-                    let d = sub(g.pos[i], g.pos[j]);
+                let pairs = owner[k0..k1].iter().zip(&partner[k0..k1]).zip(&reach2[k0..k1]);
+                for (k, ((&i, &j), &r2)) in (k0..k1).zip(pairs) {
+                    let (i, j) = (i as usize, j as usize);
+                    // SAFETY: listed grain indices are below the grain count (see `grain`).
+                    let d = unsafe { sub(grain(&g.pos, i), grain(&g.pos, j)) };
                     let d2 = dot(d, d);
-                    let touch = d2 < reach2[k] && d2 > 0.0;
+                    let touch = d2 < r2 && d2 > 0.0;
                     // SAFETY: pair k belongs to owner i, which lies in this chunk only.
                     let xi = unsafe { &mut *h.0.add(k) };
                     let keep = touch as u8 as f64;
                     *xi = scale(*xi, keep);
-                    touching[count] = k as u32;
+                    // SAFETY: count <= k - k0 < touching.len().
+                    unsafe { *touching.get_unchecked_mut(count) = k as u32 };
                     count += touch as usize;
                     last = last.max(j);
                 }
@@ -439,7 +454,17 @@ impl DemSystem {
                     for (e, &k) in block.iter().enumerate() {
                         let k = k as usize;
                         let (i, j) = (owner[k] as usize, partner[k] as usize);
-                        let (d, dv) = (sub(g.pos[i], g.pos[j]), sub(g.vel[i], g.vel[j]));
+                        // SAFETY: listed grain indices are below the grain count (see `grain`).
+                        let (d, dv, wi, wj, ri, rj) = unsafe {
+                            (
+                                sub(grain(&g.pos, i), grain(&g.pos, j)),
+                                sub(grain(&g.vel, i), grain(&g.vel, j)),
+                                grain(&g.omega, i),
+                                grain(&g.omega, j),
+                                grain(&g.radius, i),
+                                grain(&g.radius, j),
+                            )
+                        };
                         let [m_star, r_star] = pair_mr[k];
                         if uniform.is_none() {
                             let p = table.get(g.material[i], g.material[j]);
@@ -454,12 +479,12 @@ impl DemSystem {
                         for a in 0..3 {
                             batch.d[a][e] = d[a];
                             batch.dv[a][e] = dv[a];
-                            batch.wi[a][e] = g.omega[i][a];
-                            batch.wj[a][e] = g.omega[j][a];
+                            batch.wi[a][e] = wi[a];
+                            batch.wj[a][e] = wj[a];
                             batch.xi[a][e] = xi[a];
                         }
-                        batch.radius[0][e] = g.radius[i];
-                        batch.radius[1][e] = g.radius[j];
+                        batch.radius[0][e] = ri;
+                        batch.radius[1][e] = rj;
                         batch.r_star[e] = r_star;
                         batch.m_star[e] = m_star;
                     }
