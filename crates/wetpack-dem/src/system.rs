@@ -453,7 +453,8 @@ impl DemSystem {
                 for block in touching[..count].chunks(LANES) {
                     for (e, &k) in block.iter().enumerate() {
                         let k = k as usize;
-                        let (i, j) = (owner[k] as usize, partner[k] as usize);
+                        // SAFETY: touching pairs are listed pairs, k < owner.len() = partner.len() = pair_mr.len().
+                        let (i, j) = unsafe { (grain(owner, k) as usize, grain(partner, k) as usize) };
                         // SAFETY: listed grain indices are below the grain count (see `grain`).
                         let (d, dv, wi, wj, ri, rj) = unsafe {
                             (
@@ -465,7 +466,8 @@ impl DemSystem {
                                 grain(&g.radius, j),
                             )
                         };
-                        let [m_star, r_star] = pair_mr[k];
+                        // SAFETY: as above.
+                        let [m_star, r_star] = unsafe { grain(pair_mr, k) };
                         if uniform.is_none() {
                             let p = table.get(g.material[i], g.material[j]);
                             batch.e_star[e] = p.e_star;
@@ -494,7 +496,8 @@ impl DemSystem {
                     batch.evaluate(dt, opts.limit_attraction);
                     for (e, &k) in block.iter().enumerate() {
                         let k = k as usize;
-                        let (i, j) = (owner[k] as usize, partner[k] as usize);
+                        // SAFETY: as above.
+                        let (i, j) = unsafe { (grain(owner, k) as usize, grain(partner, k) as usize) };
                         // SAFETY: as above.
                         unsafe { *h.0.add(k) = [batch.xi_new[0][e], batch.xi_new[1][e], batch.xi_new[2][e]] };
                         let force = [batch.force[0][e], batch.force[1][e], batch.force[2][e]];
@@ -511,13 +514,15 @@ impl DemSystem {
                                 tj = sub(tj, m);
                             }
                         }
-                        let bi = &mut buf[i].0;
+                        // SAFETY: grain indices are below n = buf.len() (see `grain`).
+                        let bi = unsafe { &mut buf.get_unchecked_mut(i).0 };
                         for a in 0..3 {
                             bi[a] += force[a];
                             bi[3 + a] += ti[a];
                         }
                         bi[6] += fnm;
-                        let bj = &mut buf[j].0;
+                        // SAFETY: as above.
+                        let bj = unsafe { &mut buf.get_unchecked_mut(j).0 };
                         for a in 0..3 {
                             bj[a] -= force[a];
                             bj[3 + a] += tj[a];
@@ -564,7 +569,8 @@ impl DemSystem {
                     nsum += b[6];
                 }
                 let near = near_walls[i];
-                for (k, (w, xi)) in walls.iter().zip(wh.iter_mut()).enumerate() {
+                let walls_near = if near == 0 { &walls[..0] } else { &walls[..] };
+                for (k, (w, xi)) in walls_near.iter().zip(wh.iter_mut()).enumerate() {
                     if near & (1 << k.min(63)) == 0 {
                         continue;
                     }
