@@ -401,6 +401,9 @@ impl DemSystem {
         let n = g.len();
         let chunks = if n < SORT_MIN_GRAINS { 1 } else { rayon::current_num_threads().clamp(1, 8) };
         let pairs = nl.pairs();
+        // The unchecked reads below rely on these: a list built for these n grains (so every
+        // owner and partner is below n) and one pair constant per listed pair.
+        assert!(nl.start.len() == n + 1 && self.pair_mr.len() == pairs && self.pair_reach2.len() == pairs);
         self.bounds.clear();
         self.bounds.extend((0..=chunks).map(|c| nl.start.partition_point(|&s| s < c * pairs / chunks).min(n)));
         self.bounds[chunks] = n;
