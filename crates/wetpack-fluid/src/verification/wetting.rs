@@ -133,7 +133,7 @@ pub fn sessile_2d() -> Vec<Check> {
 }
 
 /// Sessile drops in 3D (a quarter of the drop) at 16 cells per radius, theta = 30..150 (about
-/// 17 minutes on two threads): base radius and height within 2 % of the cap. Measured (base /
+/// 10 minutes on two threads): base radius and height within 2 % of the cap. Measured (base /
 /// height): 30 degrees +0.53 / -0.95 %, 60 -0.39 / +0.45 %, 90 -0.45 / +0.34 %, 120 +1.01 /
 /// -0.55 %, 150 +1.43 / -0.18 %.
 pub fn sessile_3d() -> Vec<Check> {
