@@ -98,6 +98,17 @@ pub fn extend_cells(dom: &FlowDomain, f: &mut [f64], mirror: bool) {
 
 /// As [`extend_cells`], the first `depth` ghost layers only (periodic wraps fill all).
 fn extend_cells_to(dom: &FlowDomain, f: &mut [f64], mirror: bool, depth: isize) {
+    extend_cells_of(dom, f, mirror, depth, &|_| true);
+}
+
+/// As [`extend_cells`] (mirror), only behind the box faces `fill` selects (`Face::ALL` index),
+/// whole padded planes: the ghost corners those faces share with the others then continue what
+/// the others' ghost layers already hold.
+pub fn mirror_cells_behind(dom: &FlowDomain, f: &mut [f64], fill: &dyn Fn(usize) -> bool) {
+    extend_cells_of(dom, f, true, isize::MAX, fill);
+}
+
+fn extend_cells_of(dom: &FlowDomain, f: &mut [f64], mirror: bool, depth: isize, fill: &dyn Fn(usize) -> bool) {
     let b = &dom.block;
     halo::periodic_cells(b, dom.periodic, f);
     let g = b.ghost.map(|v| v as isize);
@@ -109,8 +120,12 @@ fn extend_cells_to(dom: &FlowDomain, f: &mut [f64], mirror: bool, depth: isize) 
         let mut ops = LayerOps::default();
         for m in 1..=g[a].min(depth) {
             let (lo, hi) = if mirror { (m - 1, n[a] - m) } else { (0, n[a] - 1) };
-            ops.push(LayerOp::copy(-m, lo));
-            ops.push(LayerOp::copy(n[a] - 1 + m, hi));
+            if fill(2 * a) {
+                ops.push(LayerOp::copy(-m, lo));
+            }
+            if fill(2 * a + 1) {
+                ops.push(LayerOp::copy(n[a] - 1 + m, hi));
+            }
         }
         layers::apply(b, a, f, &ops);
     }

@@ -32,9 +32,8 @@
 
 use super::normal::myc_normal;
 use super::plic::Plane;
-use crate::boundary::extend_cells;
+use crate::boundary::{extend_cells, mirror_cells_behind};
 use crate::domain::FlowDomain;
-use crate::layers::{LayerOp, LayerOps};
 use crate::tension::heights::interfacial;
 use wetpack_grid::{BoundaryKind, Face};
 
@@ -305,34 +304,11 @@ pub fn fill_colour_ghosts(
             contact_ghosts(dom, face.axis(), fi % 2 == 1, theta, c, kappa, planes, nearest);
         }
     }
-    refresh_corners(dom, c, &wets);
-}
-
-/// Fill the ghost layers of the faces without a contact angle again, whole padded planes, so
-/// the corners they share with a contact-angle wall's ghost layers continue the contact fill:
-/// the mirror of the first pass had copied the wall's layers before they were set, which left
-/// the columns along a symmetry plane without a closing height column (and so without the
-/// angle) all along the contact line.
-fn refresh_corners(dom: &FlowDomain, c: &mut [f64], wets: &dyn Fn(usize) -> bool) {
-    let b = &dom.block;
-    let g = b.ghost.map(|v| v as isize);
-    let n = b.n.map(|v| v as isize);
-    crate::halo::periodic_cells(b, dom.periodic, c);
-    for a in 0..3 {
-        if dom.periodic[a] || g[a] == 0 {
-            continue;
-        }
-        let mut ops = LayerOps::default();
-        for m in 1..=g[a] {
-            if !wets(2 * a) {
-                ops.push(LayerOp::copy(-m, m - 1));
-            }
-            if !wets(2 * a + 1) {
-                ops.push(LayerOp::copy(n[a] - 1 + m, n[a] - m));
-            }
-        }
-        crate::layers::apply(b, a, c, &ops);
-    }
+    // The first pass mirrored the other faces' ghost layers, corners included, before the
+    // contact fill was written; mirrored again, the corners continue it. Without this the
+    // columns along a symmetry plane never closed, so the contact-line cells next to it had no
+    // height-function curvature and never felt the angle.
+    mirror_cells_behind(dom, c, &|fi| !wets(fi));
 }
 
 /// Contact-angle ghosts of the wall normal to `a` at the low (`high` false) or high end: first
