@@ -8,6 +8,7 @@
 pub mod build;
 pub mod error;
 pub mod load;
+pub mod model;
 pub mod output;
 pub mod run;
 pub mod schema;

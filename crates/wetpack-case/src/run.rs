@@ -4,9 +4,10 @@
 //! collection is rewritten after every output, so an interrupted run keeps what it computed.
 
 use crate::build::flow::build_flow;
-use crate::build::grains::{build_grains, BuiltGrains};
+use crate::build::grains::build_grains;
 use crate::error::CaseError;
 use crate::load::{case_to_toml, LoadedCase};
+use crate::model::Model;
 use crate::output::image::write_top_view;
 use crate::output::plot::write_series_plot;
 use crate::output::pvd::{write_pvd, PvdEntry};
@@ -21,7 +22,7 @@ use std::time::Instant;
 use wetpack_couple::{solid_fraction, SolidFractionScratch};
 use wetpack_dem::diagnostics::pack_means;
 use wetpack_fluid::diagnostics::{centred_velocity, injection_pressure, max_speed};
-use wetpack_fluid::{FlowSolver, StepStats};
+use wetpack_fluid::StepStats;
 use wetpack_grid::{Block, CellMask};
 
 /// Most grain steps taken in one fused run between progress reports in a grains-only case.
@@ -76,26 +77,27 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> CaseError + '_ {
 
 impl Writer {
     fn output(&mut self, case: &Case, sim: &Sim, row: SeriesRow, time: f64) -> Result<(), CaseError> {
-        let grains = sim.grains.as_ref();
+        let grains = sim.model.grains();
+        let flow = sim.model.flow();
         let k = self.count;
         self.count += 1;
         self.series.push(row).map_err(io(&self.out.join("series.csv")))?;
         let b = &self.block;
         if let Some(g) = grains {
-            solid_fraction(b, &g.system.grains, &mut self.lambda, &mut self.scratch);
+            solid_fraction(b, &g.grains, &mut self.lambda, &mut self.scratch);
         }
         let lam = b.owned().map(|(i, j, k)| self.lambda[b.idx(i, j, k)]).collect::<Vec<_>>();
         let open = b.owned().map(|(i, j, k)| self.mask.open[b.idx(i, j, k)]).collect::<Vec<_>>();
         let (mut vel, mut pres, mut div) = (Vec::new(), Vec::new(), Vec::new());
         let (mut colour, mut kappa) = (Vec::new(), Vec::new());
-        if let Some(tp) = sim.flow.as_ref().and_then(|f| f.two_phase.as_ref()) {
+        if let Some(tp) = flow.and_then(|f| f.two_phase.as_ref()) {
             for (i, j, k) in b.owned() {
                 let c = b.idx(i, j, k);
                 colour.push(tp.c[c]);
                 kappa.push(if tp.kappa[c].is_finite() { tp.kappa[c] } else { 0.0 });
             }
         }
-        if let Some(f) = &sim.flow {
+        if let Some(f) = flow {
             let s = b.stride();
             for (i, j, k) in b.owned() {
                 let c = b.idx(i, j, k);
@@ -113,13 +115,13 @@ impl Writer {
             match f.as_str() {
                 "solid_fraction" => arrays.push(CellArray { name: "solid_fraction", components: 1, values: &lam }),
                 "open" => arrays.push(CellArray { name: "open", components: 1, values: &open }),
-                "velocity" if sim.flow.is_some() => {
+                "velocity" if flow.is_some() => {
                     arrays.push(CellArray { name: "velocity", components: 3, values: &vel })
                 }
-                "pressure" if sim.flow.is_some() => {
+                "pressure" if flow.is_some() => {
                     arrays.push(CellArray { name: "pressure", components: 1, values: &pres })
                 }
-                "divergence" if sim.flow.is_some() => {
+                "divergence" if flow.is_some() => {
                     arrays.push(CellArray { name: "divergence", components: 1, values: &div })
                 }
                 "colour" if !colour.is_empty() => {
@@ -140,7 +142,7 @@ impl Writer {
         if let (Some(g), true) = (grains, case.output.particles) {
             let name = format!("particles/particles_{k:05}.vtp");
             let p = self.out.join(&name);
-            write_grains_vtp(&p, &g.system.grains).map_err(io(&p))?;
+            write_grains_vtp(&p, &g.grains).map_err(io(&p))?;
             self.pvd.push(PvdEntry { time, part: 1, file: name });
         }
         if case.output.images && grains.is_some() {
@@ -161,7 +163,7 @@ impl Writer {
             )
             .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
         }
-        if case.output.images && sim.flow.is_some() {
+        if case.output.images && flow.is_some() {
             let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
             for (name, values) in [("pressure", &pres), ("speed", &speed)] {
                 let p = self.out.join(format!("images/{name}_{k:05}.png"));
@@ -174,18 +176,18 @@ impl Writer {
     }
 }
 
-/// What a run advances: grains, fluid (one or the other in this version).
+/// A run in progress: the model and what the series needs besides it.
 struct Sim {
-    grains: Option<BuiltGrains>,
-    flow: Option<FlowSolver>,
+    model: Model,
     last: Option<StepStats>,
     /// Phase-1 volume at the start, m3, and the rate its inlets inject, m3/s.
     phase1: (f64, f64),
 }
 
 /// Series row of the current state.
-fn row_of(time: f64, steps: u64, dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
-    let grains = sim.grains.as_ref();
+fn row_of(dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
+    let (time, steps) = (sim.model.time(), sim.model.steps());
+    let grains = sim.model.grains();
     let mut row: SeriesRow = vec![None; COLUMNS.len()];
     let set = |row: &mut SeriesRow, name: &str, v: f64| {
         let c = COLUMNS.iter().position(|c| *c == name).expect("known column");
@@ -196,16 +198,16 @@ fn row_of(time: f64, steps: u64, dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
     set(&mut row, "dt", dt);
     set(&mut row, "wall_seconds", wall);
     if let Some(g) = grains {
-        let m = pack_means(&g.system.grains);
+        let m = pack_means(&g.grains);
         set(&mut row, "mean_particle_speed", m.speed);
         set(&mut row, "mean_normal_contact_force", m.normal_contact_force);
         set(&mut row, "mean_dislocation", m.dislocation);
         set(&mut row, "max_dislocation", m.max_dislocation);
-        set(&mut row, "kinetic_energy", g.system.grains.kinetic_energy());
-        set(&mut row, "contacts", g.system.contact_count() as f64);
-        set(&mut row, "dem_steps", g.system.steps as f64);
+        set(&mut row, "kinetic_energy", g.grains.kinetic_energy());
+        set(&mut row, "contacts", g.contact_count() as f64);
+        set(&mut row, "dem_steps", g.steps as f64);
     }
-    if let Some(f) = &sim.flow {
+    if let Some(f) = sim.model.flow() {
         if let Some(p) = injection_pressure(&f.dom, &f.p) {
             set(&mut row, "injection_pressure", p);
         }
@@ -260,7 +262,15 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
             obs.warn(&format!("settled the pack in {} grain steps", g.settle_steps));
         }
     }
-    let mut sim = Sim { grains, flow, last: None, phase1 };
+    let model = match (grains, flow) {
+        (Some(g), Some(f)) => Model::Both { grains: g, flow: f },
+        (Some(g), None) => Model::Grains(g),
+        (None, Some(f)) => Model::Flow(f),
+        (None, None) => {
+            return Err(CaseError::invalid("grains / fluids", "both absent", "a case needs [grains], [fluids] or both"))
+        }
+    };
+    let mut sim = Sim { model, last: None, phase1 };
     let series = SeriesWriter::create(&out.join("series.csv")).map_err(io(&out.join("series.csv")))?;
     let width = if case.output.precision == Precision::F64 { FloatWidth::F64 } else { FloatWidth::F32 };
     let lambda = vec![0.0; block.len()];
@@ -278,51 +288,42 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
 
     let start = Instant::now();
     let end = case.time.end;
-    let grain_dt = sim.grains.as_ref().map(|g| g.dt).unwrap_or(case.time.dt_max);
-    let mut dt = sim.flow.as_ref().map(|f| f.stable_dt(f64::MAX)).unwrap_or(grain_dt);
-    let mut time = 0.0;
-    let mut steps = 0u64;
     obs.start(end);
-    if let Some(g) = sim.grains.as_mut() {
-        g.system.refresh_forces();
+    if let Some(g) = sim.model.grains_mut() {
+        g.refresh_forces();
     }
-    w.output(case, &sim, row_of(0.0, 0, dt, &sim, 0.0), 0.0)?;
+    let mut dt = sim.model.next_dt();
+    w.output(case, &sim, row_of(dt, &sim, 0.0), 0.0)?;
     let interval = case.output.interval;
     let mut next_output = interval;
     let mut last_report = Instant::now();
-    while time < end * (1.0 - 1e-12) {
-        dt = sim.flow.as_ref().map(|f| f.stable_dt(f64::MAX)).unwrap_or(grain_dt);
+    while sim.model.time() < end * (1.0 - 1e-12) {
+        let time = sim.model.time();
+        dt = sim.model.next_dt();
         // Land exactly on output times and on the end time.
         let h = dt.min(end - time).min((next_output - time).max(1e-3 * dt));
         // Grains alone: the whole steps that fit before the next output go in one fused run
         // (at most `GRAIN_BATCH`, so the progress report and the divergence check still come).
-        let batch = if sim.flow.is_none() && h == dt {
+        let batch = if sim.model.batches() && h == dt {
             let room = (next_output.min(end) - time) / dt;
             (room.floor() as usize).clamp(1, GRAIN_BATCH)
         } else {
             1
         };
-        if let Some(g) = sim.grains.as_mut() {
-            g.system.advance(h, batch);
-        }
-        for _ in 1..batch {
-            time += h;
-            steps += 1;
-        }
-        if let Some(f) = sim.flow.as_mut() {
-            let st = f.step(h);
+        if let Some(st) = sim.model.advance(h, batch) {
             if !st.pressure.converged {
                 obs.warn(&format!(
-                    "step {steps}: pressure solve stopped at residual {:e} after {} iterations",
-                    st.pressure.final_residual, st.pressure.iterations
+                    "step {}: pressure solve stopped at residual {:e} after {} iterations",
+                    sim.model.steps(),
+                    st.pressure.final_residual,
+                    st.pressure.iterations
                 ));
             }
             sim.last = Some(st);
         }
-        time += h;
-        steps += 1;
-        if !time.is_finite() || sim.flow.as_ref().is_some_and(|f| !max_speed(&f.dom, &f.u).is_finite()) {
-            let row = row_of(time, steps, h, &sim, start.elapsed().as_secs_f64());
+        let (time, steps) = (sim.model.time(), sim.model.steps());
+        if !time.is_finite() || sim.model.flow().is_some_and(|f| !max_speed(&f.dom, &f.u).is_finite()) {
+            let row = row_of(h, &sim, start.elapsed().as_secs_f64());
             w.output(case, &sim, row, time)?;
             return Err(CaseError::invalid(
                 "time",
@@ -331,7 +332,7 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
             ));
         }
         if time >= next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) {
-            let row = row_of(time, steps, h, &sim, start.elapsed().as_secs_f64());
+            let row = row_of(h, &sim, start.elapsed().as_secs_f64());
             w.output(case, &sim, row, time)?;
             while next_output <= time * (1.0 + 1e-9) {
                 next_output += interval;
@@ -342,19 +343,20 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
             last_report = Instant::now();
         }
     }
+    let (time, steps) = (sim.model.time(), sim.model.steps());
     obs.progress(time, dt, steps);
     obs.finish();
 
     let mut summary = RunSummary {
         name: case.name.clone(),
         steps,
-        dem_steps: sim.grains.as_ref().map(|g| g.system.steps).unwrap_or(0),
+        dem_steps: sim.model.grains().map(|g| g.steps).unwrap_or(0),
         wall_seconds: start.elapsed().as_secs_f64(),
         cells: w.block.cells(),
-        particles: sim.grains.as_ref().map(|g| g.system.grains.len()).unwrap_or(0),
+        particles: sim.model.grains().map(|g| g.grains.len()).unwrap_or(0),
         end_time: time,
         breakthrough_time: None,
-        fracture_percent: sim.grains.as_ref().map(|g| fracture_percent(&g.system.grains)),
+        fracture_percent: sim.model.grains().map(|g| fracture_percent(&g.grains)),
         final_values: Default::default(),
     };
     if let Some(last) = w.series.rows.last() {

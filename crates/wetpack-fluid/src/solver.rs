@@ -7,7 +7,15 @@
 //! 2. projection: `div(dt/rho grad phi) = div u*`, `u = u* - dt/rho grad phi`, `p += phi`.
 //!
 //! Pressure is incremental (`p^n` in the predictor), which keeps the splitting error second
-//! order. `f` is an optional extra face acceleration (surface tension, grain forcing).
+//! order. `f` is the sum of a body acceleration set by the caller ([`FlowSolver::body`], e.g.
+//! a mean pressure gradient that drives a periodic flow) and, in two-phase flow, the surface
+//! tension ([`TwoPhase::tension`]); the two are kept apart so that neither overwrites the other.
+//!
+//! A step is three stages, so that a caller can act between them (the grain coupling forces
+//! the velocity after the projection and projects once more):
+//! [`FlowSolver::begin_step`] (interface transport, properties, tension),
+//! [`FlowSolver::predict_and_project`] (items 1 and 2), [`FlowSolver::end_step`] (the clock and
+//! the advection history). [`FlowSolver::step`] runs all three.
 
 use crate::advect::advection;
 use crate::boundary::{fill_flow_ghosts, fill_velocity_ghosts};
@@ -84,6 +92,9 @@ pub struct TwoPhase {
     advection: VofAdvection,
     /// Ghost colour fill with the walls' contact angles.
     pub ghosts: ColourGhosts,
+    /// Surface-tension acceleration on the faces, m/s2 (paper eq. 8-10), updated by
+    /// [`FlowSolver::begin_step`].
+    pub tension: [Vec<f64>; 3],
 }
 
 /// State and work arrays of the flow.
@@ -99,8 +110,9 @@ pub struct FlowSolver {
     pub rho: Vec<f64>,
     /// Cell dynamic viscosity, Pa s.
     pub mu: Vec<f64>,
-    /// Extra face acceleration added in the predictor, m/s2 (zero unless set).
-    pub extra: [Vec<f64>; 3],
+    /// Body acceleration on the faces added in the predictor, m/s2 (zero unless set; gravity
+    /// is [`FlowParams::gravity`], surface tension [`TwoPhase::tension`]).
+    pub body: [Vec<f64>; 3],
     /// Parameters.
     pub params: FlowParams,
     /// Simulated time, s.
@@ -142,7 +154,7 @@ impl FlowSolver {
             p,
             rho: vec![density; len],
             mu: vec![viscosity; len],
-            extra: z(),
+            body: z(),
             params,
             time: 0.0,
             steps: 0,
@@ -183,14 +195,28 @@ impl FlowSolver {
         )
     }
 
-    /// Advance by `dt`.
+    /// Advance by `dt`: the three stages in order.
     pub fn step(&mut self, dt: f64) -> StepStats {
+        self.begin_step(dt);
+        let stats = self.predict_and_project(dt);
+        self.end_step(dt);
+        stats
+    }
+
+    /// Stage 1: carry the interface over `dt` and update the properties and the surface
+    /// tension (two-phase flow only); on the first step, start from the pressure that balances
+    /// the body and tension accelerations.
+    pub fn begin_step(&mut self, dt: f64) {
         if self.two_phase.is_some() {
             self.advance_interface(dt);
             if self.steps == 0 {
                 self.balance_initial_pressure();
             }
         }
+    }
+
+    /// Stage 2: the momentum predictor and the projection (items 1 and 2 of the module doc).
+    pub fn predict_and_project(&mut self, dt: f64) -> StepStats {
         let dom = &self.dom;
         let b = &dom.block;
         let s = b.stride();
@@ -214,7 +240,8 @@ impl FlowSolver {
         let u_ref = max_speed(dom, &self.u);
         for c in 0..dims {
             let (u, mu, p) = (&self.u, &self.mu, &self.p);
-            let (adv, adv_prev, extra) = (&self.adv[c], &self.adv_prev[c], &self.extra[c]);
+            let (adv, adv_prev, body) = (&self.adv[c], &self.adv_prev[c], &self.body[c]);
+            let tension = self.two_phase.as_ref().map(|tp| &tp.tension[c]);
             let g = self.params.gravity[c];
             let props = match self.uniform {
                 Some((rho, mu)) => Props::Uniform { rho, mu },
@@ -233,7 +260,8 @@ impl FlowSolver {
                         v += (mp * (u[bb][f + eb] - u[bb][f + eb - ec]) - mm * (u[bb][f] - u[bb][f - ec])) / h2;
                     }
                 }
-                v += rf * (-(w1 * adv[f] + w0 * adv_prev[f]) + g + extra[f]);
+                let f_sigma = tension.map_or(0.0, |t| t[f]);
+                v += rf * (-(w1 * adv[f] + w0 * adv_prev[f]) + g + body[f] + f_sigma);
                 v - face_gradient(dom, p, dom.outlet_pressure, c, f)
             };
             match props {
@@ -244,7 +272,7 @@ impl FlowSolver {
                     par_rows_sum(b, face_counts(b, c), &mut self.rhs, |st, out| {
                         let n = out.len();
                         let [x, xw, xe, xs, xn, xb, xt] = stencil_rows(uc, st, n, s, three);
-                        let (a, ap, ex) = (&adv[st..st + n], &adv_prev[st..st + n], &extra[st..st + n]);
+                        let (a, ap, ex) = (&adv[st..st + n], &adv_prev[st..st + n], &body[st..st + n]);
                         let (pc, pl, kd) = (&p[st..st + n], &p[st - sc..st - sc + n], &kind[st..st + n]);
                         for i in 0..n {
                             let lap = (xw[i] + xe[i]) + (xs[i] + xn[i]) + (xb[i] + xt[i]) - 6.0 * x[i];
@@ -272,21 +300,33 @@ impl FlowSolver {
                 }
             });
         }
+        stats.pressure = self.project(dt);
+        stats
+    }
+
+    /// Project the face velocity onto divergence-free fields with the step `dt` and add the
+    /// increment to the pressure: `div(dt/rho grad phi) = div u`, `u -= dt/rho grad phi`,
+    /// `p += phi` (the projection of stage 2, and the second projection after a forcing).
+    pub fn project(&mut self, dt: f64) -> SolveStats {
+        let dom = &self.dom;
         fill_velocity_ghosts(dom, &mut self.u, false);
-        stats.pressure =
-            self.projection.project(dom, &mut self.u, &mut self.p, &self.rho, self.uniform.map(|(r, _)| r), dt);
+        let stats = self.projection.project(dom, &mut self.u, &mut self.p, &self.rho, self.uniform.map(|(r, _)| r), dt);
         fill_velocity_ghosts(dom, &mut self.u, false);
+        stats
+    }
+
+    /// Stage 3: keep this step's advection for Adams-Bashforth and move the clock on by `dt`.
+    pub fn end_step(&mut self, dt: f64) {
         std::mem::swap(&mut self.adv, &mut self.adv_prev);
         self.have_prev = true;
         self.last_dt = Some(dt);
         self.time += dt;
         self.steps += 1;
-        stats
     }
 
     /// Make the flow two-phase with colour `c` (cells, padded layout): densities, viscosities
-    /// (phase 1, phase 2) and interfacial tension. The surface-tension acceleration then
-    /// replaces `extra` at every step.
+    /// (phase 1, phase 2) and interfacial tension. The surface-tension acceleration
+    /// ([`TwoPhase::tension`]) is then updated at every step.
     pub fn set_two_phase(&mut self, c: Vec<f64>, density: [f64; 2], viscosity: [f64; 2], sigma: f64) {
         let len = self.dom.block.len();
         assert_eq!(c.len(), len);
@@ -299,6 +339,7 @@ impl FlowSolver {
             work: vec![0.0; len],
             advection: VofAdvection::new(&self.dom.block),
             ghosts: ColourGhosts::default(),
+            tension: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
         });
         self.update_properties();
     }
@@ -329,7 +370,7 @@ impl FlowSolver {
         if let Some(tp) = &mut self.two_phase {
             let contact = tp.ghosts.angle.map(|a| a.is_some());
             curvature(&dom.block, dom.dims, &tp.c, contact, &mut tp.kappa, &mut tp.work);
-            surface_tension_acceleration(dom, &tp.c, &tp.kappa, tp.sigma, &self.rho, &mut self.extra);
+            surface_tension_acceleration(dom, &tp.c, &tp.kappa, tp.sigma, &self.rho, &mut tp.tension);
         }
     }
 
@@ -374,9 +415,11 @@ impl FlowSolver {
         let b = &dom.block;
         fill_flow_ghosts(dom, &mut self.rho);
         for a in 0..dom.dims {
-            let (extra, g) = (&self.extra[a], self.params.gravity[a]);
+            let (body, g) = (&self.body[a], self.params.gravity[a]);
+            let tension = self.two_phase.as_ref().map(|tp| &tp.tension[a]);
             par_for_each(b, face_counts(b, a), &mut self.delta[a], |_, _, _, f, out| {
-                *out = if dom.is_unknown(a, f) { g + extra[f] } else { 0.0 };
+                let f_sigma = tension.map_or(0.0, |t| t[f]);
+                *out = if dom.is_unknown(a, f) { g + body[f] + f_sigma } else { 0.0 };
             });
         }
         self.projection.project(dom, &mut self.delta, &mut self.p, &self.rho, None, 1.0);

@@ -422,7 +422,7 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
     let params = FlowParams { dt_max: 1e-3, theta: 1.0, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1.0, 0.1, params);
     let rho = s.rho.clone();
-    surface_tension_acceleration(&s.dom, &c, &kappa, 1.0, &rho, &mut s.extra);
+    surface_tension_acceleration(&s.dom, &c, &kappa, 1.0, &rho, &mut s.body);
     for _ in 0..20 {
         s.step(1e-3);
     }
