@@ -69,6 +69,9 @@ pub struct Grains {
     pub ext_force: Vec<V3>,
     /// External torque held over DEM sub-steps, N m.
     pub ext_torque: Vec<V3>,
+    /// Momentum (linear, then angular about the centre) of the fluid that the grain covers at
+    /// the last coupled step, kg m/s and kg m2/s; the fluid coupling differentiates it in time.
+    pub fluid_momentum: Vec<[f64; 6]>,
     /// Contact force alone (grain-grain and grain-wall) of the last evaluation, N.
     pub contact_force: Vec<V3>,
     /// Sum of the normal contact force magnitudes on the grain, N.
@@ -97,6 +100,7 @@ impl Grains {
             torque: vec![],
             ext_force: vec![],
             ext_torque: vec![],
+            fluid_momentum: vec![],
             contact_force: vec![],
             normal_force_sum: vec![],
             start_pos: vec![],
@@ -140,6 +144,7 @@ impl Grains {
         self.torque.push([0.0; 3]);
         self.ext_force.push([0.0; 3]);
         self.ext_torque.push([0.0; 3]);
+        self.fluid_momentum.push([0.0; 6]);
         self.contact_force.push([0.0; 3]);
         self.normal_force_sum.push(0.0);
         self.start_pos.push(pos);
@@ -167,6 +172,7 @@ impl Grains {
         apply(&mut self.torque, order);
         apply(&mut self.ext_force, order);
         apply(&mut self.ext_torque, order);
+        apply(&mut self.fluid_momentum, order);
         apply(&mut self.contact_force, order);
         apply(&mut self.normal_force_sum, order);
         apply(&mut self.start_pos, order);

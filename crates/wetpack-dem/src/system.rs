@@ -227,6 +227,29 @@ impl DemSystem {
         self.pair_consts_valid = false;
     }
 
+    /// Hold new external loads over the next steps (the fluid's force and torque on each grain,
+    /// current order): `ext_force` and `ext_torque` become `force` and `torque`. A valid last
+    /// force evaluation keeps its contact part and takes the new loads, so the next step opens
+    /// with them, as a fresh evaluation would, without another pass over the pairs.
+    pub fn set_external_loads(&mut self, force: &[V3], torque: &[V3]) {
+        let g = &mut self.grains;
+        assert_eq!(force.len(), g.len());
+        assert_eq!(torque.len(), g.len());
+        let planar = g.shape.is_planar();
+        for i in 0..g.len() {
+            let (mut df, mut dt) = (sub(force[i], g.ext_force[i]), sub(torque[i], g.ext_torque[i]));
+            if planar {
+                df[2] = 0.0;
+                dt[0] = 0.0;
+                dt[1] = 0.0;
+            }
+            g.force[i] = add(g.force[i], df);
+            g.torque[i] = add(g.torque[i], dt);
+            g.ext_force[i] = force[i];
+            g.ext_torque[i] = torque[i];
+        }
+    }
+
     /// Evaluate forces at the current state without advancing histories (for diagnostics).
     pub fn refresh_forces(&mut self) {
         self.update_neighbours();

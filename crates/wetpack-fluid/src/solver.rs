@@ -27,7 +27,7 @@ use crate::projection::{face_gradient, Projection};
 use crate::tension::curvature::curvature;
 use crate::tension::force::surface_tension_acceleration;
 use crate::timestep::next_dt;
-use crate::viscous::{cv_viscosity, Props, Viscous};
+use crate::viscous::{cv_viscosity, PenaltyFace, Props, Viscous};
 use crate::vof::advect::VofAdvection;
 use crate::vof::contact::ColourGhosts;
 
@@ -133,6 +133,9 @@ pub struct FlowSolver {
     projection: Projection,
     /// The two fluids, when the flow is two-phase.
     pub two_phase: Option<TwoPhase>,
+    /// Faces of each component drawn implicitly towards a target velocity in the predictor
+    /// (immersed grains; empty otherwise).
+    pub penalty: [Vec<PenaltyFace>; 3],
 }
 
 impl FlowSolver {
@@ -168,6 +171,7 @@ impl FlowSolver {
             viscous,
             projection,
             two_phase: None,
+            penalty: Default::default(),
             dom,
         };
         fill_velocity_ghosts(&s.dom, &mut s.u, false);
@@ -203,20 +207,29 @@ impl FlowSolver {
         stats
     }
 
+    /// Stage 2: the momentum predictor and the projection (items 1 and 2 of the module doc).
+    pub fn predict_and_project(&mut self, dt: f64) -> StepStats {
+        let mut stats = self.predict(dt);
+        stats.pressure = self.project(dt);
+        stats
+    }
+
     /// Stage 1: carry the interface over `dt` and update the properties and the surface
     /// tension (two-phase flow only); on the first step, start from the pressure that balances
-    /// the body and tension accelerations.
+    /// gravity, the body and the tension accelerations (a fluid at rest under gravity then
+    /// stays at rest, instead of shedding the splitting error of a zero initial pressure).
     pub fn begin_step(&mut self, dt: f64) {
         if self.two_phase.is_some() {
             self.advance_interface(dt);
-            if self.steps == 0 {
-                self.balance_initial_pressure();
-            }
+        }
+        let forced = self.params.gravity.iter().any(|&g| g != 0.0) || self.body.iter().flatten().any(|&a| a != 0.0);
+        if self.steps == 0 && (self.two_phase.is_some() || forced) {
+            self.balance_initial_pressure();
         }
     }
 
-    /// Stage 2: the momentum predictor and the projection (items 1 and 2 of the module doc).
-    pub fn predict_and_project(&mut self, dt: f64) -> StepStats {
+    /// The momentum predictor alone (item 1 of the module doc): `u` becomes u*.
+    pub fn predict(&mut self, dt: f64) -> StepStats {
         let dom = &self.dom;
         let b = &dom.block;
         let s = b.stride();
@@ -291,8 +304,13 @@ impl FlowSolver {
                     });
                 }
             }
+            for pf in &self.penalty[c] {
+                let rf = props.rho_face(dom, c, pf.idx);
+                self.rhs[pf.idx] += rf / dt * pf.weight * (pf.target - u[c][pf.idx]);
+            }
             self.delta[c].iter_mut().for_each(|x| *x = 0.0);
-            stats.viscous[c] = self.viscous.solve(dom, props, c, dt, theta, &self.rhs, &mut self.delta[c], u_ref);
+            let pen = &self.penalty[c];
+            stats.viscous[c] = self.viscous.solve(dom, props, c, dt, theta, &self.rhs, &mut self.delta[c], u_ref, pen);
             let d = &self.delta[c];
             par_for_each(b, face_counts(b, c), &mut self.u[c], |_, _, _, f, out| {
                 if dom.is_unknown(c, f) {
@@ -300,7 +318,7 @@ impl FlowSolver {
                 }
             });
         }
-        stats.pressure = self.project(dt);
+        fill_velocity_ghosts(dom, &mut self.u, false);
         stats
     }
 

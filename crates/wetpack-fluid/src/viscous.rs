@@ -108,6 +108,18 @@ impl Props<'_> {
     }
 }
 
+/// A face where the predictor is drawn implicitly towards a target velocity: the momentum
+/// equation gains `(rho_f/dt) w (target - u*)` (docs/method.md, "Implicit forcing").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PenaltyFace {
+    /// Flat index of the face.
+    pub idx: usize,
+    /// Dimensionless weight w >= 0.
+    pub weight: f64,
+    /// Target velocity, m/s.
+    pub target: f64,
+}
+
 /// Row-scale code of a fixed face (not an unknown of the viscous solve); its scale is 0.
 const FIXED: u8 = 5;
 /// Row scale for `k` adjacent no-slip walls: (3/4)^k, then 0 for [`FIXED`] (and padding, so
@@ -129,8 +141,10 @@ pub struct Viscous {
     inv_diag: Vec<f64>,
     /// Variable properties: per face, the row-scaled operator `S [d, k+_x, k-_x, k+_y, k-_y,
     /// k+_z, k-_z]` with `k+-_b = theta mu_b+- / h^2` and `d = rho_f/dt + sum of the k`, set
-    /// once per solve (sized on the first variable-property solve).
+    /// once per solve (sized on the first variable-property or penalised solve).
     coef: Vec<[f64; 7]>,
+    /// True while `coef` holds the operator of the current solve.
+    use_coef: bool,
 }
 
 impl Viscous {
@@ -162,6 +176,7 @@ impl Viscous {
             q: vec![0.0; len],
             inv_diag: vec![0.0; len],
             coef: Vec::new(),
+            use_coef: false,
         }
     }
 
@@ -170,7 +185,7 @@ impl Viscous {
         let b = &dom.block;
         let code = &self.code[c];
         let inv_dt = 1.0 / dt;
-        if let Props::Uniform { rho, mu } = props {
+        if let (Props::Uniform { rho, mu }, false) = (props, self.use_coef) {
             // Seven-point stencil on whole rows: y = S (d x_C - m sum of the six neighbours),
             // d = rho/dt + 6 m, m = theta mu / h^2. In 2D the two z neighbours are x_C itself,
             // which cancels the extra 2 m of d.
@@ -209,7 +224,8 @@ impl Viscous {
     /// Solve for `delta` (zero on entry) with right-hand side `rhs` (unscaled), component `c`.
     /// Stops when the residual is below `tol` times the larger of the initial residual and
     /// `(rho/dt) u_ref`: the correction is then accurate to `tol` of the velocity scale `u_ref`
-    /// (max|u|), however small this step's change is.
+    /// (max|u|), however small this step's change is. `penalty` adds `(rho_f/dt) w` to the
+    /// diagonal of the listed faces (the implicit forcing of immersed grains).
     pub fn solve(
         &mut self,
         dom: &FlowDomain,
@@ -220,6 +236,7 @@ impl Viscous {
         rhs: &[f64],
         delta: &mut [f64],
         u_ref: f64,
+        penalty: &[PenaltyFace],
     ) -> SolveStats {
         let b = &dom.block;
         let counts = face_counts(b, c);
@@ -231,13 +248,14 @@ impl Viscous {
             *out = if k == FIXED { 0.0 } else { SCALE[k as usize] * rhs[f] };
         });
         // Inverse Jacobi diagonal (0 on fixed faces).
+        self.use_coef = matches!(props, Props::Field { .. }) || !penalty.is_empty();
         match props {
-            Props::Uniform { rho, .. } => {
+            Props::Uniform { rho, .. } if !self.use_coef => {
                 let d0 = rho / dt + theta * props.diag_sum(dom, c, 0);
                 let table = SCALE.map(|s| if s > 0.0 { 1.0 / (s * d0) } else { 0.0 });
                 par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| *out = table[(code[f] & 7) as usize]);
             }
-            Props::Field { mu, .. } => {
+            _ => {
                 if self.coef.len() != b.len() {
                     self.coef = vec![[0.0; 7]; b.len()];
                 }
@@ -251,13 +269,20 @@ impl Viscous {
                     let mut d = props.rho_face(dom, c, f) / dt;
                     *q = [0.0; 7];
                     for bb in 0..dom.dims {
-                        let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
+                        let (mp, mm) = match props {
+                            Props::Uniform { mu, .. } => (mu, mu),
+                            Props::Field { mu, .. } => cv_viscosity(s, mu, c, bb, f),
+                        };
                         q[1 + 2 * bb] = sc * k_mu * mp;
                         q[2 + 2 * bb] = sc * k_mu * mm;
                         d += k_mu * (mp + mm);
                     }
                     q[0] = sc * d;
                 });
+                for pf in penalty {
+                    let sc = SCALE[(code[pf.idx] & 7) as usize];
+                    self.coef[pf.idx][0] += sc * props.rho_face(dom, c, pf.idx) / dt * pf.weight;
+                }
                 let coef = &self.coef;
                 par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| {
                     let d = coef[f][0];

@@ -1,0 +1,278 @@
+//! Grain tracking (docs/method.md, "Solid fraction"): which cells and face control volumes
+//! each grain covers, and by how much.
+//!
+//! For every grain only the cells of its bounding box are visited, so the cost is the sum of
+//! the grains' box sizes, never grains x cells. Each grain keeps a list of the places it
+//! covers (cells, and the cell-sized control volumes about the faces normal to x, y, z) with
+//! its fraction of each ([`crate::fraction::covered_fraction`]). The places covered by any
+//! grain are gathered once into records that hold the summed fraction lambda (capped at 1
+//! where it is used, so that grains that touch are not counted twice) and the
+//! fraction-weighted rigid velocity `sum_i f_i u_p,i` that the forcing imposes there.
+//!
+//! Disks (vertical cylinders spanning the grid's z extent) are tested in the x-y plane, in
+//! every z layer. The lists keep their memory from one step to the next.
+
+use crate::fraction::{covered_fraction, DEPTH};
+use rayon::prelude::*;
+use wetpack_dem::Grains;
+use wetpack_grid::Block;
+
+/// The slot of cells in [`Entry::slot`]; slots 0, 1, 2 are the faces normal to x, y, z.
+pub const CELL: usize = 3;
+
+/// A place one grain covers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Entry {
+    /// Flat index of the cell or face.
+    pub idx: u32,
+    /// Index of the place's record in [`Cover::records`].
+    pub rec: u32,
+    /// The grain's fraction of the place.
+    pub frac: f32,
+    /// 0, 1, 2: the face normal to that axis; [`CELL`]: the cell.
+    pub slot: u8,
+}
+
+/// A place covered by at least one grain.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Record {
+    /// Flat index of the cell or face.
+    pub idx: usize,
+    /// Summed fraction of every grain that covers it (may exceed 1 where grains touch).
+    pub lambda: f64,
+    /// Fraction-weighted sum of the grains' rigid velocity normal to the face, m/s.
+    pub rigid: f64,
+    /// Velocity change the forcing made there in this step, m/s.
+    pub forced: f64,
+    /// Signed distance of the place's centre from the surface of the covering grain it lies
+    /// deepest in (negative inside), m.
+    pub depth: f64,
+    /// That grain.
+    pub grain: u32,
+    /// Velocity the forcing draws the face to in this step, m/s.
+    pub target: f64,
+    /// Weight of the forcing in (0, 1]: `u~ = (1 - b) u + b target`.
+    pub blend: f64,
+}
+
+impl Record {
+    /// lambda capped at 1.
+    pub fn capped(&self) -> f64 {
+        self.lambda.min(1.0)
+    }
+    /// The fraction-weighted mean of the covering grains' rigid velocities.
+    pub fn mean_rigid(&self) -> f64 {
+        self.rigid / self.lambda
+    }
+}
+
+/// Rigid-body velocity `v + omega x (x - X)` of grain `g` at `x` (paper eq. 13).
+#[inline]
+pub fn rigid_velocity(grains: &Grains, g: usize, x: [f64; 3]) -> [f64; 3] {
+    let (c, v, w) = (grains.pos[g], grains.vel[g], grains.omega[g]);
+    let r = [x[0] - c[0], x[1] - c[1], x[2] - c[2]];
+    [v[0] + w[1] * r[2] - w[2] * r[1], v[1] + w[2] * r[0] - w[0] * r[2], v[2] + w[0] * r[1] - w[1] * r[0]]
+}
+
+/// Signed distance of `x` from the surface of grain `g` (negative inside), in the x-y plane
+/// for disks.
+#[inline]
+pub fn surface_distance(grains: &Grains, g: usize, x: [f64; 3]) -> f64 {
+    let c = grains.pos[g];
+    let dims = if grains.shape.is_planar() { 2 } else { 3 };
+    (0..dims).map(|a| (x[a] - c[a]).powi(2)).sum::<f64>().sqrt() - grains.radius[g]
+}
+
+/// Unit outward normal of grain `g`'s surface at the point nearest `x`.
+#[inline]
+pub fn surface_normal(grains: &Grains, g: usize, x: [f64; 3]) -> [f64; 3] {
+    let c = grains.pos[g];
+    let mut n = [x[0] - c[0], x[1] - c[1], x[2] - c[2]];
+    if grains.shape.is_planar() {
+        n[2] = 0.0;
+    }
+    let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    if l == 0.0 {
+        return [1.0, 0.0, 0.0];
+    }
+    n.map(|v| v / l)
+}
+
+/// Position of place `slot` at local cell `(i, j, k)`: the cell centre, or the centre of its
+/// low face normal to `slot`.
+#[inline]
+pub fn place_position(block: &Block, slot: usize, i: isize, j: isize, k: isize) -> [f64; 3] {
+    let mut x = block.centre(i, j, k);
+    if slot < CELL {
+        x[slot] -= 0.5 * block.h;
+    }
+    x
+}
+
+/// Position of the place `e`.
+pub fn entry_position(block: &Block, e: &Entry) -> [f64; 3] {
+    let id = e.idx as usize;
+    let (j, k) = block.row_of(id);
+    let i = (id - block.idx(0, j, k)) as isize;
+    place_position(block, e.slot as usize, i, j, k)
+}
+
+/// Which places the grains cover, and by how much.
+#[derive(Debug, Clone)]
+pub struct Cover {
+    /// Per grain (in the grains' current order), the places it covers.
+    pub per_grain: Vec<Vec<Entry>>,
+    /// Per slot, the places covered by any grain.
+    pub records: [Vec<Record>; 4],
+    /// Per slot and flat index, the record's index (u32::MAX where none).
+    record_of: [Vec<u32>; 4],
+}
+
+impl Cover {
+    /// An empty cover for `block`.
+    pub fn new(block: &Block) -> Self {
+        assert!(block.len() < u32::MAX as usize, "grid too large for 32-bit place indices");
+        let none = || vec![u32::MAX; block.len()];
+        Cover { per_grain: Vec::new(), records: Default::default(), record_of: [none(), none(), none(), none()] }
+    }
+
+    /// Recompute the places every grain covers and the records, for grains at their current
+    /// positions and velocities. `dims` is 2 for a 2D grid.
+    pub fn update(&mut self, block: &Block, dims: usize, grains: &Grains) {
+        for (slot, recs) in self.records.iter_mut().enumerate() {
+            for r in recs.drain(..) {
+                self.record_of[slot][r.idx] = u32::MAX;
+            }
+        }
+        self.per_grain.resize_with(grains.len(), Vec::new);
+        self.per_grain.truncate(grains.len());
+        self.per_grain.par_iter_mut().enumerate().for_each(|(g, list)| grain_places(block, dims, grains, g, list));
+        for (g, list) in self.per_grain.iter_mut().enumerate() {
+            for e in list.iter_mut() {
+                let (slot, idx) = (e.slot as usize, e.idx as usize);
+                let mut r = self.record_of[slot][idx];
+                if r == u32::MAX {
+                    r = self.records[slot].len() as u32;
+                    self.record_of[slot][idx] = r;
+                    self.records[slot].push(Record { idx, depth: f64::MAX, ..Default::default() });
+                }
+                e.rec = r;
+                let rec = &mut self.records[slot][r as usize];
+                let frac = e.frac as f64;
+                rec.lambda += frac;
+                let x = entry_position(block, e);
+                let depth = surface_distance(grains, g, x);
+                if depth < rec.depth {
+                    rec.depth = depth;
+                    rec.grain = g as u32;
+                }
+                if slot < CELL {
+                    rec.rigid += frac * rigid_velocity(grains, g, x)[slot];
+                }
+            }
+        }
+    }
+
+    /// Refresh the rigid velocities of the records for grains that kept their positions (fixed
+    /// grains whose velocity was set by hand).
+    pub fn update_velocities(&mut self, block: &Block, grains: &Grains) {
+        for recs in &mut self.records[..CELL] {
+            recs.iter_mut().for_each(|r| r.rigid = 0.0);
+        }
+        for (g, list) in self.per_grain.iter().enumerate() {
+            for e in list.iter().filter(|e| (e.slot as usize) < CELL) {
+                let slot = e.slot as usize;
+                self.records[slot][e.rec as usize].rigid +=
+                    e.frac as f64 * rigid_velocity(grains, g, entry_position(block, e))[slot];
+            }
+        }
+    }
+
+    /// The record of place `slot` at flat index `idx`, if a grain covers it.
+    pub fn record(&self, slot: usize, idx: usize) -> Option<&Record> {
+        let r = *self.record_of[slot].get(idx)?;
+        (r != u32::MAX).then(|| &self.records[slot][r as usize])
+    }
+
+    /// As [`Cover::record`], mutably.
+    pub fn record_mut(&mut self, slot: usize, idx: usize) -> Option<&mut Record> {
+        let r = *self.record_of[slot].get(idx)?;
+        (r != u32::MAX).then(|| &mut self.records[slot][r as usize])
+    }
+
+    /// The capped solid fraction of every cell into `lambda` (padded layout; zero elsewhere).
+    pub fn cell_fraction(&self, lambda: &mut [f64]) {
+        lambda.iter_mut().for_each(|v| *v = 0.0);
+        for r in &self.records[CELL] {
+            lambda[r.idx] = r.capped();
+        }
+    }
+}
+
+/// Fill `list` with the places grain `g` covers.
+fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mut Vec<Entry>) {
+    list.clear();
+    let (x, r, h) = (grains.pos[g], grains.radius[g], block.h);
+    let planar = grains.shape.is_planar();
+    let test_dims = if planar { 2 } else { 3 };
+    let n = block.n.map(|v| v as isize);
+    // Local cell range of the grain's bounding box, one more cell each side for the faces.
+    let range = |a: usize| -> (isize, isize) {
+        let lo = ((x[a] - r - block.origin[a]) / h).floor() as isize - block.offset[a] as isize;
+        let hi = ((x[a] + r - block.origin[a]) / h).floor() as isize - block.offset[a] as isize;
+        (lo.max(0), hi.min(n[a] - 1))
+    };
+    let (i0, i1) = range(0);
+    let (j0, j1) = range(1);
+    let (k0, k1) = if planar || dims == 2 { (0, n[2] - 1) } else { range(2) };
+    if i0 > i1 || j0 > j1 || k0 > k1 {
+        return;
+    }
+    for slot in 0..=CELL {
+        if slot < CELL && slot >= dims {
+            continue;
+        }
+        // Faces normal to `slot` run one further along it (the high face of the last cell).
+        let mut hi = [i1, j1, k1];
+        if slot < CELL {
+            hi[slot] = (hi[slot] + 1).min(n[slot]);
+        }
+        for k in k0..=hi[2] {
+            for j in j0..=hi[1] {
+                for i in i0..=hi[0] {
+                    let p = place_position(block, slot, i, j, k);
+                    let f = covered_fraction(p, 0.5 * h, x, r, test_dims, DEPTH);
+                    if f > 0.0 {
+                        list.push(Entry { idx: block.idx(i, j, k) as u32, rec: 0, frac: f as f32, slot: slot as u8 });
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use wetpack_dem::Shape;
+
+    #[test]
+    fn touching_grains_cap_at_one_and_faces_cover_the_grain() {
+        let block = Block::single([0.02, 0.02, 0.001], [20, 20, 1], [0.0; 3]).unwrap();
+        let mut g = Grains::new(Shape::Disk { length: 0.001 });
+        g.push([0.0061, 0.0103, 0.0005], 0.004, 1000.0, 0).unwrap();
+        g.push([0.0141, 0.0103, 0.0005], 0.004, 1000.0, 0).unwrap();
+        g.vel[1] = [0.1, 0.0, 0.0];
+        let mut cover = Cover::new(&block);
+        cover.update(&block, 2, &g);
+        let area = |slot: usize| cover.records[slot].iter().map(|r| r.lambda).sum::<f64>() * block.h * block.h;
+        let exact = 2.0 * std::f64::consts::PI * 0.004f64.powi(2);
+        for slot in [0, 1, CELL] {
+            assert!((area(slot) / exact - 1.0).abs() < 2e-3, "slot {slot}: {} vs {exact}", area(slot));
+        }
+        assert!(cover.records.iter().flatten().all(|r| r.capped() <= 1.0));
+        // The x faces of the moving grain carry its velocity, weighted by its share.
+        let moving: f64 = cover.records[0].iter().map(|r| r.rigid).sum::<f64>() * block.h * block.h;
+        assert!((moving / (0.1 * 0.5 * exact) - 1.0).abs() < 2e-3);
+    }
+}

@@ -1,0 +1,194 @@
+//! Forcing the fluid to the grains' rigid motion (paper eq. 13; docs/method.md, "Forcing").
+//!
+//! Every covered unknown face gets a target velocity and a weight `b` in (0, 1], and the
+//! forcing is `u~_f = (1 - b) u_f + b target_f`, with the equivalent body force
+//! `f_b = rho (u~ - u) / dt`. Two ways to choose them ([`ForcingKind`]):
+//!
+//! * `Fraction`, the paper's: `b = lambda_f`, the capped solid fraction of the face's control
+//!   volume, and `target = u_p(x_f)`, the fraction-weighted mean of the covering grains' rigid
+//!   velocities `u_p = v + omega x (x_f - X)`. The surface is smeared over the cut faces, and
+//!   the fluid slips through them by an amount that grows with dt.
+//! * `Ghost`: faces whose centre lies inside a grain are forced wholly (`b = 1`). Those next to
+//!   a fluid face are ghost faces, whose target continues the fluid's velocity linearly
+//!   through the surface so that it equals the grain's velocity exactly there: with `n` the
+//!   outward normal, `x_B` the surface point nearest the face at depth `d` (< 0), and the image
+//!   point `x_I = x_B + l n` (`l` = 1.5 h) in the fluid,
+//!   `target = u_p(x_B) + (u(x_I) - u_p(x_B)) d / l`, with `u(x_I)` interpolated from the
+//!   last velocity field (the ghost-cell method of Tseng & Ferziger 2003, J. Comput. Phys.
+//!   192). Deeper faces take `u_p(x_f)`. The no-slip surface then sits where the grain's is,
+//!   to second order, instead of at the first forced face.
+//!
+//! The implicit forcing ([`set_penalty`]) adds `(rho_f/dt) w (target - u*)` with
+//! `w = b / (1 - b)` (capped at [`MAX_WEIGHT`]) to the momentum predictor, solved with the
+//! viscous step: without viscosity it is exactly the blend above, and with it the fluid around
+//! a grain feels the grain within the step rather than one step late (volume penalisation,
+//! Angot, Bruneau & Fabrie 1999). The explicit forcing after the projection
+//! ([`force_velocity`]) then corrects what the projection moved. Each change is kept per face
+//! ([`crate::cover::Record::forced`]) for the force on the grains.
+
+use crate::cover::{rigid_velocity, surface_normal, Cover, Record, CELL};
+use wetpack_dem::Grains;
+use wetpack_fluid::projection::face_density;
+use wetpack_fluid::viscous::PenaltyFace;
+use wetpack_fluid::FlowDomain;
+use wetpack_grid::Block;
+
+/// Largest implicit-forcing weight (faces forced wholly).
+pub const MAX_WEIGHT: f64 = 1e8;
+
+/// Distance of the ghost method's image point from the surface, in cells.
+pub const IMAGE_DISTANCE: f64 = 1.5;
+
+/// How the forcing chooses its targets and weights (module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ForcingKind {
+    /// The paper's fraction-weighted forcing.
+    Fraction,
+    /// Sharp forcing with second-order ghost faces.
+    Ghost,
+}
+
+/// Velocity component `a` at `x`, trilinear between the faces normal to `a` around it.
+pub fn interpolate_face(block: &Block, dims: usize, u: &[f64], a: usize, x: [f64; 3]) -> f64 {
+    let g = block.ghost.map(|v| v as isize);
+    let mut base = [0isize; 3];
+    let mut t = [0.0; 3];
+    for d in 0..dims {
+        // Faces normal to `a` sit at integer positions along `a`, at half positions across.
+        let shift = if d == a { 0.0 } else { 0.5 };
+        let s = (x[d] - block.origin[d]) / block.h - block.offset[d] as f64 - shift;
+        let lo = -g[d];
+        let hi = block.n[d] as isize + g[d] - 2;
+        let i = (s.floor() as isize).clamp(lo, hi);
+        base[d] = i;
+        t[d] = (s - i as f64).clamp(0.0, 1.0);
+    }
+    let mut v = 0.0;
+    let corners = 1 << dims;
+    for m in 0..corners {
+        let mut w = 1.0;
+        let mut ijk = base;
+        for d in 0..dims {
+            let up = (m >> d) & 1 == 1;
+            ijk[d] += up as isize;
+            w *= if up { t[d] } else { 1.0 - t[d] };
+        }
+        v += w * u[block.idx(ijk[0], ijk[1], ijk[2])];
+    }
+    v
+}
+
+/// True when a same-component neighbour of the face at `idx` is not forced wholly (the face
+/// borders the fluid).
+fn borders_fluid(dom: &FlowDomain, cover: &Cover, a: usize, idx: usize) -> bool {
+    let s = dom.block.stride();
+    (0..dom.dims).any(|d| {
+        [idx + s[d], idx - s[d]].into_iter().any(|nb| match cover.record(a, nb) {
+            Some(r) => r.depth >= 0.0,
+            None => dom.is_unknown(a, nb),
+        })
+    })
+}
+
+/// Choose every covered face's target and weight for this step, from the grains' motion and,
+/// for ghost faces, the current velocity `u`.
+pub fn set_targets(dom: &FlowDomain, u: &[Vec<f64>; 3], cover: &mut Cover, grains: &Grains, kind: ForcingKind) {
+    let b = &dom.block;
+    let h = b.h;
+    for a in 0..dom.dims {
+        for k in 0..cover.records[a].len() {
+            let r = cover.records[a][k];
+            let (target, blend) = match kind {
+                ForcingKind::Fraction => (r.mean_rigid(), r.capped()),
+                ForcingKind::Ghost if r.depth >= 0.0 => (0.0, 0.0),
+                ForcingKind::Ghost => {
+                    let x = record_position(b, a, &r);
+                    let g = r.grain as usize;
+                    if borders_fluid(dom, cover, a, r.idx) {
+                        let n = surface_normal(grains, g, x);
+                        let d = r.depth;
+                        let xb = [x[0] - d * n[0], x[1] - d * n[1], x[2] - d * n[2]];
+                        let l = IMAGE_DISTANCE * h;
+                        let xi = [xb[0] + l * n[0], xb[1] + l * n[1], xb[2] + l * n[2]];
+                        let ub = rigid_velocity(grains, g, xb)[a];
+                        let ui = interpolate_face(b, dom.dims, &u[a], a, xi);
+                        (ub + (ui - ub) * d / l, 1.0)
+                    } else {
+                        (rigid_velocity(grains, g, x)[a], 1.0)
+                    }
+                }
+            };
+            let r = &mut cover.records[a][k];
+            r.target = target;
+            r.blend = blend;
+        }
+    }
+}
+
+/// Position of a face record normal to `a`.
+fn record_position(b: &Block, a: usize, r: &Record) -> [f64; 3] {
+    let (j, k) = b.row_of(r.idx);
+    let i = (r.idx - b.idx(0, j, k)) as isize;
+    crate::cover::place_position(b, a, i, j, k)
+}
+
+/// The implicit forcing of every forced unknown face into `penalty`.
+pub fn set_penalty(dom: &FlowDomain, cover: &Cover, penalty: &mut [Vec<PenaltyFace>; 3]) {
+    for a in 0..3 {
+        penalty[a].clear();
+        if a >= dom.dims {
+            continue;
+        }
+        for r in cover.records[a].iter().filter(|r| r.blend > 0.0 && dom.is_unknown(a, r.idx)) {
+            let weight = if r.blend >= 1.0 { MAX_WEIGHT } else { (r.blend / (1.0 - r.blend)).min(MAX_WEIGHT) };
+            penalty[a].push(PenaltyFace { idx: r.idx, weight, target: r.target });
+        }
+    }
+}
+
+/// After the predictor: the velocity change the implicit forcing made at each face,
+/// `w (target - u*)`, added to the records.
+pub fn record_penalty(dom: &FlowDomain, u: &[Vec<f64>; 3], cover: &mut Cover, penalty: &[Vec<PenaltyFace>; 3]) {
+    for a in 0..dom.dims {
+        for pf in &penalty[a] {
+            if let Some(r) = cover.record_mut(a, pf.idx) {
+                r.forced += pf.weight * (pf.target - u[a][pf.idx]);
+            }
+        }
+    }
+}
+
+/// The explicit forcing `u~ = (1 - b) u + b target` on every covered unknown face; the
+/// largest change, m/s.
+pub fn force_velocity(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &mut Cover) -> f64 {
+    let mut largest: f64 = 0.0;
+    for a in 0..dom.dims {
+        for r in cover.records[a].iter_mut() {
+            if r.blend == 0.0 || !dom.is_unknown(a, r.idx) {
+                continue;
+            }
+            let du = r.blend * (r.target - u[a][r.idx]);
+            u[a][r.idx] += du;
+            r.forced += du;
+            largest = largest.max(du.abs());
+        }
+    }
+    largest
+}
+
+/// Clear the per-face changes before the first forcing of a step.
+pub fn clear_forced(cover: &mut Cover) {
+    for recs in &mut cover.records[..CELL] {
+        recs.iter_mut().for_each(|r| r.forced = 0.0);
+    }
+}
+
+/// Momentum the forcing gave the fluid in this step, `sum_f rho_f V (u~_f - u_f)`, kg m/s.
+pub fn forcing_momentum(dom: &FlowDomain, rho: &[f64], cover: &Cover) -> [f64; 3] {
+    let v = dom.block.cell_volume();
+    let mut p = [0.0; 3];
+    for a in 0..dom.dims {
+        p[a] = cover.records[a].iter().map(|r| face_density(dom, rho, a, r.idx) * v * r.forced).sum();
+    }
+    p
+}

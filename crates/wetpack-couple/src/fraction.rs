@@ -1,0 +1,96 @@
+//! The fraction of a grid box that a grain covers (docs/method.md, "Solid fraction").
+//!
+//! A box of half-width `w` about `x` is wholly inside the ball (disk) of radius `r` about `c`
+//! when its farthest point is, wholly outside when its nearest point is. A cut box is split
+//! into 2^d children down to `depth` levels; at the last level the grain's surface is replaced
+//! by its tangent plane at the point nearest the child's centre, `n . (y - c) <= r` with
+//! `n = (x - c)/|x - c|`, whose volume in the box is the exact plane-cube volume of the PLIC
+//! reconstruction: in the box's unit coordinates `s`, `m . s~ <= alpha` with
+//! `m = |n| / |n|_1` and `alpha = 1/2 - (|x - c| - r) / (2 w |n|_1)`.
+//!
+//! The tangent plane misses the sag of the surface across a leaf, about `w_leaf / (6 r)` of a
+//! leaf, and only the `2^-depth` share of the leaves next to the surface is cut, so the error
+//! per cell is about `w / (6 r 4^depth)`: below 1e-3 of a cell at two levels for a grain of
+//! four cells' radius and more.
+
+use wetpack_fluid::vof::plic::cube_volume;
+
+/// Levels of refinement of a cut box (see the module doc for the error).
+pub const DEPTH: u32 = 2;
+
+/// Fraction of the box of half-width `w` about `x` inside the ball (`dims = 3`) or the disk
+/// in the x-y plane (`dims = 2`, z ignored) of radius `r` about `c`.
+pub fn covered_fraction(x: [f64; 3], w: f64, c: [f64; 3], r: f64, dims: usize, depth: u32) -> f64 {
+    let (mut near, mut far, mut d2) = (0.0, 0.0, 0.0);
+    for a in 0..dims {
+        let d = (x[a] - c[a]).abs();
+        near += (d - w).max(0.0).powi(2);
+        far += (d + w).powi(2);
+        d2 += d * d;
+    }
+    let r2 = r * r;
+    if near >= r2 {
+        return 0.0;
+    }
+    if far <= r2 {
+        return 1.0;
+    }
+    if depth == 0 {
+        let dist = d2.sqrt();
+        if dist == 0.0 {
+            return 1.0;
+        }
+        let mut m = [0.0; 3];
+        let mut l1 = 0.0;
+        for a in 0..dims {
+            m[a] = (x[a] - c[a]).abs() / dist;
+            l1 += m[a];
+        }
+        m.iter_mut().for_each(|v| *v /= l1);
+        return cube_volume(m, 0.5 - (dist - r) / (2.0 * w * l1));
+    }
+    let q = 0.5 * w;
+    let zs: &[f64] = if dims == 3 { &[-1.0, 1.0] } else { &[0.0] };
+    let mut sum = 0.0;
+    for &sz in zs {
+        for sy in [-1.0, 1.0] {
+            for sx in [-1.0, 1.0] {
+                sum += covered_fraction([x[0] + sx * q, x[1] + sy * q, x[2] + sz * q], q, c, r, dims, depth - 1);
+            }
+        }
+    }
+    sum / if dims == 3 { 8.0 } else { 4.0 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use wetpack_grid::geometry::ball_fraction;
+
+    /// Every cell of a grain of 4 cells' radius against deep sampling (2D: 2^-12 of a cell;
+    /// 3D: the ball's exact volume, since deep 3D sampling is too slow cell by cell).
+    #[test]
+    fn cells_within_1e_3_of_exact() {
+        let (c, r) = ([0.0137, -0.0211, 0.0049], 4.0);
+        let mut worst: f64 = 0.0;
+        for j in -6..6 {
+            for i in -6..6 {
+                let x = [i as f64 + 0.5, j as f64 + 0.5, 0.0];
+                let f = covered_fraction(x, 0.5, c, r, 2, DEPTH);
+                worst = worst.max((f - ball_fraction(x, 0.5, c, r, 2, 12)).abs());
+            }
+        }
+        assert!(worst < 1e-3, "2D worst cell error {worst}");
+        let mut vol = 0.0;
+        for k in -6..6 {
+            for j in -6..6 {
+                for i in -6..6 {
+                    vol += covered_fraction([i as f64 + 0.5, j as f64 + 0.5, k as f64 + 0.5], 0.5, c, r, 3, DEPTH);
+                }
+            }
+        }
+        let exact = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+        // About 4 pi r^2 = 200 cut cells: a mean error below 1e-3 of a cell each.
+        assert!((vol - exact).abs() < 1e-3 * 4.0 * std::f64::consts::PI * r * r, "volume {vol} vs {exact}");
+    }
+}

@@ -1,0 +1,205 @@
+//! Grains and fluid advanced together (paper section II.D; docs/method.md, "One coupled
+//! step"). One step of `dt`:
+//!
+//! 1. DEM: mobile grains take `n_sub = ceil(dt / dt_dem)` steps (or the fixed coupling
+//!    interval) with the fluid's force and torque of the last step held constant;
+//! 2. grain tracking: the cells and faces each grain covers ([`crate::cover`]);
+//! 3. the flow step up to and including its projection (interface, tension, predictor), with
+//!    the implicit forcing in the predictor unless the explicit forcing alone is asked for;
+//! 4. forcing to the rigid motion and a second projection, `div(dt/rho grad phi) = div u~`,
+//!    `u = u~ - dt/rho grad phi`, `p += phi` (paper eq. 13-16), repeated `forcing_iterations`
+//!    times (multi-direct forcing);
+//! 5. the fluid's force and torque on every grain ([`crate::force`]), held over the next
+//!    step's DEM sub-steps.
+//!
+//! The flow's clock is the clock of the coupled system; the grains' follows it.
+
+use crate::cover::Cover;
+use crate::force::{covered_momentum, grain_loads, GrainLoads};
+use crate::forcing::{
+    clear_forced, force_velocity, forcing_momentum, record_penalty, set_penalty, set_targets, ForcingKind,
+};
+use wetpack_dem::DemSystem;
+use wetpack_fluid::{FlowSolver, SolveStats, StepStats};
+
+/// How grains and fluid interact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mobility {
+    /// They ignore each other: the grains move under contacts and gravity alone.
+    Uncoupled,
+    /// Grains are held where they are; the fluid flows around them.
+    Fixed,
+    /// Grains move under contacts, gravity and the fluid's force and torque.
+    Mobile,
+}
+
+/// Knobs of the coupling.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CouplingParams {
+    /// Interaction mode.
+    pub mobility: Mobility,
+    /// Forcing-projection pairs per step (1: the paper's method).
+    pub forcing_iterations: usize,
+    /// DEM steps per fluid step (None: `ceil(dt / dt_dem)`).
+    pub dem_steps: Option<usize>,
+    /// How targets and weights are chosen ([`crate::forcing`]).
+    pub forcing: ForcingKind,
+    /// Draw the predictor towards the targets implicitly too ([`crate::forcing`]); false is
+    /// the paper's explicit forcing after the projection alone.
+    pub implicit: bool,
+}
+
+impl Default for CouplingParams {
+    fn default() -> Self {
+        CouplingParams {
+            mobility: Mobility::Mobile,
+            forcing_iterations: 1,
+            dem_steps: None,
+            forcing: ForcingKind::Ghost,
+            implicit: true,
+        }
+    }
+}
+
+/// What one coupled step did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CoupledStats {
+    /// The flow step (its pressure solve is the first projection).
+    pub flow: StepStats,
+    /// The last second projection.
+    pub second_projection: SolveStats,
+    /// DEM steps taken.
+    pub dem_steps: usize,
+    /// Largest velocity change of the last forcing pass, m/s.
+    pub last_forcing: f64,
+    /// Momentum the forcing gave the fluid in this step, kg m/s.
+    pub forcing_momentum: [f64; 3],
+}
+
+/// Grains and fluid in one box.
+pub struct CoupledSystem {
+    /// The fluid.
+    pub flow: FlowSolver,
+    /// The grains.
+    pub dem: DemSystem,
+    /// Largest DEM step, s.
+    pub dem_dt: f64,
+    /// Coupling knobs.
+    pub params: CouplingParams,
+    /// Where the grains are on the grid.
+    pub cover: Cover,
+    /// The fluid's loads on the grains of the last step.
+    pub loads: GrainLoads,
+    /// The last step's statistics.
+    pub last: CoupledStats,
+    tracked: bool,
+}
+
+impl CoupledSystem {
+    /// Couple `flow` and `dem`; grains larger than the grid or outside it are the caller's to
+    /// refuse. The fluid the grains cover starts with their momentum bookkeeping set.
+    pub fn new(flow: FlowSolver, dem: DemSystem, dem_dt: f64, params: CouplingParams) -> Self {
+        let cover = Cover::new(&flow.dom.block);
+        let mut s = CoupledSystem {
+            flow,
+            dem,
+            dem_dt,
+            params,
+            cover,
+            loads: GrainLoads::default(),
+            last: Default::default(),
+            tracked: false,
+        };
+        if s.params.mobility != Mobility::Uncoupled {
+            s.track();
+            let f = &s.flow;
+            let g = &mut s.dem.grains;
+            let mut m = std::mem::take(&mut g.fluid_momentum);
+            m.resize(g.len(), [0.0; 6]);
+            covered_momentum(&f.dom, &f.rho, &f.u, &s.cover, g, &mut m);
+            g.fluid_momentum = m;
+        }
+        s
+    }
+
+    fn track(&mut self) {
+        let dom = &self.flow.dom;
+        self.cover.update(&dom.block, dom.dims, &self.dem.grains);
+        self.tracked = true;
+    }
+
+    /// The time step the flow allows now, s.
+    pub fn stable_dt(&self) -> f64 {
+        self.flow.stable_dt(f64::MAX)
+    }
+
+    /// DEM steps in a fluid step of `dt`.
+    pub fn dem_steps(&self, dt: f64) -> usize {
+        self.params.dem_steps.unwrap_or_else(|| (dt / self.dem_dt * (1.0 - 1e-12)).ceil().max(1.0) as usize)
+    }
+
+    /// Advance grains and fluid by `dt` (the steps of the module doc).
+    pub fn step(&mut self, dt: f64) -> CoupledStats {
+        let mut stats = CoupledStats::default();
+        let mobility = self.params.mobility;
+        if mobility != Mobility::Fixed && !self.dem.grains.is_empty() {
+            let n = self.dem_steps(dt);
+            self.dem.advance(dt / n as f64, n);
+            stats.dem_steps = n;
+        }
+        let coupled = mobility != Mobility::Uncoupled;
+        if coupled && (mobility == Mobility::Mobile || !self.tracked) {
+            self.track();
+        }
+        let kind = self.params.forcing;
+        if coupled {
+            clear_forced(&mut self.cover);
+            set_targets(&self.flow.dom, &self.flow.u, &mut self.cover, &self.dem.grains, kind);
+        }
+        let implicit = coupled && self.params.implicit;
+        if implicit {
+            set_penalty(&self.flow.dom, &self.cover, &mut self.flow.penalty);
+        } else {
+            self.flow.penalty.iter_mut().for_each(Vec::clear);
+        }
+        self.flow.begin_step(dt);
+        stats.flow = self.flow.predict(dt);
+        if implicit {
+            record_penalty(&self.flow.dom, &self.flow.u, &mut self.cover, &self.flow.penalty);
+        }
+        stats.flow.pressure = self.flow.project(dt);
+        if coupled {
+            for _ in 0..self.params.forcing_iterations.max(1) {
+                if kind == ForcingKind::Ghost {
+                    set_targets(&self.flow.dom, &self.flow.u, &mut self.cover, &self.dem.grains, kind);
+                }
+                stats.last_forcing = force_velocity(&self.flow.dom, &mut self.flow.u, &mut self.cover);
+                stats.second_projection = self.flow.project(dt);
+            }
+            let f = &self.flow;
+            stats.forcing_momentum = forcing_momentum(&f.dom, &f.rho, &self.cover);
+            let g = &mut self.dem.grains;
+            grain_loads(&f.dom, &f.rho, &f.u, f.params.gravity, &self.cover, g, dt, &mut self.loads);
+            if mobility == Mobility::Mobile {
+                self.dem.set_external_loads(&self.loads.force, &self.loads.torque);
+            } else {
+                // Held grains report the load without moving.
+                g.ext_force.clone_from(&self.loads.force);
+                g.ext_torque.clone_from(&self.loads.torque);
+            }
+        }
+        self.flow.end_step(dt);
+        self.dem.time = self.flow.time;
+        self.last = stats;
+        stats
+    }
+
+    /// Refresh the rigid velocities the forcing imposes after grain velocities or spins were
+    /// set by hand on grains that do not move (a prescribed rotation).
+    pub fn velocities_changed(&mut self) {
+        if !self.tracked {
+            self.track();
+        }
+        self.cover.update_velocities(&self.flow.dom.block, &self.dem.grains);
+    }
+}

@@ -1,0 +1,52 @@
+//! Verification scenarios of the coupling (rows of `wetpack validate`), against the numbers of
+//! REFERENCES: hydrostatics, Zick & Homsy's sphere arrays, the rotating sphere, a disk across
+//! a Hele-Shaw gap, a sphere at a neutral interface, and the momentum the forcing exchanges.
+
+pub mod arrays;
+
+pub mod hydrostatic;
+
+use crate::forcing::ForcingKind;
+use crate::system::{CoupledSystem, CouplingParams, Mobility};
+use wetpack_dem::{DemParams, DemSystem, Grains, Material, Wall};
+use wetpack_fluid::{FlowDomain, FlowParams, FlowSolver};
+use wetpack_grid::{Block, BoundaryKind, CellMask, FaceBoundaries};
+pub use wetpack_verify::Check;
+
+/// A box of `cells` over `size` with boundary kinds `bc`, no mask, no inlets.
+pub fn domain(size: [f64; 3], cells: [usize; 3], bc: [BoundaryKind; 6]) -> FlowDomain {
+    let block = Block::single(size, cells, [0.0; 3]).expect("valid grid");
+    let mask = CellMask::all_open(&block);
+    FlowDomain::new(block, FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[], 0.0).expect("valid domain")
+}
+
+/// A soft glass-like material for the scenarios' grains.
+pub(crate) fn material() -> Material {
+    Material { name: "grain".into(), young: 1e7, poisson: 0.3, restitution: 0.5, friction: 0.3, rolling_friction: 0.0 }
+}
+
+/// Couple `flow` with `grains` (no DEM walls unless given) in the given mode.
+pub(crate) fn couple(
+    flow: FlowSolver,
+    grains: Grains,
+    walls: Vec<Wall>,
+    mobility: Mobility,
+    forcing: ForcingKind,
+    implicit: bool,
+) -> CoupledSystem {
+    let gravity = flow.params.gravity;
+    let mut grains = grains;
+    if mobility == Mobility::Fixed {
+        grains.fixed.iter_mut().for_each(|f| *f = true);
+    }
+    let dem = DemSystem::new(grains, walls, vec![material()], DemParams { gravity, ..Default::default() })
+        .expect("valid grains");
+    let params = CouplingParams { mobility, forcing_iterations: 1, dem_steps: None, forcing, implicit };
+    CoupledSystem::new(flow, dem, 1e-4, params)
+}
+
+/// A flow solver with uniform density and viscosity, backward-Euler viscosity.
+pub(crate) fn fluid(dom: FlowDomain, rho: f64, mu: f64, dt_max: f64, gravity: [f64; 3]) -> FlowSolver {
+    let params = FlowParams { gravity, dt_max, theta: 1.0, ..Default::default() };
+    FlowSolver::new(dom, rho, mu, params)
+}
