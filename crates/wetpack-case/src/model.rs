@@ -4,8 +4,10 @@
 //! [`Model::steps`] and never counts on its own.
 
 use crate::build::grains::BuiltGrains;
+use wetpack_couple::{solid_fraction, CoupledSystem, SolidFractionScratch};
 use wetpack_dem::DemSystem;
 use wetpack_fluid::{FlowSolver, StepStats};
+use wetpack_grid::Block;
 
 /// The physics of one run.
 pub enum Model {
@@ -13,21 +15,17 @@ pub enum Model {
     Grains(BuiltGrains),
     /// Fluid alone (no `[grains]`).
     Flow(FlowSolver),
-    /// Grains and fluid in one box that ignore each other (`coupling.mode = "none"`).
-    Both {
-        /// The grains.
-        grains: BuiltGrains,
-        /// The fluid.
-        flow: FlowSolver,
-    },
+    /// Grains and fluid in one box (`coupling.mode` none, fixed or mobile).
+    Coupled(Box<CoupledSystem>),
 }
 
 impl Model {
-    /// The time step the model would take now, s.
-    pub fn next_dt(&self) -> f64 {
+    /// The time step the model would take now, s (`fixed`: the case's fixed flow step).
+    pub fn next_dt(&self, fixed: Option<f64>) -> f64 {
         match self {
             Model::Grains(g) => g.dt,
-            Model::Flow(f) | Model::Both { flow: f, .. } => f.stable_dt(f64::MAX),
+            Model::Flow(f) => fixed.unwrap_or_else(|| f.stable_dt(f64::MAX)),
+            Model::Coupled(c) => fixed.unwrap_or_else(|| c.stable_dt()),
         }
     }
 
@@ -45,10 +43,7 @@ impl Model {
                 None
             }
             Model::Flow(f) => Some(f.step(dt)),
-            Model::Both { grains, flow } => {
-                grains.system.advance(dt, 1);
-                Some(flow.step(dt))
-            }
+            Model::Coupled(c) => Some(c.step(dt).flow),
         }
     }
 
@@ -56,7 +51,8 @@ impl Model {
     pub fn time(&self) -> f64 {
         match self {
             Model::Grains(g) => g.system.time,
-            Model::Flow(f) | Model::Both { flow: f, .. } => f.time,
+            Model::Flow(f) => f.time,
+            Model::Coupled(c) => c.flow.time,
         }
     }
 
@@ -64,14 +60,16 @@ impl Model {
     pub fn steps(&self) -> u64 {
         match self {
             Model::Grains(g) => g.system.steps,
-            Model::Flow(f) | Model::Both { flow: f, .. } => f.steps,
+            Model::Flow(f) => f.steps,
+            Model::Coupled(c) => c.flow.steps,
         }
     }
 
     /// The grains, if any.
     pub fn grains(&self) -> Option<&DemSystem> {
         match self {
-            Model::Grains(g) | Model::Both { grains: g, .. } => Some(&g.system),
+            Model::Grains(g) => Some(&g.system),
+            Model::Coupled(c) => Some(&c.dem),
             Model::Flow(_) => None,
         }
     }
@@ -79,7 +77,8 @@ impl Model {
     /// The grains, mutably, if any.
     pub fn grains_mut(&mut self) -> Option<&mut DemSystem> {
         match self {
-            Model::Grains(g) | Model::Both { grains: g, .. } => Some(&mut g.system),
+            Model::Grains(g) => Some(&mut g.system),
+            Model::Coupled(c) => Some(&mut c.dem),
             Model::Flow(_) => None,
         }
     }
@@ -87,8 +86,32 @@ impl Model {
     /// The fluid, if any.
     pub fn flow(&self) -> Option<&FlowSolver> {
         match self {
-            Model::Flow(f) | Model::Both { flow: f, .. } => Some(f),
+            Model::Flow(f) => Some(f),
+            Model::Coupled(c) => Some(&c.flow),
             Model::Grains(_) => None,
+        }
+    }
+
+    /// True when grains and fluid act on each other.
+    pub fn is_coupled(&self) -> bool {
+        matches!(self, Model::Coupled(c) if c.params.mobility != wetpack_couple::Mobility::Uncoupled)
+    }
+
+    /// The grains' solid fraction of every cell into `lambda` (padded layout): the coupling's
+    /// own where it tracks the grains, else computed afresh. False without grains.
+    pub fn solid_fraction(&self, block: &Block, lambda: &mut [f64], scratch: &mut SolidFractionScratch) -> bool {
+        match self {
+            Model::Coupled(c) if self.is_coupled() => {
+                c.cover.cell_fraction(lambda);
+                true
+            }
+            _ => match self.grains() {
+                Some(g) => {
+                    solid_fraction(block, &g.grains, lambda, scratch);
+                    true
+                }
+                None => false,
+            },
         }
     }
 }

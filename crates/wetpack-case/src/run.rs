@@ -3,6 +3,7 @@
 //! Results are written as the run goes: series.csv is flushed after every row, and the .pvd
 //! collection is rewritten after every output, so an interrupted run keeps what it computed.
 
+use crate::build::coupled::build_coupled;
 use crate::build::flow::build_flow;
 use crate::build::grains::build_grains;
 use crate::error::CaseError;
@@ -19,7 +20,7 @@ use crate::schema::{Case, Precision};
 use crate::summary::RunSummary;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use wetpack_couple::{solid_fraction, SolidFractionScratch};
+use wetpack_couple::SolidFractionScratch;
 use wetpack_dem::diagnostics::pack_means;
 use wetpack_fluid::diagnostics::{centred_velocity, injection_pressure, max_speed};
 use wetpack_fluid::StepStats;
@@ -83,9 +84,7 @@ impl Writer {
         self.count += 1;
         self.series.push(row).map_err(io(&self.out.join("series.csv")))?;
         let b = &self.block;
-        if let Some(g) = grains {
-            solid_fraction(b, &g.grains, &mut self.lambda, &mut self.scratch);
-        }
+        sim.model.solid_fraction(b, &mut self.lambda, &mut self.scratch);
         let lam = b.owned().map(|(i, j, k)| self.lambda[b.idx(i, j, k)]).collect::<Vec<_>>();
         let open = b.owned().map(|(i, j, k)| self.mask.open[b.idx(i, j, k)]).collect::<Vec<_>>();
         let (mut vel, mut pres, mut div) = (Vec::new(), Vec::new(), Vec::new());
@@ -145,11 +144,22 @@ impl Writer {
             write_grains_vtp(&p, &g.grains).map_err(io(&p))?;
             self.pvd.push(PvdEntry { time, part: 1, file: name });
         }
+        let outlines: Vec<[f64; 3]> = grains
+            .map(|g| {
+                let gr = &g.grains;
+                (0..gr.len())
+                    .map(|i| {
+                        let x = gr.pos[i];
+                        [(x[0] - b.origin[0]) / b.h, (x[1] - b.origin[1]) / b.h, gr.radius[i] / b.h]
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
         if case.output.images && grains.is_some() {
             let void: Vec<f64> =
                 lam.iter().zip(&open).map(|(l, o)| if *o < 0.5 { f64::NAN } else { 1.0 - l }).collect();
             let p = self.out.join(format!("images/void_fraction_{k:05}.png"));
-            write_top_view(&p, &format!("void fraction, t = {time:.4e} s"), b.n, &void, Some((0.0, 1.0)))
+            write_top_view(&p, &format!("void fraction, t = {time:.4e} s"), b.n, &void, Some((0.0, 1.0)), &[])
                 .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
         }
         if case.output.images && !colour.is_empty() {
@@ -160,6 +170,7 @@ impl Writer {
                 b.n,
                 &colour,
                 Some((0.0, 1.0)),
+                &outlines,
             )
             .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
         }
@@ -167,7 +178,7 @@ impl Writer {
             let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
             for (name, values) in [("pressure", &pres), ("speed", &speed)] {
                 let p = self.out.join(format!("images/{name}_{k:05}.png"));
-                write_top_view(&p, &format!("{name}, t = {time:.4e} s"), b.n, values, None)
+                write_top_view(&p, &format!("{name}, t = {time:.4e} s"), b.n, values, None, &outlines)
                     .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
             }
         }
@@ -206,6 +217,9 @@ fn row_of(dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
         set(&mut row, "kinetic_energy", g.grains.kinetic_energy());
         set(&mut row, "contacts", g.contact_count() as f64);
         set(&mut row, "dem_steps", g.steps as f64);
+        if sim.model.is_coupled() {
+            set(&mut row, "mean_drag", m.external_force);
+        }
     }
     if let Some(f) = sim.model.flow() {
         if let Some(p) = injection_pressure(&f.dom, &f.p) {
@@ -263,7 +277,7 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
         }
     }
     let model = match (grains, flow) {
-        (Some(g), Some(f)) => Model::Both { grains: g, flow: f },
+        (Some(g), Some(f)) => Model::Coupled(Box::new(build_coupled(case, g, f))),
         (Some(g), None) => Model::Grains(g),
         (None, Some(f)) => Model::Flow(f),
         (None, None) => {
@@ -292,14 +306,15 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
     if let Some(g) = sim.model.grains_mut() {
         g.refresh_forces();
     }
-    let mut dt = sim.model.next_dt();
+    let fixed_dt = case.time.dt;
+    let mut dt = sim.model.next_dt(fixed_dt);
     w.output(case, &sim, row_of(dt, &sim, 0.0), 0.0)?;
     let interval = case.output.interval;
     let mut next_output = interval;
     let mut last_report = Instant::now();
     while sim.model.time() < end * (1.0 - 1e-12) {
         let time = sim.model.time();
-        dt = sim.model.next_dt();
+        dt = sim.model.next_dt(fixed_dt);
         // Land exactly on output times and on the end time.
         let h = dt.min(end - time).min((next_output - time).max(1e-3 * dt));
         // Grains alone: the whole steps that fit before the next output go in one fused run

@@ -345,6 +345,8 @@ pub struct Time {
     pub dt_growth: f64,
     /// Grain time step, s; default 20 % of the Rayleigh time.
     pub dem_dt: Option<f64>,
+    /// A fixed flow time step, s (the adaptive one when absent).
+    pub dt: Option<f64>,
 }
 
 fn default_dt_max() -> f64 {
@@ -557,13 +559,52 @@ pub enum CouplingMode {
     Mobile,
 }
 
+/// How the fluid is forced to the grains' motion.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ForcingName {
+    /// Faces whose centre lies in a grain follow it, with second-order ghost faces at the
+    /// surface.
+    #[default]
+    Ghost,
+    /// The paper's forcing weighted by each face's solid fraction.
+    Fraction,
+}
+
 /// Grain-fluid coupling.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Coupling {
     /// none, fixed or mobile.
     #[serde(default)]
     pub mode: CouplingMode,
+    /// ghost or fraction.
+    #[serde(default)]
+    pub forcing: ForcingName,
+    /// Also force implicitly inside the momentum predictor.
+    #[serde(default = "yes")]
+    pub implicit: bool,
+    /// Forcing-projection pairs after the predictor's projection, >= 1.
+    #[serde(default = "one_usize")]
+    pub forcing_iterations: usize,
+    /// DEM steps per fluid step (the paper's coupling interval); default ceil(dt / dem_dt).
+    pub dem_steps: Option<usize>,
+}
+
+fn one_usize() -> usize {
+    1
+}
+
+impl Default for Coupling {
+    fn default() -> Self {
+        Coupling {
+            mode: CouplingMode::None,
+            forcing: ForcingName::Ghost,
+            implicit: true,
+            forcing_iterations: 1,
+            dem_steps: None,
+        }
+    }
 }
 
 /// Output precision of field files.

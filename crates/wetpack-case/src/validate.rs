@@ -224,6 +224,9 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
     if let Some(v) = t.dem_dt {
         positive("time.dem_dt", v)?;
     }
+    if let Some(v) = t.dt {
+        positive("time.dt", v)?;
+    }
 
     if let Some(g) = &case.grains {
         validate_grains(g, case, base_dir)?;
@@ -252,12 +255,31 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
             return Err(CaseError::invalid(format!("boundary.wall_velocity.{n}"), format!("{v:?}"), "must be finite"));
         }
     }
-    if case.fluids.is_some() && case.grains.is_some() {
-        return Err(CaseError::invalid(
-            "grains",
-            "present with [fluids]",
-            "grain-fluid coupling is not in this version: run the grains or the fluid alone",
-        ));
+    if let (Some(_), Some(g)) = (&case.fluids, &case.grains) {
+        let cp = &case.coupling;
+        if cp.forcing_iterations == 0 {
+            return Err(CaseError::invalid("coupling.forcing_iterations", 0, "must be >= 1"));
+        }
+        if cp.dem_steps == Some(0) {
+            return Err(CaseError::invalid("coupling.dem_steps", 0, "must be >= 1"));
+        }
+        let two_d = d.cells[2] == 1;
+        if g.shape == GrainShape::Sphere && two_d && cp.mode != CouplingMode::None {
+            return Err(CaseError::invalid(
+                "grains.shape",
+                "sphere",
+                "spheres in a fluid need a 3D grid (domain.cells[2] > 1); use disks on a 2D grid",
+            ));
+        }
+        if let (GrainShape::Disk, Some(l)) = (g.shape, g.length) {
+            if cp.mode != CouplingMode::None && ((l - d.size[2]) / d.size[2]).abs() > 1e-9 {
+                return Err(CaseError::invalid(
+                    "grains.length",
+                    l,
+                    format!("disks in a fluid span the gap: leave it out or set it to domain.size[2] = {}", d.size[2]),
+                ));
+            }
+        }
     }
     if case.fluids.is_some() {
         let has_outlet =

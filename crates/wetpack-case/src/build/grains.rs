@@ -77,7 +77,71 @@ pub fn pack_of(spec: &GrainsSpec, case: &Case, base_dir: &Path) -> Result<Vec<(V
             }
         }
     }
+    if let Some(c) = &d.cylinder {
+        for (i, (x, r)) in pack.iter().enumerate() {
+            let dist = ((x[0] - c.centre[0]).powi(2) + (x[1] - c.centre[1]).powi(2)).sqrt();
+            if dist + r > c.radius + OVERLAP_TOLERANCE * r {
+                return Err(CaseError::invalid(
+                    format!("grains (grain {i})"),
+                    format!("centre {x:?} radius {r}"),
+                    format!(
+                        "the grain crosses the cylinder rim (radius {}) by more than {} % of its radius",
+                        c.radius,
+                        100.0 * OVERLAP_TOLERANCE
+                    ),
+                ));
+            }
+        }
+    }
+    if let Some((i, j, overlap)) = first_overlap(&pack, disk) {
+        return Err(CaseError::invalid(
+            format!("grains (grain {i})"),
+            format!("centre {:?} radius {}", pack[i].0, pack[i].1),
+            format!(
+                "it overlaps grain {j} by {overlap:e} m, more than {} % of the smaller radius",
+                100.0 * OVERLAP_TOLERANCE
+            ),
+        ));
+    }
     Ok(pack)
+}
+
+/// Largest overlap of two grains at the start, as a fraction of the smaller radius.
+pub const OVERLAP_TOLERANCE: f64 = 0.01;
+
+/// The first pair `(i, j)` (i > j) whose overlap exceeds [`OVERLAP_TOLERANCE`] of the smaller
+/// radius, and the overlap; binned on a grid of the largest diameter (disks in the x-y plane).
+fn first_overlap(pack: &[(V3, f64)], disk: bool) -> Option<(usize, usize, f64)> {
+    let r_max = pack.iter().map(|p| p.1).fold(0.0, f64::max);
+    if pack.len() < 2 || !(r_max > 0.0) {
+        return None;
+    }
+    let cell = 2.0 * r_max;
+    let key = |x: &V3| {
+        let k = |v: f64| (v / cell).floor() as i64;
+        (k(x[0]), k(x[1]), if disk { 0 } else { k(x[2]) })
+    };
+    let mut bins: std::collections::HashMap<(i64, i64, i64), Vec<usize>> = std::collections::HashMap::new();
+    for (i, (x, _)) in pack.iter().enumerate() {
+        let (a, b, c) = key(x);
+        for dz in if disk { 0..=0 } else { -1..=1 } {
+            for dy in -1..=1 {
+                for dx in -1..=1 {
+                    for &j in bins.get(&(a + dx, b + dy, c + dz)).into_iter().flatten() {
+                        let (y, rj) = pack[j];
+                        let dims = if disk { 2 } else { 3 };
+                        let dist = (0..dims).map(|q| (x[q] - y[q]).powi(2)).sum::<f64>().sqrt();
+                        let overlap = pack[i].1 + rj - dist;
+                        if overlap > OVERLAP_TOLERANCE * pack[i].1.min(rj) {
+                            return Some((i, j, overlap));
+                        }
+                    }
+                }
+            }
+        }
+        bins.entry((a, b, c)).or_default().push(i);
+    }
+    None
 }
 
 /// Walls for the grains: every box face (x and y faces only for disks) and the cylinder rim.

@@ -1,5 +1,6 @@
-//! Builders that turn a case into physics objects.
+//! Builders: the physics objects a case describes.
 
+pub mod coupled;
 pub mod flow;
 pub mod grain_csv;
 pub mod grains;

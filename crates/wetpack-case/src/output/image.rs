@@ -17,13 +17,15 @@ pub fn colour_map(t: f64) -> RGBColor {
 }
 
 /// Write a top view (x right, y up) of `values` (x fastest, `cells` cells) averaged over z,
-/// coloured between `range` (or the data's min and max), with a titled colour bar.
+/// coloured between `range` (or the data's min and max), with a titled colour bar, and the
+/// `outlines` (circles `[x, y, r]` in cell units from the grid's low corner) drawn in white.
 pub fn write_top_view(
     path: &Path,
     title: &str,
     cells: [usize; 3],
     values: &[f64],
     range: Option<(f64, f64)>,
+    outlines: &[[f64; 3]],
 ) -> Result<(), String> {
     ensure_font();
     let [nx, ny, nz] = cells;
@@ -54,6 +56,17 @@ pub fn write_top_view(
             let i = ((px as f64 / scale) as usize).min(nx - 1);
             let c = colour_map((top[i + nx * j] - lo) / (hi - lo));
             root.draw_pixel((px as i32 + 10, py as i32 + y0), &c).map_err(|e| err(&e))?;
+        }
+    }
+    // Grain outlines: one white pixel per step of half a pixel along each circle.
+    for &[cx, cy, r] in outlines {
+        let steps = ((std::f64::consts::TAU * r * scale * 2.0).ceil() as usize).max(8);
+        for s in 0..steps {
+            let a = std::f64::consts::TAU * s as f64 / steps as f64;
+            let (px, py) = ((cx + r * a.cos()) * scale, h as f64 - (cy + r * a.sin()) * scale);
+            if px >= 0.0 && py >= 0.0 && px < w as f64 && py < h as f64 {
+                root.draw_pixel((px as i32 + 10, py as i32 + y0), &WHITE).map_err(|e| err(&e))?;
+            }
         }
     }
     // Colour bar with its range.

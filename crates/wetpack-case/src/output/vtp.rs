@@ -3,6 +3,7 @@
 use super::{append_array, append_i64, type_name, write_appended, FloatWidth};
 use std::fmt::Write as _;
 use std::path::Path;
+use wetpack_dem::vec3::V3;
 use wetpack_dem::Grains;
 
 /// Write the grains as a vertex cloud with per-grain data.
@@ -25,15 +26,18 @@ pub fn write_grains_vtp(path: &Path, g: &Grains) -> std::io::Result<()> {
     let disloc: Vec<f64> =
         (0..n).map(|i| ((0..3).map(|a| (g.pos[i][a] - g.start_pos[i][a]).powi(2)).sum::<f64>()).sqrt()).collect();
     let fixed: Vec<f64> = g.fixed.iter().map(|&f| f as u8 as f64).collect();
-    let arrays: [(&str, usize, Vec<f64>); 9] = [
+    let displacement: Vec<V3> = (0..n).map(|i| std::array::from_fn(|a| g.pos[i][a] - g.start_pos[i][a])).collect();
+    let arrays: [(&str, usize, Vec<f64>); 11] = [
         ("radius", 1, g.radius.clone()),
         ("velocity", 3, flat(&g.vel)),
         ("spin", 3, flat(&g.omega)),
         ("force", 3, flat(&g.force)),
         ("fluid_force", 3, flat(&g.ext_force)),
+        ("fluid_torque", 3, flat(&g.ext_torque)),
         ("contact_force", 3, flat(&g.contact_force)),
         ("normal_contact_force", 1, g.normal_force_sum.clone()),
         ("dislocation", 1, disloc),
+        ("displacement", 3, flat(&displacement)),
         ("fixed", 1, fixed),
     ];
     for (name, comp, vals) in &arrays {

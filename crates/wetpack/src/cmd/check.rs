@@ -5,6 +5,9 @@ use std::process::ExitCode;
 use wetpack_case::build::grains::build_grains;
 use wetpack_case::run::block_of;
 
+/// Cells per grain diameter below which `check` warns.
+const RESOLUTION_WARNING: f64 = 8.0;
+
 /// Print the case summary; exit 2 (through the error path) on a bad case.
 pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
     let loaded = match wetpack_case::load_case(case, set) {
@@ -35,6 +38,22 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
     );
     let ng = grains.as_ref().map(|g| g.system.grains.len()).unwrap_or(0);
     println!("grains          {ng}");
+    if let (Some(g), Some(_)) = (&grains, &c.fluids) {
+        let r = &g.system.grains.radius;
+        let d_min = 2.0 * r.iter().cloned().fold(f64::MAX, f64::min) / block.h;
+        let d_max = 2.0 * r.iter().cloned().fold(0.0, f64::max) / block.h;
+        if !r.is_empty() {
+            println!(
+                "grain cells     {d_min:.1} to {d_max:.1} cells per diameter (coupling.mode = {:?})",
+                c.coupling.mode
+            );
+            if d_min < RESOLUTION_WARNING && c.coupling.mode != wetpack_case::schema::CouplingMode::None {
+                println!(
+                    "warning         the smallest grain spans {d_min:.1} cells; below {RESOLUTION_WARNING} the drag and the contact line on it are poorly resolved"
+                );
+            }
+        }
+    }
     // Two-phase state: about 24 cell arrays (velocities, pressure, colour, coefficients, solver levels).
     let mem = block.len() as f64 * 24.0 * 8.0 + ng as f64 * 600.0;
     println!("memory estimate {:.1} MiB", mem / (1024.0 * 1024.0));
