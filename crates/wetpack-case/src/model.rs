@@ -92,6 +92,14 @@ impl Model {
         }
     }
 
+    /// max |div u| over the fluid (outside the grains in a coupled run), 1/s; None without one.
+    pub fn max_divergence(&self) -> Option<f64> {
+        match self {
+            Model::Coupled(c) if self.is_coupled() => Some(c.max_fluid_divergence()),
+            _ => self.flow().map(|f| f.max_divergence()),
+        }
+    }
+
     /// True when grains and fluid act on each other.
     pub fn is_coupled(&self) -> bool {
         matches!(self, Model::Coupled(c) if c.params.mobility != wetpack_couple::Mobility::Uncoupled)

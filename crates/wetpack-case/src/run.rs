@@ -233,7 +233,9 @@ fn row_of(dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
             set(&mut row, "invading_volume", v);
             set(&mut row, "volume_error", (v - expected) / expected.max(f64::MIN_POSITIVE));
         }
-        set(&mut row, "max_divergence", f.max_divergence());
+        if let Some(d) = sim.model.max_divergence() {
+            set(&mut row, "max_divergence", d);
+        }
         if let Some(st) = &sim.last {
             set(&mut row, "pressure_iterations", st.pressure.iterations as f64);
             set(&mut row, "viscous_iterations", st.viscous.iter().map(|v| v.iterations as f64).sum());

@@ -589,6 +589,13 @@ pub struct Coupling {
     pub forcing_iterations: usize,
     /// DEM steps per fluid step (the paper's coupling interval); default ceil(dt / dem_dt).
     pub dem_steps: Option<usize>,
+    /// Largest surface displacement of a mobile grain per fluid step, in cells.
+    #[serde(default = "default_grain_cfl")]
+    pub grain_cfl: f64,
+}
+
+fn default_grain_cfl() -> f64 {
+    wetpack_couple::system::GRAIN_CFL
 }
 
 fn one_usize() -> usize {
@@ -603,6 +610,7 @@ impl Default for Coupling {
             implicit: true,
             forcing_iterations: 1,
             dem_steps: None,
+            grain_cfl: default_grain_cfl(),
         }
     }
 }

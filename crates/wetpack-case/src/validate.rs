@@ -260,6 +260,9 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
         if cp.forcing_iterations == 0 {
             return Err(CaseError::invalid("coupling.forcing_iterations", 0, "must be >= 1"));
         }
+        if !(cp.grain_cfl > 0.0 && cp.grain_cfl <= 1.0) {
+            return Err(CaseError::invalid("coupling.grain_cfl", cp.grain_cfl, "must lie in (0, 1]"));
+        }
         if cp.dem_steps == Some(0) {
             return Err(CaseError::invalid("coupling.dem_steps", 0, "must be >= 1"));
         }

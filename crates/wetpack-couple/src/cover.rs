@@ -53,6 +53,9 @@ pub struct Record {
     pub target: f64,
     /// Weight of the forcing in (0, 1]: `u~ = (1 - b) u + b target`.
     pub blend: f64,
+    /// True for a face wholly inside the grains, away from the surface: after the last
+    /// projection it is set to its target again, so that the grains' interior moves rigidly.
+    pub deep: bool,
 }
 
 impl Record {

@@ -98,9 +98,9 @@ pub fn set_targets(dom: &FlowDomain, u: &[Vec<f64>; 3], cover: &mut Cover, grain
     for a in 0..dom.dims {
         for k in 0..cover.records[a].len() {
             let r = cover.records[a][k];
-            let (target, blend) = match kind {
-                ForcingKind::Fraction => (r.mean_rigid(), r.capped()),
-                ForcingKind::Ghost if r.depth >= 0.0 => (0.0, 0.0),
+            let (target, blend, deep) = match kind {
+                ForcingKind::Fraction => (r.mean_rigid(), r.capped(), r.lambda >= 1.0),
+                ForcingKind::Ghost if r.depth >= 0.0 => (0.0, 0.0, false),
                 ForcingKind::Ghost => {
                     let x = record_position(b, a, &r);
                     let g = r.grain as usize;
@@ -112,15 +112,16 @@ pub fn set_targets(dom: &FlowDomain, u: &[Vec<f64>; 3], cover: &mut Cover, grain
                         let xi = [xb[0] + l * n[0], xb[1] + l * n[1], xb[2] + l * n[2]];
                         let ub = rigid_velocity(grains, g, xb)[a];
                         let ui = interpolate_face(b, dom.dims, &u[a], a, xi);
-                        (ub + (ui - ub) * d / l, 1.0)
+                        (ub + (ui - ub) * d / l, 1.0, false)
                     } else {
-                        (rigid_velocity(grains, g, x)[a], 1.0)
+                        (rigid_velocity(grains, g, x)[a], 1.0, true)
                     }
                 }
             };
             let r = &mut cover.records[a][k];
             r.target = target;
             r.blend = blend;
+            r.deep = deep;
         }
     }
 }
@@ -174,6 +175,19 @@ pub fn force_velocity(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &mut Cover
         }
     }
     largest
+}
+
+/// After the last projection: the faces wholly inside the grains take their rigid velocity
+/// again (the projection's correction reaches into the grains). The fluid's faces, and with
+/// them its divergence, are left as projected.
+pub fn force_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &mut Cover) {
+    for a in 0..dom.dims {
+        for r in cover.records[a].iter_mut().filter(|r| r.deep && dom.is_unknown(a, r.idx)) {
+            let du = r.target - u[a][r.idx];
+            u[a][r.idx] += du;
+            r.forced += du;
+        }
+    }
 }
 
 /// Clear the per-face changes before the first forcing of a step.

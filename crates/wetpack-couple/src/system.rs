@@ -9,6 +9,8 @@
 //! 4. forcing to the rigid motion and a second projection, `div(dt/rho grad phi) = div u~`,
 //!    `u = u~ - dt/rho grad phi`, `p += phi` (paper eq. 13-16), repeated `forcing_iterations`
 //!    times (multi-direct forcing);
+//!    then the faces wholly inside grains take their rigid velocity once more, so that the
+//!    interior moves rigidly to round-off while the fluid keeps its projected field;
 //! 5. the fluid's force and torque on every grain ([`crate::force`]), held over the next
 //!    step's DEM sub-steps.
 //!
@@ -17,10 +19,17 @@
 use crate::cover::Cover;
 use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
-    clear_forced, force_velocity, forcing_momentum, record_penalty, set_penalty, set_targets, ForcingKind,
+    clear_forced, force_interior, force_velocity, forcing_momentum, record_penalty, set_penalty, set_targets,
+    ForcingKind,
 };
+use std::time::Instant;
 use wetpack_dem::DemSystem;
 use wetpack_fluid::{FlowSolver, SolveStats, StepStats};
+
+/// Default largest surface displacement of a mobile grain per fluid step, in cells. The
+/// fluid's force on a moving grain is first order in this number (a sphere settling at 0.15
+/// cell per step falls 4 % slow, at 0.04 cell 0.3 %; docs/method.md).
+pub const GRAIN_CFL: f64 = 0.05;
 
 /// How grains and fluid interact.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -47,6 +56,8 @@ pub struct CouplingParams {
     /// Draw the predictor towards the targets implicitly too ([`crate::forcing`]); false is
     /// the paper's explicit forcing after the projection alone.
     pub implicit: bool,
+    /// Largest distance a mobile grain's surface may move in one fluid step, in cells.
+    pub grain_cfl: f64,
 }
 
 impl Default for CouplingParams {
@@ -57,6 +68,7 @@ impl Default for CouplingParams {
             dem_steps: None,
             forcing: ForcingKind::Ghost,
             implicit: true,
+            grain_cfl: GRAIN_CFL,
         }
     }
 }
@@ -74,6 +86,34 @@ pub struct CoupledStats {
     pub last_forcing: f64,
     /// Momentum the forcing gave the fluid in this step, kg m/s.
     pub forcing_momentum: [f64; 3],
+    /// Wall time of each stage of the step.
+    pub seconds: StageSeconds,
+}
+
+/// Wall time of the stages of one coupled step, s.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StageSeconds {
+    /// DEM sub-steps.
+    pub dem: f64,
+    /// Grain tracking (the cover).
+    pub tracking: f64,
+    /// The flow step: interface, predictor and its projection.
+    pub flow: f64,
+    /// Targets, forcing and the second projections.
+    pub forcing: f64,
+    /// Forces on the grains.
+    pub forces: f64,
+}
+
+impl StageSeconds {
+    /// The stages the coupling adds to a flow step (all but DEM and the flow step).
+    pub fn coupling(&self) -> f64 {
+        self.tracking + self.forcing + self.forces
+    }
+    /// The whole step.
+    pub fn total(&self) -> f64 {
+        self.dem + self.coupling() + self.flow
+    }
 }
 
 /// Grains and fluid in one box.
@@ -118,6 +158,10 @@ impl CoupledSystem {
             m.resize(g.len(), [0.0; 6]);
             covered_momentum(&f.dom, &f.rho, &f.u, &s.cover, g, &mut m);
             g.fluid_momentum = m;
+            // Until the first step has measured it, the fluid's load is the weight of the
+            // fluid each grain displaces, upwards (the fluid starts at rest).
+            let (force, torque) = displaced_weight(&f.dom.block, &f.rho, f.params.gravity, &s.cover, g.len());
+            s.dem.set_external_loads(&force, &torque);
         }
         s
     }
@@ -128,9 +172,19 @@ impl CoupledSystem {
         self.tracked = true;
     }
 
-    /// The time step the flow allows now, s.
+    /// The time step the flow allows now, capped for mobile grains so that no grain surface
+    /// moves more than `grain_cfl` cells, s.
     pub fn stable_dt(&self) -> f64 {
-        self.flow.stable_dt(f64::MAX)
+        let mut cap = f64::MAX;
+        if self.params.mobility == Mobility::Mobile {
+            let g = &self.dem.grains;
+            let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            let speed = (0..g.len()).map(|i| norm(g.vel[i]) + norm(g.omega[i]) * g.radius[i]).fold(0.0, f64::max);
+            if speed > 0.0 {
+                cap = self.params.grain_cfl * self.flow.dom.block.h / speed;
+            }
+        }
+        self.flow.stable_dt(cap)
     }
 
     /// DEM steps in a fluid step of `dt`.
@@ -142,11 +196,19 @@ impl CoupledSystem {
     pub fn step(&mut self, dt: f64) -> CoupledStats {
         let mut stats = CoupledStats::default();
         let mobility = self.params.mobility;
+        let mut clock = Instant::now();
+        let mut lap = |slot: &mut f64| {
+            let now = Instant::now();
+            *slot += (now - clock).as_secs_f64();
+            clock = now;
+        };
+        let mut sec = StageSeconds::default();
         if mobility != Mobility::Fixed && !self.dem.grains.is_empty() {
             let n = self.dem_steps(dt);
             self.dem.advance(dt / n as f64, n);
             stats.dem_steps = n;
         }
+        lap(&mut sec.dem);
         let coupled = mobility != Mobility::Uncoupled;
         if coupled && (mobility == Mobility::Mobile || !self.tracked) {
             self.track();
@@ -162,12 +224,16 @@ impl CoupledSystem {
         } else {
             self.flow.penalty.iter_mut().for_each(Vec::clear);
         }
+        lap(&mut sec.tracking);
         self.flow.begin_step(dt);
         stats.flow = self.flow.predict(dt);
+        lap(&mut sec.flow);
         if implicit {
             record_penalty(&self.flow.dom, &self.flow.u, &mut self.cover, &self.flow.penalty);
         }
+        lap(&mut sec.forcing);
         stats.flow.pressure = self.flow.project(dt);
+        lap(&mut sec.flow);
         if coupled {
             for _ in 0..self.params.forcing_iterations.max(1) {
                 if kind == ForcingKind::Ghost {
@@ -176,6 +242,8 @@ impl CoupledSystem {
                 stats.last_forcing = force_velocity(&self.flow.dom, &mut self.flow.u, &mut self.cover);
                 stats.second_projection = self.flow.project(dt);
             }
+            force_interior(&self.flow.dom, &mut self.flow.u, &mut self.cover);
+            lap(&mut sec.forcing);
             let f = &self.flow;
             stats.forcing_momentum = forcing_momentum(&f.dom, &f.rho, &self.cover);
             let g = &mut self.dem.grains;
@@ -188,10 +256,31 @@ impl CoupledSystem {
                 g.ext_torque.clone_from(&self.loads.torque);
             }
         }
+        lap(&mut sec.forces);
         self.flow.end_step(dt);
         self.dem.time = self.flow.time;
+        stats.seconds = sec;
         self.last = stats;
         stats
+    }
+
+    /// max |div u| over the fluid cells whose centre lies outside every grain, 1/s (inside,
+    /// the rigid interior meets the projected field and the divergence is not the fluid's).
+    pub fn max_fluid_divergence(&self) -> f64 {
+        let dom = &self.flow.dom;
+        let b = &dom.block;
+        let s = b.stride();
+        let u = &self.flow.u;
+        let mut worst: f64 = 0.0;
+        for (i, j, k) in b.owned() {
+            let c = b.idx(i, j, k);
+            if !dom.fluid[c] || self.cover.record(crate::cover::CELL, c).is_some_and(|r| r.depth < 0.0) {
+                continue;
+            }
+            let d: f64 = (0..dom.dims).map(|a| u[a][c + s[a]] - u[a][c]).sum();
+            worst = worst.max(d.abs() / b.h);
+        }
+        worst
     }
 
     /// Refresh the rigid velocities the forcing imposes after grain velocities or spins were
@@ -202,4 +291,26 @@ impl CoupledSystem {
         }
         self.cover.update_velocities(&self.flow.dom.block, &self.dem.grains);
     }
+}
+
+/// The buoyancy `-sum_c f_ic rho_c V g` of every grain, with zero torques.
+fn displaced_weight(
+    block: &wetpack_grid::Block,
+    rho: &[f64],
+    gravity: [f64; 3],
+    cover: &Cover,
+    n: usize,
+) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
+    let v = block.cell_volume();
+    let force = (0..n)
+        .map(|g| {
+            let m: f64 = cover.per_grain[g]
+                .iter()
+                .filter(|e| e.slot as usize == crate::cover::CELL)
+                .map(|e| e.frac as f64 * rho[e.idx as usize] * v)
+                .sum();
+            gravity.map(|a| -m * a)
+        })
+        .collect();
+    (force, vec![[0.0; 3]; n])
 }

@@ -48,10 +48,13 @@ enum Command {
         full: bool,
         /// Only the cases whose name contains this.
         name: Option<String>,
+        /// Write the figures of the cases that draw them (ten Cate's trajectories) here.
+        #[arg(long, value_name = "DIR")]
+        plots: Option<PathBuf>,
     },
-    /// Run a benchmark (dem) and print its ratios against peer codes.
+    /// Run a benchmark (dem, flow, capillary-rise, couple) and print its figures and ratios.
     Bench {
-        /// Benchmark name: dem.
+        /// Benchmark name: dem, flow, capillary-rise or couple.
         name: String,
         /// Worker threads to measure (default: 1 and all cores).
         #[arg(long)]
@@ -72,7 +75,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run { case, out, set, threads, quiet } => cmd::run::run(&case, out, &set, threads, quiet),
         Command::Check { case, set } => cmd::check::check(&case, &set),
-        Command::Validate { full, name } => cmd::validate::validate(full, name.as_deref()),
+        Command::Validate { full, name, plots } => cmd::validate::validate(full, name.as_deref(), plots.as_deref()),
         Command::Bench { name, threads, quick } => cmd::bench::bench(&name, threads, quick),
         Command::Plot { dir } => cmd::plot::plot(&dir),
     };

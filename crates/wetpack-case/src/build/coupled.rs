@@ -22,6 +22,7 @@ pub fn coupling_params(case: &Case) -> CouplingParams {
             ForcingName::Fraction => ForcingKind::Fraction,
         },
         implicit: c.implicit,
+        grain_cfl: c.grain_cfl,
     }
 }
 

@@ -57,7 +57,6 @@ pub fn cubic_array_dt(phi: f64, n: usize, forcing: ForcingKind, implicit: bool, 
         }
     }
     let u = mean_u(&sys);
-    eprintln!("steps {} t {}", sys.flow.steps, sys.flow.time);
     let f = sys.dem.grains.ext_force[0][0];
     ArrayRun {
         k: f / (6.0 * std::f64::consts::PI * mu * a * u),
@@ -78,4 +77,23 @@ pub fn zick_homsy_16() -> Vec<Check> {
         rows.push(Check::new(&case, "force / drive on the cell (steady state)", run.force_balance, 1.0, 1e-3));
     }
     rows
+}
+
+/// Rows of `--full`: K within 5 % for all three solid fractions at about 32 cells per
+/// diameter.
+pub fn zick_homsy_32() -> Vec<Check> {
+    ZICK_HOMSY
+        .iter()
+        .map(|&(phi, k)| {
+            let n = (32.0 / (2.0 * (3.0 * phi / (4.0 * std::f64::consts::PI)).cbrt())).round() as usize;
+            let run = cubic_array(phi, n);
+            Check::new(
+                &format!("zick_homsy_{phi}"),
+                &format!("K at {:.1} cells per diameter", run.cells_per_diameter),
+                run.k,
+                k,
+                0.05,
+            )
+        })
+        .collect()
 }

@@ -1,1 +1,56 @@
-//! Placeholder replaced below.
+//! A fixed disk spanning a Hele-Shaw gap in a mean flow: a periodic square array of disks
+//! (radius 2 b, spacing 8 b, gap b between no-slip plates) driven by a uniform body
+//! acceleration. At steady state the drag balances the drive on the cell; the mean velocity
+//! gives the dimensionless drag `F / (mu U b)`, compared at 2, 4 and 8 cells across the gap
+//! with its observed order and Richardson-extrapolated value.
+
+use super::{couple, domain, fluid, Check};
+use crate::forcing::ForcingKind;
+use crate::system::Mobility;
+use wetpack_dem::{Grains, Shape};
+use wetpack_grid::BoundaryKind::{Periodic, Wall};
+
+/// `F / (mu U b)` with `n` cells across the gap.
+pub fn disk_drag(n: usize) -> f64 {
+    let (b, rho, mu, g) = (1.0, 1.0, 1.0, 1e-3);
+    let l = 8.0 * b;
+    let h = b / n as f64;
+    let cells = [8 * n, 8 * n, n];
+    let dt = 4.0 * h * h * rho / mu;
+    let mut flow =
+        fluid(domain([l, l, b], cells, [Periodic, Periodic, Periodic, Periodic, Wall, Wall]), rho, mu, dt, [0.0; 3]);
+    flow.body[0].iter_mut().for_each(|v| *v = g);
+    let mut grains = Grains::new(Shape::Disk { length: b });
+    grains.push([0.5 * l + 0.013 * h, 0.5 * l - 0.021 * h, 0.5 * b], 2.0 * b, 2000.0, 0).expect("grain");
+    let mut sys = couple(flow, grains, vec![], Mobility::Fixed, ForcingKind::Ghost, true);
+    let mean_u = |sys: &crate::system::CoupledSystem| {
+        let bl = &sys.flow.dom.block;
+        bl.owned().map(|(i, j, k)| sys.flow.u[0][bl.idx(i, j, k)]).sum::<f64>() / bl.cells() as f64
+    };
+    let mut prev = 0.0;
+    for step in 1..=20_000 {
+        sys.step(dt);
+        if step % 10 == 0 {
+            let u = mean_u(&sys);
+            if ((u - prev) / u).abs() < 1e-6 {
+                break;
+            }
+            prev = u;
+        }
+    }
+    sys.dem.grains.ext_force[0][0] / (mu * mean_u(&sys) * b)
+}
+
+/// Rows: the 4-cell drag within 5 % of the extrapolation from 2, 4, 8 cells, and the observed
+/// order (at least 1).
+pub fn hele_shaw_disk() -> Vec<Check> {
+    let f = [disk_drag(2), disk_drag(4), disk_drag(8)];
+    let order = ((f[1] - f[0]) / (f[2] - f[1])).abs().log2();
+    let extrapolated = f[2] + (f[2] - f[1]) / (2f64.powf(order) - 1.0);
+    vec![
+        Check::new("hele_shaw_disk", "F/(mu U b), 2 cells across the gap", f[0], extrapolated, 0.25),
+        Check::new("hele_shaw_disk", "F/(mu U b), 4 cells across the gap", f[1], extrapolated, 0.05),
+        Check::new("hele_shaw_disk", "F/(mu U b), 8 cells across the gap", f[2], extrapolated, 0.05),
+        Check::at_least("hele_shaw_disk", "observed order of convergence", order, 1.0),
+    ]
+}

@@ -4,7 +4,11 @@
 
 pub mod arrays;
 
+pub mod hele_shaw;
 pub mod hydrostatic;
+pub mod neutral;
+pub mod rotating;
+pub mod settling;
 
 use crate::forcing::ForcingKind;
 use crate::system::{CoupledSystem, CouplingParams, Mobility};
@@ -21,12 +25,12 @@ pub fn domain(size: [f64; 3], cells: [usize; 3], bc: [BoundaryKind; 6]) -> FlowD
 }
 
 /// A soft glass-like material for the scenarios' grains.
-pub(crate) fn material() -> Material {
+pub fn material() -> Material {
     Material { name: "grain".into(), young: 1e7, poisson: 0.3, restitution: 0.5, friction: 0.3, rolling_friction: 0.0 }
 }
 
 /// Couple `flow` with `grains` (no DEM walls unless given) in the given mode.
-pub(crate) fn couple(
+pub fn couple(
     flow: FlowSolver,
     grains: Grains,
     walls: Vec<Wall>,
@@ -41,12 +45,12 @@ pub(crate) fn couple(
     }
     let dem = DemSystem::new(grains, walls, vec![material()], DemParams { gravity, ..Default::default() })
         .expect("valid grains");
-    let params = CouplingParams { mobility, forcing_iterations: 1, dem_steps: None, forcing, implicit };
+    let params = CouplingParams { mobility, forcing, implicit, ..Default::default() };
     CoupledSystem::new(flow, dem, 1e-4, params)
 }
 
 /// A flow solver with uniform density and viscosity, backward-Euler viscosity.
-pub(crate) fn fluid(dom: FlowDomain, rho: f64, mu: f64, dt_max: f64, gravity: [f64; 3]) -> FlowSolver {
+pub fn fluid(dom: FlowDomain, rho: f64, mu: f64, dt_max: f64, gravity: [f64; 3]) -> FlowSolver {
     let params = FlowParams { gravity, dt_max, theta: 1.0, ..Default::default() };
     FlowSolver::new(dom, rho, mu, params)
 }

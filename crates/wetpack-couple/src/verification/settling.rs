@@ -1,0 +1,88 @@
+//! A sphere settling in a closed box (ten Cate et al. 2002): d = 15 mm, rho_p = 1120 kg/m3, box
+//! 100 x 100 x 160 mm, released with its centre 120 mm above the floor. Case E1: rho_f 970,
+//! mu 0.373 Pa s, terminal speed 0.038 m/s (Re 1.5); E4: rho_f 960, mu 0.058, 0.128 m/s
+//! (Re 31.9). The terminal speed is the largest settling speed before the floor slows the
+//! sphere.
+
+use super::{couple, domain, fluid, Check};
+use crate::forcing::ForcingKind;
+use crate::system::Mobility;
+use wetpack_dem::{Grains, Shape, Wall};
+use wetpack_grid::BoundaryKind::Wall as NoSlip;
+
+/// ten Cate's cases: name, fluid density, viscosity, terminal speed.
+pub const TEN_CATE: [(&str, f64, f64, f64); 2] = [("E1", 970.0, 0.373, 0.038), ("E4", 960.0, 0.058, 0.128)];
+
+/// Time, height of the centre (m) and settling speed (m/s) of the sphere, every step, on a
+/// grid of edge `h` (it must divide 100 mm and 160 mm), until `t_end`.
+pub fn settle(rho_f: f64, mu: f64, h: f64, t_end: f64) -> Vec<(f64, f64, f64)> {
+    let size = [0.1, 0.1, 0.16];
+    let cells = size.map(|l| (l / h).round() as usize);
+    let mut flow = fluid(domain(size, cells, [NoSlip; 6]), rho_f, mu, 5e-3, [0.0, 0.0, -9.81]);
+    flow.params.cfl = 0.4;
+    let mut grains = Grains::new(Shape::Sphere);
+    grains.push([0.05, 0.05, 0.12], 0.0075, 1120.0, 0).expect("grain");
+    let walls = (0..3)
+        .flat_map(|a| {
+            let mut n = [0.0; 3];
+            n[a] = 1.0;
+            let mut far = [0.0; 3];
+            far[a] = size[a];
+            [
+                Wall::Plane { point: [0.0; 3], normal: n, material: 0 },
+                Wall::Plane { point: far, normal: n.map(|v| -v), material: 0 },
+            ]
+        })
+        .collect();
+    let mut sys = couple(flow, grains, walls, Mobility::Mobile, ForcingKind::Ghost, true);
+    let mut out = Vec::new();
+    while sys.flow.time < t_end {
+        let dt = sys.stable_dt();
+        sys.step(dt);
+        let g = &sys.dem.grains;
+        out.push((sys.flow.time, g.pos[0][2], -g.vel[0][2]));
+    }
+    out
+}
+
+/// Largest settling speed of a trajectory.
+pub fn terminal_speed(track: &[(f64, f64, f64)]) -> f64 {
+    track.iter().map(|t| t.2).fold(0.0, f64::max)
+}
+
+/// One settling trajectory: (time, centre height, settling speed) per step.
+pub type Track = Vec<(f64, f64, f64)>;
+
+/// Rows: E1 and E4 terminal speeds at grid edge `h` with tolerances `tol` (E1, E4), and the
+/// trajectories.
+pub fn ten_cate_runs(h: f64, tol: [f64; 2]) -> (Vec<Check>, Vec<(&'static str, Track)>) {
+    let mut rows = Vec::new();
+    let mut tracks = Vec::new();
+    for (&(name, rho, mu, u), tol) in TEN_CATE.iter().zip(tol) {
+        let track = settle(rho, mu, h, if name == "E1" { 0.8 } else { 1.0 });
+        let quantity = format!("terminal speed at {:.2} cells per diameter (m/s)", 0.015 / h);
+        rows.push(Check::new(&format!("ten_cate_{name}"), &quantity, terminal_speed(&track), u, tol));
+        tracks.push((name, track));
+    }
+    (rows, tracks)
+}
+
+/// Rows: E1 and E4 terminal speeds at grid edge `h` with tolerances `tol` (E1, E4).
+pub fn ten_cate(h: f64, tol: [f64; 2]) -> Vec<Check> {
+    ten_cate_runs(h, tol).0
+}
+
+/// The coarse run of the default tests: 3.75 cells per diameter (h = 4 mm), E1 within 10 %
+/// (measured -7.9 %: at Re 1.5 the drag of so coarse a sphere is too high), E4 within 5 %.
+pub fn ten_cate_coarse() -> Vec<Check> {
+    ten_cate(0.004, [0.10, 0.05])
+}
+
+/// Grid edge and tolerances of the fine run of `wetpack validate --full`: 7.5 cells per
+/// diameter (h = 2 mm), both within 5 %.
+pub const TEN_CATE_FINE: (f64, [f64; 2]) = (0.002, [0.05, 0.05]);
+
+/// The fine run's rows.
+pub fn ten_cate_fine() -> Vec<Check> {
+    ten_cate(TEN_CATE_FINE.0, TEN_CATE_FINE.1)
+}

@@ -1,6 +1,10 @@
 //! `wetpack validate`: the verification table.
 
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::OnceLock;
+use wetpack_case::output::plot::write_series_plot;
+use wetpack_couple::verification as couple;
 use wetpack_dem::verification as dem;
 use wetpack_fluid::verification as flow;
 use wetpack_verify::Check;
@@ -32,10 +36,49 @@ const FAST: &[Case] = &[
     ("capillary_rise", flow::wetting::capillary_rise_checks),
     ("capillary_wave", flow::capillary_wave::capillary_wave_checks),
     ("hysing_case2", flow::bubble::hysing_case2_checks),
+    ("hydrostatic", couple::hydrostatic::hydrostatic_checks),
+    ("zick_homsy", couple::arrays::zick_homsy_16),
+    ("hele_shaw_disk", couple::hele_shaw::hele_shaw_disk),
+    ("neutral_sphere", couple::neutral::neutral_sphere_checks),
+    ("ten_cate", couple::settling::ten_cate_coarse),
 ];
 
 /// Fine or long cases, run with `--full`.
-const FULL: &[Case] = &[("cavity_re1000", cavity_re1000), ("sessile_3d", flow::wetting::sessile_3d)];
+const FULL: &[Case] = &[
+    ("cavity_re1000", cavity_re1000),
+    ("sessile_3d", flow::wetting::sessile_3d),
+    ("zick_homsy_fine", couple::arrays::zick_homsy_32),
+    ("rotating_sphere", couple::rotating::rotating_sphere_checks),
+    ("ten_cate_fine", ten_cate_fine),
+];
+
+/// Where `--plots` writes the figures of the cases that draw them.
+static PLOTS: OnceLock<PathBuf> = OnceLock::new();
+
+/// ten Cate's sphere at 7.5 cells per diameter; with `--plots`, its height and settling speed
+/// against time (ten Cate's Fig. 6) as `ten_cate_E1_height.png` and so on.
+fn ten_cate_fine() -> Vec<Check> {
+    let (h, tol) = couple::settling::TEN_CATE_FINE;
+    let (mut rows, tracks) = couple::settling::ten_cate_runs(h, tol);
+    if let Some(dir) = PLOTS.get() {
+        for (name, track) in tracks {
+            let series: Vec<Vec<Option<f64>>> =
+                track.iter().map(|&(t, z, u)| vec![Some(t), Some(z), Some(u)]).collect();
+            for (col, what) in [(1, "height"), (2, "speed")] {
+                let path = dir.join(format!("ten_cate_{name}_{what}.png"));
+                let title = format!(
+                    "ten Cate {name}: {} (m{})",
+                    if col == 1 { "centre height" } else { "settling speed" },
+                    if col == 1 { "" } else { "/s" }
+                );
+                if let Err(e) = write_series_plot(&path, &title, &series, col) {
+                    rows.push(Check::at_most("ten_cate_plots", &e, 1.0, 0.0));
+                }
+            }
+        }
+    }
+    rows
+}
 
 fn cavity_re100() -> Vec<Check> {
     flow::cavity(100, 128)
@@ -45,8 +88,14 @@ fn cavity_re1000() -> Vec<Check> {
     flow::cavity(1000, 128)
 }
 
-/// Run the cases and print one row per check; exit 1 when any fails.
-pub fn validate(full: bool, name: Option<&str>) -> anyhow::Result<ExitCode> {
+/// Run the cases and print one row per check; exit 1 when any fails. `plots`: a folder for
+/// the figures of the cases that draw them.
+pub fn validate(full: bool, name: Option<&str>, plots: Option<&Path>) -> anyhow::Result<ExitCode> {
+    if let Some(dir) = plots {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| anyhow::anyhow!("cannot create the plot folder {}: {e}", dir.display()))?;
+        let _ = PLOTS.set(dir.to_path_buf());
+    }
     let pool: Vec<&Case> = FAST.iter().chain(if full { FULL } else { &[] }).collect();
     let cases: Vec<&Case> = pool.into_iter().filter(|(n, _)| name.is_none_or(|f| n.contains(f))).collect();
     if cases.is_empty() {

@@ -1,6 +1,7 @@
 //! `wetpack bench NAME`: speed figures and ratios against peer runs, printed.
 
 mod capillary;
+mod couple;
 mod dem;
 mod flow;
 
@@ -13,7 +14,8 @@ pub fn bench(name: &str, threads: Option<usize>, quick: bool) -> anyhow::Result<
         "dem" => dem::bench_dem(threads, quick),
         "flow" => flow::bench_flow(threads, quick),
         "capillary-rise" => capillary::bench_capillary(quick),
-        other => bail!("unknown benchmark `{other}`; available: dem, flow, capillary-rise"),
+        "couple" => couple::bench_couple(threads, quick),
+        other => bail!("unknown benchmark `{other}`; available: dem, flow, capillary-rise, couple"),
     }
 }
 

@@ -1,0 +1,88 @@
+//! Coupling verification: each scenario of `wetpack_couple::verification` within its
+//! tolerance, and the momentum the forcing exchanges.
+
+use wetpack_couple::forcing::ForcingKind;
+use wetpack_couple::system::Mobility;
+use wetpack_couple::verification::*;
+
+#[test]
+fn hydrostatic_sphere_and_disk() {
+    wetpack_verify::assert_all(&hydrostatic::hydrostatic_checks());
+}
+
+#[test]
+fn zick_homsy_arrays_at_16_cells_per_diameter() {
+    wetpack_verify::assert_all(&arrays::zick_homsy_16());
+}
+
+#[test]
+fn hele_shaw_disk_drag_converges() {
+    wetpack_verify::assert_all(&hele_shaw::hele_shaw_disk());
+}
+
+#[test]
+fn neutral_sphere_leaves_the_fluids_at_rest() {
+    wetpack_verify::assert_all(&neutral::neutral_sphere_checks());
+}
+
+#[test]
+fn ten_cate_coarse() {
+    wetpack_verify::assert_all(&settling::ten_cate_coarse());
+}
+
+/// In a closed box without gravity, a free sphere thrown through the fluid: every step, the
+/// forcing's share of the grains' fluid force times dt returns exactly the momentum the
+/// forcing gave the fluid, and two touching spheres split a shared face between them.
+#[test]
+fn forcing_momentum_returns_to_the_grains() {
+    use wetpack_dem::{Grains, Shape};
+    use wetpack_grid::BoundaryKind::Wall;
+    let (n, l) = (20, 0.01);
+    let h = l / n as f64;
+    let flow = fluid(domain([l; 3], [n; 3], [Wall; 6]), 1000.0, 1e-3, 1e-3, [0.0; 3]);
+    let mut grains = Grains::new(Shape::Sphere);
+    grains.push([0.3 * l, 0.5 * l, 0.5 * l], 3.0 * h, 2500.0, 0).unwrap();
+    grains.push([0.3 * l + 6.0 * h, 0.5 * l + 0.1 * h, 0.5 * l], 3.0 * h, 2500.0, 0).unwrap();
+    grains.vel[0] = [0.05, 0.01, 0.0];
+    grains.omega[1] = [0.0, 0.0, 20.0];
+    let mut sys = couple(flow, grains, vec![], Mobility::Mobile, ForcingKind::Ghost, true);
+    for _ in 0..20 {
+        let dt = sys.stable_dt();
+        let st = sys.step(dt);
+        let fluid_side = st.forcing_momentum;
+        let scale = fluid_side.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        assert!(scale > 0.0);
+        for a in 0..3 {
+            let grain_side: f64 = sys.loads.forcing.iter().map(|f| f[a] * dt).sum();
+            assert!((grain_side + fluid_side[a]).abs() <= 1e-10 * scale, "axis {a}: {grain_side} vs {}", fluid_side[a]);
+        }
+    }
+}
+
+/// Flow driven past a fixed sphere, both forcings: after the step, every face wholly inside
+/// the sphere is at rest to round-off, while the fluid around it moves.
+#[test]
+fn fixed_grain_interior_stays_at_rest() {
+    use wetpack_dem::{Grains, Shape};
+    use wetpack_grid::BoundaryKind::Periodic;
+    for kind in [ForcingKind::Ghost, ForcingKind::Fraction] {
+        let (n, l) = (16, 1.0);
+        let h = l / n as f64;
+        let mut flow = fluid(domain([l; 3], [n; 3], [Periodic; 6]), 1.0, 1.0, h * h, [0.0; 3]);
+        flow.body[0].iter_mut().for_each(|v| *v = 1.0);
+        let mut g = Grains::new(Shape::Sphere);
+        g.push([0.5, 0.52, 0.49], 0.3, 2.0, 0).unwrap();
+        let mut sys = couple(flow, g, vec![], Mobility::Fixed, kind, true);
+        for _ in 0..10 {
+            sys.step(h * h);
+        }
+        let umax = wetpack_fluid::diagnostics::max_speed(&sys.flow.dom, &sys.flow.u);
+        let inside = (0..3)
+            .flat_map(|a| sys.cover.records[a].iter().filter(|r| r.deep).map(move |r| (a, r.idx)))
+            .map(|(a, f)| sys.flow.u[a][f].abs())
+            .fold(0.0, f64::max);
+        let count = (0..3).map(|a| sys.cover.records[a].iter().filter(|r| r.deep).count()).sum::<usize>();
+        assert!(count > 100 && umax > 1e-3, "{kind:?}: {count} interior faces, max|u| {umax}");
+        assert!(inside <= 1e-14 * umax, "{kind:?}: interior speed {inside} against max|u| {umax}");
+    }
+}

@@ -1,0 +1,107 @@
+//! `wetpack bench couple`: what the grain-fluid coupling costs. For 240 and 2 400 mobile disks
+//! on a 2D grid and 1 000 mobile spheres in a 3D box, each in a periodic flow driven through
+//! the pack, it prints the share of the step that grain tracking, forcing (with the second
+//! projection) and the grain forces take, and the whole coupled step's cell-steps per second
+//! on 1 and 2 threads.
+
+use super::best_of;
+use std::process::ExitCode;
+use wetpack_couple::system::StageSeconds;
+use wetpack_couple::verification::{couple, domain, fluid};
+use wetpack_couple::{CoupledSystem, Mobility};
+use wetpack_dem::{Grains, Shape};
+use wetpack_grid::BoundaryKind::Periodic;
+
+/// A periodic box of `per_side`^dims grains of `d` cells' diameter on a lattice of `pitch`
+/// cells, water driven along x at 1 m/s2.
+fn pack(per_side: usize, d: f64, pitch: usize, three_d: bool) -> CoupledSystem {
+    let h = 1e-4;
+    let n = per_side * pitch;
+    let (cells, size) =
+        if three_d { ([n; 3], [n as f64 * h; 3]) } else { ([n, n, 1], [n as f64 * h, n as f64 * h, h]) };
+    let mut flow = fluid(domain(size, cells, [Periodic; 6]), 1000.0, 1e-3, 1e-4, [0.0; 3]);
+    flow.body[0].iter_mut().for_each(|v| *v = 1.0);
+    let mut grains = Grains::new(if three_d { Shape::Sphere } else { Shape::Disk { length: h } });
+    let at = |i: usize| (i as f64 + 0.5) * pitch as f64 * h;
+    for k in 0..if three_d { per_side } else { 1 } {
+        for j in 0..per_side {
+            for i in 0..per_side {
+                let z = if three_d { at(k) } else { 0.5 * h };
+                grains.push([at(i), at(j), z], 0.5 * d * h, 2500.0, 0).expect("grain");
+            }
+        }
+    }
+    couple(flow, grains, vec![], Mobility::Mobile, wetpack_couple::forcing::ForcingKind::Ghost, true)
+}
+
+/// Summed stage times and cells of `steps` steps after 2 warm-up steps, best of two runs.
+fn measure(
+    make: &(dyn Fn() -> CoupledSystem + Sync),
+    steps: usize,
+    threads: usize,
+) -> anyhow::Result<(StageSeconds, f64)> {
+    let mut best = StageSeconds::default();
+    let mut cells = 0.0;
+    best_of(threads, 2, || {
+        let mut s = make();
+        cells = s.flow.dom.block.cells() as f64;
+        for _ in 0..2 {
+            s.step(1e-4);
+        }
+        let mut sum = StageSeconds::default();
+        for _ in 0..steps {
+            let t = s.step(1e-4).seconds;
+            sum.dem += t.dem;
+            sum.tracking += t.tracking;
+            sum.flow += t.flow;
+            sum.forcing += t.forcing;
+            sum.forces += t.forces;
+        }
+        if best.total() == 0.0 || sum.total() < best.total() {
+            best = sum;
+        }
+        sum.total()
+    })?;
+    Ok((best, cells * steps as f64))
+}
+
+/// Run the benchmark.
+pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitCode> {
+    let all = threads.unwrap_or_else(rayon::current_num_threads).max(1);
+    let steps = if quick { 3 } else { 10 };
+    type Make = Box<dyn Fn() -> CoupledSystem + Sync>;
+    let cases: Vec<(&str, Make)> = if quick {
+        vec![
+            ("64 disks, 2D", Box::new(|| pack(8, 10.0, 16, false))),
+            ("125 spheres, 3D", Box::new(|| pack(5, 8.0, 12, true))),
+        ]
+    } else {
+        vec![
+            ("240 disks, 2D", Box::new(|| pack(16, 20.0, 25, false))),
+            ("2 400 disks, 2D", Box::new(|| pack(49, 10.0, 13, false))),
+            ("1 000 spheres, 3D", Box::new(|| pack(10, 8.0, 10, true))),
+        ]
+    };
+    for (name, make) in &cases {
+        let (one, work) = measure(make.as_ref(), steps, 1)?;
+        let (many, _) = measure(make.as_ref(), steps, all)?;
+        let share = |x: f64| 100.0 * x / many.total();
+        println!("{name}: {:.0} cells, {steps} steps", work / steps as f64);
+        println!(
+            "  shares on {all} threads: coupling {:.1} % (tracking {:.1} %, forcing and second projection {:.1} %, forces {:.1} %), DEM {:.1} %, flow step {:.1} %",
+            share(many.coupling()),
+            share(many.tracking),
+            share(many.forcing),
+            share(many.forces),
+            share(many.dem),
+            share(many.flow)
+        );
+        println!(
+            "  cell-steps per second: {:.3e} (1 thread), {:.3e} ({all} threads)",
+            work / one.total(),
+            work / many.total()
+        );
+        println!("ratio {all} threads/1 thread ({name}): {:.2}x", one.total() / many.total());
+    }
+    Ok(ExitCode::SUCCESS)
+}
