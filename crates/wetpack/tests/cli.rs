@@ -233,3 +233,67 @@ fn two_phase_run_injects_the_invading_fluid_and_writes_its_colour() {
         assert!(err.contains(key), "{key}: {err}");
     }
 }
+
+#[test]
+fn coupled_runs_report_the_fluid_force_on_grains() {
+    let dir = tempfile::tempdir().unwrap();
+    // The settling sphere: after 0.1 s it falls, held up by the oil (buoyancy and drag).
+    let out = dir.path().join("settle");
+    let last = run_to_last_row("cases/settling.toml", "0.1", "0.05", &out);
+    let col = |n: &str| last[n].parse::<f64>().unwrap();
+    let (rho_p, rho_f, v) = (1120.0, 960.0, 4.0 / 3.0 * std::f64::consts::PI * 0.0075f64.powi(3));
+    let buoyancy = rho_f * v * 9.81;
+    assert!(col("mean_drag") > buoyancy && col("mean_drag") < rho_p * v * 9.81, "fluid force {}", col("mean_drag"));
+    assert!(col("mean_particle_speed") > 0.01 && col("mean_particle_speed") < 0.128, "{}", col("mean_particle_speed"));
+    assert!(col("dem_steps") > 0.0);
+    let vtp = String::from_utf8_lossy(&std::fs::read(out.join("particles/particles_00002.vtp")).unwrap()).into_owned();
+    for name in ["fluid_force", "fluid_torque", "contact_force", "displacement", "spin"] {
+        assert!(vtp.contains(&format!("Name=\"{name}\"")), "{name} missing in the .vtp");
+    }
+
+    // The strip with fixed disks: the water is pushed through them, the grains stay put and
+    // feel the flow; the images draw them.
+    let out = dir.path().join("pack");
+    let last = run_to_last_row("cases/pack-injection.toml", "0.02", "0.01", &out);
+    let col = |n: &str| last[n].parse::<f64>().unwrap();
+    assert!(col("mean_drag") > 0.0 && col("injection_pressure") > 0.0);
+    assert_eq!(col("mean_dislocation"), 0.0);
+    assert!(col("max_divergence") * 1.25e-4 / col("max_speed") < 1e-6, "{}", col("max_divergence"));
+    assert!(out.join("images/volume_fraction_00002.png").exists());
+
+    // check reports the grain resolution and warns on coarse grains.
+    let case = repo().join("cases/pack-injection.toml");
+    let o = wetpack().arg("check").arg(&case).output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(text.contains("9.6 to 9.6 cells per diameter") && !text.contains("warning"), "{text}");
+    let o = wetpack().args(["check", "--set", "domain.cells=[48, 16, 2]"]).arg(&case).output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(text.contains("4.8 to 4.8 cells per diameter") && text.contains("warning"), "{text}");
+}
+
+#[test]
+fn overlapping_grains_are_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = std::fs::read_to_string(repo().join("cases/pack-injection.toml")).unwrap();
+    for (from, to, key) in [
+        ("[0.0055, 0.0020, 0.0, 0.0006]", "[0.0045, 0.0012, 0.0, 0.0006]", "grain 2"),
+        ("shape = \"disk\"", "shape = \"disk\"\nlength = 0.0004", "grains.length"),
+        ("mode = \"fixed\"", "mode = \"fixed\"\ngrain_cfl = 0.0", "coupling.grain_cfl"),
+        ("mode = \"fixed\"", "mode = \"fixed\"\nforcing_iterations = 0", "coupling.forcing_iterations"),
+    ] {
+        let text = case.replace(from, to);
+        assert_ne!(text, case);
+        let p = write_case(dir.path(), &text);
+        for cmd in ["check", "run"] {
+            let mut c = wetpack();
+            c.arg(cmd).arg(&p);
+            if cmd == "run" {
+                c.arg("--out").arg(dir.path().join("never"));
+            }
+            let o = c.output().unwrap();
+            let err = String::from_utf8_lossy(&o.stderr).into_owned();
+            assert_eq!(o.status.code(), Some(2), "{cmd} {key}: {err}");
+            assert!(err.contains(key), "{cmd}: `{err}` does not name {key}");
+        }
+    }
+}
