@@ -12,9 +12,9 @@ use wetpack_grid::Block;
 /// The physics of one run.
 pub enum Model {
     /// Grains alone (no `[fluids]`).
-    Grains(BuiltGrains),
+    Grains(Box<BuiltGrains>),
     /// Fluid alone (no `[grains]`).
-    Flow(FlowSolver),
+    Flow(Box<FlowSolver>),
     /// Grains and fluid in one box (`coupling.mode` none, fixed or mobile).
     Coupled(Box<CoupledSystem>),
 }

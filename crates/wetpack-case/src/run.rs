@@ -280,8 +280,8 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
     }
     let model = match (grains, flow) {
         (Some(g), Some(f)) => Model::Coupled(Box::new(build_coupled(case, g, f))),
-        (Some(g), None) => Model::Grains(g),
-        (None, Some(f)) => Model::Flow(f),
+        (Some(g), None) => Model::Grains(Box::new(g)),
+        (None, Some(f)) => Model::Flow(Box::new(f)),
         (None, None) => {
             return Err(CaseError::invalid("grains / fluids", "both absent", "a case needs [grains], [fluids] or both"))
         }
