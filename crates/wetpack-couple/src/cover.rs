@@ -12,7 +12,7 @@
 //! Disks (vertical cylinders spanning the grid's z extent) are tested in the x-y plane, in
 //! every z layer. The lists keep their memory from one step to the next.
 
-use crate::fraction::{covered_fraction, DEPTH};
+use crate::fraction::{covered_fraction, depth_for};
 use rayon::prelude::*;
 use wetpack_dem::Grains;
 use wetpack_grid::Block;
@@ -218,6 +218,7 @@ fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mu
     let (x, r, h) = (grains.pos[g], grains.radius[g], block.h);
     let planar = grains.shape.is_planar();
     let test_dims = if planar { 2 } else { 3 };
+    let depth = depth_for(r, h);
     let n = block.n.map(|v| v as isize);
     // Local cell range of the grain's bounding box, one more cell each side for the faces.
     let range = |a: usize| -> (isize, isize) {
@@ -244,7 +245,7 @@ fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mu
             for j in j0..=hi[1] {
                 for i in i0..=hi[0] {
                     let p = place_position(block, slot, i, j, k);
-                    let f = covered_fraction(p, 0.5 * h, x, r, test_dims, DEPTH);
+                    let f = covered_fraction(p, 0.5 * h, x, r, test_dims, depth);
                     if f > 0.0 {
                         list.push(Entry { idx: block.idx(i, j, k) as u32, rec: 0, frac: f as f32, slot: slot as u8 });
                     }

@@ -1,16 +1,14 @@
 //! Grain tracking: lambda, the fraction of each cell covered by grains.
 //!
 //! For each grain only the cells of its bounding box are visited (the cost is the sum of the
-//! grains' box sizes, never grains x cells). A cell wholly inside the grain (its farthest
-//! corner within the radius) gets 1, one wholly outside (its nearest point beyond the radius)
-//! gets 0; a cut cell is split recursively into 2^d children, classified the same way, down to
-//! `depth` levels, where the remaining cut children are counted by their centres. With the
-//! default depth (6 for disks, 5 for spheres) the fraction is within about 1e-3 of exact.
-//! Disks (vertical cylinders spanning the grid's z extent) are tested in the x-y plane.
-//! Overlapping grains are summed and lambda is capped at 1.
+//! grains' box sizes, never grains x cells), each measured by
+//! [`crate::fraction::covered_fraction`] (within 1e-3 of a cell of exact). Disks (vertical
+//! cylinders spanning the grid's z extent) are tested in the x-y plane. Overlapping grains are
+//! summed and lambda is capped at 1. A coupled run has the same fractions in its
+//! [`crate::cover::Cover`]; this is for runs that draw grains without a fluid.
 
+use crate::fraction::{covered_fraction, depth_for};
 use wetpack_dem::Grains;
-use wetpack_grid::geometry::ball_fraction;
 use wetpack_grid::Block;
 
 /// Reusable scratch (none needed today; kept so callers own all memory of the kernel).
@@ -39,11 +37,7 @@ pub fn solid_fraction(block: &Block, grains: &Grains, lambda: &mut [f64], _scrat
             for j in j0..=j1 {
                 for i in i0..=i1 {
                     let c = block.centre(i, j, k);
-                    let f = if planar {
-                        ball_fraction(c, 0.5 * h, x, r, 2, 6)
-                    } else {
-                        ball_fraction(c, 0.5 * h, x, r, 3, 5)
-                    };
+                    let f = covered_fraction(c, 0.5 * h, x, r, if planar { 2 } else { 3 }, depth_for(r, h));
                     if f > 0.0 {
                         let id = block.idx(i, j, k);
                         lambda[id] = (lambda[id] + f).min(1.0);
