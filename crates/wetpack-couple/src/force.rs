@@ -14,7 +14,8 @@
 //! the second is the covered fluid's own inertia, evaluated from the Eulerian field as
 //! Breugem (2012) does, which keeps grains as light as the fluid stable; the third is the
 //! weight of the displaced fluid, so that buoyancy is counted once (DEM adds m g). Pressure,
-//! viscous stress and surface tension all reach the grain through the forcing term.
+//! viscous stress and surface tension all reach the grain through the forcing term. Disks
+//! keep the in-plane force and the torque about z: across the gap the plates hold them.
 
 use crate::cover::{entry_position, Cover, CELL};
 use rayon::prelude::*;
@@ -87,6 +88,7 @@ pub fn grain_loads(
     covered_momentum(dom, rho, u, cover, grains, momentum);
     grains.fluid_momentum.resize(n, [0.0; 6]);
     let (pos, before, after) = (&grains.pos, &grains.fluid_momentum, &*momentum);
+    let planar = grains.shape.is_planar();
     force.par_iter_mut().zip(torque.par_iter_mut()).zip(forcing.par_iter_mut()).enumerate().for_each(
         |(g, ((f, t), fb))| {
             let c = pos[g];
@@ -112,6 +114,12 @@ pub fn grain_loads(
             for k in 0..3 {
                 force[k] += (p1[k] - p0[k]) / dt - mass * gravity[k];
                 torque[k] += (p1[3 + k] - p0[3 + k]) / dt;
+            }
+            if planar {
+                // Disks move in the plane: the plates take the load across the gap.
+                force[2] = 0.0;
+                torque[0] = 0.0;
+                torque[1] = 0.0;
             }
             *f = force;
             *t = torque;

@@ -160,7 +160,11 @@ impl CoupledSystem {
             g.fluid_momentum = m;
             // Until the first step has measured it, the fluid's load is the weight of the
             // fluid each grain displaces, upwards (the fluid starts at rest).
-            let (force, torque) = displaced_weight(&f.dom.block, &f.rho, f.params.gravity, &s.cover, g.len());
+            let mut gravity = f.params.gravity;
+            if g.shape.is_planar() {
+                gravity[2] = 0.0;
+            }
+            let (force, torque) = displaced_weight(&f.dom.block, &f.rho, gravity, &s.cover, g.len());
             s.dem.set_external_loads(&force, &torque);
         }
         s
@@ -293,7 +297,8 @@ impl CoupledSystem {
     }
 }
 
-/// The buoyancy `-sum_c f_ic rho_c V g` of every grain, with zero torques.
+/// The buoyancy `-sum_c f_ic rho_c V g` of every grain, with zero torques (`gravity` without its
+/// z part for disks).
 fn displaced_weight(
     block: &wetpack_grid::Block,
     rho: &[f64],

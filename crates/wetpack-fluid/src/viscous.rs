@@ -293,11 +293,24 @@ impl Viscous {
         let inv_diag = &self.inv_diag;
         let norm = |v: &[f64]| par_max(b, counts, |_, _, _, f| v[f].abs());
         let r0 = norm(&self.r);
+        // The scale of the tolerance leaves out the penalised faces, whose right-hand sides are
+        // w = 1e8 times larger: measured against them, the rest of the field would stop far
+        // from converged.
+        let r_scale = if penalty.is_empty() {
+            r0
+        } else {
+            let held: Vec<f64> = penalty.iter().map(|pf| std::mem::replace(&mut self.r[pf.idx], 0.0)).collect();
+            let free = norm(&self.r);
+            for (pf, v) in penalty.iter().zip(held) {
+                self.r[pf.idx] = v;
+            }
+            free
+        };
         let rho_ref = match props {
             Props::Uniform { rho, .. } => rho,
             Props::Field { rho, .. } => par_max(b, b.n, |_, _, _, id| if dom.fluid[id] { rho[id] } else { 0.0 }),
         };
-        let target = self.tol * r0.max(rho_ref / dt * u_ref);
+        let target = self.tol * r_scale.max(rho_ref / dt * u_ref);
         let mut st = SolveStats { iterations: 0, initial_residual: r0, final_residual: r0, converged: r0 == 0.0 };
         if st.converged {
             return st;

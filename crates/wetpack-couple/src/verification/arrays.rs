@@ -2,13 +2,18 @@
 //! cube of edge L with one sphere, driven by a uniform body acceleration G along x. At steady
 //! state the fluid's force on the sphere balances the drive on the whole cell, and
 //! `F = 6 pi mu a K U` with U the superficial velocity (the mean over the cell, grain
-//! included) defines the drag coefficient K.
+//! included) defines the drag coefficient K. The steady state is reached when the mean
+//! velocity changes by less than 1e-5 over 10 steps; force and velocity are then averaged over
+//! [`AVERAGE_STEPS`] steps.
 
 use super::{couple, domain, fluid, Check};
 use crate::forcing::ForcingKind;
 use crate::system::Mobility;
 use wetpack_dem::{Grains, Shape};
 use wetpack_grid::BoundaryKind::Periodic;
+
+/// Steps over which a steady force is averaged.
+pub const AVERAGE_STEPS: usize = 50;
 
 /// Zick & Homsy's K for the solid fractions of REFERENCES.
 pub const ZICK_HOMSY: [(f64, f64); 3] = [(0.064, 2.810), (0.125, 4.292), (0.45, 28.1)];
@@ -56,8 +61,14 @@ pub fn cubic_array_dt(phi: f64, n: usize, forcing: ForcingKind, implicit: bool, 
             prev = u;
         }
     }
-    let u = mean_u(&sys);
-    let f = sys.dem.grains.ext_force[0][0];
+    // At steady state the force still flickers by a few tenths of a percent from step to
+    // step (the ghost targets lag the field by a step): average it over 50 steps.
+    let (mut f, mut u) = (0.0, 0.0);
+    for _ in 0..AVERAGE_STEPS {
+        sys.step(dt);
+        f += sys.dem.grains.ext_force[0][0] / AVERAGE_STEPS as f64;
+        u += mean_u(&sys) / AVERAGE_STEPS as f64;
+    }
     ArrayRun {
         k: f / (6.0 * std::f64::consts::PI * mu * a * u),
         force_balance: f / (rho * g * l * l * l),

@@ -2,8 +2,10 @@
 //! (radius 2 b, spacing 8 b, gap b between no-slip plates) driven by a uniform body
 //! acceleration. At steady state the drag balances the drive on the cell; the mean velocity
 //! gives the dimensionless drag `F / (mu U b)`, compared at 2, 4 and 8 cells across the gap
-//! with its observed order and Richardson-extrapolated value.
+//! with its observed order and Richardson-extrapolated value (force and velocity averaged over
+//! the steps of [`AVERAGE_STEPS`] once steady).
 
+use super::arrays::AVERAGE_STEPS;
 use super::{couple, domain, fluid, Check};
 use crate::forcing::ForcingKind;
 use crate::system::Mobility;
@@ -38,9 +40,14 @@ pub fn disk_drag(n: usize) -> f64 {
             prev = u;
         }
     }
-    sys.dem.grains.ext_force[0][0] / (mu * mean_u(&sys) * b)
+    let (mut f, mut u) = (0.0, 0.0);
+    for _ in 0..AVERAGE_STEPS {
+        sys.step(dt);
+        f += sys.dem.grains.ext_force[0][0] / AVERAGE_STEPS as f64;
+        u += mean_u(&sys) / AVERAGE_STEPS as f64;
+    }
+    f / (mu * u * b)
 }
-
 /// Rows: the 4-cell drag within 5 % of the extrapolation from 2, 4, 8 cells, and the observed
 /// order (at least 1).
 pub fn hele_shaw_disk() -> Vec<Check> {

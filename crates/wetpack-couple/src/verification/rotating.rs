@@ -4,6 +4,7 @@
 //! between its inscribed (b = 5 R, +0.8 %) and circumscribed (b = 8.7 R, +0.15 %) spheres, and
 //! the inscribed one is taken as the reference.
 
+use super::arrays::AVERAGE_STEPS;
 use super::{couple, domain, fluid, Check};
 use crate::forcing::ForcingKind;
 use crate::system::Mobility;
@@ -25,16 +26,20 @@ pub fn rotating_sphere(cells_per_radius: usize) -> f64 {
     let mut sys = couple(flow, grains, vec![], Mobility::Fixed, ForcingKind::Ghost, true);
     sys.velocities_changed();
     let mut prev = 0.0;
-    let mut torque = 0.0;
     for step in 1..=5000 {
         sys.step(dt);
-        torque = -sys.dem.grains.ext_torque[0][2];
         if step % 10 == 0 {
-            if ((torque - prev) / torque).abs() < 1e-5 {
+            let torque = -sys.dem.grains.ext_torque[0][2];
+            if ((torque - prev) / torque).abs() < 1e-4 {
                 break;
             }
             prev = torque;
         }
+    }
+    let mut torque = 0.0;
+    for _ in 0..AVERAGE_STEPS {
+        sys.step(dt);
+        torque -= sys.dem.grains.ext_torque[0][2] / AVERAGE_STEPS as f64;
     }
     let exact = 8.0 * std::f64::consts::PI * mu * r.powi(3) * omega / (1.0 - 0.2f64.powi(3));
     torque / exact
