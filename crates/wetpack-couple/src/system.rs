@@ -27,8 +27,8 @@ use wetpack_dem::DemSystem;
 use wetpack_fluid::{FlowSolver, SolveStats, StepStats};
 
 /// Default largest surface displacement of a mobile grain per fluid step, in cells. The
-/// fluid's force on a moving grain is first order in this number (a sphere settling at 0.15
-/// cell per step falls 4 % slow, at 0.04 cell 0.3 %; docs/method.md).
+/// fluid's force on a moving grain carries an error of first order in this number
+/// (docs/method.md, section 3).
 pub const GRAIN_CFL: f64 = 0.05;
 
 /// How grains and fluid interact.

@@ -122,11 +122,11 @@ fn bad_cases_name_the_key_and_exit_2() {
 #[test]
 fn vtk_files_open_in_vtk() {
     let have_vtk = Command::new("python3").args(["-c", "import vtk"]).status().map(|s| s.success()).unwrap_or(false);
-    if !have_vtk {
-        assert!(std::env::var_os("CI").is_none(), "CI must have Python vtk (installed by .ci/run)");
-        eprintln!("skipping: Python `vtk` is not installed (pip install vtk)");
-        return;
-    }
+    // A test that passes by skipping would hide a broken reader: fail with the install hint.
+    assert!(
+        have_vtk,
+        "this test reads the outputs back with Python's `vtk`: `python3 -m pip install vtk` (.ci/run does)"
+    );
     let dir = tempfile::tempdir().unwrap();
     let p = write_case(dir.path(), GOOD);
     let out = dir.path().join("run");

@@ -72,10 +72,10 @@ pub fn ten_cate(h: f64, tol: [f64; 2]) -> Vec<Check> {
     ten_cate_runs(h, tol).0
 }
 
-/// The coarse run of the default tests: 3.75 cells per diameter (h = 4 mm), E1 within 10 %
-/// (measured -7.9 %: at Re 1.5 the drag of so coarse a sphere is too high), E4 within 5 %.
+/// The coarse run of the default tests: 3.75 cells per diameter (h = 4 mm), both within 5 %
+/// (measured +2.5 % for E1, +1.9 % for E4).
 pub fn ten_cate_coarse() -> Vec<Check> {
-    ten_cate(0.004, [0.10, 0.05])
+    ten_cate(0.004, [0.05, 0.05])
 }
 
 /// Grid edge and tolerances of the fine run of `wetpack validate --full`: 7.5 cells per
