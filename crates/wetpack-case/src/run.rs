@@ -295,7 +295,7 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
         block,
         mask,
         lambda,
-        scratch: SolidFractionScratch,
+        scratch: SolidFractionScratch::default(),
         pvd: vec![],
         series,
         count: 0,

@@ -16,6 +16,7 @@
 //! and the ball's volume in 3D).
 
 use wetpack_fluid::vof::plic::cube_volume;
+use wetpack_grid::geometry::{ball_box_side, refined_fraction};
 
 /// Levels of refinement of a cut box for a grain of radius `r` on cells of edge `h`: one
 /// from four cells' radius up, two below (the error of the module doc stays below 1e-3 of a
@@ -31,49 +32,30 @@ pub fn depth_for(r: f64, h: f64) -> u32 {
 /// Fraction of the box of half-width `w` about `x` inside the ball (`dims = 3`) or the disk
 /// in the x-y plane (`dims = 2`, z ignored) of radius `r` about `c`.
 pub fn covered_fraction(x: [f64; 3], w: f64, c: [f64; 3], r: f64, dims: usize, depth: u32) -> f64 {
-    let (mut near, mut far, mut d2) = (0.0, 0.0, 0.0);
-    for a in 0..dims {
-        let d = (x[a] - c[a]).abs();
-        near += (d - w).max(0.0).powi(2);
-        far += (d + w).powi(2);
-        d2 += d * d;
-    }
-    let r2 = r * r;
-    if near >= r2 {
-        return 0.0;
-    }
-    if far <= r2 {
+    let side = |x: [f64; 3], w: f64| ball_box_side(x, w, c, r, dims);
+    let leaf = |x: [f64; 3], w: f64| tangent_plane_fraction(x, w, c, r, dims);
+    refined_fraction(x, w, dims, depth, &side, &leaf)
+}
+
+/// The leaf measure of the module doc: the box's volume below the grain's tangent plane at the
+/// point nearest its centre, moved in by the mean sag of the surface.
+fn tangent_plane_fraction(x: [f64; 3], w: f64, c: [f64; 3], r: f64, dims: usize) -> f64 {
+    let dist = (0..dims).map(|a| (x[a] - c[a]).powi(2)).sum::<f64>().sqrt();
+    if dist == 0.0 {
         return 1.0;
     }
-    if depth == 0 {
-        let dist = d2.sqrt();
-        if dist == 0.0 {
-            return 1.0;
-        }
-        let mut m = [0.0; 3];
-        let mut l1 = 0.0;
-        for a in 0..dims {
-            m[a] = (x[a] - c[a]).abs() / dist;
-            l1 += m[a];
-        }
-        m.iter_mut().for_each(|v| *v /= l1);
-        // The surface curves away from its tangent plane by rho^2 / (2 r) at a distance rho
-        // from the foot point; over a leaf, rho^2 averages (dims - 1) w^2 / 3, so the plane is
-        // moved in by that mean sag.
-        let sag = (dims - 1) as f64 * w * w / (6.0 * r);
-        return cube_volume(m, 0.5 - (dist + sag - r) / (2.0 * w * l1));
+    let mut m = [0.0; 3];
+    let mut l1 = 0.0;
+    for a in 0..dims {
+        m[a] = (x[a] - c[a]).abs() / dist;
+        l1 += m[a];
     }
-    let q = 0.5 * w;
-    let zs: &[f64] = if dims == 3 { &[-1.0, 1.0] } else { &[0.0] };
-    let mut sum = 0.0;
-    for &sz in zs {
-        for sy in [-1.0, 1.0] {
-            for sx in [-1.0, 1.0] {
-                sum += covered_fraction([x[0] + sx * q, x[1] + sy * q, x[2] + sz * q], q, c, r, dims, depth - 1);
-            }
-        }
-    }
-    sum / if dims == 3 { 8.0 } else { 4.0 }
+    m.iter_mut().for_each(|v| *v /= l1);
+    // The surface curves away from its tangent plane by rho^2 / (2 r) at a distance rho from
+    // the foot point; over a leaf, rho^2 averages (dims - 1) w^2 / 3, so the plane is moved in
+    // by that mean sag.
+    let sag = (dims - 1) as f64 * w * w / (6.0 * r);
+    cube_volume(m, 0.5 - (dist + sag - r) / (2.0 * w * l1))
 }
 
 #[cfg(test)]

@@ -1,51 +1,26 @@
 //! Grain tracking: lambda, the fraction of each cell covered by grains.
 //!
 //! For each grain only the cells of its bounding box are visited (the cost is the sum of the
-//! grains' box sizes, never grains x cells), each measured by
-//! [`crate::fraction::covered_fraction`] (within 1e-3 of a cell of exact). Disks (vertical
-//! cylinders spanning the grid's z extent) are tested in the x-y plane. Overlapping grains are
-//! summed and lambda is capped at 1. A coupled run has the same fractions in its
-//! [`crate::cover::Cover`]; this is for runs that draw grains without a fluid.
+//! grains' box sizes, never grains x cells): the cells of a [`crate::cover::Cover`], each
+//! measured by [`crate::fraction::covered_fraction`] (within 1e-3 of a cell of exact), summed
+//! over overlapping grains and capped at 1. A coupled run keeps its own cover; this is for runs
+//! that draw grains without a fluid.
 
-use crate::fraction::{covered_fraction, depth_for};
+use crate::cover::Cover;
 use wetpack_dem::Grains;
 use wetpack_grid::Block;
 
-/// Reusable scratch (none needed today; kept so callers own all memory of the kernel).
+/// Reusable scratch: the cover of the grains, built on first use for the block.
 #[derive(Debug, Default)]
-pub struct SolidFractionScratch;
+pub struct SolidFractionScratch {
+    cover: Option<Cover>,
+}
 
 /// Fill `lambda` (the block's padded layout, owned cells) with the grains' solid fraction.
-pub fn solid_fraction(block: &Block, grains: &Grains, lambda: &mut [f64], _scratch: &mut SolidFractionScratch) {
-    lambda.iter_mut().for_each(|v| *v = 0.0);
-    let h = block.h;
-    let planar = grains.shape.is_planar();
-    let n = block.n.map(|v| v as isize);
-    for g in 0..grains.len() {
-        let x = grains.pos[g];
-        let r = grains.radius[g];
-        // Local index range of the grain's bounding box.
-        let range = |a: usize| -> (isize, isize) {
-            let lo = ((x[a] - r - block.origin[a]) / h).floor() as isize - block.offset[a] as isize;
-            let hi = ((x[a] + r - block.origin[a]) / h).floor() as isize - block.offset[a] as isize;
-            (lo.max(0), hi.min(n[a] - 1))
-        };
-        let (i0, i1) = range(0);
-        let (j0, j1) = range(1);
-        let (k0, k1) = if planar { (0, n[2] - 1) } else { range(2) };
-        for k in k0..=k1 {
-            for j in j0..=j1 {
-                for i in i0..=i1 {
-                    let c = block.centre(i, j, k);
-                    let f = covered_fraction(c, 0.5 * h, x, r, if planar { 2 } else { 3 }, depth_for(r, h));
-                    if f > 0.0 {
-                        let id = block.idx(i, j, k);
-                        lambda[id] = (lambda[id] + f).min(1.0);
-                    }
-                }
-            }
-        }
-    }
+pub fn solid_fraction(block: &Block, grains: &Grains, lambda: &mut [f64], scratch: &mut SolidFractionScratch) {
+    let cover = scratch.cover.get_or_insert_with(|| Cover::new(block));
+    cover.update(block, if block.is_2d() { 2 } else { 3 }, grains);
+    cover.cell_fraction(lambda);
 }
 
 #[cfg(test)]
@@ -59,7 +34,7 @@ mod tests {
         let mut g = Grains::new(Shape::Disk { length: 0.001 });
         g.push([0.01013, 0.00987, 0.00025], 0.0041, 1000.0, 0).unwrap();
         let mut lam = vec![0.0; block.len()];
-        solid_fraction(&block, &g, &mut lam, &mut SolidFractionScratch);
+        solid_fraction(&block, &g, &mut lam, &mut SolidFractionScratch::default());
         let area: f64 = lam.iter().sum::<f64>() * block.h * block.h;
         let exact = std::f64::consts::PI * 0.0041f64.powi(2);
         let cut_cells = lam.iter().filter(|&&v| v > 0.0 && v < 1.0).count() as f64;
@@ -69,7 +44,7 @@ mod tests {
         let mut g = Grains::new(Shape::Sphere);
         g.push([0.0101, 0.0097, 0.0102], 0.0061, 1000.0, 0).unwrap();
         let mut lam = vec![0.0; block.len()];
-        solid_fraction(&block, &g, &mut lam, &mut SolidFractionScratch);
+        solid_fraction(&block, &g, &mut lam, &mut SolidFractionScratch::default());
         let vol: f64 = lam.iter().sum::<f64>() * block.cell_volume();
         let exact = 4.0 / 3.0 * std::f64::consts::PI * 0.0061f64.powi(3);
         let cut_cells = lam.iter().filter(|&&v| v > 0.0 && v < 1.0).count() as f64;

@@ -4,16 +4,13 @@
 //! `F = 6 pi mu a K U` with U the superficial velocity (the mean over the cell, grain
 //! included) defines the drag coefficient K. The steady state is reached when the mean
 //! velocity changes by less than 1e-5 over 10 steps; force and velocity are then averaged over
-//! [`AVERAGE_STEPS`] steps.
+//! [`super::AVERAGE_STEPS`] steps.
 
-use super::{couple, domain, fluid, Check};
+use super::{couple, domain, fluid, steady_drag, Check};
 use crate::forcing::ForcingKind;
 use crate::system::Mobility;
 use wetpack_dem::{Grains, Shape};
 use wetpack_grid::BoundaryKind::Periodic;
-
-/// Steps over which a steady force is averaged.
-pub const AVERAGE_STEPS: usize = 50;
 
 /// Zick & Homsy's K for the solid fractions of REFERENCES.
 pub const ZICK_HOMSY: [(f64, f64); 3] = [(0.064, 2.810), (0.125, 4.292), (0.45, 28.1)];
@@ -46,29 +43,7 @@ pub fn cubic_array_dt(phi: f64, n: usize, forcing: ForcingKind, implicit: bool, 
     let mut grains = Grains::new(Shape::Sphere);
     grains.push([0.5 * l + 0.01 * h, 0.5 * l - 0.02 * h, 0.5 * l + 0.03 * h], a, 2000.0, 0).expect("grain");
     let mut sys = couple(flow, grains, vec![], Mobility::Fixed, forcing, implicit);
-    let mean_u = |sys: &crate::system::CoupledSystem| {
-        let b = &sys.flow.dom.block;
-        b.owned().map(|(i, j, k)| sys.flow.u[0][b.idx(i, j, k)]).sum::<f64>() / b.cells() as f64
-    };
-    let mut prev = 0.0;
-    for step in 1..=4000 {
-        sys.step(dt);
-        if step % 10 == 0 {
-            let u = mean_u(&sys);
-            if ((u - prev) / u).abs() < 1e-5 {
-                break;
-            }
-            prev = u;
-        }
-    }
-    // At steady state the force still flickers by a few tenths of a percent from step to
-    // step (the ghost targets lag the field by a step): average it over 50 steps.
-    let (mut f, mut u) = (0.0, 0.0);
-    for _ in 0..AVERAGE_STEPS {
-        sys.step(dt);
-        f += sys.dem.grains.ext_force[0][0] / AVERAGE_STEPS as f64;
-        u += mean_u(&sys) / AVERAGE_STEPS as f64;
-    }
+    let (f, u) = steady_drag(&mut sys, dt, 1e-5, 4000);
     ArrayRun {
         k: f / (6.0 * std::f64::consts::PI * mu * a * u),
         force_balance: f / (rho * g * l * l * l),

@@ -3,10 +3,9 @@
 //! acceleration. At steady state the drag balances the drive on the cell; the mean velocity
 //! gives the dimensionless drag `F / (mu U b)`, compared at 2, 4 and 8 cells across the gap
 //! with its observed order and Richardson-extrapolated value (force and velocity averaged over
-//! the steps of [`AVERAGE_STEPS`] once steady).
+//! [`super::AVERAGE_STEPS`] steps once steady).
 
-use super::arrays::AVERAGE_STEPS;
-use super::{couple, domain, fluid, Check};
+use super::{couple, domain, fluid, steady_drag, Check};
 use crate::forcing::ForcingKind;
 use crate::system::Mobility;
 use wetpack_dem::{Grains, Shape};
@@ -25,29 +24,10 @@ pub fn disk_drag(n: usize) -> f64 {
     let mut grains = Grains::new(Shape::Disk { length: b });
     grains.push([0.5 * l + 0.013 * h, 0.5 * l - 0.021 * h, 0.5 * b], 2.0 * b, 2000.0, 0).expect("grain");
     let mut sys = couple(flow, grains, vec![], Mobility::Fixed, ForcingKind::Ghost, true);
-    let mean_u = |sys: &crate::system::CoupledSystem| {
-        let bl = &sys.flow.dom.block;
-        bl.owned().map(|(i, j, k)| sys.flow.u[0][bl.idx(i, j, k)]).sum::<f64>() / bl.cells() as f64
-    };
-    let mut prev = 0.0;
-    for step in 1..=20_000 {
-        sys.step(dt);
-        if step % 10 == 0 {
-            let u = mean_u(&sys);
-            if ((u - prev) / u).abs() < 1e-6 {
-                break;
-            }
-            prev = u;
-        }
-    }
-    let (mut f, mut u) = (0.0, 0.0);
-    for _ in 0..AVERAGE_STEPS {
-        sys.step(dt);
-        f += sys.dem.grains.ext_force[0][0] / AVERAGE_STEPS as f64;
-        u += mean_u(&sys) / AVERAGE_STEPS as f64;
-    }
+    let (f, u) = steady_drag(&mut sys, dt, 1e-6, 20_000);
     f / (mu * u * b)
 }
+
 /// Rows: the 4-cell drag within 5 % of the extrapolation from 2, 4, 8 cells, and the observed
 /// order (measured 1.0: the disk, 2 b in radius, is resolved by as many cells per gap as the
 /// gap, and its drag converges at first order; at least 0.8 is asserted).

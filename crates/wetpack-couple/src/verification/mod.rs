@@ -54,3 +54,34 @@ pub fn fluid(dom: FlowDomain, rho: f64, mu: f64, dt_max: f64, gravity: [f64; 3])
     let params = FlowParams { gravity, dt_max, theta: 1.0, ..Default::default() };
     FlowSolver::new(dom, rho, mu, params)
 }
+
+/// Steps over which a steady force is averaged.
+pub const AVERAGE_STEPS: usize = 50;
+
+/// Step a fixed-grain flow driven along x to steady state (the mean x velocity changing by
+/// less than `tol` relative over 10 steps, at most `max_steps`), then the x force on grain 0
+/// and the mean x velocity, averaged over [`AVERAGE_STEPS`] further steps.
+pub fn steady_drag(sys: &mut CoupledSystem, dt: f64, tol: f64, max_steps: usize) -> (f64, f64) {
+    let mean_u = |sys: &CoupledSystem| {
+        let b = &sys.flow.dom.block;
+        b.owned().map(|(i, j, k)| sys.flow.u[0][b.idx(i, j, k)]).sum::<f64>() / b.cells() as f64
+    };
+    let mut prev = 0.0;
+    for step in 1..=max_steps {
+        sys.step(dt);
+        if step % 10 == 0 {
+            let u = mean_u(sys);
+            if ((u - prev) / u).abs() < tol {
+                break;
+            }
+            prev = u;
+        }
+    }
+    let (mut f, mut u) = (0.0, 0.0);
+    for _ in 0..AVERAGE_STEPS {
+        sys.step(dt);
+        f += sys.dem.grains.ext_force[0][0] / AVERAGE_STEPS as f64;
+        u += mean_u(sys) / AVERAGE_STEPS as f64;
+    }
+    (f, u)
+}

@@ -4,7 +4,7 @@
 //! between its inscribed (b = 5 R, +0.8 %) and circumscribed (b = 8.7 R, +0.15 %) spheres, and
 //! the inscribed one is taken as the reference.
 
-use super::arrays::AVERAGE_STEPS;
+use super::AVERAGE_STEPS;
 use super::{couple, domain, fluid, Check};
 use crate::forcing::ForcingKind;
 use crate::system::Mobility;
