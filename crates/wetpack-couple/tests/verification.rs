@@ -87,35 +87,35 @@ fn fixed_grain_interior_stays_at_rest() {
     }
 }
 
-/// The forcing comparison of docs/method.md (section 3): Zick & Homsy's K at phi = 0.064 for
-/// the paper's fraction-weighted forcing (explicit, then with the implicit forcing too) and
-/// the ghost faces, at two time steps. Prints the table; asserts that the ghost faces are
-/// within 5 %, nearly independent of dt, and closer than the paper's forcing. About 10 minutes:
+/// The forcing comparison of docs/method.md (section 3): Zick & Homsy's K at phi = 0.064, 11.9
+/// cells per diameter, for the paper's fraction-weighted forcing (explicit, then with the
+/// implicit forcing too) and the ghost faces, at two time steps. Prints the table; asserts that
+/// the ghost faces are within 5 %, independent of dt to 1 %, and closer than the paper's
+/// forcing. A few minutes:
 /// `cargo test --release -p wetpack-couple --test verification -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn forcing_comparison() {
     let k = arrays::ZICK_HOMSY[0].1;
     let mut rows = Vec::new();
-    for (name, kind, implicit, n) in [
-        ("fraction, explicit only (the paper)", ForcingKind::Fraction, false, 24),
-        ("fraction, implicit + explicit", ForcingKind::Fraction, true, 24),
-        ("ghost, implicit + explicit", ForcingKind::Ghost, true, 16),
-        ("ghost, implicit + explicit", ForcingKind::Ghost, true, 32),
+    for (name, kind, implicit) in [
+        ("fraction, explicit only (the paper)", ForcingKind::Fraction, false),
+        ("fraction, implicit + explicit", ForcingKind::Fraction, true),
+        ("ghost, implicit + explicit", ForcingKind::Ghost, true),
     ] {
         let runs: Vec<arrays::ArrayRun> =
-            [4.0, 1.0].iter().map(|&v| arrays::cubic_array_dt(0.064, n, kind, implicit, v)).collect();
+            [4.0, 1.0].iter().map(|&v| arrays::cubic_array_dt(0.064, 24, kind, implicit, v)).collect();
         println!(
-            "{name:38} {:5.1} cells per diameter: K = {:.3} ({:+.1} %) at nu dt/h^2 = 4, {:.3} ({:+.1} %) at 1",
+            "| {name} | {:.1} | {:.3} ({:+.1} %) | {:.3} ({:+.1} %) |",
             runs[0].cells_per_diameter,
             runs[0].k,
             100.0 * (runs[0].k / k - 1.0),
             runs[1].k,
             100.0 * (runs[1].k / k - 1.0)
         );
-        rows.push((kind, runs[0].k, runs[1].k));
+        rows.push((runs[0].k, runs[1].k));
     }
-    let ghost = rows[3];
-    assert!((ghost.1 / k - 1.0).abs() < 0.05 && (ghost.1 / ghost.2 - 1.0).abs() < 0.01);
-    assert!((ghost.2 - k).abs() < (rows[0].2 - k).abs());
+    let ghost = rows[2];
+    assert!((ghost.0 / k - 1.0).abs() < 0.05 && (ghost.0 / ghost.1 - 1.0).abs() < 0.01);
+    assert!((ghost.1 - k).abs() < (rows[0].1 - k).abs());
 }

@@ -2,7 +2,7 @@
 //! 100 x 100 x 160 mm, released with its centre 120 mm above the floor. Case E1: rho_f 970,
 //! mu 0.373 Pa s, terminal speed 0.038 m/s (Re 1.5); E4: rho_f 960, mu 0.058, 0.128 m/s
 //! (Re 31.9). The terminal speed is the largest settling speed before the floor slows the
-//! sphere.
+//! sphere; E1 runs to 1.6 s (at 0.8 s it is still 8 % short of its terminal speed), E4 to 1 s.
 
 use super::{couple, domain, fluid, Check};
 use crate::forcing::ForcingKind;
@@ -59,7 +59,7 @@ pub fn ten_cate_runs(h: f64, tol: [f64; 2]) -> (Vec<Check>, Vec<(&'static str, T
     let mut rows = Vec::new();
     let mut tracks = Vec::new();
     for (&(name, rho, mu, u), tol) in TEN_CATE.iter().zip(tol) {
-        let track = settle(rho, mu, h, if name == "E1" { 0.8 } else { 1.0 });
+        let track = settle(rho, mu, h, if name == "E1" { 1.6 } else { 1.0 });
         let quantity = format!("terminal speed at {:.2} cells per diameter (m/s)", 0.015 / h);
         rows.push(Check::new(&format!("ten_cate_{name}"), &quantity, terminal_speed(&track), u, tol));
         tracks.push((name, track));
@@ -73,7 +73,7 @@ pub fn ten_cate(h: f64, tol: [f64; 2]) -> Vec<Check> {
 }
 
 /// The coarse run of the default tests: 3.75 cells per diameter (h = 4 mm), both within 5 %
-/// (measured +2.5 % for E1, +1.9 % for E4).
+/// (measured +4.7 % for E1, +1.9 % for E4).
 pub fn ten_cate_coarse() -> Vec<Check> {
     ten_cate(0.004, [0.05, 0.05])
 }
