@@ -112,12 +112,16 @@ pub fn place_position(block: &Block, slot: usize, i: isize, j: isize, k: isize) 
     x
 }
 
+/// Position of place `slot` at flat index `idx`.
+pub fn indexed_position(block: &Block, slot: usize, idx: usize) -> [f64; 3] {
+    let (j, k) = block.row_of(idx);
+    let i = (idx - block.idx(0, j, k)) as isize;
+    place_position(block, slot, i, j, k)
+}
+
 /// Position of the place `e`.
 pub fn entry_position(block: &Block, e: &Entry) -> [f64; 3] {
-    let id = e.idx as usize;
-    let (j, k) = block.row_of(id);
-    let i = (id - block.idx(0, j, k)) as isize;
-    place_position(block, e.slot as usize, i, j, k)
+    indexed_position(block, e.slot as usize, e.idx as usize)
 }
 
 /// Which places the grains cover, and by how much.

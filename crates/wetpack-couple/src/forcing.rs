@@ -26,7 +26,7 @@
 //! ([`force_velocity`]) then corrects what the projection moved. Each change is kept per face
 //! ([`crate::cover::Record::forced`]) for the force on the grains.
 
-use crate::cover::{rigid_velocity, surface_normal, Cover, Record, CELL};
+use crate::cover::{indexed_position, rigid_velocity, surface_normal, Cover, CELL};
 use wetpack_dem::Grains;
 use wetpack_fluid::projection::face_density;
 use wetpack_fluid::viscous::PenaltyFace;
@@ -102,7 +102,7 @@ pub fn set_targets(dom: &FlowDomain, u: &[Vec<f64>; 3], cover: &mut Cover, grain
                 ForcingKind::Fraction => (r.mean_rigid(), r.capped(), r.lambda >= 1.0),
                 ForcingKind::Ghost if r.depth >= 0.0 => (0.0, 0.0, false),
                 ForcingKind::Ghost => {
-                    let x = record_position(b, a, &r);
+                    let x = indexed_position(b, a, r.idx);
                     let g = r.grain as usize;
                     if borders_fluid(dom, cover, a, r.idx) {
                         let n = surface_normal(grains, g, x);
@@ -124,13 +124,6 @@ pub fn set_targets(dom: &FlowDomain, u: &[Vec<f64>; 3], cover: &mut Cover, grain
             r.deep = deep;
         }
     }
-}
-
-/// Position of a face record normal to `a`.
-fn record_position(b: &Block, a: usize, r: &Record) -> [f64; 3] {
-    let (j, k) = b.row_of(r.idx);
-    let i = (r.idx - b.idx(0, j, k)) as isize;
-    crate::cover::place_position(b, a, i, j, k)
 }
 
 /// The implicit forcing of every forced unknown face into `penalty`.

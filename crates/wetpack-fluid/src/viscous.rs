@@ -145,6 +145,8 @@ pub struct Viscous {
     coef: Vec<[f64; 7]>,
     /// True while `coef` holds the operator of the current solve.
     use_coef: bool,
+    /// Scratch: the residuals of the penalised faces while the tolerance scale is measured.
+    held: Vec<f64>,
 }
 
 impl Viscous {
@@ -177,6 +179,7 @@ impl Viscous {
             inv_diag: vec![0.0; len],
             coef: Vec::new(),
             use_coef: false,
+            held: Vec::new(),
         }
     }
 
@@ -299,9 +302,10 @@ impl Viscous {
         let r_scale = if penalty.is_empty() {
             r0
         } else {
-            let held: Vec<f64> = penalty.iter().map(|pf| std::mem::replace(&mut self.r[pf.idx], 0.0)).collect();
+            self.held.clear();
+            self.held.extend(penalty.iter().map(|pf| std::mem::replace(&mut self.r[pf.idx], 0.0)));
             let free = norm(&self.r);
-            for (pf, v) in penalty.iter().zip(held) {
+            for (pf, &v) in penalty.iter().zip(&self.held) {
                 self.r[pf.idx] = v;
             }
             free
