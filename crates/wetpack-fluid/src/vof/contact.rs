@@ -26,12 +26,13 @@
 //! to the wall ends three cells below it, and at shallow angles the continued interface lies
 //! under the neighbouring columns. Where those columns could not close, the contact-line cells
 //! fell back on their neighbours' curvature and never felt the angle, so the line stuck: a 3D
-//! drop at 30 degrees stopped spreading with its base 5.4 % short. Masked solid cells next to
-//! the fluid are filled the same way about the solid's surface normal, to the same depth
-//! ([`ColourGhosts::set_solid`]).
+//! drop at 30 degrees stopped spreading with its base 5.4 % short. Masked solid cells and the
+//! cells inside grains are filled the same way about the solid's surface normal
+//! ([`super::solid`]).
 
 use super::normal::myc_normal;
 use super::plic::Plane;
+use super::solid::{solid_contact, GrainCell, SolidWetting};
 use crate::boundary::{extend_cells, mirror_cells_behind};
 use crate::domain::FlowDomain;
 use crate::tension::heights::interfacial;
@@ -50,41 +51,18 @@ pub struct ColourGhosts {
     pub inlet: Vec<(usize, f64)>,
     /// Contact angle on masked solid cells.
     pub solid: Option<SolidWetting>,
+    /// Contact angles on the grains' surfaces: the cells inside grains, layered.
+    pub grains: SolidWetting,
+    /// Per padded cell, whether it lies inside a grain (its colour is a ghost, not fluid);
+    /// empty when no grain is set.
+    inside: Vec<bool>,
+    marked: Vec<usize>,
+    listed: Vec<usize>,
+    pending: Vec<usize>,
     planes: Vec<Option<Wetting>>,
     nearest: Vec<(usize, isize)>,
     values: Vec<f64>,
     sources: Vec<Option<(Wetting, [isize; 3])>>,
-}
-
-/// A contact angle on the masked solid: the solid cells within [`SOLID_DEPTH`] cells of the
-/// fluid (Chebyshev distance), nearest first, with the unit normal of the solid surface there
-/// (pointing into the fluid).
-#[derive(Debug, Clone)]
-pub struct SolidWetting {
-    /// Contact angle, radians, through phase 1.
-    pub theta: f64,
-    /// The solid cells, in order of depth.
-    pub cells: Vec<SolidCell>,
-}
-
-/// How deep into a masked solid (cells) the colour is continued: as deep as the ghost layers
-/// of a box wall, so height columns that start next to the solid close inside it.
-pub const SOLID_DEPTH: isize = 3;
-
-/// One solid cell of a [`SolidWetting`].
-#[derive(Debug, Clone, Copy)]
-pub struct SolidCell {
-    /// Index in the padded layout.
-    pub id: usize,
-    /// Local (i, j, k).
-    pub ijk: [isize; 3],
-    /// Unit surface normal into the fluid.
-    pub normal: [f64; 3],
-    /// Chebyshev distance to the nearest fluid cell, 1..=SOLID_DEPTH.
-    pub depth: isize,
-    /// For depth > 1: the index (in `cells`) of the neighbour one cell shallower that lies
-    /// furthest along the normal; the deeper cell continues its interface.
-    pub parent: Option<usize>,
 }
 
 impl ColourGhosts {
@@ -101,60 +79,45 @@ impl ColourGhosts {
         for &(id, v) in &self.inlet {
             c[id] = v;
         }
+        let inside = &self.inside;
+        let open = |id: usize| dom.fluid[id] && !inside.get(id).copied().unwrap_or(false);
         if let Some(sw) = &self.solid {
-            solid_contact(dom, sw, c, kappa, &mut self.values, &mut self.sources);
+            solid_contact(dom, sw, &open, c, kappa, &mut self.values, &mut self.sources);
         }
+        if !self.grains.cells.is_empty() {
+            solid_contact(dom, &self.grains, &open, c, kappa, &mut self.values, &mut self.sources);
+        }
+    }
+
+    /// Whether the colour of cell `id` is the fluid's: a fluid cell outside every grain.
+    pub fn is_open(&self, dom: &FlowDomain, id: usize) -> bool {
+        dom.fluid[id] && !self.inside.get(id).copied().unwrap_or(false)
+    }
+
+    /// The cells inside grains (their centres inside a grain, fluid cells of `dom`) and their
+    /// surfaces: from now on their colour is a ghost that carries each grain's contact angle,
+    /// and they no longer count as fluid ([`ColourGhosts::is_open`]).
+    pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell]) {
+        let len = dom.block.len();
+        for &id in &self.marked {
+            self.inside[id] = false;
+        }
+        self.marked.clear();
+        self.inside.resize(len, false);
+        self.listed.resize(len, usize::MAX);
+        for g in cells {
+            self.inside[g.id] = true;
+            self.marked.push(g.id);
+        }
+        let inside = &self.inside;
+        let open = |id: usize| dom.fluid[id] && !inside[id];
+        SolidWetting::in_grains(dom, cells, &open, &mut self.listed, &mut self.pending, &mut self.grains.cells);
     }
 
     /// Put a contact angle `theta` (radians) on the masked solid of `dom`, whose surface normal
     /// (into the fluid) at a solid cell centre `x` is `normal(x)`.
     pub fn set_solid(&mut self, dom: &FlowDomain, theta: f64, normal: &dyn Fn([f64; 3]) -> [f64; 3]) {
-        let b = &dom.block;
-        let st = crate::tension::heights::Stencil::new(b);
-        let dims = dom.dims;
-        let block = |r: isize| {
-            let zr = if dims == 3 { -r..=r } else { 0..=0 };
-            zr.flat_map(move |dz| (-r..=r).flat_map(move |dy| (-r..=r).map(move |dx| [dx, dy, dz])))
-        };
-        // Index in `cells` of each listed solid cell (usize::MAX: not listed).
-        let mut listed = vec![usize::MAX; b.len()];
-        let mut cells: Vec<SolidCell> = Vec::new();
-        for d in 1..=SOLID_DEPTH {
-            for (i, j, k) in b.owned() {
-                let id = b.idx(i, j, k);
-                let ijk = [i, j, k];
-                if dom.fluid[id] || listed[id] != usize::MAX {
-                    continue;
-                }
-                let near = |off: [isize; 3]| st.at(ijk, off).is_some_and(|nb| dom.fluid[nb]);
-                if !block(d).any(near) {
-                    continue;
-                }
-                let n = normal(b.centre(i, j, k));
-                // The shallower neighbour furthest along the normal (cells are ordered by
-                // depth, so it is already listed).
-                let parent = (d > 1)
-                    .then(|| {
-                        block(1)
-                            .filter_map(|off| {
-                                let nb = st.at(ijk, off)?;
-                                let at = listed[nb];
-                                if at == usize::MAX || cells[at].depth != d - 1 {
-                                    return None;
-                                }
-                                let len = ((off[0] * off[0] + off[1] * off[1] + off[2] * off[2]) as f64).sqrt();
-                                let along = (off[0] as f64 * n[0] + off[1] as f64 * n[1] + off[2] as f64 * n[2]) / len;
-                                Some((at, along))
-                            })
-                            .max_by(|a, b| a.1.total_cmp(&b.1))
-                            .map(|(at, _)| at)
-                    })
-                    .flatten();
-                listed[id] = cells.len();
-                cells.push(SolidCell { id, ijk, normal: n, depth: d, parent });
-            }
-        }
-        self.solid = Some(SolidWetting { theta, cells });
+        self.solid = Some(SolidWetting::on_mask(dom, theta, normal));
     }
 
     /// Inject colour `colour[k]` (1 phase 1, 0 phase 2) through inlet `k` of `dom`: every ghost
@@ -406,82 +369,6 @@ fn contact_ghosts(
                 c[b.idx(gi[0], gi[1], gi[2])] = w.ghost_fraction(off);
             }
         }
-    }
-}
-
-/// Colour of the solid cells next to the fluid (see [`ColourGhosts::set_solid`]). A cell one
-/// cell from the fluid takes the interface of the nearest interfacial fluid cell within two
-/// cells, turned to the contact angle about the solid's normal and cut from the solid cell;
-/// where no interface is near, the mean colour of its fluid neighbours. A deeper cell continues
-/// the interface of its parent (the same source plane, cut from the deeper cell), or its
-/// parent's colour when the parent had none. Values are gathered first so the result does not
-/// depend on the order of the cells.
-fn solid_contact(
-    dom: &FlowDomain,
-    sw: &SolidWetting,
-    c: &mut [f64],
-    kappa: &[f64],
-    values: &mut Vec<f64>,
-    sources: &mut Vec<Option<(Wetting, [isize; 3])>>,
-) {
-    let b = &dom.block;
-    let dims = dom.dims;
-    let st = crate::tension::heights::Stencil::new(b);
-    let s = b.stride();
-    let zr = |r: isize| if dims == 3 { -r..=r } else { 0..=0 };
-    values.clear();
-    sources.clear();
-    for cell in &sw.cells {
-        let (ijk, nw) = (cell.ijk, cell.normal);
-        if let Some(p) = cell.parent {
-            let v = match sources[p] {
-                Some((w, src)) => w.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src[a]) as f64)),
-                None => values[p],
-            };
-            values.push(v);
-            sources.push(sources[p]);
-            continue;
-        }
-        let mut best: Option<(usize, [isize; 3], isize)> = None;
-        let (mut sum, mut count) = (0.0, 0.0);
-        for dz in zr(2) {
-            for dy in -2..=2isize {
-                for dx in -2..=2isize {
-                    let Some(nb) = st.at(ijk, [dx, dy, dz]) else { continue };
-                    if !dom.fluid[nb] {
-                        continue;
-                    }
-                    if dx.abs() <= 1 && dy.abs() <= 1 && dz.abs() <= 1 {
-                        sum += c[nb];
-                        count += 1.0;
-                    }
-                    let dist = dx * dx + dy * dy + dz * dz;
-                    if interfacial(c[nb]) && best.is_none_or(|(_, _, d)| dist < d) {
-                        best = Some((nb, [dx, dy, dz], dist));
-                    }
-                }
-            }
-        }
-        let turned = best.and_then(|(nb, off, _)| {
-            // The solid cell sits at -off from the source; its surface is taken half a cell
-            // from its centre along the normal.
-            let centre = off.map(|v| 0.5 - v as f64);
-            let p_w = [0, 1, 2].map(|a| centre[a] + 0.5 * nw[a]);
-            let k = kappa.get(nb).copied().filter(|k| k.is_finite()).unwrap_or(0.0);
-            let kh = normal_curvature(k, dims) * b.h;
-            let w = Wetting::on_surface(myc_normal(c, nb, s, dims), nw, p_w, sw.theta, c[nb], kh)?;
-            Some((w, [0, 1, 2].map(|a| ijk[a] + off[a])))
-        });
-        let v = match turned {
-            Some((w, src)) => w.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src[a]) as f64)),
-            None if count > 0.0 => sum / count,
-            None => c[cell.id],
-        };
-        values.push(v);
-        sources.push(turned);
-    }
-    for (cell, &v) in sw.cells.iter().zip(values.iter()) {
-        c[cell.id] = v;
     }
 }
 
