@@ -5,7 +5,8 @@
 //! fluid there is forced to the grains' rigid motion and projected again ([`forcing`]); the
 //! momentum the forcing exchanged, with the covered fluid's inertia and the displaced weight,
 //! is the fluid's force and torque on each grain ([`force`]); [`system::CoupledSystem`] puts
-//! the DEM sub-steps, the flow step and these together.
+//! the DEM sub-steps, the flow step and these together. In two-phase flow the colour inside
+//! the grains carries each grain's contact angle ([`wetting`]).
 
 pub mod cover;
 pub mod force;
@@ -14,6 +15,7 @@ pub mod fraction;
 pub mod solid_fraction;
 pub mod system;
 pub mod verification;
+pub mod wetting;
 
 pub use solid_fraction::{solid_fraction, SolidFractionScratch};
 pub use system::{CoupledStats, CoupledSystem, CouplingParams, Mobility};

@@ -22,8 +22,10 @@ use crate::forcing::{
     clear_forced, force_interior, force_velocity, forcing_momentum, record_penalty, set_penalty, set_targets,
     ForcingKind,
 };
+use crate::wetting::grain_cells;
 use std::time::Instant;
 use wetpack_dem::DemSystem;
+use wetpack_fluid::vof::solid::{GrainCell, GrainSurface};
 use wetpack_fluid::{FlowSolver, SolveStats, StepStats};
 
 /// Default largest surface displacement of a mobile grain per fluid step, in cells. The
@@ -133,6 +135,9 @@ pub struct CoupledSystem {
     /// The last step's statistics.
     pub last: CoupledStats,
     tracked: bool,
+    /// Scratch: the cells inside grains handed to the colour's ghost fill.
+    wet: Vec<GrainCell>,
+    surfaces: Vec<GrainSurface>,
 }
 
 impl CoupledSystem {
@@ -149,6 +154,8 @@ impl CoupledSystem {
             loads: GrainLoads::default(),
             last: Default::default(),
             tracked: false,
+            wet: Vec::new(),
+            surfaces: Vec::new(),
         };
         if s.params.mobility != Mobility::Uncoupled {
             s.track();
@@ -174,6 +181,10 @@ impl CoupledSystem {
         let dom = &self.flow.dom;
         self.cover.update(&dom.block, dom.dims, &self.dem.grains);
         self.tracked = true;
+        if self.flow.two_phase.is_some() {
+            grain_cells(dom, &self.cover, &self.dem.grains, &mut self.wet, &mut self.surfaces);
+            self.flow.set_grain_cells(&self.wet, &self.surfaces);
+        }
     }
 
     /// The time step the flow allows now, capped for mobile grains so that no grain surface

@@ -72,6 +72,9 @@ pub struct Grains {
     /// Momentum (linear, then angular about the centre) of the fluid that the grain covers at
     /// the last coupled step, kg m/s and kg m2/s; the fluid coupling differentiates it in time.
     pub fluid_momentum: Vec<[f64; 6]>,
+    /// Contact angle of the fluids on each grain's surface, radians through phase 1 (pi/2 as
+    /// pushed); the DEM itself never reads it.
+    pub contact_angle: Vec<f64>,
     /// Contact force alone (grain-grain and grain-wall) of the last evaluation, N.
     pub contact_force: Vec<V3>,
     /// Sum of the normal contact force magnitudes on the grain, N.
@@ -101,6 +104,7 @@ impl Grains {
             ext_force: vec![],
             ext_torque: vec![],
             fluid_momentum: vec![],
+            contact_angle: vec![],
             contact_force: vec![],
             normal_force_sum: vec![],
             start_pos: vec![],
@@ -145,6 +149,7 @@ impl Grains {
         self.ext_force.push([0.0; 3]);
         self.ext_torque.push([0.0; 3]);
         self.fluid_momentum.push([0.0; 6]);
+        self.contact_angle.push(std::f64::consts::FRAC_PI_2);
         self.contact_force.push([0.0; 3]);
         self.normal_force_sum.push(0.0);
         self.start_pos.push(pos);
@@ -173,6 +178,7 @@ impl Grains {
         apply(&mut self.ext_force, order);
         apply(&mut self.ext_torque, order);
         apply(&mut self.fluid_momentum, order);
+        apply(&mut self.contact_angle, order);
         apply(&mut self.contact_force, order);
         apply(&mut self.normal_force_sum, order);
         apply(&mut self.start_pos, order);

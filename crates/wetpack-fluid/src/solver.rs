@@ -30,6 +30,7 @@ use crate::timestep::next_dt;
 use crate::viscous::{cv_viscosity, PenaltyFace, Props, Viscous};
 use crate::vof::advect::VofAdvection;
 use crate::vof::contact::ColourGhosts;
+use crate::vof::solid::{GrainCell, GrainSurface};
 
 /// Knobs of the flow step.
 #[derive(Debug, Clone, PartialEq)]
@@ -416,12 +417,31 @@ impl FlowSolver {
         }
     }
 
-    /// Volume of phase 1 in the fluid cells, m3 (a 2D grid counts a depth of one cell).
+    /// Volume of phase 1 in the fluid cells outside every grain, m3 (a 2D grid counts a depth
+    /// of one cell).
     pub fn phase_volume(&self) -> f64 {
         let Some(tp) = &self.two_phase else { return 0.0 };
         let b = &self.dom.block;
-        let fluid = &self.dom.fluid;
-        crate::loops::par_sum(b, b.n, |_, _, _, id| if fluid[id] { tp.c[id] } else { 0.0 }) * b.h.powi(3)
+        let dom = &self.dom;
+        crate::loops::par_sum(b, b.n, |_, _, _, id| if tp.ghosts.is_open(dom, id) { tp.c[id] } else { 0.0 })
+            * b.h.powi(3)
+    }
+
+    /// Whether the colour of cell `id` is the fluid's (a fluid cell outside every grain).
+    pub fn colour_counts(&self, id: usize) -> bool {
+        match &self.two_phase {
+            Some(tp) => tp.ghosts.is_open(&self.dom, id),
+            None => self.dom.fluid[id],
+        }
+    }
+
+    /// The cells inside grains (normal, contact angle) and the grains' surfaces: their colour becomes
+    /// a ghost that imposes each grain's angle (docs/method.md, "Contact angle on solids inside
+    /// the grid"). Needs [`FlowSolver::set_two_phase`] first.
+    pub fn set_grain_cells(&mut self, cells: &[GrainCell], surfaces: &[GrainSurface]) {
+        if let Some(tp) = &mut self.two_phase {
+            tp.ghosts.set_grain_cells(&self.dom, cells, surfaces);
+        }
     }
 
     /// Start from the pressure that balances the gradient part of the body and surface-tension

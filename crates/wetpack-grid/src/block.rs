@@ -124,6 +124,13 @@ impl Block {
             + self.stride[2] * (k + g[2] as isize) as usize
     }
 
+    /// Local `(i, j, k)` of flat index `id` (the inverse of [`Block::idx`]).
+    #[inline(always)]
+    pub fn ijk_of(&self, id: usize) -> [isize; 3] {
+        let (j, k) = self.row_of(id);
+        [(id % self.stride[1]) as isize - self.ghost[0] as isize, j, k]
+    }
+
     /// Local `(j, k)` of the row that holds flat index `id` (`id = idx(i, j, k)` for some `i`).
     #[inline(always)]
     pub fn row_of(&self, id: usize) -> (isize, isize) {

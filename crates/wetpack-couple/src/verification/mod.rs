@@ -3,7 +3,7 @@
 //! a Hele-Shaw gap, a sphere at a neutral interface, and the momentum the forcing exchanges.
 
 pub mod arrays;
-
+pub mod floating;
 pub mod hele_shaw;
 pub mod hydrostatic;
 pub mod neutral;

@@ -32,7 +32,7 @@
 
 use super::normal::myc_normal;
 use super::plic::Plane;
-use super::solid::{solid_contact, GrainCell, SolidWetting};
+use super::solid::{solid_contact, ContactScratch, GrainCell, GrainSurface, SolidWetting};
 use crate::boundary::{extend_cells, mirror_cells_behind};
 use crate::domain::FlowDomain;
 use crate::tension::heights::interfacial;
@@ -61,8 +61,7 @@ pub struct ColourGhosts {
     pending: Vec<usize>,
     planes: Vec<Option<Wetting>>,
     nearest: Vec<(usize, isize)>,
-    values: Vec<f64>,
-    sources: Vec<Option<(Wetting, [isize; 3])>>,
+    scratch: ContactScratch,
 }
 
 impl ColourGhosts {
@@ -82,10 +81,10 @@ impl ColourGhosts {
         let inside = &self.inside;
         let open = |id: usize| dom.fluid[id] && !inside.get(id).copied().unwrap_or(false);
         if let Some(sw) = &self.solid {
-            solid_contact(dom, sw, &open, c, kappa, &mut self.values, &mut self.sources);
+            solid_contact(dom, sw, &open, c, kappa, &mut self.scratch);
         }
         if !self.grains.cells.is_empty() {
-            solid_contact(dom, &self.grains, &open, c, kappa, &mut self.values, &mut self.sources);
+            solid_contact(dom, &self.grains, &open, c, kappa, &mut self.scratch);
         }
     }
 
@@ -94,10 +93,10 @@ impl ColourGhosts {
         dom.fluid[id] && !self.inside.get(id).copied().unwrap_or(false)
     }
 
-    /// The cells inside grains (their centres inside a grain, fluid cells of `dom`) and their
-    /// surfaces: from now on their colour is a ghost that carries each grain's contact angle,
+    /// The cells inside grains (their centres inside a grain, fluid cells of `dom`) and the
+    /// grains' surfaces (indexed by the cells' group): from now on their colour is a ghost that carries each grain's contact angle,
     /// and they no longer count as fluid ([`ColourGhosts::is_open`]).
-    pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell]) {
+    pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface]) {
         let len = dom.block.len();
         for &id in &self.marked {
             self.inside[id] = false;
@@ -112,6 +111,9 @@ impl ColourGhosts {
         let inside = &self.inside;
         let open = |id: usize| dom.fluid[id] && !inside[id];
         SolidWetting::in_grains(dom, cells, &open, &mut self.listed, &mut self.pending, &mut self.grains.cells);
+        self.grains.nearest = true;
+        self.grains.surfaces.clear();
+        self.grains.surfaces.extend_from_slice(surfaces);
     }
 
     /// Put a contact angle `theta` (radians) on the masked solid of `dom`, whose surface normal
@@ -224,6 +226,16 @@ impl Wetting {
         let lambda = (alpha - np) / st;
         let line = [0, 1, 2].map(|i| p_w[i] + lambda * t_w[i]);
         Some(Wetting { n_w, t_w, theta, line, kappa_h })
+    }
+
+    /// A point of the contact line, in the source cell's coordinates (cell units).
+    pub fn contact_point(&self) -> [f64; 3] {
+        self.line
+    }
+
+    /// The same contact continued straight, as the plane at the contact angle itself.
+    pub fn unbent(&self) -> Self {
+        Wetting { kappa_h: 0.0, ..*self }
     }
 
     /// Phase-1 fraction of the ghost cell at offset `off` (cell units) from S: the plane through

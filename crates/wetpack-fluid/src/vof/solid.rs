@@ -26,6 +26,41 @@ pub const SOLID_DEPTH: isize = 3;
 pub struct SolidWetting {
     /// The solid cells, in order of depth.
     pub cells: Vec<SolidCell>,
+    /// Whether the deeper cells continue the nearest contact of their group (grains) rather
+    /// than their parent's (masked solids).
+    pub nearest: bool,
+    /// The grains' surfaces, by group (empty for a masked solid).
+    pub surfaces: Vec<GrainSurface>,
+}
+
+/// A grain's surface as the contact fill needs it: a ball of `radius` about `centre`, or, when
+/// `planar`, a disk whose axis is z.
+#[derive(Debug, Clone, Copy)]
+pub struct GrainSurface {
+    /// Centre, m.
+    pub centre: [f64; 3],
+    /// Radius, m.
+    pub radius: f64,
+    /// A disk (its surface normal has no z part).
+    pub planar: bool,
+}
+
+impl GrainSurface {
+    /// Unit outward normal at the surface point nearest `x`, and that point.
+    pub fn nearest(&self, x: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+        let c = self.centre;
+        let mut n = [x[0] - c[0], x[1] - c[1], x[2] - c[2]];
+        if self.planar {
+            n[2] = 0.0;
+        }
+        let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        let n = if l == 0.0 { [1.0, 0.0, 0.0] } else { n.map(|v| v / l) };
+        let mut p = [0, 1, 2].map(|a| c[a] + self.radius * n[a]);
+        if self.planar {
+            p[2] = x[2];
+        }
+        (n, p)
+    }
 }
 
 /// One solid cell of a [`SolidWetting`].
@@ -39,8 +74,13 @@ pub struct SolidCell {
     pub normal: [f64; 3],
     /// Contact angle, radians, through phase 1.
     pub theta: f64,
+    /// Distance from the cell centre to the solid's surface along `normal`, cells (1/2 for a
+    /// masked cell, whose surface is its face).
+    pub to_surface: f64,
     /// Chebyshev distance to the nearest fluid cell, from 1.
     pub depth: isize,
+    /// The grain the cell lies in (u32::MAX for a masked solid).
+    pub group: u32,
     /// For depth > 1: the index (in `cells`) of the neighbour one cell shallower that lies
     /// furthest along the normal; the deeper cell continues its interface.
     pub parent: Option<usize>,
@@ -59,6 +99,10 @@ pub struct GrainCell {
     pub normal: [f64; 3],
     /// Contact angle, radians, through phase 1.
     pub theta: f64,
+    /// Distance from the cell centre out to the grain's surface, cells.
+    pub to_surface: f64,
+    /// Index of the grain.
+    pub group: u32,
 }
 
 /// Offsets of the cube of half-width `r` (a square in 2D).
@@ -121,10 +165,10 @@ impl SolidWetting {
                 let n = normal(b.centre(i, j, k));
                 let parent = parent_of(&st, dims, ijk, n, d, &listed, &cells);
                 listed[id] = cells.len();
-                cells.push(SolidCell { id, ijk, normal: n, theta, depth: d, parent });
+                cells.push(SolidCell { id, ijk, normal: n, theta, to_surface: 0.5, depth: d, group: u32::MAX, parent });
             }
         }
-        SolidWetting { cells }
+        SolidWetting { cells, nearest: false, surfaces: Vec::new() }
     }
 
     /// The cells inside grains, layered through the whole interior: depth 1 where a neighbour
@@ -161,7 +205,16 @@ impl SolidWetting {
                 };
                 if block(dims, 1).any(near) {
                     let parent = parent_of(&st, dims, g.ijk, g.normal, d, listed, cells);
-                    cells.push(SolidCell { id: g.id, ijk: g.ijk, normal: g.normal, theta: g.theta, depth: d, parent });
+                    cells.push(SolidCell {
+                        id: g.id,
+                        ijk: g.ijk,
+                        normal: g.normal,
+                        theta: g.theta,
+                        to_surface: g.to_surface,
+                        depth: d,
+                        group: g.group,
+                        parent,
+                    });
                     pending.swap_remove(k);
                 } else {
                     k += 1;
@@ -183,38 +236,63 @@ impl SolidWetting {
     }
 }
 
+/// Scratch of [`solid_contact`].
+#[derive(Debug, Clone, Default)]
+pub struct ContactScratch {
+    values: Vec<f64>,
+    sources: Vec<Option<(Wetting, [isize; 3])>>,
+    /// Per group, the cells (indices in `cells`) one cell from the fluid that found a source.
+    by_group: Vec<Vec<u32>>,
+}
+
 /// Colour of the solid cells of `sw` (see the module doc); `open(id)` tells a fluid cell whose
 /// colour counts. A cell one cell from the fluid takes the interface of the nearest interfacial
 /// open cell within two cells, turned to the contact angle about the solid's normal and cut
 /// from the solid cell; where no interface is near, the mean colour of its open neighbours. A
-/// deeper cell continues the interface of its parent (the same source plane, cut from the
-/// deeper cell), or its parent's colour when the parent had none. Values are gathered first so
-/// the result does not depend on the order of the cells.
+/// deeper cell continues an interface found one cell from the fluid: for a masked solid its
+/// parent's (the same source plane, cut from the deeper cell); inside a grain the nearest of
+/// the grain's, so that the continued interface crosses the grain from one contact line to the
+/// next (a flat interface meeting a grain at its angle continues flat through it). Where there
+/// is none, the parent's colour. Values are gathered first so the result does not depend on
+/// the order of the cells.
 pub fn solid_contact(
     dom: &FlowDomain,
     sw: &SolidWetting,
     open: &dyn Fn(usize) -> bool,
     c: &mut [f64],
     kappa: &[f64],
-    values: &mut Vec<f64>,
-    sources: &mut Vec<Option<(Wetting, [isize; 3])>>,
+    scratch: &mut ContactScratch,
 ) {
     let b = &dom.block;
     let dims = dom.dims;
     let st = Stencil::new(b);
     let s = b.stride();
     let zr = |r: isize| if dims == 3 { -r..=r } else { 0..=0 };
+    let ContactScratch { values, sources, by_group } = scratch;
     values.clear();
     sources.clear();
-    for cell in &sw.cells {
+    by_group.iter_mut().for_each(Vec::clear);
+    let cut = |src: &(Wetting, [isize; 3]), ijk: [isize; 3]| {
+        src.0.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src.1[a]) as f64))
+    };
+    for (at, cell) in sw.cells.iter().enumerate() {
         let (ijk, nw) = (cell.ijk, cell.normal);
         if let Some(p) = cell.parent {
-            let v = match sources[p] {
-                Some((w, src)) => w.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src[a]) as f64)),
+            let from = if sw.nearest {
+                nearest_source(sw, by_group, cell)
+            } else {
+                sources[p].is_some().then_some(p)
+            };
+            let source = from.and_then(|k| sources[k]);
+            // Across a grain the continuation is straight: bent by the curvature of the
+            // interface at the contact line, it curls over a grain's width.
+            let value = match &source {
+                Some((w, at)) if sw.nearest => cut(&(w.unbent(), *at), ijk),
+                Some(src) => cut(src, ijk),
                 None => values[p],
             };
-            values.push(v);
-            sources.push(sources[p]);
+            values.push(value);
+            sources.push(source);
             continue;
         }
         let mut best: Option<(usize, [isize; 3], isize)> = None;
@@ -238,24 +316,80 @@ pub fn solid_contact(
             }
         }
         let turned = best.and_then(|(nb, off, _)| {
-            // The solid cell sits at -off from the source; its surface is taken half a cell
-            // from its centre along the normal.
-            let centre = off.map(|v| 0.5 - v as f64);
-            let p_w = [0, 1, 2].map(|a| centre[a] + 0.5 * nw[a]);
+            let src = [0, 1, 2].map(|a| ijk[a] + off[a]);
+            let (nw, p_w) = match sw.surfaces.get(cell.group as usize) {
+                // A grain: its normal at the surface point nearest the source, in the
+                // source's cell coordinates.
+                Some(gs) => {
+                    let x = b.centre(src[0], src[1], src[2]);
+                    let (n, p) = gs.nearest(x);
+                    (n, [0, 1, 2].map(|a| (p[a] - x[a]) / b.h + 0.5))
+                }
+                // A masked cell at -off from the source: its surface lies `to_surface` cells
+                // from its centre along its normal.
+                None => {
+                    let centre = off.map(|v| 0.5 - v as f64);
+                    (nw, [0, 1, 2].map(|a| centre[a] + cell.to_surface * nw[a]))
+                }
+            };
             let k = kappa.get(nb).copied().filter(|k| k.is_finite()).unwrap_or(0.0);
             let kh = normal_curvature(k, dims) * b.h;
-            let w = Wetting::on_surface(myc_normal(c, nb, s, dims), nw, p_w, cell.theta, c[nb], kh)?;
-            Some((w, [0, 1, 2].map(|a| ijk[a] + off[a])))
+            let m = myc_normal(c, nb, s, dims);
+            let mut w = Wetting::on_surface(m, nw, p_w, cell.theta, c[nb], kh)?;
+            if let Some(gs) = sw.surfaces.get(cell.group as usize) {
+                // On a curved surface the angle is taken about the normal at the contact line
+                // itself, not at the point nearest the source (1 degree apart at 10 cells per
+                // radius, enough to tilt the continuation across the grain).
+                let x = b.centre(src[0], src[1], src[2]);
+                let line = w.contact_point();
+                let (n, p) = gs.nearest([0, 1, 2].map(|a| x[a] + (line[a] - 0.5) * b.h));
+                w = Wetting::on_surface(m, n, [0, 1, 2].map(|a| (p[a] - x[a]) / b.h + 0.5), cell.theta, c[nb], kh)?;
+            }
+            Some((w, src))
         });
-        let v = match turned {
-            Some((w, src)) => w.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src[a]) as f64)),
+        let v = match &turned {
+            Some(src) => cut(src, ijk),
             None if count > 0.0 => sum / count,
             None => c[cell.id],
         };
+        if sw.nearest && turned.is_some() {
+            let g = cell.group as usize;
+            if by_group.len() <= g {
+                by_group.resize_with(g + 1, Vec::new);
+            }
+            by_group[g].push(at as u32);
+        }
         values.push(v);
         sources.push(turned);
+    }
+    if sw.nearest {
+        // Grain cells next to the fluid but far from any interface continue the nearest
+        // contact too: where a contact angle near 0 or 180 degrees lays the continued
+        // interface along the surface, it crosses them.
+        for (at, cell) in sw.cells.iter().enumerate() {
+            if cell.parent.is_none() && sources[at].is_none() {
+                if let Some((w, src)) = nearest_source(sw, by_group, cell).and_then(|k| sources[k]) {
+                    values[at] = cut(&(w.unbent(), src), cell.ijk);
+                }
+            }
+        }
     }
     for (cell, &v) in sw.cells.iter().zip(values.iter()) {
         c[cell.id] = v;
     }
+}
+
+/// The cell of `cell`'s group, one cell from the fluid and with a source, nearest to it.
+fn nearest_source(sw: &SolidWetting, by_group: &[Vec<u32>], cell: &SolidCell) -> Option<usize> {
+    let ijk = cell.ijk;
+    by_group.get(cell.group as usize).and_then(|list| {
+        list.iter()
+            .map(|&k| {
+                let o = sw.cells[k as usize].ijk;
+                let d2: isize = (0..3).map(|a| (o[a] - ijk[a]) * (o[a] - ijk[a])).sum();
+                (k as usize, d2)
+            })
+            .min_by_key(|&(_, d2)| d2)
+            .map(|(k, _)| k)
+    })
 }
