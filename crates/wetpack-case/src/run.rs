@@ -88,12 +88,14 @@ impl Writer {
         let lam = b.owned().map(|(i, j, k)| self.lambda[b.idx(i, j, k)]).collect::<Vec<_>>();
         let open = b.owned().map(|(i, j, k)| self.mask.open[b.idx(i, j, k)]).collect::<Vec<_>>();
         let (mut vel, mut pres, mut div) = (Vec::new(), Vec::new(), Vec::new());
-        let (mut colour, mut kappa) = (Vec::new(), Vec::new());
-        if let Some(tp) = flow.and_then(|f| f.two_phase.as_ref()) {
+        let (mut colour, mut kappa, mut fluid_colour) = (Vec::new(), Vec::new(), Vec::new());
+        if let Some((f, tp)) = flow.and_then(|f| f.two_phase.as_ref().map(|tp| (f, tp))) {
             for (i, j, k) in b.owned() {
                 let c = b.idx(i, j, k);
                 colour.push(tp.c[c]);
                 kappa.push(if tp.kappa[c].is_finite() { tp.kappa[c] } else { 0.0 });
+                // Images show the fluids only: inside grains the colour is a ghost.
+                fluid_colour.push(if f.colour_counts(c) { tp.c[c] } else { f64::NAN });
             }
         }
         if let Some(f) = flow {
@@ -168,7 +170,7 @@ impl Writer {
                 &p,
                 &format!("volume fraction of phase 1, t = {time:.4e} s"),
                 b.n,
-                &colour,
+                &fluid_colour,
                 Some((0.0, 1.0)),
                 &outlines,
             )
@@ -258,13 +260,6 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
     let mask = mask_of(case, &block);
     let grains = build_grains(case, &loaded.base_dir)?;
     let flow = build_flow(case, &block, &mask)?;
-    let phase1 = match &flow {
-        Some(f) if f.two_phase.is_some() => {
-            let injected: f64 = case.inlet.iter().filter(|i| i.phase == 1).map(|i| i.flow_rate).sum();
-            (f.phase_volume(), injected)
-        }
-        _ => (0.0, 0.0),
-    };
     if let Some(g) = &grains {
         if let Some(est) = g.estimates {
             if est.too_large(g.dt) {
@@ -285,6 +280,14 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
         (None, None) => {
             return Err(CaseError::invalid("grains / fluids", "both absent", "a case needs [grains], [fluids] or both"))
         }
+    };
+    // Phase 1 at the start, counted once the grains are in (their cells are not fluid).
+    let phase1 = match model.flow() {
+        Some(f) if f.two_phase.is_some() => {
+            let injected: f64 = case.inlet.iter().filter(|i| i.phase == 1).map(|i| i.flow_rate).sum();
+            (f.phase_volume(), injected)
+        }
+        _ => (0.0, 0.0),
     };
     let mut sim = Sim { model, last: None, phase1 };
     let series = SeriesWriter::create(&out.join("series.csv")).map_err(io(&out.join("series.csv")))?;

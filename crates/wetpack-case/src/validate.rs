@@ -366,6 +366,8 @@ fn validate_grains(g: &GrainsSpec, case: &Case, base_dir: &Path) -> Result<(), C
     if let Some(file) = &g.file {
         crate::build::grain_csv::read_grain_csv(&base_dir.join(file))
             .map_err(|e| CaseError::invalid("grains.file", file, e))?;
+        crate::build::grain_csv::read_grain_angles(&base_dir.join(file))
+            .map_err(|e| CaseError::invalid("grains.file", file, e))?;
     }
     if let Some(gen) = &g.generator {
         positive("grains.generator.radius", gen.radius)?;

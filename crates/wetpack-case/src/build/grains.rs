@@ -1,6 +1,6 @@
 //! Grain system from a case: the pack, its material, the walls of the box and cylinder rim.
 
-use crate::build::grain_csv::read_grain_csv;
+use crate::build::grain_csv::{read_grain_angles, read_grain_csv};
 use crate::error::CaseError;
 use crate::schema::*;
 use std::path::Path;
@@ -195,6 +195,17 @@ pub fn build_grains(case: &Case, base_dir: &Path) -> Result<Option<BuiltGrains>,
         grains
             .push(*x, *r, spec.density, 0)
             .map_err(|e| CaseError::invalid(format!("grains (grain {i})"), r, e.to_string()))?;
+    }
+    // Contact angles: the file's theta column where it gives one, else wetting.grains.
+    let per_grain = match &spec.file {
+        Some(file) => {
+            read_grain_angles(&base_dir.join(file)).map_err(|e| CaseError::invalid("grains.file", file, e))?
+        }
+        None => None,
+    };
+    for (i, a) in grains.contact_angle.iter_mut().enumerate() {
+        let deg = per_grain.as_ref().and_then(|t| t.get(i).copied().flatten()).unwrap_or(case.wetting.grains);
+        *a = deg.to_radians();
     }
     let materials = vec![
         material("grains", &spec.material),

@@ -4,6 +4,10 @@ use super::font::ensure_font;
 use plotters::prelude::*;
 use std::path::Path;
 
+/// Where a column holds no fluid (masked solid, grains): light grey, apart from every value
+/// of the map.
+const SOLID: RGBColor = RGBColor(200, 200, 200);
+
 /// Viridis-like colour map of t in [0, 1] (piecewise linear through five viridis stops).
 pub fn colour_map(t: f64) -> RGBColor {
     const STOPS: [(f64, f64, f64); 5] =
@@ -29,13 +33,22 @@ pub fn write_top_view(
 ) -> Result<(), String> {
     ensure_font();
     let [nx, ny, nz] = cells;
+    // Mean over z of the finite values; NaN (solid, no fluid) where the column has none.
     let mut top = vec![0.0; nx * ny];
+    let mut count = vec![0u32; nx * ny];
     for k in 0..nz {
         for j in 0..ny {
             for i in 0..nx {
-                top[i + nx * j] += values[i + nx * (j + ny * k)] / nz as f64;
+                let v = values[i + nx * (j + ny * k)];
+                if v.is_finite() {
+                    top[i + nx * j] += v;
+                    count[i + nx * j] += 1;
+                }
             }
         }
+    }
+    for (t, &n) in top.iter_mut().zip(&count) {
+        *t = if n > 0 { *t / n as f64 } else { f64::NAN };
     }
     let (lo, hi) = range.unwrap_or_else(|| {
         top.iter().filter(|v| v.is_finite()).fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)))
@@ -54,7 +67,8 @@ pub fn write_top_view(
         let j = ny - 1 - ((py as f64 / scale) as usize).min(ny - 1);
         for px in 0..w {
             let i = ((px as f64 / scale) as usize).min(nx - 1);
-            let c = colour_map((top[i + nx * j] - lo) / (hi - lo));
+            let v = top[i + nx * j];
+            let c = if v.is_finite() { colour_map((v - lo) / (hi - lo)) } else { SOLID };
             root.draw_pixel((px as i32 + 10, py as i32 + y0), &c).map_err(|e| err(&e))?;
         }
     }

@@ -1,6 +1,6 @@
 //! A free, neutrally buoyant grain at an interface, no gravity: the contact line slides
 //! over the grain until the interface meets it at the contact angle, with the far interface
-//! flat. The grain's centre then rests at `y_c = H - R cos(theta)` (H the flat interface's
+//! flat (the side faces are periodic, so no other contact line bends it). The grain's centre then rests at `y_c = H - R cos(theta)` (H the flat interface's
 //! height, phase 1 below, theta through phase 1): a wetting grain (theta < 90) sinks into
 //! phase 1, a non-wetting one rises out of it.
 
@@ -22,79 +22,67 @@ pub struct Floating {
     pub max_speed: f64,
 }
 
-/// A disk of radius R = `per_radius` cells on a 2D grid 8 R wide and 6 R tall, its centre
-/// starting on the interface at mid-height; both fluids rho 1000 kg/m3, mu 0.02 Pa s,
-/// sigma 0.05 N/m, R = 1 mm, the grain as dense as the fluids; run to `t_end`. `fixed` holds
-/// the grain (it then reports the load without moving).
-pub fn floating_disk(theta_deg: f64, per_radius: f64, t_end: f64, fixed: bool) -> Floating {
+/// A disk of radius R = `per_radius` cells on a 2D grid 8 R wide (periodic) and 6 R tall
+/// (walls), the interface at mid-height and the disk's centre `start` radii above it; both
+/// fluids rho 1000 kg/m3, mu 0.1 Pa s, sigma 0.05 N/m, R = 1 mm, the grain as dense as the
+/// fluids; run to `t_end`. `fixed` holds the grain (it then reports the load without moving).
+pub fn floating_disk(theta_deg: f64, per_radius: f64, t_end: f64, start: f64, fixed: bool) -> Floating {
+    floating(false, theta_deg, per_radius, t_end, start, fixed)
+}
+
+/// The same with a sphere on a 3D grid 6 R x 6 R (periodic) by 5 R (walls).
+pub fn floating_sphere(theta_deg: f64, per_radius: f64, t_end: f64, start: f64, fixed: bool) -> Floating {
+    floating(true, theta_deg, per_radius, t_end, start, fixed)
+}
+
+fn floating(sphere: bool, theta_deg: f64, per_radius: f64, t_end: f64, start: f64, fixed: bool) -> Floating {
     let r = 1e-3;
     let h = r / per_radius;
-    let (nx, ny) = ((8.0 * per_radius).round() as usize, (6.0 * per_radius).round() as usize);
-    let size = [nx as f64 * h, ny as f64 * h, h];
+    let n = |k: f64| (k * per_radius).round() as usize;
+    let (cells, up) = if sphere { ([n(6.0), n(6.0), n(5.0)], 2) } else { ([n(8.0), n(6.0), 1], 1) };
+    let size = cells.map(|c| c as f64 * h);
+    let mut bc = [Periodic; 6];
+    bc[2 * up] = Wall;
+    bc[2 * up + 1] = Wall;
     let params = FlowParams { dt_max: 1e-3, theta: 1.0, ..Default::default() };
     let mu = 0.1;
-    let mut flow =
-        FlowSolver::new(domain(size, [nx, ny, 1], [Periodic, Periodic, Wall, Wall, Wall, Wall]), 1000.0, mu, params);
+    let mut flow = FlowSolver::new(domain(size, cells, bc), 1000.0, mu, params);
     let b = flow.dom.block.clone();
-    let y0 = 0.5 * size[1] + 0.3 * h;
+    let y0 = 0.5 * size[up] + 0.3 * h;
     let mut c = vec![0.0; b.len()];
     for (i, j, k) in b.owned() {
-        let y = b.centre(i, j, k)[1];
+        let y = b.centre(i, j, k)[up];
         c[b.idx(i, j, k)] = ((y0 - (y - 0.5 * h)) / h).clamp(0.0, 1.0);
     }
     flow.set_two_phase(c, [1000.0, 1000.0], [mu, mu], 0.05);
-    let mut grains = Grains::new(Shape::Disk { length: h });
-    let start: f64 = std::env::var("START").map(|s| s.parse().unwrap()).unwrap_or(0.0);
-    grains.push([0.5 * size[0] + 0.13 * h, y0 + start * r, 0.5 * h], r, 1000.0, 0).expect("grain");
+    let mut grains = Grains::new(if sphere { Shape::Sphere } else { Shape::Disk { length: h } });
+    let mut centre = [0.5 * size[0] + 0.13 * h, 0.5 * size[1] - 0.21 * h, 0.5 * size[2]];
+    centre[up] = y0 + start * r;
+    grains.push(centre, r, 1000.0, 0).expect("grain");
     grains.contact_angle[0] = theta_deg.to_radians();
     let mobility = if fixed { Mobility::Fixed } else { Mobility::Mobile };
     let mut sys = couple(flow, grains, vec![], mobility, ForcingKind::Ghost, true);
     let mut track = Vec::new();
+    // The flat interface's height: the colour summed up the columns at the periodic edges
+    // (corners in 3D), 4 R (3 R) from the grain.
+    let edges: Vec<[isize; 2]> = if sphere {
+        let m = cells[0] as isize - 1;
+        vec![[0, 0], [m, 0], [0, m], [m, m]]
+    } else {
+        vec![[0, 0], [cells[0] as isize - 1, 0]]
+    };
     while sys.flow.time < t_end {
         let dt = sys.stable_dt();
         sys.step(dt);
-        // The flat interface's height from the colour of the columns next to the side walls.
-        let (mut left, mut right) = (0.0, 0.0);
-        for j in 0..ny as isize {
-            left += sys.flow.two_phase.as_ref().map_or(0.0, |tp| tp.c[b.idx(0, j, 0)]) * h;
-            right += sys.flow.two_phase.as_ref().map_or(0.0, |tp| tp.c[b.idx(nx as isize - 1, j, 0)]) * h;
+        let Some(tp) = sys.flow.two_phase.as_ref() else { break };
+        let mut height = 0.0;
+        for &[i, j] in &edges {
+            for k in 0..cells[up] as isize {
+                let id = if sphere { b.idx(i, j, k) } else { b.idx(i, k, 0) };
+                height += tp.c[id] * h / edges.len() as f64;
+            }
         }
-        let height = 0.5 * (left + right);
-        if fixed && track.len() % 50 == 0 {
-            let g = &sys.dem.grains;
-            eprintln!(
-                "F t {:.4} fy/(sigma h) {:.4} forcing {:.4}",
-                sys.flow.time,
-                g.ext_force[0][1] / (0.05 * h),
-                sys.loads.forcing[0][1] / (0.05 * h)
-            );
-        }
-        track.push((sys.flow.time, (sys.dem.grains.pos[0][1] - height) / r));
-    }
-    if std::env::var("DUMP").is_ok() {
-        let tp = sys.flow.two_phase.as_ref().unwrap();
-        for j in (0..ny as isize).rev() {
-            let row: String = (0..nx as isize)
-                .map(|i| {
-                    let id = b.idx(i, j, 0);
-                    let v = tp.c[id];
-                    let ins = !tp.ghosts.is_open(&sys.flow.dom, id);
-                    match (ins, v) {
-                        (true, v) if v > 0.5 => 'O',
-                        (true, _) => 'o',
-                        (false, v) if v > 0.99 => '#',
-                        (false, v) if v < 0.01 => '.',
-                        _ => '+',
-                    }
-                })
-                .collect();
-            eprintln!("{row}");
-        }
-        let jc = ((y0 / h) as isize) + 0;
-        for j in [jc - 1, jc, jc + 1] {
-            let row: Vec<String> = (28..52).map(|i| format!("{:.2}", tp.c[b.idx(i, j, 0)])).collect();
-            eprintln!("ROW {j}: {}", row.join(" "));
-        }
+        track.push((sys.flow.time, (sys.dem.grains.pos[0][up] - height) / r));
     }
     let max_speed = wetpack_fluid::diagnostics::max_speed(&sys.flow.dom, &sys.flow.u);
     Floating { track, exact: -theta_deg.to_radians().cos(), max_speed }
@@ -105,7 +93,7 @@ pub fn floating_disk_checks() -> Vec<Check> {
     [30.0, 60.0, 120.0, 150.0]
         .into_iter()
         .map(|theta| {
-            let f = floating_disk(theta, 10.0, 0.3, false);
+            let f = floating_disk(theta, 10.0, 0.3, 0.0, false);
             let end = f.track.last().map_or(f64::NAN, |t| t.1);
             Check::scaled(
                 "floating_disk",
@@ -114,6 +102,47 @@ pub fn floating_disk_checks() -> Vec<Check> {
                 f.exact,
                 1.0,
                 0.05,
+            )
+        })
+        .collect()
+}
+
+/// Rows: a free disk released at its equilibrium height (theta = 60 and 120, 10 cells per
+/// radius) stays there: its centre drifts by less than 0.01 R over 0.1 s (about 40
+/// viscous-capillary times mu R / sigma).
+pub fn equilibrium_drift_checks() -> Vec<Check> {
+    [60.0, 120.0]
+        .into_iter()
+        .map(|theta: f64| {
+            let exact = -theta.to_radians().cos();
+            let f = floating_disk(theta, 10.0, 0.1, exact, false);
+            let first = f.track.first().map_or(f64::NAN, |t| t.1);
+            let drift = f.track.iter().map(|t| (t.1 - first).abs()).fold(0.0, f64::max);
+            Check::at_most(
+                "floating_disk_drift",
+                &format!("theta {theta}: largest drift of a disk released at rest height (R)"),
+                drift,
+                0.01,
+            )
+        })
+        .collect()
+}
+
+/// Rows: a disk held at its rest height (theta = 60), the spurious max|u| after 0.02 s at 5, 10
+/// and 20 cells per radius, each finer grid below the coarser one.
+pub fn held_equilibrium_checks() -> Vec<Check> {
+    let theta: f64 = 60.0;
+    let exact = -theta.to_radians().cos();
+    let speeds: Vec<(f64, f64)> =
+        [5.0, 10.0, 20.0].into_iter().map(|n| (n, floating_disk(theta, n, 0.02, exact, true).max_speed)).collect();
+    speeds
+        .windows(2)
+        .map(|w| {
+            Check::at_most(
+                "floating_disk_held",
+                &format!("max |u| at {} cells per radius, below {:.3e} at {} (m/s)", w[1].0, w[0].1, w[0].0),
+                w[1].1,
+                w[0].1,
             )
         })
         .collect()

@@ -278,11 +278,7 @@ pub fn solid_contact(
     for (at, cell) in sw.cells.iter().enumerate() {
         let (ijk, nw) = (cell.ijk, cell.normal);
         if let Some(p) = cell.parent {
-            let from = if sw.nearest {
-                nearest_source(sw, by_group, cell)
-            } else {
-                sources[p].is_some().then_some(p)
-            };
+            let from = if sw.nearest { nearest_source(sw, by_group, cell) } else { sources[p].is_some().then_some(p) };
             let source = from.and_then(|k| sources[k]);
             // Across a grain the continuation is straight: bent by the curvature of the
             // interface at the contact line, it curls over a grain's width.
