@@ -3,6 +3,7 @@
 //! Ghia, Ghia & Shin (1982), and radial flow between plates against the Hele-Shaw law.
 
 pub mod analytic;
+pub mod apparent;
 pub mod bubble;
 pub mod capillary_wave;
 pub mod drops;

@@ -35,7 +35,7 @@ use super::plic::Plane;
 use super::solid::{solid_contact, ContactScratch, GrainCell, GrainSurface, SolidWetting};
 use crate::boundary::{extend_cells, mirror_cells_behind};
 use crate::domain::FlowDomain;
-use crate::tension::heights::interfacial;
+use crate::tension::heights::{interfacial, REACHES};
 use wetpack_grid::{BoundaryKind, Face};
 
 /// How far along a wall (cells) a ghost column looks for the interfacial boundary cell whose
@@ -184,6 +184,8 @@ pub struct Wetting {
     /// Curvature of the interface's trace in the (n_w, t_w) plane times the cell size
     /// (positive for a convex phase 1; see [`normal_curvature`]).
     kappa_h: f64,
+    /// See [`Wetting::anchored`].
+    anchored: bool,
 }
 
 impl Wetting {
@@ -217,15 +219,51 @@ impl Wetting {
         }
         let t_w = t.map(|v| v / tl);
         let n = [0, 1, 2].map(|i| n_w[i] * theta.cos() + t_w[i] * st);
-        // The plane of S: n . x = alpha (unit n); the contact line is where it meets the
-        // surface, reached from p_w along t_w.
-        let pl = Plane::from_fraction(n, colour);
-        let l1 = n[0].abs() + n[1].abs() + n[2].abs();
-        let alpha = pl.alpha * l1;
-        let np = n[0] * p_w[0] + n[1] * p_w[1] + n[2] * p_w[2];
-        let lambda = (alpha - np) / st;
-        let line = [0, 1, 2].map(|i| p_w[i] + lambda * t_w[i]);
-        Some(Wetting { n_w, t_w, theta, line, kappa_h })
+        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        // The anchor: where S's own interface crosses the line through S's centre along t_w
+        // (for a box wall, the centre line of the boundary layer, where the height functions
+        // along the wall sample it). The turned interface passes through it, so that the
+        // heights of the ghost layers continue the boundary layer's at the contact angle.
+        let real = Plane::from_fraction(m, colour);
+        let across = dot(real.n, t_w);
+        let lambda = (real.alpha - dot(real.n, [0.5; 3])) / across;
+        let inside = across.abs() > 1e-9 && {
+            let a = [0, 1, 2].map(|i| 0.5 + lambda * t_w[i]);
+            a.iter().all(|v| (0.0..=1.0).contains(v))
+        };
+        let line = if across.abs() > 1e-9 && lambda.abs() <= 1.5 {
+            let anchor = [0, 1, 2].map(|i| 0.5 + lambda * t_w[i]);
+            // From the anchor along the turned interface (tangent t_w cos - n_w sin, pointing
+            // into the surface) to the surface.
+            let tau = [0, 1, 2].map(|i| t_w[i] * theta.cos() - n_w[i] * st);
+            let mu = (dot(n_w, anchor) - dot(n_w, p_w)) / st;
+            [0, 1, 2].map(|i| anchor[i] + mu * tau[i])
+        } else {
+            // S's interface runs along the surface: the turned plane holding S's colour, met
+            // with the surface from p_w along t_w.
+            let pl = Plane::from_fraction(n, colour);
+            let alpha = pl.alpha * (n[0].abs() + n[1].abs() + n[2].abs());
+            let lambda = (alpha - dot(n, p_w)) / st;
+            [0, 1, 2].map(|i| p_w[i] + lambda * t_w[i])
+        };
+        Some(Wetting { n_w, t_w, theta, line, kappa_h, anchored: inside })
+    }
+
+    /// The same turned interface made to pass through `anchor` (S's cell coordinates), a point
+    /// of S's interface on the line through S's centre along t_w.
+    pub fn through(&self, anchor: [f64; 3]) -> Self {
+        let (st, ct) = self.theta.sin_cos();
+        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let tau = [0, 1, 2].map(|i| self.t_w[i] * ct - self.n_w[i] * st);
+        // The surface passes through the old contact line.
+        let mu = (dot(self.n_w, anchor) - dot(self.n_w, self.line)) / st;
+        Wetting { line: [0, 1, 2].map(|i| anchor[i] + mu * tau[i]), anchored: true, ..*self }
+    }
+
+    /// Whether S's own interface crosses the line through its centre inside S (S is then the
+    /// cell whose interface the height functions along the wall sample).
+    pub fn anchored(&self) -> bool {
+        self.anchored
     }
 
     /// A point of the contact line, in the source cell's coordinates (cell units).
@@ -253,6 +291,30 @@ impl Wetting {
         let l1 = n[0].abs() + n[1].abs() + n[2].abs();
         Plane { n: n.map(|v| v / l1), alpha: alpha / l1 }.volume_in(off, [1.0; 3])
     }
+}
+
+/// Where the interface crosses the centre line of the boundary layer next to a wall normal to
+/// `a`, as the height function along the wall samples it: the column of 7 cells through `ijk`
+/// along the tangential axis of the largest component of S's normal `m`. Returns the point in
+/// S's cell coordinates, None where the column does not close. Every boundary cell of one
+/// contact line then continues the same crossing, whatever the piecewise planes of the cells.
+fn layer_height(
+    c: &[f64],
+    st: &crate::tension::heights::Stencil,
+    ijk: [isize; 3],
+    m: [f64; 3],
+    a: usize,
+    dims: usize,
+) -> Option<[f64; 3]> {
+    let d = (0..dims).filter(|&d| d != a).max_by(|&x, &y| m[x].abs().total_cmp(&m[y].abs()))?;
+    if m[d] == 0.0 {
+        return None;
+    }
+    let side = if m[d] > 0.0 { -1 } else { 1 };
+    let h = crate::tension::heights::column_height(c, st, ijk, [0; 3], d, side, REACHES[0])?;
+    let mut p = [0.5; 3];
+    p[d] += -(side as f64) * h;
+    Some(p)
 }
 
 /// Fill the ghost colour of every box face; `angle[face]` (radians, Face::ALL order) is the
@@ -319,6 +381,7 @@ fn contact_ghosts(
         ijk
     };
     let at = |p: isize, q: isize| (q * n[t1] + p) as usize;
+    let st = crate::tension::heights::Stencil::new(b);
     planes.clear();
     planes.resize((n[t1] * n[t2]) as usize, None);
     for q in 0..n[t2] {
@@ -327,8 +390,12 @@ fn contact_ghosts(
             let id = b.idx(ijk[0], ijk[1], ijk[2]);
             if interfacial(c[id]) {
                 let k = kappa.get(id).copied().filter(|k| k.is_finite()).unwrap_or(0.0);
-                planes[at(p, q)] =
-                    Wetting::new(myc_normal(c, id, s, dims), a, !high, theta, c[id], normal_curvature(k, dims) * b.h);
+                let m = myc_normal(c, id, s, dims);
+                let w = Wetting::new(m, a, !high, theta, c[id], normal_curvature(k, dims) * b.h);
+                planes[at(p, q)] = w.map(|w| match layer_height(c, &st, ijk, m, a, dims) {
+                    Some(anchor) => w.through(anchor),
+                    None => w,
+                });
             }
         }
     }
@@ -349,7 +416,9 @@ fn contact_ghosts(
                     if p < 0 || p >= n[t1] || q < 0 || q >= n[t2] {
                         continue;
                     }
-                    let dist = dp * dp + dq * dq;
+                    // Sources whose interface crosses their centre line come first.
+                    let far = if planes[src].is_some_and(|w| w.anchored) { 0 } else { 1 << 20 };
+                    let dist = dp * dp + dq * dq + far;
                     let slot = &mut nearest[at(p, q)];
                     if dist < slot.1 {
                         *slot = (src, dist);

@@ -1,0 +1,211 @@
+//! The apparent contact angle of a sessile drop, measured from the drop's shape alone: its
+//! area (2D) or volume (3D) and the height of the interface next to the axis, fitted by the
+//! spherical cap that has both. The imposed angle enters only the solver, never the measure,
+//! so a contact line that sticks short of its angle (a pinning window) shows as an error.
+//!
+//! ```text
+//! 2D: A = R^2 (theta - sin theta cos theta),            y(x) = sqrt(R^2 - x^2) - R cos theta
+//! 3D: V = pi/3 R^3 (1 - cos theta)^2 (2 + cos theta),   y(r) = sqrt(R^2 - r^2) - R cos theta
+//! ```
+//! For a given theta the area (volume) fixes R, and the height at the axis column's centre
+//! (x = h/2 in 2D, r = h/sqrt(2) in 3D) grows with theta, so theta follows by bisection.
+
+use super::{disk_colour, domain, run_until};
+use crate::solver::{FlowParams, FlowSolver};
+use wetpack_grid::BoundaryKind;
+
+/// The two fluids of a sessile run (dimensionless: R0 = 1, sigma = 1, phase-1 density 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DropFluids {
+    /// Equal fluids, rho 1 and mu 0.1 in both.
+    Equal,
+    /// The reference fluids, water drop in oil (`cases/sessile.toml`): density ratio 1/0.96,
+    /// viscosity ratio 1/34, Ohnesorge number of the oil 0.3.
+    WaterInOil,
+}
+
+impl DropFluids {
+    /// (densities, viscosities) of phase 1 and phase 2.
+    pub fn properties(self) -> ([f64; 2], [f64; 2]) {
+        match self {
+            DropFluids::Equal => ([1.0, 1.0], [0.1, 0.1]),
+            DropFluids::WaterInOil => ([1.0, 0.96], [0.3 / 34.0, 0.3]),
+        }
+    }
+}
+
+/// The cap angle (radians) with area or volume `size` (of the whole drop) whose interface
+/// stands `y` above the wall at distance `x` from the axis.
+pub fn cap_angle(dims: usize, size: f64, x: f64, y: f64) -> f64 {
+    let radius = |t: f64| {
+        let (s, c) = t.sin_cos();
+        if dims == 2 {
+            (size / (t - s * c)).sqrt()
+        } else {
+            (size / (std::f64::consts::PI / 3.0 * (1.0 - c).powi(2) * (2.0 + c))).cbrt()
+        }
+    };
+    let height = |t: f64| {
+        let r = radius(t);
+        (r * r - x * x).max(0.0).sqrt() - r * t.cos()
+    };
+    let (mut lo, mut hi) = (1e-3, std::f64::consts::PI - 1e-3);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if height(mid) < y {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Run a sessile drop of unit area (2D: the half-disk of radius 1, area pi/2; 3D: the
+/// hemisphere, volume 2 pi / 3) with contact angle `theta_deg` on the floor, started as the cap
+/// of angle `start_deg` with that area or volume, at `per_radius` cells per unit length, to
+/// `t_end` (capillary times). Returns the apparent angle in degrees.
+pub fn apparent_angle(
+    dims: usize,
+    theta_deg: f64,
+    start_deg: f64,
+    per_radius: f64,
+    fluids: DropFluids,
+    t_end: f64,
+) -> f64 {
+    use BoundaryKind::*;
+    let theta = theta_deg.to_radians();
+    let (r_end, r_start) =
+        (super::wetting::cap_radius(dims, theta), super::wetting::cap_radius(dims, start_deg.to_radians()));
+    let h = 1.0 / per_radius;
+    // Room for both caps (and the flow between): the wider base and the taller top.
+    let reach = |r: f64, t: f64| if t >= std::f64::consts::FRAC_PI_2 { r } else { r * t.sin() };
+    let half = reach(r_end, theta).max(reach(r_start, start_deg.to_radians())).max(1.0) + 0.5;
+    let top = (r_end * (1.0 - theta.cos())).max(r_start * (1.0 - start_deg.to_radians().cos())).max(1.0) + 0.5;
+    let cells = |len: f64| (len / h).ceil() as usize;
+    let (size, n, bc, axis) = if dims == 2 {
+        let nx = 2 * cells(half);
+        let ny = cells(top);
+        ([nx as f64 * h, ny as f64 * h, h], [nx, ny, 1], [Wall; 6], [0.5 * nx as f64 * h, 0.0, 0.0])
+    } else {
+        let nx = cells(half);
+        let nz = cells(top);
+        ([nx as f64 * h, nx as f64 * h, nz as f64 * h], [nx, nx, nz], [Slip, Wall, Slip, Wall, Wall, Wall], [0.0; 3])
+    };
+    let dom = domain(size, n, bc);
+    let b = dom.block.clone();
+    let wall = dims - 1;
+    // The starting cap: a circle (ball) of radius r_start whose centre lies
+    // -r_start cos(start) above the wall.
+    let mut centre = axis;
+    centre[wall] = -r_start * start_deg.to_radians().cos();
+    let c = disk_colour(&b, centre, r_start);
+    let (rho, mu) = fluids.properties();
+    let params = FlowParams { dt_max: 1.0, theta: 0.5, ..Default::default() };
+    let mut s = FlowSolver::new(dom, rho[1], mu[1], params);
+    s.set_two_phase(c, rho, mu, 1.0);
+    let mut angle = [None; 6];
+    angle[2 * wall] = Some(theta);
+    s.set_wall_angles(angle);
+    run_until(&mut s, t_end);
+    let tp = s.two_phase.as_ref().expect("two-phase");
+    if std::env::var("DEBUG_CL").is_ok() && dims == 2 {
+        for j in (0..4isize).rev() {
+            let row: Vec<String> = (0..n[0] as isize / 2)
+                .filter(|&i| {
+                    crate::tension::heights::interfacial(tp.c[b.idx(i, j, 0)])
+                        || crate::tension::heights::interfacial(tp.c[b.idx(i + 1, j, 0)])
+                })
+                .map(|i| format!("[{i} c {:.3} k {:.3}]", tp.c[b.idx(i, j, 0)], tp.kappa[b.idx(i, j, 0)]))
+                .collect();
+            eprintln!("CL row {j}: {}", row.join(" "));
+        }
+        for j in (-3..0isize).rev() {
+            let row: Vec<String> = (0..n[0] as isize / 2).map(|i| format!("{:.2}", tp.c[b.idx(i, j, 0)])).collect();
+            eprintln!("GHOST row {j}: {}", row.join(" "));
+        }
+        let row: Vec<String> = (0..n[0] as isize / 2).map(|i| format!("{:.2}", tp.c[b.idx(i, 0, 0)])).collect();
+        eprintln!("ROW 0: {}", row.join(" "));
+        eprintln!("expected kappa {:.4}", 1.0 / r_end);
+        let st = crate::tension::heights::Stencil::new(&b).with_contact([false, false, true, false, false, false]);
+        for j in 0..3isize {
+            for i in 0..n[0] as isize / 2 {
+                let id = b.idx(i, j, 0);
+                if !crate::tension::heights::interfacial(tp.c[id]) {
+                    continue;
+                }
+                let m = crate::vof::normal::myc_normal(&tp.c, id, b.stride(), 2);
+                let hx = crate::tension::heights::height_curvature(
+                    &tp.c,
+                    &st,
+                    [i, j, 0],
+                    2,
+                    0,
+                    if m[0] > 0.0 { -1 } else { 1 },
+                    3,
+                );
+                let hy = crate::tension::heights::height_curvature(
+                    &tp.c,
+                    &st,
+                    [i, j, 0],
+                    2,
+                    1,
+                    if m[1] > 0.0 { -1 } else { 1 },
+                    3,
+                );
+                if j == 0 {
+                    let k = tp.kappa[id];
+                    let w = crate::vof::contact::Wetting::new(
+                        m,
+                        1,
+                        true,
+                        theta,
+                        tp.c[id],
+                        crate::vof::contact::normal_curvature(k, 2) * h,
+                    );
+                    if let Some(w) = w {
+                        let g: Vec<String> =
+                            (-3..=1).map(|o| format!("{:.3}", w.ghost_fraction([o as f64, -1.0, 0.0]))).collect();
+                        eprintln!(
+                            "W ({i},0) line {:?} anchored {} ghost row -1 at offsets -3..1: {}",
+                            w.contact_point(),
+                            w.anchored(),
+                            g.join(" ")
+                        );
+                    }
+                }
+                eprintln!("HF ({i},{j}) m {:.3},{:.3} x {:?} y {:?}", m[0], m[1], hx.map(|k| k / h), hy.map(|k| k / h));
+            }
+        }
+    }
+    let mut column = 0.0;
+    for (i, j, k) in b.owned() {
+        let on_axis = if dims == 2 { i == (n[0] / 2) as isize } else { i == 0 && j == 0 };
+        if on_axis {
+            column += tp.c[b.idx(i, j, k)] * h;
+        }
+    }
+    let volume = s.phase_volume() / h.powi(3 - dims as i32) * if dims == 3 { 4.0 } else { 1.0 };
+    let x = if dims == 2 { 0.5 * h } else { std::f64::consts::FRAC_1_SQRT_2 * h };
+    cap_angle(dims, volume, x, column).to_degrees()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The measure inverts the cap exactly: the area and the height at x of a known cap give
+    /// its angle back.
+    #[test]
+    fn cap_angle_inverts_the_cap() {
+        for deg in [10.0f64, 45.0, 90.0, 135.0, 170.0] {
+            let t = deg.to_radians();
+            let (r, x) = (1.7f64, 0.05f64);
+            let y = (r * r - x * x).sqrt() - r * t.cos();
+            let area = r * r * (t - t.sin() * t.cos());
+            assert!((cap_angle(2, area, x, y).to_degrees() - deg).abs() < 1e-9, "2D {deg}");
+            let vol = std::f64::consts::PI / 3.0 * r.powi(3) * (1.0 - t.cos()).powi(2) * (2.0 + t.cos());
+            assert!((cap_angle(3, vol, x, y).to_degrees() - deg).abs() < 1e-9, "3D {deg}");
+        }
+    }
+}
