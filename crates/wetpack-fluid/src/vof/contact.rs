@@ -227,10 +227,6 @@ impl Wetting {
         let real = Plane::from_fraction(m, colour);
         let across = dot(real.n, t_w);
         let lambda = (real.alpha - dot(real.n, [0.5; 3])) / across;
-        let inside = across.abs() > 1e-9 && {
-            let a = [0, 1, 2].map(|i| 0.5 + lambda * t_w[i]);
-            a.iter().all(|v| (0.0..=1.0).contains(v))
-        };
         let line = if across.abs() > 1e-9 && lambda.abs() <= 1.5 {
             let anchor = [0, 1, 2].map(|i| 0.5 + lambda * t_w[i]);
             // From the anchor along the turned interface (tangent t_w cos - n_w sin, pointing
@@ -246,7 +242,7 @@ impl Wetting {
             let lambda = (alpha - dot(n, p_w)) / st;
             [0, 1, 2].map(|i| p_w[i] + lambda * t_w[i])
         };
-        Some(Wetting { n_w, t_w, theta, line, kappa_h, anchored: inside })
+        Some(Wetting { n_w, t_w, theta, line, kappa_h, anchored: false })
     }
 
     /// The same turned interface made to pass through `anchor` (S's cell coordinates), a point
@@ -260,8 +256,8 @@ impl Wetting {
         Wetting { line: [0, 1, 2].map(|i| anchor[i] + mu * tau[i]), anchored: true, ..*self }
     }
 
-    /// Whether S's own interface crosses the line through its centre inside S (S is then the
-    /// cell whose interface the height functions along the wall sample).
+    /// Whether the turned interface passes through the boundary layer's height-function
+    /// crossing ([`Wetting::through`]).
     pub fn anchored(&self) -> bool {
         self.anchored
     }
@@ -294,7 +290,7 @@ impl Wetting {
 }
 
 /// Where the interface crosses the centre line of the boundary layer next to a wall normal to
-/// `a`, as the height function along the wall samples it: the column of 7 cells through `ijk`
+/// `a`, as the height function along the wall samples it: the column of 7 (else 11) cells through `ijk`
 /// along the tangential axis of the largest component of S's normal `m`. Returns the point in
 /// S's cell coordinates, None where the column does not close. Every boundary cell of one
 /// contact line then continues the same crossing, whatever the piecewise planes of the cells.
@@ -311,7 +307,7 @@ fn layer_height(
         return None;
     }
     let side = if m[d] > 0.0 { -1 } else { 1 };
-    let h = crate::tension::heights::column_height(c, st, ijk, [0; 3], d, side, REACHES[0])?;
+    let h = REACHES.iter().find_map(|&r| crate::tension::heights::column_height(c, st, ijk, [0; 3], d, side, r))?;
     let mut p = [0.5; 3];
     p[d] += -(side as f64) * h;
     Some(p)
