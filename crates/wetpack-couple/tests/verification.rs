@@ -25,6 +25,29 @@ fn neutral_sphere_leaves_the_fluids_at_rest() {
     wetpack_verify::assert_all(&neutral::neutral_sphere_checks());
 }
 
+/// The two extreme angles of `wetpack validate floating_disk` (which also runs 60 and 120):
+/// a free disk at an interface comes to rest at -R cos(theta) within 0.05 R.
+#[test]
+fn floating_disk_rests_where_the_interface_meets_it_at_its_angle() {
+    for theta in [30.0f64, 150.0] {
+        let f = floating::floating_disk(theta, 10.0, 0.3, 0.0, false);
+        let end = f.track.last().expect("steps").1;
+        let exact = -theta.to_radians().cos();
+        assert!((end - exact).abs() < 0.05, "theta {theta}: rests at {end:.4} R, expected {exact:.4} R");
+    }
+}
+
+/// A disk released at its rest height stays there (no self-propulsion from the contact fill).
+#[test]
+fn floating_disk_at_rest_height_does_not_drift() {
+    let theta: f64 = 120.0;
+    let exact = -theta.to_radians().cos();
+    let f = floating::floating_disk(theta, 10.0, 0.1, exact, false);
+    let first = f.track.first().expect("steps").1;
+    let drift = f.track.iter().map(|t| (t.1 - first).abs()).fold(0.0, f64::max);
+    assert!(drift < 0.01, "drift {drift:.4} R");
+}
+
 #[test]
 fn ten_cate_coarse() {
     wetpack_verify::assert_all(&settling::ten_cate_coarse());

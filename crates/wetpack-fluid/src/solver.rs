@@ -379,9 +379,11 @@ impl FlowSolver {
         let dom = &self.dom;
         fill_velocity_ghosts(dom, &mut self.u, false);
         if let Some(tp) = &mut self.two_phase {
-            let (ghosts, kappa) = (&mut tp.ghosts, &tp.kappa);
-            let mut fill = |f: &mut [f64]| ghosts.fill(dom, f, kappa);
-            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill);
+            let mut work = tp.ghosts.take_work();
+            let (ghosts, kappa) = (&tp.ghosts, &tp.kappa);
+            let mut fill = |f: &mut [f64]| ghosts.fill_with(dom, f, kappa, &mut work);
+            tp.advection.advect_around(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.inside());
+            tp.ghosts.put_work(work);
         }
         self.update_properties();
         let dom = &self.dom;

@@ -90,3 +90,10 @@ fn prosperetti_capillary_wave() {
 fn sessile_drops_on_a_masked_solid() {
     assert_all(verification::wetting::sessile_on_mask());
 }
+
+/// No pinning window at 50 degrees: a water drop in oil relaxes to within 0.5 degree of the
+/// imposed angle whether it starts flatter (40) or steeper (60), by its area and axis height.
+#[test]
+fn sessile_drop_has_no_pinning_window_at_50_degrees() {
+    assert_all(verification::apparent::pinning_window());
+}

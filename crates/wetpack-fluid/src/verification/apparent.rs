@@ -140,3 +140,49 @@ mod tests {
         }
     }
 }
+
+/// The start angles that approach `theta` (degrees) from below and from above: 10 degrees away,
+/// or half-way to 0 or 180 where that is nearer.
+pub fn approaches(theta: f64) -> [f64; 2] {
+    [(theta - 10.0).max(0.5 * theta), (theta + 10.0).min(0.5 * (180.0 + theta))]
+}
+
+/// The tolerance of an apparent angle (degrees): 1 % of the angle or 0.5 degree, whichever is
+/// larger.
+pub fn angle_tolerance(theta: f64) -> f64 {
+    (0.01 * theta).max(0.5)
+}
+
+/// Rows: the apparent angle of 2D sessile drops (`fluids`, `per_radius` cells per unit
+/// radius, run to 40 capillary times) at each of `angles`, approached from below and from
+/// above ([`approaches`]), within [`angle_tolerance`]. Returns the rows and (theta, start,
+/// apparent) per run.
+pub fn sweep(
+    dims: usize,
+    angles: &[f64],
+    per_radius: f64,
+    fluids: DropFluids,
+) -> (Vec<super::Check>, Vec<(f64, f64, f64)>) {
+    let name = match fluids {
+        DropFluids::Equal => format!("wetting_sweep_{dims}d_equal"),
+        DropFluids::WaterInOil => format!("wetting_sweep_{dims}d_water_oil"),
+    };
+    let mut rows = Vec::new();
+    let mut runs = Vec::new();
+    for &theta in angles {
+        for start in approaches(theta) {
+            let a = apparent_angle(dims, theta, start, per_radius, fluids, 40.0);
+            let what = format!("theta {theta} from {start}: apparent angle at {per_radius} cells per radius (deg)");
+            rows.push(super::Check::scaled(&name, &what, a, theta, 1.0, angle_tolerance(theta)));
+            runs.push((theta, start, a));
+        }
+    }
+    (rows, runs)
+}
+
+/// The default run's rows: a 2D water drop in oil at 50 degrees (where the window of stuck
+/// angles was widest, 46.2 to 52.3 degrees before the wall ghosts were anchored at the
+/// boundary layer's height crossing), from 40 and from 60 degrees, within 0.5 degree.
+pub fn pinning_window() -> Vec<super::Check> {
+    sweep(2, &[50.0], 16.0, DropFluids::WaterInOil).0
+}

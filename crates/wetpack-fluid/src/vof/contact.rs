@@ -59,9 +59,15 @@ pub struct ColourGhosts {
     marked: Vec<usize>,
     listed: Vec<usize>,
     pending: Vec<usize>,
+    work: GhostScratch,
+}
+
+/// Scratch of the ghost fill.
+#[derive(Debug, Clone, Default)]
+pub struct GhostScratch {
     planes: Vec<Option<Wetting>>,
     nearest: Vec<(usize, isize)>,
-    scratch: ContactScratch,
+    contact: ContactScratch,
 }
 
 impl ColourGhosts {
@@ -74,18 +80,41 @@ impl ColourGhosts {
     /// the latest curvature per cell (NaN or an empty slice: none), which bends the interface's
     /// continuation below contact-angle walls.
     pub fn fill(&mut self, dom: &FlowDomain, c: &mut [f64], kappa: &[f64]) {
-        fill_colour_ghosts(dom, &self.angle, c, kappa, &mut self.planes, &mut self.nearest);
+        let mut work = std::mem::take(&mut self.work);
+        self.fill_with(dom, c, kappa, &mut work);
+        self.work = work;
+    }
+
+    /// [`ColourGhosts::fill`] with the scratch `work` held apart (so that the fill can run
+    /// while the grain cells are lent to the advection, see [`ColourGhosts::take_work`]).
+    pub fn fill_with(&self, dom: &FlowDomain, c: &mut [f64], kappa: &[f64], work: &mut GhostScratch) {
+        fill_colour_ghosts(dom, &self.angle, c, kappa, &mut work.planes, &mut work.nearest);
         for &(id, v) in &self.inlet {
             c[id] = v;
         }
         let inside = &self.inside;
         let open = |id: usize| dom.fluid[id] && !inside.get(id).copied().unwrap_or(false);
         if let Some(sw) = &self.solid {
-            solid_contact(dom, sw, &open, c, kappa, &mut self.scratch);
+            solid_contact(dom, sw, &open, c, kappa, &mut work.contact);
         }
         if !self.grains.cells.is_empty() {
-            solid_contact(dom, &self.grains, &open, c, kappa, &mut self.scratch);
+            solid_contact(dom, &self.grains, &open, c, kappa, &mut work.contact);
         }
+    }
+
+    /// Take the fill's scratch out (give it back with [`ColourGhosts::put_work`]).
+    pub fn take_work(&mut self) -> GhostScratch {
+        std::mem::take(&mut self.work)
+    }
+
+    /// Give the fill's scratch back.
+    pub fn put_work(&mut self, work: GhostScratch) {
+        self.work = work;
+    }
+
+    /// Per padded cell, whether it lies inside a grain (empty when no grain is set).
+    pub fn inside(&self) -> &[bool] {
+        &self.inside
     }
 
     /// Whether the colour of cell `id` is the fluid's: a fluid cell outside every grain.

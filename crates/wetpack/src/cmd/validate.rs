@@ -34,6 +34,7 @@ const FAST: &[Case] = &[
     ("sessile_mask_2d", flow::wetting::sessile_on_mask),
     ("sessile_thin_3d", flow::wetting::sessile_3d_30),
     ("capillary_rise", flow::wetting::capillary_rise_checks),
+    ("wetting_window", flow::apparent::pinning_window),
     ("capillary_wave", flow::capillary_wave::capillary_wave_checks),
     ("hysing_case2", flow::bubble::hysing_case2_checks),
     ("hydrostatic", couple::hydrostatic::hydrostatic_checks),
@@ -41,6 +42,9 @@ const FAST: &[Case] = &[
     ("hele_shaw_disk", couple::hele_shaw::hele_shaw_disk),
     ("neutral_sphere", couple::neutral::neutral_sphere_checks),
     ("ten_cate", couple::settling::ten_cate_coarse),
+    ("floating_disk", couple::floating::floating_disk_checks),
+    ("floating_disk_drift", couple::floating::equilibrium_drift_checks),
+    ("floating_disk_held", couple::floating::held_equilibrium_checks),
 ];
 
 /// Fine or long cases, run with `--full`.
@@ -50,7 +54,42 @@ const FULL: &[Case] = &[
     ("zick_homsy_fine", couple::arrays::zick_homsy_32),
     ("rotating_sphere", couple::rotating::rotating_sphere_checks),
     ("ten_cate_fine", ten_cate_fine),
+    ("wetting_sweep_2d_water_oil", wetting_sweep_water_oil),
+    ("wetting_sweep_2d_equal", wetting_sweep_equal),
 ];
+
+/// Angles of the wetting sweeps: 10 to 170 degrees in steps of 5.
+fn sweep_angles() -> Vec<f64> {
+    (2..=34).map(|k| 5.0 * k as f64).collect()
+}
+
+/// The 2D sweep of apparent angles with the reference fluids; with `--plots`, the error
+/// against the imposed angle from below and from above.
+fn wetting_sweep_water_oil() -> Vec<Check> {
+    wetting_sweep(flow::apparent::DropFluids::WaterInOil)
+}
+
+/// The same sweep with equal fluids.
+fn wetting_sweep_equal() -> Vec<Check> {
+    wetting_sweep(flow::apparent::DropFluids::Equal)
+}
+
+fn wetting_sweep(fluids: flow::apparent::DropFluids) -> Vec<Check> {
+    let (mut rows, runs) = flow::apparent::sweep(2, &sweep_angles(), 16.0, fluids);
+    if let Some(dir) = PLOTS.get() {
+        let tag = rows.first().map_or_else(String::new, |c| c.case.clone());
+        for (side, what) in [(0, "from_below"), (1, "from_above")] {
+            let series: Vec<Vec<Option<f64>>> =
+                runs.iter().skip(side).step_by(2).map(|&(t, _, a)| vec![Some(t), Some(a - t)]).collect();
+            let path = dir.join(format!("{tag}_{what}.png"));
+            let title = format!("apparent - imposed angle (deg), approached {}", what.replace('_', " "));
+            if let Err(e) = write_series_plot(&path, &title, &series, 1) {
+                rows.push(Check::at_most("wetting_sweep_plots", &e, 1.0, 0.0));
+            }
+        }
+    }
+    rows
+}
 
 /// Where `--plots` writes the figures of the cases that draw them.
 static PLOTS: OnceLock<PathBuf> = OnceLock::new();
