@@ -60,6 +60,11 @@ pub struct CouplingParams {
     pub implicit: bool,
     /// Largest distance a mobile grain's surface may move in one fluid step, in cells.
     pub grain_cfl: f64,
+    /// Put each grain's contact angle on its surface in two-phase flow ([`crate::wetting`]).
+    /// Off, the colour inside grains is carried like the fluid's and counts as fluid (the
+    /// grains then keep whatever angle the interface had when it reached them); the benchmark
+    /// uses it to measure what the contact angle costs.
+    pub grain_wetting: bool,
 }
 
 impl Default for CouplingParams {
@@ -71,6 +76,7 @@ impl Default for CouplingParams {
             forcing: ForcingKind::Ghost,
             implicit: true,
             grain_cfl: GRAIN_CFL,
+            grain_wetting: true,
         }
     }
 }
@@ -181,9 +187,10 @@ impl CoupledSystem {
         let dom = &self.flow.dom;
         self.cover.update(&dom.block, dom.dims, &self.dem.grains);
         self.tracked = true;
-        if self.flow.two_phase.is_some() {
+        if self.flow.two_phase.is_some() && self.params.grain_wetting {
             grain_cells(dom, &self.cover, &self.dem.grains, &mut self.wet, &mut self.surfaces);
-            self.flow.set_grain_cells(&self.wet, &self.surfaces);
+            let held = self.params.mobility == Mobility::Fixed;
+            self.flow.set_grain_cells(&self.wet, &self.surfaces, held);
         }
     }
 

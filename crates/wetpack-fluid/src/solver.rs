@@ -382,7 +382,7 @@ impl FlowSolver {
             let mut work = tp.ghosts.take_work();
             let (ghosts, kappa) = (&tp.ghosts, &tp.kappa);
             let mut fill = |f: &mut [f64]| ghosts.fill_with(dom, f, kappa, &mut work);
-            tp.advection.advect_around(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.inside());
+            tp.advection.advect_around(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.held_inside());
             tp.ghosts.put_work(work);
         }
         self.update_properties();
@@ -437,12 +437,13 @@ impl FlowSolver {
         }
     }
 
-    /// The cells inside grains (normal, contact angle) and the grains' surfaces: their colour becomes
+    /// The cells inside grains (normal, contact angle) and the grains' surfaces (`held`: the
+    /// grains do not move): their colour becomes
     /// a ghost that imposes each grain's angle (docs/method.md, "Contact angle on solids inside
     /// the grid"). Needs [`FlowSolver::set_two_phase`] first.
-    pub fn set_grain_cells(&mut self, cells: &[GrainCell], surfaces: &[GrainSurface]) {
+    pub fn set_grain_cells(&mut self, cells: &[GrainCell], surfaces: &[GrainSurface], held: bool) {
         if let Some(tp) = &mut self.two_phase {
-            tp.ghosts.set_grain_cells(&self.dom, cells, surfaces);
+            tp.ghosts.set_grain_cells(&self.dom, cells, surfaces, held);
         }
     }
 

@@ -46,15 +46,18 @@ impl VofAdvection {
         self.advect_around(block, dims, c, u, dt, fill, &[]);
     }
 
-    /// [`VofAdvection::advect`] around grains: `inside[id]` marks the cells inside grains (empty:
-    /// none), whose colour is a ghost. Through a face between such a cell and a fluid cell the
+    /// [`VofAdvection::advect`] around fixed grains: `inside[id]` marks the cells inside them
+    /// (empty: none), whose colour is a ghost. Through a face between such a cell and a fluid cell the
     /// flux carries the fluid cell's own colour whichever way the fictitious flow crosses it,
     /// so that the ghost colour, refilled at every sweep, never enters the fluid as new volume.
     /// The fluid cells' phase-1 volume then changes only by what the fictitious flow through
     /// the grain surfaces carries out of interfacial cells: 0.6 % of the water in 0.15 s and
     /// 1.5 % in 0.3 s in `cases/pack-injection-wet.toml` (a flux of zero lost 4.3 % in 0.15 s;
     /// the ghost colour itself gained 16 % in 0.3 s). Without grains the scheme conserves to
-    /// round-off.
+    /// round-off. Around moving grains the fluxes stay upwind: there the surface itself
+    /// crosses the faces, and the ghost colour it brings is the interface the grain carries
+    /// (with the fluid cell's colour instead, the 30 degree floating disk sank to -1.07 R
+    /// instead of -0.87 R).
     #[allow(clippy::too_many_arguments)]
     pub fn advect_around(
         &mut self,

@@ -56,6 +56,8 @@ pub struct ColourGhosts {
     /// Per padded cell, whether it lies inside a grain (its colour is a ghost, not fluid);
     /// empty when no grain is set.
     inside: Vec<bool>,
+    /// Whether the grains are held fixed.
+    held: bool,
     marked: Vec<usize>,
     listed: Vec<usize>,
     pending: Vec<usize>,
@@ -117,6 +119,16 @@ impl ColourGhosts {
         &self.inside
     }
 
+    /// The cells inside grains that do not move (empty otherwise): the advection seals their
+    /// surfaces ([`crate::vof::advect::VofAdvection::advect_around`]).
+    pub fn held_inside(&self) -> &[bool] {
+        if self.held {
+            &self.inside
+        } else {
+            &[]
+        }
+    }
+
     /// Whether the colour of cell `id` is the fluid's: a fluid cell outside every grain.
     pub fn is_open(&self, dom: &FlowDomain, id: usize) -> bool {
         dom.fluid[id] && !self.inside.get(id).copied().unwrap_or(false)
@@ -125,7 +137,8 @@ impl ColourGhosts {
     /// The cells inside grains (their centres inside a grain, fluid cells of `dom`) and the
     /// grains' surfaces (indexed by the cells' group): from now on their colour is a ghost that carries each grain's contact angle,
     /// and they no longer count as fluid ([`ColourGhosts::is_open`]).
-    pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface]) {
+    pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface], held: bool) {
+        self.held = held;
         let len = dom.block.len();
         for &id in &self.marked {
             self.inside[id] = false;
@@ -248,29 +261,15 @@ impl Wetting {
         }
         let t_w = t.map(|v| v / tl);
         let n = [0, 1, 2].map(|i| n_w[i] * theta.cos() + t_w[i] * st);
-        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-        // The anchor: where S's own interface crosses the line through S's centre along t_w
-        // (for a box wall, the centre line of the boundary layer, where the height functions
-        // along the wall sample it). The turned interface passes through it, so that the
-        // heights of the ghost layers continue the boundary layer's at the contact angle.
-        let real = Plane::from_fraction(m, colour);
-        let across = dot(real.n, t_w);
-        let lambda = (real.alpha - dot(real.n, [0.5; 3])) / across;
-        let line = if across.abs() > 1e-9 && lambda.abs() <= 1.5 {
-            let anchor = [0, 1, 2].map(|i| 0.5 + lambda * t_w[i]);
-            // From the anchor along the turned interface (tangent t_w cos - n_w sin, pointing
-            // into the surface) to the surface.
-            let tau = [0, 1, 2].map(|i| t_w[i] * theta.cos() - n_w[i] * st);
-            let mu = (dot(n_w, anchor) - dot(n_w, p_w)) / st;
-            [0, 1, 2].map(|i| anchor[i] + mu * tau[i])
-        } else {
-            // S's interface runs along the surface: the turned plane holding S's colour, met
-            // with the surface from p_w along t_w.
-            let pl = Plane::from_fraction(n, colour);
-            let alpha = pl.alpha * (n[0].abs() + n[1].abs() + n[2].abs());
-            let lambda = (alpha - dot(n, p_w)) / st;
-            [0, 1, 2].map(|i| p_w[i] + lambda * t_w[i])
-        };
+        // The plane of S: n . x = alpha (unit n); the contact line is where it meets the
+        // surface, reached from p_w along t_w. (At a box wall the interface is then moved to
+        // the boundary layer's height crossing, [`Wetting::through`].)
+        let pl = Plane::from_fraction(n, colour);
+        let l1 = n[0].abs() + n[1].abs() + n[2].abs();
+        let alpha = pl.alpha * l1;
+        let np = n[0] * p_w[0] + n[1] * p_w[1] + n[2] * p_w[2];
+        let lambda = (alpha - np) / st;
+        let line = [0, 1, 2].map(|i| p_w[i] + lambda * t_w[i]);
         Some(Wetting { n_w, t_w, theta, line, kappa_h, anchored: false })
     }
 

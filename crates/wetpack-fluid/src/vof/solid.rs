@@ -17,6 +17,9 @@ use super::normal::myc_normal;
 use crate::domain::FlowDomain;
 use crate::tension::heights::{interfacial, Stencil};
 
+/// Passes that find a grain's normal at the contact line (see [`solid_contact`]).
+const CONTACT_PASSES: usize = 3;
+
 /// How deep into a masked solid (cells) the colour is continued: as deep as the ghost layers
 /// of a box wall, so height columns that start next to the solid close inside it.
 pub const SOLID_DEPTH: isize = 3;
@@ -335,11 +338,20 @@ pub fn solid_contact(
             if let Some(gs) = sw.surfaces.get(cell.group as usize) {
                 // On a curved surface the angle is taken about the normal at the contact line
                 // itself, not at the point nearest the source (1 degree apart at 10 cells per
-                // radius, enough to tilt the continuation across the grain).
+                // radius, enough to tilt the continuation across the grain). The contact line
+                // moves with the normal, so the two are iterated; each pass shrinks the tilt
+                // by about the source's distance from the surface over the radius.
                 let x = b.centre(src[0], src[1], src[2]);
-                let line = w.contact_point();
-                let (n, p) = gs.nearest([0, 1, 2].map(|a| x[a] + (line[a] - 0.5) * b.h));
-                w = Wetting::on_surface(m, n, [0, 1, 2].map(|a| (p[a] - x[a]) / b.h + 0.5), cell.theta, c[nb], kh)?;
+                let mut last = [f64::NAN; 3];
+                for _ in 0..CONTACT_PASSES {
+                    let line = w.contact_point();
+                    let (n, p) = gs.nearest([0, 1, 2].map(|a| x[a] + (line[a] - 0.5) * b.h));
+                    if (0..3).all(|a| (n[a] - last[a]).abs() < 1e-12) {
+                        break;
+                    }
+                    last = n;
+                    w = Wetting::on_surface(m, n, [0, 1, 2].map(|a| (p[a] - x[a]) / b.h + 0.5), cell.theta, c[nb], kh)?;
+                }
             }
             Some((w, src))
         });

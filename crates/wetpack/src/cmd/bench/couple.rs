@@ -15,12 +15,28 @@ use wetpack_grid::BoundaryKind::Periodic;
 /// A periodic box of `per_side`^dims grains of `d` cells' diameter on a lattice of `pitch`
 /// cells, water driven along x at 1 m/s2.
 fn pack(per_side: usize, d: f64, pitch: usize, three_d: bool) -> CoupledSystem {
+    pack_of(per_side, d, pitch, three_d, None)
+}
+
+/// The same box, with `wet = Some(on)`: two-phase, water in the lower half and oil above
+/// (sigma 0.013 N/m), grains at 60 degrees, their contact angle applied when `on`.
+fn pack_of(per_side: usize, d: f64, pitch: usize, three_d: bool, wet: Option<bool>) -> CoupledSystem {
     let h = 1e-4;
     let n = per_side * pitch;
     let (cells, size) =
         if three_d { ([n; 3], [n as f64 * h; 3]) } else { ([n, n, 1], [n as f64 * h, n as f64 * h, h]) };
     let mut flow = fluid(domain(size, cells, [Periodic; 6]), 1000.0, 1e-3, 1e-4, [0.0; 3]);
     flow.body[0].iter_mut().for_each(|v| *v = 1.0);
+    if wet.is_some() {
+        let b = flow.dom.block.clone();
+        let mid = 0.5 * size[1] + 0.3 * h;
+        let mut c = vec![0.0; b.len()];
+        for (i, j, k) in b.owned() {
+            let y = b.centre(i, j, k)[1];
+            c[b.idx(i, j, k)] = ((mid - (y - 0.5 * h)) / h).clamp(0.0, 1.0);
+        }
+        flow.set_two_phase(c, [1000.0, 960.0], [1e-3, 0.034], 0.013);
+    }
     let mut grains = Grains::new(if three_d { Shape::Sphere } else { Shape::Disk { length: h } });
     let at = |i: usize| (i as f64 + 0.5) * pitch as f64 * h;
     for k in 0..if three_d { per_side } else { 1 } {
@@ -31,7 +47,17 @@ fn pack(per_side: usize, d: f64, pitch: usize, three_d: bool) -> CoupledSystem {
             }
         }
     }
-    couple(flow, grains, vec![], Mobility::Mobile, wetpack_couple::forcing::ForcingKind::Ghost, true)
+    grains.contact_angle.iter_mut().for_each(|a| *a = 60f64.to_radians());
+    let flow_ref = flow;
+    let mut sys = couple(flow_ref, grains, vec![], Mobility::Mobile, wetpack_couple::forcing::ForcingKind::Ghost, true);
+    if let Some(on) = wet {
+        sys.params.grain_wetting = on;
+        if !on {
+            // Rebuilt without the grain cells (the constructor tracked them already).
+            sys.flow.set_grain_cells(&[], &[], false);
+        }
+    }
+    sys
 }
 
 /// Summed stage times and cells of `steps` steps after 2 warm-up steps, best of two runs.
@@ -103,5 +129,23 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
         );
         println!("ratio {all} threads/1 thread ({name}): {:.2}x", one.total() / many.total());
     }
+    // What the grains' contact angle adds to a two-phase coupled step.
+    let (per_side, pitch) = if quick { (8, 16) } else { (16, 25) };
+    let name = format!("{} disks, 2D, two-phase", per_side * per_side);
+    let (off, work) =
+        measure(&|| pack_of(per_side, if quick { 10.0 } else { 20.0 }, pitch, false, Some(false)), steps, all)?;
+    let (on, _) =
+        measure(&|| pack_of(per_side, if quick { 10.0 } else { 20.0 }, pitch, false, Some(true)), steps, all)?;
+    println!("{name}: {:.0} cells, {steps} steps", work / steps as f64);
+    println!(
+        "  grain contact angle: {:.3e} s per step with, {:.3e} s without: +{:.1} % (limit 15 %)",
+        on.total() / steps as f64,
+        off.total() / steps as f64,
+        100.0 * (on.total() / off.total() - 1.0)
+    );
+    println!(
+        "ratio limit/added (grain contact angle, {name}): {:.2}x",
+        0.15 / (on.total() / off.total() - 1.0).max(1e-9)
+    );
     Ok(ExitCode::SUCCESS)
 }
