@@ -382,7 +382,7 @@ impl FlowSolver {
             let mut work = tp.ghosts.take_work();
             let (ghosts, kappa) = (&tp.ghosts, &tp.kappa);
             let mut fill = |f: &mut [f64]| ghosts.fill_with(dom, f, kappa, &mut work);
-            tp.advection.advect_around(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.held_inside());
+            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.held_inside());
             tp.ghosts.put_work(work);
         }
         self.update_properties();

@@ -34,20 +34,7 @@ impl VofAdvection {
     }
 
     /// Advance `c` by `dt` with face velocities `u`; `fill` fills c's ghost cells.
-    pub fn advect(
-        &mut self,
-        block: &Block,
-        dims: usize,
-        c: &mut [f64],
-        u: &[Vec<f64>; 3],
-        dt: f64,
-        fill: &mut dyn FnMut(&mut [f64]),
-    ) {
-        self.advect_around(block, dims, c, u, dt, fill, &[]);
-    }
-
-    /// [`VofAdvection::advect`] around fixed grains: `inside[id]` marks the cells inside them
-    /// (empty: none), whose colour is a ghost. Through a face between such a cell and a fluid cell the
+    /// `inside[id]` marks the cells inside fixed grains (empty: none), whose colour is a ghost. Through a face between such a cell and a fluid cell the
     /// flux carries the fluid cell's own colour whichever way the fictitious flow crosses it,
     /// so that the ghost colour, refilled at every sweep, never enters the fluid as new volume.
     /// The fluid cells' phase-1 volume then changes only by what the fictitious flow through
@@ -59,7 +46,7 @@ impl VofAdvection {
     /// (with the fluid cell's colour instead, the 30 degree floating disk sank to -1.07 R
     /// instead of -0.87 R).
     #[allow(clippy::too_many_arguments)]
-    pub fn advect_around(
+    pub fn advect(
         &mut self,
         block: &Block,
         dims: usize,
@@ -174,7 +161,7 @@ mod tests {
         let mut fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
         let (mut lo, mut hi) = (0.0f64, 1.0f64);
         for _ in 0..steps {
-            adv.advect(&block, 3, &mut c, &u, dt, &mut fill);
+            adv.advect(&block, 3, &mut c, &u, dt, &mut fill, &[]);
             for (i, j, k) in block.owned() {
                 lo = lo.min(c[block.idx(i, j, k)]);
                 hi = hi.max(c[block.idx(i, j, k)]);

@@ -120,7 +120,7 @@ impl ColourGhosts {
     }
 
     /// The cells inside grains that do not move (empty otherwise): the advection seals their
-    /// surfaces ([`crate::vof::advect::VofAdvection::advect_around`]).
+    /// surfaces ([`crate::vof::advect::VofAdvection::advect`]).
     pub fn held_inside(&self) -> &[bool] {
         if self.held {
             &self.inside
@@ -276,11 +276,18 @@ impl Wetting {
     /// The same turned interface made to pass through `anchor` (S's cell coordinates), a point
     /// of S's interface on the line through S's centre along t_w.
     pub fn through(&self, anchor: [f64; 3]) -> Self {
-        let (st, ct) = self.theta.sin_cos();
         let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        // Distance of the anchor from the surface (which passes through the old contact
+        // line), and the chord from the anchor to the contact line: on a circle of curvature
+        // kappa that meets the surface at theta, a point an arc s into the fluid is reached at
+        // the chord angle theta - kappa s / 2 (the continuation into the wall bends the other
+        // way, see `ghost_fraction`).
+        let d = dot(self.n_w, anchor) - dot(self.n_w, self.line);
+        let arc = d / self.theta.sin();
+        let th = (self.theta - 0.5 * self.kappa_h * arc).clamp(1e-6, std::f64::consts::PI - 1e-6);
+        let (st, ct) = th.sin_cos();
         let tau = [0, 1, 2].map(|i| self.t_w[i] * ct - self.n_w[i] * st);
-        // The surface passes through the old contact line.
-        let mu = (dot(self.n_w, anchor) - dot(self.n_w, self.line)) / st;
+        let mu = d / st;
         Wetting { line: [0, 1, 2].map(|i| anchor[i] + mu * tau[i]), anchored: true, ..*self }
     }
 
