@@ -121,26 +121,6 @@ pub fn apparent_angle(
     cap_angle(dims, volume, x, column).to_degrees()
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The measure inverts the cap exactly: the area and the height at x of a known cap give
-    /// its angle back.
-    #[test]
-    fn cap_angle_inverts_the_cap() {
-        for deg in [10.0f64, 45.0, 90.0, 135.0, 170.0] {
-            let t = deg.to_radians();
-            let (r, x) = (1.7f64, 0.05f64);
-            let y = (r * r - x * x).sqrt() - r * t.cos();
-            let area = r * r * (t - t.sin() * t.cos());
-            assert!((cap_angle(2, area, x, y).to_degrees() - deg).abs() < 1e-9, "2D {deg}");
-            let vol = std::f64::consts::PI / 3.0 * r.powi(3) * (1.0 - t.cos()).powi(2) * (2.0 + t.cos());
-            assert!((cap_angle(3, vol, x, y).to_degrees() - deg).abs() < 1e-9, "3D {deg}");
-        }
-    }
-}
-
 /// The start angles that approach `theta` (degrees) from below and from above: 10 degrees away,
 /// or half-way to 0 or 180 where that is nearer.
 pub fn approaches(theta: f64) -> [f64; 2] {
@@ -185,4 +165,24 @@ pub fn sweep(
 /// boundary layer's height crossing), from 40 and from 60 degrees, within 0.5 degree.
 pub fn pinning_window() -> Vec<super::Check> {
     sweep(2, &[50.0], 16.0, DropFluids::WaterInOil).0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The measure inverts the cap exactly: the area and the height at x of a known cap give
+    /// its angle back.
+    #[test]
+    fn cap_angle_inverts_the_cap() {
+        for deg in [10.0f64, 45.0, 90.0, 135.0, 170.0] {
+            let t = deg.to_radians();
+            let (r, x) = (1.7f64, 0.05f64);
+            let y = (r * r - x * x).sqrt() - r * t.cos();
+            let area = r * r * (t - t.sin() * t.cos());
+            assert!((cap_angle(2, area, x, y).to_degrees() - deg).abs() < 1e-9, "2D {deg}");
+            let vol = std::f64::consts::PI / 3.0 * r.powi(3) * (1.0 - t.cos()).powi(2) * (2.0 + t.cos());
+            assert!((cap_angle(3, vol, x, y).to_degrees() - deg).abs() < 1e-9, "3D {deg}");
+        }
+    }
 }
