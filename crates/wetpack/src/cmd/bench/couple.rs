@@ -2,7 +2,8 @@
 //! on a 2D grid and 1 000 mobile spheres in a 3D box, each in a periodic flow driven through
 //! the pack, it prints the share of the step that grain tracking, forcing (with the second
 //! projection) and the grain forces take, and the whole coupled step's cell-steps per second
-//! on 1 and 2 threads.
+//! on 1 and 2 threads. Last, a two-phase disk pack with and without the grains' contact angle
+//! (without it the colour inside grains is carried like the fluid's): what the angle costs.
 
 use super::best_of;
 use std::process::ExitCode;
@@ -138,14 +139,12 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
         measure(&|| pack_of(per_side, if quick { 10.0 } else { 20.0 }, pitch, false, Some(true)), steps, all)?;
     println!("{name}: {:.0} cells, {steps} steps", work / steps as f64);
     println!(
-        "  grain contact angle: {:.3e} s per step with, {:.3e} s without: +{:.1} % (limit 15 %)",
+        "  grain contact angle: {:.3e} s per step with, {:.3e} s without: {:+.1} % (limit +15 %)",
         on.total() / steps as f64,
         off.total() / steps as f64,
         100.0 * (on.total() / off.total() - 1.0)
     );
-    println!(
-        "ratio limit/added (grain contact angle, {name}): {:.2}x",
-        0.15 / (on.total() / off.total() - 1.0).max(1e-9)
-    );
+    // At least 1/1.15 = 0.87x meets the limit.
+    println!("ratio without/with (grain contact angle, {name}): {:.2}x", off.total() / on.total());
     Ok(ExitCode::SUCCESS)
 }
