@@ -1,4 +1,4 @@
-//! The contact angle on grains (docs/method.md, "Contact angle on solids inside the grid"):
+//! The contact angle on grains (docs/method.md, section 3, "Contact angle on grains and capillary forces"):
 //! the cells whose centre lies inside a grain are handed to the colour's ghost fill with the
 //! grain's outward surface normal and contact angle, so that the colour inside every grain is
 //! the interface of the fluid around it turned to meet the surface at the grain's angle.
@@ -31,13 +31,6 @@ pub fn grain_cells(
         let g = r.grain as usize;
         let ijk = b.ijk_of(r.idx);
         let normal = surface_normal(grains, g, b.centre(ijk[0], ijk[1], ijk[2]));
-        out.push(GrainCell {
-            id: r.idx,
-            ijk,
-            normal,
-            theta: grains.contact_angle[g],
-            to_surface: -r.depth / b.h,
-            group: g as u32,
-        });
+        out.push(GrainCell { id: r.idx, ijk, normal, theta: grains.contact_angle[g], group: g as u32 });
     }
 }

@@ -438,9 +438,9 @@ impl FlowSolver {
     }
 
     /// The cells inside grains (normal, contact angle) and the grains' surfaces (`held`: the
-    /// grains do not move): their colour becomes
-    /// a ghost that imposes each grain's angle (docs/method.md, "Contact angle on solids inside
-    /// the grid"). Needs [`FlowSolver::set_two_phase`] first.
+    /// grains do not move): their colour becomes a ghost that imposes each grain's angle
+    /// (docs/method.md, section 3, "Contact angle on grains and capillary forces"). Needs
+    /// [`FlowSolver::set_two_phase`] first.
     pub fn set_grain_cells(&mut self, cells: &[GrainCell], surfaces: &[GrainSurface], held: bool) {
         if let Some(tp) = &mut self.two_phase {
             tp.ghosts.set_grain_cells(&self.dom, cells, surfaces, held);

@@ -1,8 +1,9 @@
 //! A free, neutrally buoyant grain at an interface, no gravity: the contact line slides
 //! over the grain until the interface meets it at the contact angle, with the far interface
-//! flat (the side faces are periodic, so no other contact line bends it). The grain's centre then rests at `y_c = H - R cos(theta)` (H the flat interface's
-//! height, phase 1 below, theta through phase 1): a wetting grain (theta < 90) sinks into
-//! phase 1, a non-wetting one rises out of it.
+//! flat (the side faces are periodic, so no other contact line bends it). The grain's centre
+//! then rests at `y_c = H - R cos(theta)` (H the flat interface's height, phase 1 below, theta
+//! through phase 1): a wetting grain (theta < 90) sinks into phase 1, a non-wetting one rises
+//! out of it.
 
 use super::{couple, domain, Check};
 use crate::forcing::ForcingKind;

@@ -94,8 +94,7 @@ impl ColourGhosts {
         for &(id, v) in &self.inlet {
             c[id] = v;
         }
-        let inside = &self.inside;
-        let open = |id: usize| dom.fluid[id] && !inside.get(id).copied().unwrap_or(false);
+        let open = |id: usize| self.is_open(dom, id);
         if let Some(sw) = &self.solid {
             solid_contact(dom, sw, &open, c, kappa, &mut work.contact);
         }
@@ -135,8 +134,9 @@ impl ColourGhosts {
     }
 
     /// The cells inside grains (their centres inside a grain, fluid cells of `dom`) and the
-    /// grains' surfaces (indexed by the cells' group): from now on their colour is a ghost that carries each grain's contact angle,
-    /// and they no longer count as fluid ([`ColourGhosts::is_open`]).
+    /// grains' surfaces (indexed by the cells' group); `held`: the grains do not move. From
+    /// now on the cells' colour is a ghost that carries each grain's contact angle, and they no
+    /// longer count as fluid ([`ColourGhosts::is_open`]).
     pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface], held: bool) {
         self.held = held;
         let len = dom.block.len();
@@ -325,8 +325,8 @@ impl Wetting {
 }
 
 /// Where the interface crosses the centre line of the boundary layer next to a wall normal to
-/// `a`, as the height function along the wall samples it: the column of 7 (else 11) cells through `ijk`
-/// along the tangential axis of the largest component of S's normal `m`. Returns the point in
+/// `a`, as the height function along the wall samples it: the column of 7 (else 11) cells
+/// through `ijk` along the tangential axis of the largest component of S's normal `m`. Returns the point in
 /// S's cell coordinates, None where the column does not close. Every boundary cell of one
 /// contact line then continues the same crossing, whatever the piecewise planes of the cells.
 fn layer_height(

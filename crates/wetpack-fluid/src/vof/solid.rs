@@ -1,5 +1,5 @@
 //! Contact angle on solids inside the grid: masked cells (a cylinder's rim) and grains
-//! (docs/method.md, "Contact angle on solids inside the grid").
+//! (docs/method.md, section 3, "Contact angle on grains and capillary forces").
 //!
 //! The solid cells next to the fluid hold a ghost colour, the interface of the nearest
 //! interfacial fluid cell turned to meet the solid's surface at the contact angle (the same
@@ -77,9 +77,6 @@ pub struct SolidCell {
     pub normal: [f64; 3],
     /// Contact angle, radians, through phase 1.
     pub theta: f64,
-    /// Distance from the cell centre to the solid's surface along `normal`, cells (1/2 for a
-    /// masked cell, whose surface is its face).
-    pub to_surface: f64,
     /// Chebyshev distance to the nearest fluid cell, from 1.
     pub depth: isize,
     /// The grain the cell lies in (u32::MAX for a masked solid).
@@ -102,8 +99,6 @@ pub struct GrainCell {
     pub normal: [f64; 3],
     /// Contact angle, radians, through phase 1.
     pub theta: f64,
-    /// Distance from the cell centre out to the grain's surface, cells.
-    pub to_surface: f64,
     /// Index of the grain.
     pub group: u32,
 }
@@ -168,7 +163,7 @@ impl SolidWetting {
                 let n = normal(b.centre(i, j, k));
                 let parent = parent_of(&st, dims, ijk, n, d, &listed, &cells);
                 listed[id] = cells.len();
-                cells.push(SolidCell { id, ijk, normal: n, theta, to_surface: 0.5, depth: d, group: u32::MAX, parent });
+                cells.push(SolidCell { id, ijk, normal: n, theta, depth: d, group: u32::MAX, parent });
             }
         }
         SolidWetting { cells, nearest: false, surfaces: Vec::new() }
@@ -213,7 +208,6 @@ impl SolidWetting {
                         ijk: g.ijk,
                         normal: g.normal,
                         theta: g.theta,
-                        to_surface: g.to_surface,
                         depth: d,
                         group: g.group,
                         parent,
@@ -324,11 +318,11 @@ pub fn solid_contact(
                     let (n, p) = gs.nearest(x);
                     (n, [0, 1, 2].map(|a| (p[a] - x[a]) / b.h + 0.5))
                 }
-                // A masked cell at -off from the source: its surface lies `to_surface` cells
-                // from its centre along its normal.
+                // A masked cell at -off from the source: its surface is its face, half a
+                // cell from its centre along its normal.
                 None => {
                     let centre = off.map(|v| 0.5 - v as f64);
-                    (nw, [0, 1, 2].map(|a| centre[a] + cell.to_surface * nw[a]))
+                    (nw, [0, 1, 2].map(|a| centre[a] + 0.5 * nw[a]))
                 }
             };
             let k = kappa.get(nb).copied().filter(|k| k.is_finite()).unwrap_or(0.0);
