@@ -47,7 +47,7 @@ pub fn covered_momentum(
     out: &mut [[f64; 6]],
 ) {
     let b = &dom.block;
-    let v = b.cell_volume();
+    let v = dom.cell_volume();
     out.par_iter_mut().enumerate().for_each(|(g, m)| {
         *m = [0.0; 6];
         let c = grains.pos[g];
@@ -82,7 +82,7 @@ pub fn grain_loads(
     loads.torque.resize(n, [0.0; 3]);
     loads.forcing.resize(n, [0.0; 3]);
     let b = &dom.block;
-    let v = b.cell_volume();
+    let v = dom.cell_volume();
     let GrainLoads { force, torque, forcing, momentum } = loads;
     momentum.resize(n, [0.0; 6]);
     covered_momentum(dom, rho, u, cover, grains, momentum);

@@ -192,7 +192,7 @@ pub fn clear_forced(cover: &mut Cover) {
 
 /// Momentum the forcing gave the fluid in this step, `sum_f rho_f V (u~_f - u_f)`, kg m/s.
 pub fn forcing_momentum(dom: &FlowDomain, rho: &[f64], cover: &Cover) -> [f64; 3] {
-    let v = dom.block.cell_volume();
+    let v = dom.cell_volume();
     let mut p = [0.0; 3];
     for a in 0..dom.dims {
         p[a] = cover.records[a].iter().map(|r| face_density(dom, rho, a, r.idx) * v * r.forced).sum();

@@ -26,7 +26,7 @@ use crate::wetting::grain_cells;
 use std::time::Instant;
 use wetpack_dem::DemSystem;
 use wetpack_fluid::vof::solid::{GrainCell, GrainSurface};
-use wetpack_fluid::{FlowSolver, SolveStats, StepStats};
+use wetpack_fluid::{FlowDomain, FlowSolver, SolveStats, StepStats};
 
 /// Default largest surface displacement of a mobile grain per fluid step, in cells. The
 /// fluid's force on a moving grain carries an error of first order in this number
@@ -177,7 +177,7 @@ impl CoupledSystem {
             if g.shape.is_planar() {
                 gravity[2] = 0.0;
             }
-            let (force, torque) = displaced_weight(&f.dom.block, &f.rho, gravity, &s.cover, g.len());
+            let (force, torque) = displaced_weight(&f.dom, &f.rho, gravity, &s.cover, g.len());
             s.dem.set_external_loads(&force, &torque);
         }
         s
@@ -318,13 +318,13 @@ impl CoupledSystem {
 /// The buoyancy `-sum_c f_ic rho_c V g` of every grain, with zero torques (`gravity` without its
 /// z part for disks).
 fn displaced_weight(
-    block: &wetpack_grid::Block,
+    dom: &FlowDomain,
     rho: &[f64],
     gravity: [f64; 3],
     cover: &Cover,
     n: usize,
 ) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
-    let v = block.cell_volume();
+    let v = dom.cell_volume();
     let force = (0..n)
         .map(|g| {
             let m: f64 = cover.per_grain[g]

@@ -69,6 +69,9 @@ pub struct InletPatch {
     pub flow_rate: f64,
     /// Signed face velocity, m/s (positive along the axis).
     pub velocity: f64,
+    /// Volumetric source per cell, 1/s: an inlet on a plate of a gap-averaged grid feeds the
+    /// cells above it, `div u = Q / (N h^2 b)` there (0 for inlets through faces).
+    pub source: f64,
 }
 
 /// Geometry, face kinds and boundary data of a flow problem.
@@ -98,6 +101,11 @@ pub struct FlowDomain {
     /// The outlet faces normal to each axis (flat indices), for kernels that treat interior
     /// faces in bulk and then correct these.
     pub outlets: [Vec<usize>; 3],
+    /// Plate spacing b of a gap-averaged Hele-Shaw grid, m (None: the grid resolves every
+    /// direction); see [`FlowDomain::with_gap`].
+    pub gap: Option<f64>,
+    /// The cells fed by a source, sorted ([`FlowDomain::sources`]).
+    pub source_cells: Vec<usize>,
 }
 
 impl FlowDomain {
@@ -196,6 +204,8 @@ impl FlowDomain {
             inlets: vec![],
             dims,
             outlets: [vec![], vec![], vec![]],
+            gap: None,
+            source_cells: vec![],
         };
         for (index, spec) in inlets.iter().enumerate() {
             let patch = dom.inlet_patch(spec).ok_or(FluidError::EmptyInlet { index, face: spec.face.name() })?;
@@ -261,7 +271,63 @@ impl FlowDomain {
         let area = faces.len() as f64 * h * h;
         let speed = spec.flow_rate / area;
         let velocity = if spec.face.is_max() { -speed } else { speed };
-        Some(InletPatch { face: spec.face, faces, cells, area, flow_rate: spec.flow_rate, velocity })
+        Some(InletPatch { face: spec.face, faces, cells, area, flow_rate: spec.flow_rate, velocity, source: 0.0 })
+    }
+
+    /// Make this 2D grid the mid-plane of a Hele-Shaw cell whose plates are `thickness` apart
+    /// (the gap-averaged model, docs/method.md section 4): a cell holds `h^2 b` of fluid, an
+    /// inlet through an in-plane face spreads its flow rate over faces of area `h b`, and an
+    /// inlet on a plate (`z_min` or `z_max`) becomes a source `Q / (N h^2 b)` in the `N` cells
+    /// above it.
+    pub fn with_gap(mut self, thickness: f64) -> Result<Self, FluidError> {
+        if self.dims != 2 {
+            return Err(FluidError::GapNeeds2d { cells_z: self.block.global_n[2] });
+        }
+        if !(thickness.is_finite() && thickness > 0.0) {
+            return Err(FluidError::BadGap { thickness });
+        }
+        let h = self.block.h;
+        self.gap = Some(thickness);
+        for patch in &mut self.inlets {
+            let a = patch.face.axis();
+            if a == 2 {
+                for &f in &patch.faces {
+                    self.kind[2][f] = FaceKind::Wall;
+                }
+                patch.faces.clear();
+                patch.area = patch.cells.len() as f64 * h * h;
+                patch.velocity = 0.0;
+                patch.source = patch.flow_rate / (patch.area * thickness);
+                self.source_cells.extend(&patch.cells);
+            } else {
+                patch.area = patch.faces.len() as f64 * h * thickness;
+                let speed = patch.flow_rate / patch.area;
+                patch.velocity = if patch.face.is_max() { -speed } else { speed };
+            }
+        }
+        self.source_cells.sort_unstable();
+        Ok(self)
+    }
+
+    /// Extent of a cell across the plane of a 2D grid, m: the gap b of a gap-averaged grid,
+    /// else h.
+    pub fn depth(&self) -> f64 {
+        self.gap.unwrap_or(self.block.h)
+    }
+
+    /// Fluid volume a cell holds, m3: `h^2 depth`.
+    pub fn cell_volume(&self) -> f64 {
+        self.block.h * self.block.h * self.depth()
+    }
+
+    /// The cells fed by a source and their rate, 1/s (inlets on the plates of a gap-averaged
+    /// grid), with the index of their inlet.
+    pub fn sources(&self) -> impl Iterator<Item = (usize, usize, f64)> + '_ {
+        self.inlets
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.source != 0.0)
+            .flat_map(|(k, p)| p.cells.iter().map(move |&c| (k, c, p.source)))
     }
 
     /// True when the face normal to `axis` at `idx` carries an unknown velocity.

@@ -17,6 +17,7 @@ pub mod advect;
 pub mod boundary;
 pub mod diagnostics;
 pub mod domain;
+pub mod gap;
 pub mod halo;
 pub mod layers;
 pub mod loops;
@@ -55,5 +56,17 @@ pub enum FluidError {
     HalfPeriodic {
         /// Axis name.
         axis: char,
+    },
+    /// The gap-averaged model was asked for on a grid with more than one cell across the gap.
+    #[error("the gap-averaged model needs one cell in z, the grid has {cells_z}")]
+    GapNeeds2d {
+        /// Cells in z.
+        cells_z: usize,
+    },
+    /// The plate spacing is not a positive length.
+    #[error("gap thickness {thickness} is not a positive length in metres")]
+    BadGap {
+        /// The thickness given.
+        thickness: f64,
     },
 }

@@ -113,7 +113,8 @@ impl Projection {
         self.poisson.update();
     }
 
-    /// Project `u` (in: u*, out: divergence-free) and add phi to `p`. Coefficients must be set.
+    /// Project `u` (in: u*, out: divergence-free, or `div u = s` in the source cells of a
+    /// gap-averaged grid when `sources`) and add phi to `p`. Coefficients must be set.
     /// `uniform_rho` is the density when it is the same everywhere (whole-row kernels).
     pub fn project(
         &mut self,
@@ -123,6 +124,7 @@ impl Projection {
         rho: &[f64],
         uniform_rho: Option<f64>,
         dt: f64,
+        sources: bool,
     ) -> SolveStats {
         if self.stale {
             self.set_coefficients(dom, rho);
@@ -154,6 +156,12 @@ impl Projection {
                 }
                 0.0
             });
+        }
+        if sources {
+            // div u = s: the right-hand side -div u / dt gains s / dt.
+            for (_, cell, rate) in dom.sources() {
+                self.rhs[cell] += rate / dt;
+            }
         }
         let umax = max_speed(dom, u);
         // The last increment, rescaled to this step (phi ~ dt dp/dt), is the initial guess: in
@@ -201,15 +209,21 @@ impl Projection {
         stats
     }
 
-    /// max |div u| over fluid cells, 1/s.
+    /// max |div u - s| over fluid cells, 1/s (`s` the sources of a gap-averaged grid).
     pub fn max_divergence(dom: &FlowDomain, u: &[Vec<f64>; 3]) -> f64 {
         let b = &dom.block;
         let s = b.stride();
-        par_max(b, b.n, |_, _, _, c| {
+        let div = |c: usize| (0..dom.dims).map(|a| u[a][c + s[a]] - u[a][c]).sum::<f64>() / b.h;
+        let bulk = par_max(b, b.n, |_, _, _, c| {
             if !dom.fluid[c] {
                 return 0.0;
             }
-            (0..dom.dims).map(|a| u[a][c + s[a]] - u[a][c]).sum::<f64>().abs() / b.h
-        })
+            if dom.source_cells.binary_search(&c).is_ok() {
+                0.0
+            } else {
+                div(c).abs()
+            }
+        });
+        dom.sources().map(|(_, c, rate)| (div(c) - rate).abs()).fold(bulk, f64::max)
     }
 }

@@ -3,7 +3,9 @@
 //! 1. predictor, for each component, solved implicitly in the viscous term:
 //!    `(rho_f/dt)(u* - u^n) - theta V(u* - u^n) = V(u^n) + T(u^n) + rho_f (-A_AB2 + g + f) - grad p^n`,
 //!    with `A_AB2 = (1 + w/2) A^n - (w/2) A^(n-1)`, `w = dt_n / dt_(n-1)` (Adams-Bashforth 2;
-//!    Euler on the first step) and `T` the explicit transpose part of the stress (variable mu);
+//!    Euler on the first step) and `T` the explicit cross-component part of the transpose
+//!    stress `sum_(b != c) d_b(mu d_c u_b)` (variable mu; its own-component part is in `V`,
+//!    implicit, [`crate::viscous::cv_viscosity`]);
 //! 2. projection: `div(dt/rho grad phi) = div u*`, `u = u* - dt/rho grad phi`, `p += phi`.
 //!
 //! Pressure is incremental (`p^n` in the predictor), which keeps the splitting error second
@@ -96,6 +98,13 @@ pub struct TwoPhase {
     /// Surface-tension acceleration on the faces, m/s2 (paper eq. 8-10), updated by
     /// [`FlowSolver::begin_step`].
     pub tension: [Vec<f64>; 3],
+    /// Curvature of the meniscus across the gap of a gap-averaged grid, 1/m, added to the
+    /// in-plane curvature ([`crate::gap::plate_curvature`]; 0 otherwise).
+    pub plate_curvature: f64,
+    /// Colour each source injects, per source cell in the order of [`FlowDomain::sources`].
+    source_colour: Vec<f64>,
+    /// Scratch: whether each source cell held more than half phase 1 at the step's start.
+    source_full: Vec<f64>,
 }
 
 /// State and work arrays of the flow.
@@ -137,6 +146,13 @@ pub struct FlowSolver {
     /// Faces of each component drawn implicitly towards a target velocity in the predictor
     /// (immersed grains; empty otherwise).
     pub penalty: [Vec<PenaltyFace>; 3],
+    /// The plates' friction coefficient of each face of a gap-averaged grid, Pa s / m2
+    /// ([`crate::gap::plate_friction`]; empty otherwise).
+    friction: [Vec<f64>; 3],
+    /// The projection's density on a gap-averaged grid, `rho + 12 mu dt / b^2` per cell, and
+    /// the step it was built for (empty otherwise; see [`FlowSolver::project`]).
+    rho_projection: Vec<f64>,
+    projection_dt: f64,
 }
 
 impl FlowSolver {
@@ -173,6 +189,9 @@ impl FlowSolver {
             projection,
             two_phase: None,
             penalty: Default::default(),
+            friction: Default::default(),
+            rho_projection: Vec::new(),
+            projection_dt: 0.0,
             dom,
         };
         fill_velocity_ghosts(&s.dom, &mut s.u, false);
@@ -250,6 +269,9 @@ impl FlowSolver {
             }
             _ => (1.0, 0.0),
         };
+        // The gap-averaged model carries momentum with the Poiseuille profile's factor 6/5.
+        let inertia = if dom.gap.is_some() { crate::gap::POISEUILLE_INERTIA } else { 1.0 };
+        let (w1, w0) = (inertia * w1, inertia * w0);
         let mut stats = StepStats { dt, ..Default::default() };
         let u_ref = max_speed(dom, &self.u);
         for c in 0..dims {
@@ -267,8 +289,8 @@ impl FlowSolver {
                 let rf = props.rho_face(dom, c, f);
                 let mut v = props.laplacian(dom, &u[c], c, f);
                 if matches!(props, Props::Field { .. }) {
-                    // T_c = (1/h^2) sum_b [mu_b+ (u_b(f+e_b) - u_b(f+e_b-e_c)) - mu_b- (u_b(f) - u_b(f-e_c))]
-                    for bb in 0..dims {
+                    // T_c = (1/h^2) sum_(b != c) [mu_b+ (u_b(f+e_b) - u_b(f+e_b-e_c)) - mu_b- (u_b(f) - u_b(f-e_c))]
+                    for bb in (0..dims).filter(|&bb| bb != c) {
                         let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
                         let (eb, ec) = (s[bb], s[c]);
                         v += (mp * (u[bb][f + eb] - u[bb][f + eb - ec]) - mm * (u[bb][f] - u[bb][f - ec])) / h2;
@@ -309,9 +331,25 @@ impl FlowSolver {
                 let rf = props.rho_face(dom, c, pf.idx);
                 self.rhs[pf.idx] += rf / dt * pf.weight * (pf.target - u[c][pf.idx]);
             }
+            // The plates' friction, implicit (backward Euler): -k u* = -k u^n - k delta.
+            if dom.gap.is_some() {
+                let fr = &mut self.friction[c];
+                if fr.len() != b.len() {
+                    *fr = vec![0.0; b.len()];
+                }
+                let (mu_field, mu_uniform) = match self.uniform {
+                    Some((_, m)) => (None, m),
+                    None => (Some(&self.mu[..]), 0.0),
+                };
+                crate::gap::plate_friction(dom, mu_field, mu_uniform, c, &self.penalty[c], fr);
+                let (fr, uc) = (&*fr, &u[c]);
+                par_for_each(b, face_counts(b, c), &mut self.rhs, |_, _, _, f, out| *out -= fr[f] * uc[f]);
+            }
             self.delta[c].iter_mut().for_each(|x| *x = 0.0);
             let pen = &self.penalty[c];
-            stats.viscous[c] = self.viscous.solve(dom, props, c, dt, theta, &self.rhs, &mut self.delta[c], u_ref, pen);
+            let fr = if dom.gap.is_some() { &self.friction[c][..] } else { &[] };
+            stats.viscous[c] =
+                self.viscous.solve(dom, props, c, dt, theta, &self.rhs, &mut self.delta[c], u_ref, pen, fr);
             let d = &self.delta[c];
             par_for_each(b, face_counts(b, c), &mut self.u[c], |_, _, _, f, out| {
                 if dom.is_unknown(c, f) {
@@ -326,10 +364,38 @@ impl FlowSolver {
     /// Project the face velocity onto divergence-free fields with the step `dt` and add the
     /// increment to the pressure: `div(dt/rho grad phi) = div u`, `u -= dt/rho grad phi`,
     /// `p += phi` (the projection of stage 2, and the second projection after a forcing).
+    ///
+    /// On a gap-averaged grid the velocity answers a pressure change through the inertia and
+    /// the implicit friction of the plates together, `(rho/dt + 12 mu / b^2) du = -grad phi`,
+    /// so the projection's density is `rho + 12 mu dt / b^2`: with `rho` alone the pressure of
+    /// a friction-dominated flow would reach its steady value only by a fraction
+    /// `rho / (rho + 12 mu dt / b^2)` per step (1 % for the reference oil), and the surface
+    /// tension, which the predictor balances against the same operator, would not be balanced.
     pub fn project(&mut self, dt: f64) -> SolveStats {
         let dom = &self.dom;
         fill_velocity_ghosts(dom, &mut self.u, false);
-        let stats = self.projection.project(dom, &mut self.u, &mut self.p, &self.rho, self.uniform.map(|(r, _)| r), dt);
+        let (rho, uniform) = match dom.gap {
+            None => (&self.rho, self.uniform.map(|(r, _)| r)),
+            Some(gap) => {
+                let k = crate::gap::PLATE_FRICTION * dt / (gap * gap);
+                if self.rho_projection.len() != self.rho.len() {
+                    self.rho_projection = vec![0.0; self.rho.len()];
+                }
+                if self.uniform.is_none() {
+                    fill_flow_ghosts(dom, &mut self.rho);
+                    fill_flow_ghosts(dom, &mut self.mu);
+                }
+                for ((out, r), m) in self.rho_projection.iter_mut().zip(&self.rho).zip(&self.mu) {
+                    *out = r + k * m;
+                }
+                if dt != self.projection_dt {
+                    self.projection.stale = true;
+                    self.projection_dt = dt;
+                }
+                (&self.rho_projection, self.uniform.map(|(r, m)| r + k * m))
+            }
+        };
+        let stats = self.projection.project(dom, &mut self.u, &mut self.p, rho, uniform, dt, true);
         fill_velocity_ghosts(dom, &mut self.u, false);
         stats
     }
@@ -359,6 +425,9 @@ impl FlowSolver {
             advection: VofAdvection::new(&self.dom.block),
             ghosts: ColourGhosts::default(),
             tension: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
+            plate_curvature: 0.0,
+            source_colour: self.dom.sources().map(|_| 0.0).collect(),
+            source_full: self.dom.sources().map(|_| 0.0).collect(),
         });
         self.update_properties();
     }
@@ -379,10 +448,21 @@ impl FlowSolver {
         let dom = &self.dom;
         fill_velocity_ghosts(dom, &mut self.u, false);
         if let Some(tp) = &mut self.two_phase {
+            for ((_, cell, _), full) in dom.sources().zip(&mut tp.source_full) {
+                *full = if tp.c[cell] > 0.5 { 1.0 } else { 0.0 };
+            }
             let mut work = tp.ghosts.take_work();
             let (ghosts, kappa) = (&tp.ghosts, &tp.kappa);
             let mut fill = |f: &mut [f64]| ghosts.fill_with(dom, f, kappa, &mut work);
             tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.held_inside());
+            // A source cell gains its inlet's colour at the rate s; the sweeps credited it the
+            // start-of-step indicator instead (the c_c div u terms), so the difference is
+            // added (docs/method.md section 4, "Inlets on the plates").
+            let sources = dom.sources().zip(tp.source_colour.iter().zip(&tp.source_full));
+            for ((_, cell, rate), (&colour, &full)) in sources {
+                tp.c[cell] = (tp.c[cell] + (colour - full) * rate * dt).clamp(0.0, 1.0);
+            }
+            fill(&mut tp.c);
             tp.ghosts.put_work(work);
         }
         self.update_properties();
@@ -391,7 +471,8 @@ impl FlowSolver {
         if let Some(tp) = &mut self.two_phase {
             let contact = tp.ghosts.angle.map(|a| a.is_some());
             curvature(&dom.block, dom.dims, &tp.c, contact, &mut tp.kappa, &mut tp.work);
-            surface_tension_acceleration(dom, &tp.c, &tp.kappa, tp.sigma, &self.rho, &mut tp.tension);
+            let extra = tp.plate_curvature;
+            surface_tension_acceleration(dom, &tp.c, &tp.kappa, extra, tp.sigma, &self.rho, &mut tp.tension);
         }
     }
 
@@ -416,17 +497,27 @@ impl FlowSolver {
     pub fn set_inlet_colours(&mut self, colour: &[f64]) {
         if let Some(tp) = &mut self.two_phase {
             tp.ghosts.set_inlets(&self.dom, colour);
+            tp.source_colour = self.dom.sources().map(|(k, _, _)| colour.get(k).copied().unwrap_or(0.0)).collect();
+        }
+    }
+
+    /// Contact angles of the two plates (radians, through phase 1) of a gap-averaged grid:
+    /// the meniscus across the gap adds [`crate::gap::plate_curvature`] to the pressure jump.
+    /// Needs [`FlowSolver::set_two_phase`]; does nothing on a grid that resolves the gap.
+    pub fn set_plate_angles(&mut self, theta_lo: f64, theta_hi: f64) {
+        if let (Some(tp), Some(b)) = (&mut self.two_phase, self.dom.gap) {
+            tp.plate_curvature = crate::gap::plate_curvature(theta_lo, theta_hi, b);
         }
     }
 
     /// Volume of phase 1 in the fluid cells outside every grain, m3 (a 2D grid counts a depth
-    /// of one cell).
+    /// of one cell, a gap-averaged one the gap).
     pub fn phase_volume(&self) -> f64 {
         let Some(tp) = &self.two_phase else { return 0.0 };
         let b = &self.dom.block;
         let dom = &self.dom;
         crate::loops::par_sum(b, b.n, |_, _, _, id| if tp.ghosts.is_open(dom, id) { tp.c[id] } else { 0.0 })
-            * b.h.powi(3)
+            * dom.cell_volume()
     }
 
     /// Whether the colour of cell `id` is the fluid's (a fluid cell outside every grain).
@@ -463,10 +554,10 @@ impl FlowSolver {
                 *out = if dom.is_unknown(a, f) { g + body[f] + f_sigma } else { 0.0 };
             });
         }
-        self.projection.project(dom, &mut self.delta, &mut self.p, &self.rho, None, 1.0);
+        self.projection.project(dom, &mut self.delta, &mut self.p, &self.rho, None, 1.0, false);
     }
 
-    /// max |div u| over fluid cells, 1/s.
+    /// max |div u - s| over fluid cells, 1/s (`s` the sources of a gap-averaged grid).
     pub fn max_divergence(&self) -> f64 {
         Projection::max_divergence(&self.dom, &self.u)
     }

@@ -3,12 +3,17 @@
 //! ```text
 //! (rho_f / dt) u* - theta V(u*) = rhs,   V(u)_f = (1/h^2) sum_b [ mu_b+ (u_(f+e_b) - u_f) - mu_b- (u_f - u_(f-e_b)) ]
 //! ```
-//! (the diagonal, grad-u part of div(mu (grad u + grad u^T)); the transpose part is explicit).
+//! (the part of div(mu (grad u + grad u^T)) that acts on the component itself: the grad-u
+//! part, and, with variable viscosity, the transpose term's own-component part
+//! `d_c(mu d_c u_c)`, so that the control-volume faces normal to the component carry `2 mu`;
+//! the transpose term's cross-component part is explicit, see [`crate::solver`]).
 //! It is solved for the correction delta = u* - u^n with homogeneous boundary ghosts by
 //! Jacobi-preconditioned conjugate gradients. Each row is multiplied by the row scale of
 //! [`crate::boundary::viscous_row_scale`], which makes the second-order wall closure symmetric.
-//! `mu_b` is the cell viscosity on the control-volume faces normal to the component and the
-//! mean of the four surrounding cells on the others.
+//! `mu_b` is twice the cell viscosity on the control-volume faces normal to the component
+//! ([`cv_viscosity`]) and the mean of the four surrounding cells on the others. With the same
+//! viscosity everywhere the fast kernels use `mu` on every face instead: for a divergence-free
+//! field the two differ by `mu d_c(div u) = 0`.
 
 use crate::boundary::{fill_component_ghosts, viscous_row_scale};
 use crate::domain::FlowDomain;
@@ -16,12 +21,17 @@ use crate::loops::{dot, face_counts, max_abs, par_for_each, par_max, par_rows2, 
 use crate::poisson::SolveStats;
 use crate::projection::face_density;
 
-/// Viscosity on the two control-volume faces of velocity face `f` (component `c`) along `b`.
+/// Viscosity on the two control-volume faces of velocity face `f` (component `c`) along `b`:
+/// `2 mu` of the cell on the faces normal to the component (the grad-u part and the
+/// transpose term's own-component part `d_c(mu d_c u_c)` together), the four-cell mean on
+/// the others. Leaving the own-component part explicit made a water-oil interface (viscosity
+/// ratio 340) unstable at 1/16 mm cells: a 1e-20 m/s seed grew to 4 m/s in 100 steps of the
+/// capillary time step, and it still grew at a seventh of it.
 #[inline(always)]
 pub fn cv_viscosity(s: [usize; 3], mu: &[f64], c: usize, b: usize, f: usize) -> (f64, f64) {
     let ec = s[c];
     if b == c {
-        (mu[f], mu[f - ec])
+        (2.0 * mu[f], 2.0 * mu[f - ec])
     } else {
         let eb = s[b];
         let plus = 0.25 * (mu[f] + mu[f - ec] + mu[f + eb] + mu[f - ec + eb]);
@@ -228,7 +238,9 @@ impl Viscous {
     /// Stops when the residual is below `tol` times the larger of the initial residual and
     /// `(rho/dt) u_ref`: the correction is then accurate to `tol` of the velocity scale `u_ref`
     /// (max|u|), however small this step's change is. `penalty` adds `(rho_f/dt) w` to the
-    /// diagonal of the listed faces (the implicit forcing of immersed grains).
+    /// diagonal of the listed faces (the implicit forcing of immersed grains); `friction`
+    /// (empty: none) adds a per-face coefficient `k_f` to the diagonal, the implicit part of
+    /// a linear drag `-k_f u` (the plates of a gap-averaged grid).
     pub fn solve(
         &mut self,
         dom: &FlowDomain,
@@ -240,6 +252,7 @@ impl Viscous {
         delta: &mut [f64],
         u_ref: f64,
         penalty: &[PenaltyFace],
+        friction: &[f64],
     ) -> SolveStats {
         let b = &dom.block;
         let counts = face_counts(b, c);
@@ -251,7 +264,7 @@ impl Viscous {
             *out = if k == FIXED { 0.0 } else { SCALE[k as usize] * rhs[f] };
         });
         // Inverse Jacobi diagonal (0 on fixed faces).
-        self.use_coef = matches!(props, Props::Field { .. }) || !penalty.is_empty();
+        self.use_coef = matches!(props, Props::Field { .. }) || !penalty.is_empty() || !friction.is_empty();
         match props {
             Props::Uniform { rho, .. } if !self.use_coef => {
                 let d0 = rho / dt + theta * props.diag_sum(dom, c, 0);
@@ -269,7 +282,7 @@ impl Viscous {
                         *q = [0.0; 7];
                         return;
                     }
-                    let mut d = props.rho_face(dom, c, f) / dt;
+                    let mut d = props.rho_face(dom, c, f) / dt + friction.get(f).copied().unwrap_or(0.0);
                     *q = [0.0; 7];
                     for bb in 0..dom.dims {
                         let (mp, mm) = match props {

@@ -32,6 +32,11 @@ fn hele_shaw_radial() {
 }
 
 #[test]
+fn hele_shaw_radial_gap_averaged_both_fluids() {
+    assert_all(verification::gap::radial_averaged_checks());
+}
+
+#[test]
 fn reversed_vortex_vof() {
     assert_all(verification::reversed_vortex());
 }

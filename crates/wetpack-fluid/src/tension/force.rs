@@ -5,7 +5,9 @@
 //! ```
 //! the same two-point face stencil as the pressure gradient, so that a pressure jump
 //! sigma kappa balances it exactly. kappa_f is the mean curvature of the face's two cells where
-//! they have one (interfacial cells; NaN marks none), 0 where neither has.
+//! they have one (interfacial cells; NaN marks none), 0 where neither has, plus a curvature
+//! `extra` common to every interfacial face (the meniscus across the gap of a gap-averaged
+//! grid, [`crate::gap::plate_curvature`]), whose jump sigma extra the same stencil balances.
 
 use crate::domain::FlowDomain;
 use crate::loops::{face_counts, par_for_each};
@@ -16,6 +18,7 @@ pub fn surface_tension_acceleration(
     dom: &FlowDomain,
     c: &[f64],
     kappa: &[f64],
+    extra: f64,
     sigma: f64,
     rho: &[f64],
     out: &mut [Vec<f64>; 3],
@@ -37,7 +40,7 @@ pub fn surface_tension_acceleration(
                 (false, true) => kappa[f],
                 (false, false) => 0.0,
             };
-            *o = sigma * k * dc / (h * face_density(dom, rho, a, f));
+            *o = sigma * (k + extra) * dc / (h * face_density(dom, rho, a, f));
         });
     }
 }

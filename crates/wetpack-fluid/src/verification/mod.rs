@@ -7,6 +7,7 @@ pub mod apparent;
 pub mod bubble;
 pub mod capillary_wave;
 pub mod drops;
+pub mod gap;
 pub mod wetting;
 
 use crate::domain::{FlowDomain, InletShape, InletSpec};
@@ -423,7 +424,7 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
     let params = FlowParams { dt_max: 1e-3, theta: 1.0, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1.0, 0.1, params);
     let rho = s.rho.clone();
-    surface_tension_acceleration(&s.dom, &c, &kappa, 1.0, &rho, &mut s.body);
+    surface_tension_acceleration(&s.dom, &c, &kappa, 0.0, 1.0, &rho, &mut s.body);
     for _ in 0..20 {
         s.step(1e-3);
     }

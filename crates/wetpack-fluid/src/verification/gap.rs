@@ -1,0 +1,150 @@
+//! Verification of the gap-averaged Hele-Shaw model ([`crate::gap`]): radial flow from a
+//! source between plates against the Hele-Shaw law, and the pressure jump of the meniscus
+//! across the gap.
+
+use super::{run_steady, Check};
+use crate::domain::{FlowDomain, InletShape, InletSpec};
+use crate::solver::{FlowParams, FlowSolver};
+use wetpack_grid::{Block, BoundaryKind, CellMask, Face, FaceBoundaries};
+
+/// Water and the reference problem's oil: (name, density kg/m3, viscosity Pa s).
+pub const REFERENCE_FLUIDS: [(&str, f64, f64); 2] = [("water", 1000.0, 1.0e-3), ("oil", 960.0, 0.34)];
+
+/// Radial flow in the reference cell, gap-averaged: plates `b` = 1 mm apart, rim of radius
+/// 5 cm the outlet, Q = 3 ml/min from a 2 mm source disk at the centre, in-plane cells of
+/// 0.5 mm. Returns the mean pressure at r = 1.5 cm minus that at r = 3.5 cm and the law's
+/// `6 mu Q ln(r2/r1) / (pi b^3)`, Pa.
+pub fn radial_averaged(density: f64, viscosity: f64) -> (f64, f64) {
+    use BoundaryKind::*;
+    let (radius, gap, h, q): (f64, f64, f64, f64) = (0.05, 1.0e-3, 5.0e-4, 3.0e-6 / 60.0);
+    let n = (2.0 * radius / h).round() as usize + 4;
+    let side = n as f64 * h;
+    let block = Block::single([side, side, h], [n, n, 1], [0.0; 3]).expect("grid");
+    let centre = [0.5 * side, 0.5 * side];
+    let mask = CellMask::cylinder_z(&block, centre, radius, 6);
+    let inlet = InletSpec { face: Face::ZMin, shape: InletShape::Disk { centre, radius: 2.0e-3 }, flow_rate: q };
+    let dom = FlowDomain::new(block, FaceBoundaries([Wall; 6]), [[0.0; 3]; 6], &mask, true, &[inlet], 0.0)
+        .and_then(|d| d.with_gap(gap))
+        .expect("domain");
+    let params = FlowParams { dt_max: 0.02, theta: 1.0, ..Default::default() };
+    let mut s = FlowSolver::new(dom, density, viscosity, params);
+    run_steady(&mut s, 2.0, 1e-9);
+    let b = &s.dom.block;
+    let mean_p = |r: f64| {
+        let (mut sum, mut cnt) = (0.0, 0.0);
+        for (i, j, k) in b.owned() {
+            let c = b.centre(i, j, k);
+            let rr = ((c[0] - centre[0]).powi(2) + (c[1] - centre[1]).powi(2)).sqrt();
+            if (rr - r).abs() < 0.5 * h {
+                sum += s.p[b.idx(i, j, k)];
+                cnt += 1.0;
+            }
+        }
+        sum / cnt
+    };
+    let (r1, r2): (f64, f64) = (0.015, 0.035);
+    let exact = 6.0 * viscosity * q * (r2 / r1).ln() / (std::f64::consts::PI * gap.powi(3));
+    (mean_p(r1) - mean_p(r2), exact)
+}
+
+/// [`radial_averaged`] for both reference fluids, within 1 %.
+pub fn radial_averaged_checks() -> Vec<Check> {
+    REFERENCE_FLUIDS
+        .iter()
+        .map(|&(name, rho, mu)| {
+            let (dp, exact) = radial_averaged(rho, mu);
+            Check::new(
+                &format!("hele_shaw_averaged_radial_{name}"),
+                "gap-averaged pressure drop r = 1.5 -> 3.5 cm (Pa)",
+                dp,
+                exact,
+                0.01,
+            )
+        })
+        .collect()
+}
+
+/// A flat water-oil interface across a closed channel 4 x 1 mm at 1/16 mm cells, water on
+/// the left, gap-averaged with plates `gap` apart at `theta_deg` through water (None: a plain
+/// 2D grid), run to `t_end` at the capillary time step with a velocity `seed` (m/s) put on
+/// one face at the start. Returns the mean pressure of the water minus that of the oil away
+/// from the interface and the largest speed at the end, m/s.
+pub fn flat_interface(gap: Option<f64>, theta_deg: f64, seed: f64, t_end: f64) -> (f64, f64) {
+    use BoundaryKind::*;
+    let (n, sigma) = (16usize, 0.013);
+    let h = 1.0e-3 / n as f64;
+    let block = Block::single([4.0e-3, 1.0e-3, h], [4 * n, n, 1], [0.0; 3]).expect("grid");
+    let mask = CellMask::all_open(&block);
+    let dom = FlowDomain::new(block, FaceBoundaries([Wall; 6]), [[0.0; 3]; 6], &mask, false, &[], 0.0)
+        .and_then(|d| match gap {
+            Some(g) => d.with_gap(g),
+            None => Ok(d),
+        })
+        .expect("domain");
+    let params = FlowParams { dt_max: 1.0e-4, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 960.0, 0.34, params);
+    let b = s.dom.block.clone();
+    let mut c = vec![0.0; b.len()];
+    for (i, j, k) in b.owned() {
+        c[b.idx(i, j, k)] = if b.centre(i, j, k)[0] < 2.0e-3 { 1.0 } else { 0.0 };
+    }
+    s.set_two_phase(c, [1000.0, 960.0], [1.0e-3, 0.34], sigma);
+    let theta = theta_deg.to_radians();
+    s.set_plate_angles(theta, theta);
+    let f = b.idx(2 * n as isize + 4, n as isize / 2, 0);
+    s.u[0][f] = seed;
+    s.u[1][f] = seed;
+    while s.time < t_end {
+        let dt = s.stable_dt(f64::MAX);
+        s.step(dt);
+    }
+    let mean = |lo: f64, hi: f64| {
+        let (mut sum, mut cnt) = (0.0, 0.0);
+        for (i, j, k) in b.owned() {
+            let x = b.centre(i, j, k)[0];
+            if x > lo && x < hi {
+                sum += s.p[b.idx(i, j, k)];
+                cnt += 1.0;
+            }
+        }
+        sum / cnt
+    };
+    (mean(0.0, 1.0e-3) - mean(3.0e-3, 4.0e-3), crate::diagnostics::max_speed(&s.dom, &s.u))
+}
+
+/// The jump a flat interface across a gap-averaged channel settles to, against
+/// `-2 sigma cos(theta) / b` (plates 1 mm apart), and the largest speed left.
+pub fn plate_meniscus_jump(theta_deg: f64) -> (f64, f64, f64) {
+    let gap = 1.0e-3;
+    let (jump, speed) = flat_interface(Some(gap), theta_deg, 0.0, 0.05);
+    (jump, -2.0 * 0.013 * theta_deg.to_radians().cos() / gap, speed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The meniscus across the gap lowers the pressure of phase 1 where it wets the plates and
+    /// raises it where it does not, by `2 sigma |cos theta| / b`, and the balanced-force
+    /// stencil holds the interface still.
+    #[test]
+    fn plate_meniscus_sets_the_pressure_jump_through_phase_1() {
+        for theta in [30.0, 60.0, 120.0, 150.0] {
+            let (jump, exact, speed) = plate_meniscus_jump(theta);
+            eprintln!("theta {theta}: jump {jump} exact {exact} speed {speed}");
+            assert!((jump - exact).abs() < 1e-6 * exact.abs(), "theta {theta}: jump {jump} Pa, exact {exact} Pa");
+            assert!(speed < 1e-9, "theta {theta}: max |u| {speed} m/s");
+        }
+    }
+
+    /// A flat interface between water and the reference oil (viscosity ratio 340) on a plain
+    /// 2D grid of 1/16 mm cells, seeded with 1e-12 m/s, stays at rest at the capillary time
+    /// step: the seed decays (with the own-component part of the transpose stress explicit it
+    /// grew past 1 m/s within 0.01 s).
+    #[test]
+    fn interface_between_fluids_of_viscosity_ratio_340_is_stable() {
+        let seed = 1.0e-12;
+        let (_, speed) = flat_interface(None, 90.0, seed, 0.015);
+        assert!(speed < seed, "max |u| {speed} m/s from a seed of {seed} m/s");
+    }
+}
