@@ -48,7 +48,7 @@ impl RunObserver for Silent {}
 /// Grid geometry of a case.
 pub fn block_of(case: &Case) -> Result<Block, CaseError> {
     let d = &case.domain;
-    Block::single(d.size, d.cells, d.origin)
+    Block::single(d.grid_size(), d.cells, d.origin)
         .map_err(|e| CaseError::invalid("domain", format!("{:?}", d.cells), e.to_string()))
 }
 

@@ -61,6 +61,48 @@ pub struct Domain {
     pub origin: [f64; 3],
     /// Optional vertical cylinder (axis z): fluid inside, solid outside.
     pub cylinder: Option<CylinderMask>,
+    /// How the gap between the z plates is modelled (default: resolved by the grid).
+    pub gap: Option<GapSpec>,
+}
+
+impl Domain {
+    /// The plate spacing of a gap-averaged case, m (None when the grid resolves the gap).
+    pub fn averaged_gap(&self) -> Option<f64> {
+        match &self.gap {
+            Some(GapSpec { model: GapModel::Averaged, thickness }) => Some(thickness.unwrap_or(self.size[2])),
+            _ => None,
+        }
+    }
+
+    /// Edge lengths of the grid: `size`, except that a gap-averaged grid is one in-plane cell
+    /// thick (its single layer of cells stands for the whole gap).
+    pub fn grid_size(&self) -> [f64; 3] {
+        match self.averaged_gap() {
+            Some(_) => [self.size[0], self.size[1], self.size[0] / self.cells[0].max(1) as f64],
+            None => self.size,
+        }
+    }
+}
+
+/// The model of the gap between the plates z = z_min and z = z_max.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GapSpec {
+    /// `resolved` (cubic cells across the gap) or `averaged` (one layer of cells, the
+    /// gap-averaged Hele-Shaw equations).
+    pub model: GapModel,
+    /// Plate spacing b, m (default `domain.size[2]`).
+    pub thickness: Option<f64>,
+}
+
+/// Gap models.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum GapModel {
+    /// The grid resolves the gap.
+    Resolved,
+    /// Gap-averaged momentum with the plates' friction and meniscus (docs/method.md section 4).
+    Averaged,
 }
 
 /// A vertical cylinder mask.

@@ -45,7 +45,30 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
     if cells > 2_000_000_000 {
         return Err(CaseError::invalid("domain.cells", format!("{:?}", d.cells), "at most 2e9 cells in total"));
     }
-    match Block::single(d.size, d.cells, d.origin) {
+    if let Some(g) = &d.gap {
+        if let Some(t) = g.thickness {
+            positive("domain.gap.thickness", t)?;
+        }
+        if g.model == GapModel::Averaged {
+            if d.cells[2] != 1 {
+                return Err(CaseError::invalid(
+                    "domain.cells[2] (z)",
+                    d.cells[2],
+                    "1 with domain.gap.model = \"averaged\" (one layer of cells stands for the gap)",
+                ));
+            }
+            if let Some(t) = g.thickness {
+                if ((t - d.size[2]) / d.size[2]).abs() > 1e-9 {
+                    return Err(CaseError::invalid(
+                        "domain.gap.thickness",
+                        t,
+                        format!("the plate spacing domain.size[2] = {} (or leave it out)", d.size[2]),
+                    ));
+                }
+            }
+        }
+    }
+    match Block::single(d.grid_size(), d.cells, d.origin) {
         Err(GridError::NonCubic { hx, hy, hz }) => {
             return Err(CaseError::invalid(
                 "domain.cells",
@@ -111,6 +134,14 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
                 key("face"),
                 &inlet.face,
                 "an inlet patch sits on a wall or slip face; that face is an outlet or periodic",
+            ));
+        }
+        if f >= 4 && d.cells[2] == 1 && d.averaged_gap().is_none() {
+            return Err(CaseError::invalid(
+                key("face"),
+                &inlet.face,
+                "an in-plane face on a 2D grid (x_min, x_max, y_min, y_max); an inlet on a plate needs \
+                 cells across the gap or domain.gap.model = \"averaged\"",
             ));
         }
         positive(&key("flow_rate"), inlet.flow_rate)?;

@@ -43,6 +43,10 @@ pub fn build_flow(case: &Case, block: &Block, mask: &CellMask) -> Result<Option<
         &inlets,
         p_out,
     )
+    .and_then(|d| match case.domain.averaged_gap() {
+        Some(gap) => d.with_gap(gap),
+        None => Ok(d),
+    })
     .map_err(|e| CaseError::invalid("inlet / boundary", "as given", e.to_string()))?;
     let t = &case.time;
     let params = FlowParams {
@@ -69,6 +73,8 @@ pub fn build_flow(case: &Case, block: &Block, mask: &CellMask) -> Result<Option<
             fl.surface_tension,
         );
         solver.set_wall_angles(wall_angles(case));
+        let [lo, hi] = plate_angles(case);
+        solver.set_plate_angles(lo, hi);
         // The rim of a cylindrical cell, when it is a wall: normal towards the axis.
         if let (Some(cyl), BoundaryName::Wall) = (&case.domain.cylinder, case.boundary.rim) {
             let deg = case.wetting.rim.unwrap_or(case.wetting.walls);
@@ -85,6 +91,13 @@ pub fn build_flow(case: &Case, block: &Block, mask: &CellMask) -> Result<Option<
         solver.set_inlet_colours(&colours);
     }
     Ok(Some(solver))
+}
+
+/// Contact angles of the plates z_min and z_max in radians (their overrides or
+/// `wetting.walls`), which a gap-averaged case turns into the meniscus across the gap.
+pub fn plate_angles(case: &Case) -> [f64; 2] {
+    let w = &case.wetting;
+    [w.z_min.unwrap_or(w.walls).to_radians(), w.z_max.unwrap_or(w.walls).to_radians()]
 }
 
 /// Contact angle of each box face in radians (`Face::ALL` order): the face's override or

@@ -28,14 +28,44 @@ pub fn disk_drag(n: usize) -> f64 {
     f / (mu * u * b)
 }
 
+/// `F / (mu U b)` of the same array in the gap-averaged model ([`wetpack_fluid::gap`]), with
+/// `n` in-plane cells per gap width b on one layer.
+pub fn disk_drag_averaged(n: usize) -> f64 {
+    let (b, rho, mu, g) = (1.0, 1.0, 1.0, 1e-3);
+    let l = 8.0 * b;
+    let h = b / n as f64;
+    let dt = 4.0 * h * h * rho / mu;
+    let dom = domain([l, l, h], [8 * n, 8 * n, 1], [Periodic, Periodic, Periodic, Periodic, Wall, Wall])
+        .with_gap(b)
+        .expect("2D grid");
+    let mut flow = fluid(dom, rho, mu, dt, [0.0; 3]);
+    flow.body[0].iter_mut().for_each(|v| *v = g);
+    let mut grains = Grains::new(Shape::Disk { length: b });
+    grains.push([0.5 * l + 0.013 * h, 0.5 * l - 0.021 * h, 0.5 * h], 2.0 * b, 2000.0, 0).expect("grain");
+    let mut sys = couple(flow, grains, vec![], Mobility::Fixed, ForcingKind::Ghost, true);
+    let (f, u) = steady_drag(&mut sys, dt, 1e-6, 20_000);
+    f / (mu * u * b)
+}
+
 /// Rows: the 4-cell drag within 5 % of the extrapolation from 2, 4, 8 cells, and the observed
 /// order (measured 1.0: the disk, 2 b in radius, is resolved by as many cells per gap as the
-/// gap, and its drag converges at first order; at least 0.8 is asserted).
+/// gap, and its drag converges at first order; at least 0.8 is asserted); beside them, the
+/// gap-averaged model at 8 in-plane cells per gap width against the same extrapolation,
+/// within 5 % (measured: resolved 506.6, 527.2, 537.5 at 2, 4, 8 cells, extrapolated 547.8;
+/// averaged 532.7, 525.1, 531.2, 531.3 at 2, 4, 8, 16 in-plane cells per b, -3.0 %).
 pub fn hele_shaw_disk() -> Vec<Check> {
     let f = [disk_drag(2), disk_drag(4), disk_drag(8)];
     let order = ((f[1] - f[0]) / (f[2] - f[1])).abs().log2();
     let extrapolated = f[2] + (f[2] - f[1]) / (2f64.powf(order) - 1.0);
+    let averaged = disk_drag_averaged(8);
     vec![
+        Check::new(
+            "hele_shaw_disk_averaged",
+            "F/(mu U b), gap-averaged, 8 cells per b, against the resolved extrapolation",
+            averaged,
+            extrapolated,
+            0.05,
+        ),
         Check::new("hele_shaw_disk", "F/(mu U b), 2 cells across the gap", f[0], extrapolated, 0.25),
         Check::new("hele_shaw_disk", "F/(mu U b), 4 cells across the gap", f[1], extrapolated, 0.05),
         Check::new("hele_shaw_disk", "F/(mu U b), 8 cells across the gap", f[2], extrapolated, 0.05),
