@@ -120,6 +120,91 @@ pub fn plate_meniscus_jump(theta_deg: f64) -> (f64, f64, f64) {
     (jump, -2.0 * 0.013 * theta_deg.to_radians().cos() / gap, speed)
 }
 
+/// Water pushing the reference oil at a constant mean speed `U` = 1 mm/s along a straight
+/// strip between plates 1 mm apart at `theta_deg` through water: 14 mm long, water first up
+/// to 2 mm, outlet at the far end, run for 2 s (the front then near 4 mm). `averaged`: the
+/// gap-averaged model on 1/8 mm in-plane cells over a periodic width of four cells; else the
+/// gap resolved by 16 cells on a 2D grid across it, the plates its y walls. Returns the
+/// difference of the mean pressures over the cross-sections at x = 1.5 mm (in the water) and
+/// x = 12 mm (in the oil) at the end, Pa: the pressure that pushes the front, without the
+/// entrance and exit lengths of the resolved gap (its plug inlet profile costs 2 Pa more in
+/// the first gap width).
+pub fn strip_front_pressure(theta_deg: f64, averaged: bool) -> f64 {
+    use BoundaryKind::*;
+    let (gap, length, speed, sigma): (f64, f64, f64, f64) = (1.0e-3, 14.0e-3, 1.0e-3, 0.013);
+    let theta = theta_deg.to_radians();
+    let (h, cells_y) = if averaged { (gap / 8.0, 4) } else { (gap / 16.0, 16) };
+    let n_x = (length / h).round() as usize;
+    let width = cells_y as f64 * h;
+    let block = Block::single([length, width, h], [n_x, cells_y, 1], [0.0; 3]).expect("grid");
+    let mask = CellMask::all_open(&block);
+    let y_kind = if averaged { Periodic } else { Wall };
+    let bc = [Wall, Outlet { pressure: 0.0 }, y_kind, y_kind, Wall, Wall];
+    let depth = if averaged { gap } else { h };
+    let inlet = InletSpec {
+        face: Face::XMin,
+        shape: InletShape::Rectangle { centre: [0.5 * width, 0.5 * h], size: [width, h] },
+        flow_rate: speed * width * depth,
+    };
+    let dom = FlowDomain::new(block, FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[inlet], 0.0)
+        .and_then(|d| if averaged { d.with_gap(gap) } else { Ok(d) })
+        .expect("domain");
+    let params = FlowParams { dt_max: 1.0e-3, theta: 1.0, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 960.0, 0.34, params);
+    let b = s.dom.block.clone();
+    let mut c = vec![0.0; b.len()];
+    for (i, j, k) in b.owned() {
+        c[b.idx(i, j, k)] = if b.centre(i, j, k)[0] < 2.0e-3 { 1.0 } else { 0.0 };
+    }
+    s.set_two_phase(c, [1000.0, 960.0], [1.0e-3, 0.34], sigma);
+    s.set_inlet_colours(&[1.0]);
+    if averaged {
+        s.set_plate_angles(theta, theta);
+    } else {
+        let mut walls = [None; 6];
+        walls[2] = Some(theta);
+        walls[3] = Some(theta);
+        s.set_wall_angles(walls);
+    }
+    while s.time < 2.0 {
+        let dt = s.stable_dt(f64::MAX).min(2.0 - s.time);
+        s.step(dt);
+    }
+    section_pressure(&s, 1.5e-3) - section_pressure(&s, 12.0e-3)
+}
+
+/// [`strip_front_pressure`] of both models side by side at 60 and 120 degrees: the averaged
+/// pressure within 5 % of the resolved one. Measured: 19.93 against 21.07 Pa at 60 degrees
+/// (-5.4 %) and 45.93 against 49.46 Pa at 120 (-7.1 %), both rows failing. The averaged
+/// model is exact for its own equations here (19.93 Pa is the Hele-Shaw law plus
+/// `-2 sigma cos(theta) / b` to 0.5 %); the resolved front moves at a capillary number of
+/// 0.026 in the oil, and its meniscus meets the plates at a dynamic angle the averaged model
+/// does not have.
+pub fn strip_front_checks() -> Vec<Check> {
+    [60.0, 120.0]
+        .iter()
+        .map(|&theta| {
+            let averaged = strip_front_pressure(theta, true);
+            let resolved = strip_front_pressure(theta, false);
+            Check::new(
+                &format!("hele_shaw_front_{theta:.0}"),
+                "pressure pushing a water-oil front, gap-averaged against 16 cells across the gap (Pa)",
+                averaged,
+                resolved,
+                0.05,
+            )
+        })
+        .collect()
+}
+
+/// Mean pressure over the column of cells whose centres lie nearest to `x`, Pa.
+fn section_pressure(s: &FlowSolver, x: f64) -> f64 {
+    let b = &s.dom.block;
+    let i = ((x - b.origin[0]) / b.h).floor() as isize;
+    let cells: Vec<f64> = (0..b.n[1] as isize).map(|j| s.p[b.idx(i, j, 0)]).collect();
+    cells.iter().sum::<f64>() / cells.len() as f64
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -131,7 +216,6 @@ mod tests {
     fn plate_meniscus_sets_the_pressure_jump_through_phase_1() {
         for theta in [30.0, 60.0, 120.0, 150.0] {
             let (jump, exact, speed) = plate_meniscus_jump(theta);
-            eprintln!("theta {theta}: jump {jump} exact {exact} speed {speed}");
             assert!((jump - exact).abs() < 1e-6 * exact.abs(), "theta {theta}: jump {jump} Pa, exact {exact} Pa");
             assert!(speed < 1e-9, "theta {theta}: max |u| {speed} m/s");
         }

@@ -36,6 +36,9 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
         block.h,
         if block.is_2d() { ", 2D" } else { "" }
     );
+    if let Some(gap) = c.domain.averaged_gap() {
+        println!("gap model       averaged, plates {gap:e} m apart (one layer of cells stands for the gap)");
+    }
     let ng = grains.as_ref().map(|g| g.system.grains.len()).unwrap_or(0);
     println!("grains          {ng}");
     if let (Some(g), Some(_)) = (&grains, &c.fluids) {

@@ -24,6 +24,7 @@ const FAST: &[Case] = &[
     ("taylor_green", flow::taylor_green),
     ("cavity_re100", cavity_re100),
     ("hele_shaw_radial", flow::hele_shaw_radial),
+    ("hele_shaw_averaged_radial", flow::gap::radial_averaged_checks),
     ("reversed_vortex", flow::reversed_vortex),
     ("zalesak", flow::zalesak),
     ("laplace_2d", flow::laplace_pressure_2d),
@@ -49,6 +50,7 @@ const FAST: &[Case] = &[
 
 /// Fine or long cases, run with `--full`.
 const FULL: &[Case] = &[
+    ("hele_shaw_front", flow::gap::strip_front_checks),
     ("cavity_re1000", cavity_re1000),
     ("sessile_3d", flow::wetting::sessile_3d),
     ("zick_homsy_fine", couple::arrays::zick_homsy_32),

@@ -4,6 +4,9 @@
 //! projection) and the grain forces take, and the whole coupled step's cell-steps per second
 //! on 1 and 2 threads. Last, a two-phase disk pack with and without the grains' contact angle
 //! (without it the colour inside grains is carried like the fluid's): what the angle costs.
+//! Then the two gap models side by side: a Hele-Shaw strip with fixed disks and a water-oil
+//! front, the gap resolved by 4 cells or averaged on one layer at the same in-plane cells,
+//! as wall time per simulated second.
 
 use super::best_of;
 use std::process::ExitCode;
@@ -11,7 +14,7 @@ use wetpack_couple::system::StageSeconds;
 use wetpack_couple::verification::{couple, domain, fluid};
 use wetpack_couple::{CoupledSystem, Mobility};
 use wetpack_dem::{Grains, Shape};
-use wetpack_grid::BoundaryKind::Periodic;
+use wetpack_grid::BoundaryKind::{Periodic, Wall};
 
 /// A periodic box of `per_side`^dims grains of `d` cells' diameter on a lattice of `pitch`
 /// cells, water driven along x at 1 m/s2.
@@ -59,6 +62,74 @@ fn pack_of(per_side: usize, d: f64, pitch: usize, three_d: bool, wet: Option<boo
         }
     }
     sys
+}
+
+/// A Hele-Shaw strip 24 x 12 mm with plates 1 mm apart (120 degrees through water), periodic
+/// in the plane, on cells of b/4 = 0.25 mm: the gap resolved by 4 cells (`averaged` false) or
+/// gap-averaged on one layer. Water in the left third pushed along x by a mean pressure
+/// gradient of 2 kPa/m through a square lattice of 18 fixed disks, radius 1.25 mm.
+fn gap_strip(averaged: bool) -> CoupledSystem {
+    let (b, h) = (1.0e-3, 0.25e-3);
+    let (nx, ny) = (96, 48);
+    let (lx, ly) = (nx as f64 * h, ny as f64 * h);
+    let bc = [Periodic, Periodic, Periodic, Periodic, Wall, Wall];
+    let dom = if averaged {
+        domain([lx, ly, h], [nx, ny, 1], bc).with_gap(b).expect("2D grid")
+    } else {
+        domain([lx, ly, b], [nx, ny, 4], bc)
+    };
+    let mut flow = fluid(dom, 960.0, 0.34, 1e-2, [0.0; 3]);
+    let bl = flow.dom.block.clone();
+    let mut c = vec![0.0; bl.len()];
+    for (i, j, k) in bl.owned() {
+        c[bl.idx(i, j, k)] = if bl.centre(i, j, k)[0] < lx / 3.0 { 1.0 } else { 0.0 };
+    }
+    flow.set_two_phase(c, [1000.0, 960.0], [1e-3, 0.34], 0.013);
+    let theta = 120f64.to_radians();
+    if averaged {
+        flow.set_plate_angles(theta, theta);
+    } else {
+        let mut walls = [None; 6];
+        walls[4] = Some(theta);
+        walls[5] = Some(theta);
+        flow.set_wall_angles(walls);
+    }
+    // 2 kPa/m over the mean density.
+    flow.body[0].iter_mut().for_each(|v| *v = 2000.0 / 980.0);
+    let mut grains = Grains::new(Shape::Disk { length: b });
+    for j in 0..3 {
+        for i in 0..6 {
+            let x = [(i as f64 + 0.5) * lx / 6.0, (j as f64 + 0.5) * ly / 3.0, 0.5 * bl.global_size()[2]];
+            grains.push(x, 1.25e-3, 2500.0, 0).expect("grain");
+        }
+    }
+    grains.contact_angle.iter_mut().for_each(|a| *a = theta);
+    couple(flow, grains, vec![], Mobility::Fixed, wetpack_couple::forcing::ForcingKind::Ghost, true)
+}
+
+/// Wall seconds per simulated second over `steps` steps at each model's own stable time step
+/// (after 2 warm-up steps), best of two runs, and the simulated time of one run.
+fn per_simulated_second(
+    make: &(dyn Fn() -> CoupledSystem + Sync),
+    steps: usize,
+    threads: usize,
+) -> anyhow::Result<(f64, f64)> {
+    let mut simulated = 0.0;
+    let best = best_of(threads, 2, || {
+        let mut s = make();
+        for _ in 0..2 {
+            let dt = s.stable_dt();
+            s.step(dt);
+        }
+        let (t0, clock) = (s.flow.time, std::time::Instant::now());
+        for _ in 0..steps {
+            let dt = s.stable_dt();
+            s.step(dt);
+        }
+        simulated = s.flow.time - t0;
+        clock.elapsed().as_secs_f64() / simulated
+    })?;
+    Ok((best, simulated))
 }
 
 /// Summed stage times and cells of `steps` steps after 2 warm-up steps, best of two runs.
@@ -146,5 +217,13 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
     );
     // At least 1/1.15 = 0.87x meets the limit.
     println!("ratio without/with (grain contact angle, {name}): {:.2}x", off.total() / on.total());
+    // The two gap models at the same in-plane cells.
+    let gap_steps = if quick { 10 } else { 40 };
+    let (resolved, t_r) = per_simulated_second(&|| gap_strip(false), gap_steps, all)?;
+    let (averaged, t_a) = per_simulated_second(&|| gap_strip(true), gap_steps, all)?;
+    println!("Hele-Shaw strip with 18 fixed disks, water-oil, 0.25 mm cells, {gap_steps} steps:");
+    println!("  gap resolved by 4 cells: {resolved:.3e} wall s per simulated s ({t_r:.3e} s simulated)");
+    println!("  gap-averaged, one layer: {averaged:.3e} wall s per simulated s ({t_a:.3e} s simulated)");
+    println!("ratio resolved/averaged (cost per simulated second, target 4x): {:.2}x", resolved / averaged);
     Ok(ExitCode::SUCCESS)
 }
