@@ -90,6 +90,18 @@ fn bad_cases_name_the_key_and_exit_2() {
         ),
         ("restitution above one", "restitution = 0.5", "restitution = 1.5"),
         ("grain outside the box", "[0.015, 0.005, 0.0005, 0.002]", "[0.0195, 0.005, 0.0005, 0.002]"),
+        ("averaged gap on two cells", "origin = [0.0, 0.0, 0.0]", "origin = [0.0, 0.0, 0.0]\ngap = { model = \"averaged\" }"),
+        (
+            "averaged gap thicker than the box",
+            "cells = [40, 20, 2]\norigin = [0.0, 0.0, 0.0]",
+            "cells = [40, 20, 1]\norigin = [0.0, 0.0, 0.0]\ngap = { model = \"averaged\", thickness = 0.002 }",
+        ),
+        ("unknown gap model", "origin = [0.0, 0.0, 0.0]", "origin = [0.0, 0.0, 0.0]\ngap = { model = \"darcy\" }"),
+        (
+            "inlet on a plate of a 2D grid",
+            "size = [0.02, 0.01, 0.001]\ncells = [40, 20, 2]\norigin = [0.0, 0.0, 0.0]",
+            "size = [0.02, 0.01, 0.0005]\ncells = [40, 20, 1]\norigin = [0.0, 0.0, 0.0]\n[[inlet]]\nface = \"z_min\"\nshape = \"disk\"\ncentre = [0.01, 0.005]\nradius = 0.001\nflow_rate = 1e-9",
+        ),
     ];
     let expect = [
         "bogus",
@@ -99,6 +111,10 @@ fn bad_cases_name_the_key_and_exit_2() {
         "fluids.defending.viscosity",
         "grains.material.restitution",
         "grains",
+        "domain.cells[2]",
+        "domain.gap.thickness",
+        "darcy",
+        "inlet[0].face",
     ];
     for ((what, from, to), key) in cases.iter().zip(expect) {
         let text = GOOD.replace(from, to);

@@ -197,6 +197,63 @@ pub fn strip_front_checks() -> Vec<Check> {
         .collect()
 }
 
+/// A Saffman-Taylor finger in the gap-averaged model: water displacing the reference oil
+/// (viscosity ratio 1/340) along a channel of width W = 2 cm between slip walls, plates
+/// b = 1 mm apart, 64 cells across W, 6 W long, at the mean speed U that gives
+/// `1/B = 12 Ca (W/b)^2` (`Ca = mu_oil U / sigma`). The water starts up to 0.5 W with a
+/// Gaussian bump of 0.1 W at the centre line, and is injected across the whole inlet end;
+/// the run stops when the finger tip reaches 4.5 W. Returns the relative finger width
+/// lambda: the water's share of the cross-sections from 1.5 W to 0.5 W behind the tip.
+pub fn saffman_taylor(inverse_b: f64) -> f64 {
+    use BoundaryKind::*;
+    let (gap, width, n, sigma, mu) = (1.0e-3f64, 0.02f64, 64usize, 0.013, 0.34);
+    let h = width / n as f64;
+    let length = 6.0 * width;
+    let speed = inverse_b * sigma / (12.0 * mu * (width / gap).powi(2));
+    let block = Block::single([length, width, h], [6 * n, n, 1], [0.0; 3]).expect("grid");
+    let mask = CellMask::all_open(&block);
+    let bc = [Wall, Outlet { pressure: 0.0 }, Slip, Slip, Wall, Wall];
+    let inlet = InletSpec {
+        face: Face::XMin,
+        shape: InletShape::Rectangle { centre: [0.5 * width, 0.5 * h], size: [width, h] },
+        flow_rate: speed * width * gap,
+    };
+    let dom = FlowDomain::new(block, FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[inlet], 0.0)
+        .and_then(|d| d.with_gap(gap))
+        .expect("domain");
+    let params = FlowParams { dt_max: 1.0e-2, theta: 1.0, ..Default::default() };
+    let mut s = FlowSolver::new(dom, 960.0, mu, params);
+    let b = s.dom.block.clone();
+    let front = |y: f64| width * (0.5 + 0.1 * (-((y - 0.5 * width) / (0.15 * width)).powi(2)).exp());
+    let mut c = vec![0.0; b.len()];
+    let m = 8;
+    for (i, j, k) in b.owned() {
+        let x = b.centre(i, j, k);
+        let mut inside = 0;
+        for q in 0..m {
+            for p in 0..m {
+                let (dx, dy) = ((p as f64 + 0.5) / m as f64 - 0.5, (q as f64 + 0.5) / m as f64 - 0.5);
+                inside += (x[0] + dx * h < front(x[1] + dy * h)) as usize;
+            }
+        }
+        c[b.idx(i, j, k)] = inside as f64 / (m * m) as f64;
+    }
+    s.set_two_phase(c, [1000.0, 960.0], [1.0e-3, mu], sigma);
+    s.set_inlet_colours(&[1.0]);
+    let water_share = |s: &FlowSolver, i: isize| {
+        (0..n as isize).map(|j| s.two_phase.as_ref().unwrap().c[b.idx(i, j, 0)]).sum::<f64>() / n as f64
+    };
+    let tip = |s: &FlowSolver| (0..6 * n as isize).rev().find(|&i| water_share(s, i) > 1e-3).unwrap_or(0);
+    let t_max = 20.0 * length / speed;
+    while s.time < t_max && (tip(&s) as f64 + 0.5) * h < 4.5 * width {
+        let dt = s.stable_dt(f64::MAX);
+        s.step(dt);
+    }
+    let i_tip = tip(&s);
+    let (from, to) = (i_tip - (1.5 * n as f64) as isize, i_tip - (0.5 * n as f64) as isize);
+    (from..to).map(|i| water_share(&s, i)).sum::<f64>() / (to - from) as f64
+}
+
 /// Mean pressure over the column of cells whose centres lie nearest to `x`, Pa.
 fn section_pressure(s: &FlowSolver, x: f64) -> f64 {
     let b = &s.dom.block;
@@ -225,6 +282,14 @@ mod tests {
     /// 2D grid of 1/16 mm cells, seeded with 1e-12 m/s, stays at rest at the capillary time
     /// step: the seed decays (with the own-component part of the transpose stress explicit it
     /// grew past 1 m/s within 0.01 s).
+    #[test]
+    fn probe_saffman() {
+        for ib in [300.0, 1000.0, 3000.0] {
+            let t = std::time::Instant::now();
+            eprintln!("1/B {ib}: lambda {} ({:?})", saffman_taylor(ib), t.elapsed());
+        }
+    }
+
     #[test]
     fn interface_between_fluids_of_viscosity_ratio_340_is_stable() {
         let seed = 1.0e-12;
