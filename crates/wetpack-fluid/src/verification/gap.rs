@@ -204,6 +204,10 @@ pub fn strip_front_checks() -> Vec<Check> {
 /// Gaussian bump of 0.1 W at the centre line, and is injected across the whole inlet end;
 /// the run stops when the finger tip reaches 4.5 W. Returns the relative finger width
 /// lambda: the water's share of the cross-sections from 1.5 W to 0.5 W behind the tip.
+///
+/// Not yet a verification: measured lambda = 0.568 at 1/B = 1000 (282 s of wall time) and
+/// 0.600 at 1/B = 3000, which is wider where McLean & Saffman's curve is narrower. At 64
+/// cells across W the tip's capillary length is about a cell at 1/B = 3000.
 pub fn saffman_taylor(inverse_b: f64) -> f64 {
     use BoundaryKind::*;
     let (gap, width, n, sigma, mu) = (1.0e-3f64, 0.02f64, 64usize, 0.013, 0.34);
@@ -282,14 +286,6 @@ mod tests {
     /// 2D grid of 1/16 mm cells, seeded with 1e-12 m/s, stays at rest at the capillary time
     /// step: the seed decays (with the own-component part of the transpose stress explicit it
     /// grew past 1 m/s within 0.01 s).
-    #[test]
-    fn probe_saffman() {
-        for ib in [300.0, 1000.0, 3000.0] {
-            let t = std::time::Instant::now();
-            eprintln!("1/B {ib}: lambda {} ({:?})", saffman_taylor(ib), t.elapsed());
-        }
-    }
-
     #[test]
     fn interface_between_fluids_of_viscosity_ratio_340_is_stable() {
         let seed = 1.0e-12;
