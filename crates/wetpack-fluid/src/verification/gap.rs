@@ -64,6 +64,20 @@ pub fn radial_averaged_checks() -> Vec<Check> {
         .collect()
 }
 
+/// Water and the reference oil (sigma 0.013 N/m) on `dom`: water in the cells whose centre
+/// lies at x < `front`, oil elsewhere.
+fn water_left_of(dom: FlowDomain, front: f64, params: FlowParams) -> FlowSolver {
+    let [(_, rho1, mu1), (_, rho2, mu2)] = REFERENCE_FLUIDS;
+    let mut s = FlowSolver::new(dom, rho2, mu2, params);
+    let b = &s.dom.block;
+    let mut c = vec![0.0; b.len()];
+    for (i, j, k) in b.owned() {
+        c[b.idx(i, j, k)] = if b.centre(i, j, k)[0] < front { 1.0 } else { 0.0 };
+    }
+    s.set_two_phase(c, [rho1, rho2], [mu1, mu2], 0.013);
+    s
+}
+
 /// A flat water-oil interface across a closed channel 4 x 1 mm at 1/16 mm cells, water on
 /// the left, gap-averaged with plates `gap` apart at `theta_deg` through water (None: a plain
 /// 2D grid), run to `t_end` at the capillary time step with a velocity `seed` (m/s) put on
@@ -71,7 +85,7 @@ pub fn radial_averaged_checks() -> Vec<Check> {
 /// from the interface and the largest speed at the end, m/s.
 pub fn flat_interface(gap: Option<f64>, theta_deg: f64, seed: f64, t_end: f64) -> (f64, f64) {
     use BoundaryKind::*;
-    let (n, sigma) = (16usize, 0.013);
+    let n = 16usize;
     let h = 1.0e-3 / n as f64;
     let block = Block::single([4.0e-3, 1.0e-3, h], [4 * n, n, 1], [0.0; 3]).expect("grid");
     let mask = CellMask::all_open(&block);
@@ -82,13 +96,8 @@ pub fn flat_interface(gap: Option<f64>, theta_deg: f64, seed: f64, t_end: f64) -
         })
         .expect("domain");
     let params = FlowParams { dt_max: 1.0e-4, ..Default::default() };
-    let mut s = FlowSolver::new(dom, 960.0, 0.34, params);
+    let mut s = water_left_of(dom, 2.0e-3, params);
     let b = s.dom.block.clone();
-    let mut c = vec![0.0; b.len()];
-    for (i, j, k) in b.owned() {
-        c[b.idx(i, j, k)] = if b.centre(i, j, k)[0] < 2.0e-3 { 1.0 } else { 0.0 };
-    }
-    s.set_two_phase(c, [1000.0, 960.0], [1.0e-3, 0.34], sigma);
     let theta = theta_deg.to_radians();
     s.set_plate_angles(theta, theta);
     let f = b.idx(2 * n as isize + 4, n as isize / 2, 0);
@@ -131,7 +140,7 @@ pub fn plate_meniscus_jump(theta_deg: f64) -> (f64, f64, f64) {
 /// the first gap width).
 pub fn strip_front_pressure(theta_deg: f64, averaged: bool) -> f64 {
     use BoundaryKind::*;
-    let (gap, length, speed, sigma): (f64, f64, f64, f64) = (1.0e-3, 14.0e-3, 1.0e-3, 0.013);
+    let (gap, length, speed): (f64, f64, f64) = (1.0e-3, 14.0e-3, 1.0e-3);
     let theta = theta_deg.to_radians();
     let (h, cells_y) = if averaged { (gap / 8.0, 4) } else { (gap / 16.0, 16) };
     let n_x = (length / h).round() as usize;
@@ -150,13 +159,7 @@ pub fn strip_front_pressure(theta_deg: f64, averaged: bool) -> f64 {
         .and_then(|d| if averaged { d.with_gap(gap) } else { Ok(d) })
         .expect("domain");
     let params = FlowParams { dt_max: 1.0e-3, theta: 1.0, ..Default::default() };
-    let mut s = FlowSolver::new(dom, 960.0, 0.34, params);
-    let b = s.dom.block.clone();
-    let mut c = vec![0.0; b.len()];
-    for (i, j, k) in b.owned() {
-        c[b.idx(i, j, k)] = if b.centre(i, j, k)[0] < 2.0e-3 { 1.0 } else { 0.0 };
-    }
-    s.set_two_phase(c, [1000.0, 960.0], [1.0e-3, 0.34], sigma);
+    let mut s = water_left_of(dom, 2.0e-3, params);
     s.set_inlet_colours(&[1.0]);
     if averaged {
         s.set_plate_angles(theta, theta);
