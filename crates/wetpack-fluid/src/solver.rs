@@ -5,7 +5,7 @@
 //!    with `A_AB2 = (1 + w/2) A^n - (w/2) A^(n-1)`, `w = dt_n / dt_(n-1)` (Adams-Bashforth 2;
 //!    Euler on the first step) and `T` the explicit cross-component part of the transpose
 //!    stress `sum_(b != c) d_b(mu d_c u_b)` (variable mu; its own-component part is in `V`,
-//!    implicit, [`crate::viscous::cv_viscosity`]);
+//!    implicit with weight 1 rather than theta, [`crate::viscous::cv_viscosity`]);
 //! 2. projection: `div(dt/rho grad phi) = div u*`, `u = u* - dt/rho grad phi`, `p += phi`.
 //!
 //! Pressure is incremental (`p^n` in the predictor), which keeps the splitting error second

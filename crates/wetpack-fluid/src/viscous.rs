@@ -6,7 +6,9 @@
 //! (the part of div(mu (grad u + grad u^T)) that acts on the component itself: the grad-u
 //! part, and, with variable viscosity, the transpose term's own-component part
 //! `d_c(mu d_c u_c)`, so that the control-volume faces normal to the component carry `2 mu`;
-//! the transpose term's cross-component part is explicit, see [`crate::solver`]).
+//! the transpose term's cross-component part is explicit, see [`crate::solver`]). With
+//! variable viscosity the own-component part takes weight 1 instead of theta in the implicit
+//! operator ([`cv_viscosity`]).
 //! It is solved for the correction delta = u* - u^n with homogeneous boundary ghosts by
 //! Jacobi-preconditioned conjugate gradients. Each row is multiplied by the row scale of
 //! [`crate::boundary::viscous_row_scale`], which makes the second-order wall closure symmetric.
@@ -26,7 +28,11 @@ use crate::projection::face_density;
 /// transpose term's own-component part `d_c(mu d_c u_c)` together), the four-cell mean on
 /// the others. Leaving the own-component part explicit made a water-oil interface (viscosity
 /// ratio 340) unstable at 1/16 mm cells: a 1e-20 m/s seed grew to 4 m/s in 100 steps of the
-/// capillary time step, and it still grew at a seventh of it.
+/// capillary time step, and it still grew at a seventh of it. The implicit operator weighs
+/// the grad-u part by theta and the own-component part by 1 (backward Euler): with both at
+/// theta = 1/2, the explicit half of the own-component part is cancelled by the explicit
+/// cross-component part only where the field is divergence-free across the stencil, which
+/// fails at an outlet, and a strip with a no-slip wall beside its outlet grew 1.5 m/s there.
 #[inline(always)]
 pub fn cv_viscosity(s: [usize; 3], mu: &[f64], c: usize, b: usize, f: usize) -> (f64, f64) {
     let ec = s[c];
@@ -275,7 +281,10 @@ impl Viscous {
                 if self.coef.len() != b.len() {
                     self.coef = vec![[0.0; 7]; b.len()];
                 }
+                // The own-component transpose part (half of the 2 mu on the faces normal to
+                // the component) is implicit with weight 1 whatever theta: see cv_viscosity.
                 let (s, k_mu) = (b.stride(), theta / (b.h * b.h));
+                let k_own = 0.5 * (1.0 + theta) / (b.h * b.h);
                 par_for_each(b, counts, &mut self.coef, |_, _, _, f, q| {
                     let sc = SCALE[(code[f] & 7) as usize];
                     if sc == 0.0 {
@@ -285,13 +294,16 @@ impl Viscous {
                     let mut d = props.rho_face(dom, c, f) / dt + friction.get(f).copied().unwrap_or(0.0);
                     *q = [0.0; 7];
                     for bb in 0..dom.dims {
-                        let (mp, mm) = match props {
-                            Props::Uniform { mu, .. } => (mu, mu),
-                            Props::Field { mu, .. } => cv_viscosity(s, mu, c, bb, f),
+                        let (mp, mm, k) = match props {
+                            Props::Uniform { mu, .. } => (mu, mu, k_mu),
+                            Props::Field { mu, .. } => {
+                                let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
+                                (mp, mm, if bb == c { k_own } else { k_mu })
+                            }
                         };
-                        q[1 + 2 * bb] = sc * k_mu * mp;
-                        q[2 + 2 * bb] = sc * k_mu * mm;
-                        d += k_mu * (mp + mm);
+                        q[1 + 2 * bb] = sc * k * mp;
+                        q[2 + 2 * bb] = sc * k * mm;
+                        d += k * (mp + mm);
                     }
                     q[0] = sc * d;
                 });

@@ -289,6 +289,40 @@ mod tests {
     /// 2D grid of 1/16 mm cells, seeded with 1e-12 m/s, stays at rest at the capillary time
     /// step: the seed decays (with the own-component part of the transpose stress explicit it
     /// grew past 1 m/s within 0.01 s).
+    /// Oil through a strip between no-slip walls 16 cells apart, out through an outlet, at
+    /// Crank-Nicolson (theta = 1/2): with the variable-viscosity operator (a two-phase solver
+    /// holding only oil) the flow keeps its Poiseuille profile and the injection pressure of
+    /// the uniform-viscosity operator. With the own-component transpose part at weight theta
+    /// it grew 1.5 m/s at the outlet column within 500 steps.
+    #[test]
+    fn crank_nicolson_with_variable_viscosity_is_stable_at_an_outlet() {
+        use BoundaryKind::*;
+        let run = |two_phase: bool| {
+            let h = 1.0e-3 / 16.0;
+            let block = Block::single([14.0e-3, 1.0e-3, h], [224, 16, 1], [0.0; 3]).unwrap();
+            let mask = CellMask::all_open(&block);
+            let bc = [Wall, Outlet { pressure: 0.0 }, Wall, Wall, Wall, Wall];
+            let shape = InletShape::Rectangle { centre: [0.5e-3, 0.5 * h], size: [1.0e-3, h] };
+            let inlet = InletSpec { face: Face::XMin, shape, flow_rate: 1e-3 * 1e-3 * h };
+            let dom = FlowDomain::new(block, FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[inlet], 0.0).unwrap();
+            let params = FlowParams { dt_max: 7.5e-5, theta: 0.5, ..Default::default() };
+            let mut s = FlowSolver::new(dom, 960.0, 0.34, params);
+            if two_phase {
+                s.set_two_phase(vec![0.0; s.dom.block.len()], [1000.0, 960.0], [1.0e-3, 0.34], 0.013);
+            }
+            for _ in 0..600 {
+                let dt = s.stable_dt(f64::MAX);
+                s.step(dt);
+            }
+            let p = crate::diagnostics::injection_pressure(&s.dom, &s.p).unwrap();
+            (p, crate::diagnostics::max_speed(&s.dom, &s.u))
+        };
+        let (p_uniform, _) = run(false);
+        let (p, speed) = run(true);
+        assert!(speed < 1.6e-3, "max |u| {speed} m/s (Poiseuille peak 1.5e-3)");
+        assert!((p / p_uniform - 1.0).abs() < 1e-3, "injection pressure {p} Pa against {p_uniform} Pa");
+    }
+
     #[test]
     fn interface_between_fluids_of_viscosity_ratio_340_is_stable() {
         let seed = 1.0e-12;
