@@ -202,18 +202,18 @@ pub fn strip_front_checks() -> Vec<Check> {
 
 /// A Saffman-Taylor finger in the gap-averaged model: water displacing the reference oil
 /// (viscosity ratio 1/340) along a channel of width W = 2 cm between slip walls, plates
-/// b = 1 mm apart, 64 cells across W, 6 W long, at the mean speed U that gives
+/// b = 1 mm apart, `n` cells across W, 6 W long, at the mean speed U that gives
 /// `1/B = 12 Ca (W/b)^2` (`Ca = mu_oil U / sigma`). The water starts up to 0.5 W with a
 /// Gaussian bump of 0.1 W at the centre line, and is injected across the whole inlet end;
 /// the run stops when the finger tip reaches 4.5 W. Returns the relative finger width
 /// lambda: the water's share of the cross-sections from 1.5 W to 0.5 W behind the tip.
 ///
-/// Not yet a verification: measured lambda = 0.568 at 1/B = 1000 (282 s of wall time) and
-/// 0.600 at 1/B = 3000, which is wider where McLean & Saffman's curve is narrower. At 64
-/// cells across W the tip's capillary length is about a cell at 1/B = 3000.
-pub fn saffman_taylor(inverse_b: f64) -> f64 {
+/// Not yet a verification: with 64 cells across W, measured lambda = 0.568 at 1/B = 1000
+/// (282 s of wall time) and 0.600 at 1/B = 3000, which is wider where McLean & Saffman's
+/// curve is narrower; the tip's capillary length is then about a cell.
+pub fn saffman_taylor(inverse_b: f64, n: usize) -> f64 {
     use BoundaryKind::*;
-    let (gap, width, n, sigma, mu) = (1.0e-3f64, 0.02f64, 64usize, 0.013, 0.34);
+    let (gap, width, sigma, mu) = (1.0e-3f64, 0.02f64, 0.013, 0.34);
     let h = width / n as f64;
     let length = 6.0 * width;
     let speed = inverse_b * sigma / (12.0 * mu * (width / gap).powi(2));
