@@ -208,9 +208,9 @@ pub fn strip_front_checks() -> Vec<Check> {
 /// the run stops when the finger tip reaches 4.5 W. Returns the relative finger width
 /// lambda: the water's share of the cross-sections from 1.5 W to 0.5 W behind the tip.
 ///
-/// Not yet a verification: with 64 cells across W, measured lambda = 0.568 at 1/B = 1000
-/// (282 s of wall time) and 0.600 at 1/B = 3000, which is wider where McLean & Saffman's
-/// curve is narrower; the tip's capillary length is then about a cell.
+/// Not yet a verification: with 64 cells across W, measured lambda = 0.564 at 1/B = 300,
+/// 0.568 at 1000 (282 s of wall time) and 0.600 at 3000: flat, then wider where McLean &
+/// Saffman's curve narrows towards 1/2; the tip's capillary length is about a cell at 3000.
 pub fn saffman_taylor(inverse_b: f64, n: usize) -> f64 {
     use BoundaryKind::*;
     let (gap, width, sigma, mu) = (1.0e-3f64, 0.02f64, 0.013, 0.34);
