@@ -16,7 +16,8 @@
 
 use crate::domain::FlowDomain;
 use crate::loops::{face_counts, par_for_each};
-use crate::viscous::PenaltyFace;
+use crate::projection::face_density;
+use crate::viscous::{PenaltyFace, Props};
 
 /// Inertial factor of the Poiseuille profile: mean of u^2 over the square of the mean, 6/5.
 pub const POISEUILLE_INERTIA: f64 = 1.2;
@@ -34,35 +35,20 @@ pub fn plate_curvature(theta_lo: f64, theta_hi: f64, thickness: f64) -> f64 {
 
 /// The plates' friction coefficient `12 mu_f / b^2` (Pa s / m2) of every unknown face of
 /// component `c` into `out` (0 elsewhere), with the face viscosity the mean of its two
-/// cells'. On the faces the grain forcing draws to a grain's motion with weight `w`, only the
-/// fluid's share `1 / (1 + w)` (`1 - lambda` of a face the solid covers by `lambda`) rubs on
-/// the plates: the grain itself meets them through its contacts, not through the fluid.
-pub fn plate_friction(
-    dom: &FlowDomain,
-    mu: Option<&[f64]>,
-    mu_uniform: f64,
-    c: usize,
-    penalty: &[PenaltyFace],
-    out: &mut [f64],
-) {
+/// cells' (the stencil of the face density). On the faces the grain forcing draws to a
+/// grain's motion with weight `w`, only the fluid's share `1 / (1 + w)` (`1 - lambda` of a
+/// face the solid covers by `lambda`) rubs on the plates: the grain itself meets them through
+/// its contacts, not through the fluid.
+pub fn plate_friction(dom: &FlowDomain, props: Props, c: usize, penalty: &[PenaltyFace], out: &mut [f64]) {
     let Some(b) = dom.gap else { return };
     let k = PLATE_FRICTION / (b * b);
-    let s = dom.block.stride()[c];
     par_for_each(&dom.block, face_counts(&dom.block, c), out, |_, _, _, f, o| {
         *o = if !dom.is_unknown(c, f) {
             0.0
         } else {
-            match mu {
-                Some(m) => {
-                    let l = f - s;
-                    let face = match (dom.fluid[l], dom.fluid[f]) {
-                        (true, true) => 0.5 * (m[l] + m[f]),
-                        (true, false) => m[l],
-                        _ => m[f],
-                    };
-                    k * face
-                }
-                None => k * mu_uniform,
+            match props {
+                Props::Uniform { mu, .. } => k * mu,
+                Props::Field { mu, .. } => k * face_density(dom, mu, c, f),
             }
         };
     });

@@ -189,8 +189,8 @@ impl FlowSolver {
             projection,
             two_phase: None,
             penalty: Default::default(),
-            friction: Default::default(),
-            rho_projection: Vec::new(),
+            friction: if dom.gap.is_some() { z() } else { Default::default() },
+            rho_projection: if dom.gap.is_some() { vec![0.0; len] } else { Vec::new() },
             projection_dt: 0.0,
             dom,
         };
@@ -334,14 +334,7 @@ impl FlowSolver {
             // The plates' friction, implicit (backward Euler): -k u* = -k u^n - k delta.
             if dom.gap.is_some() {
                 let fr = &mut self.friction[c];
-                if fr.len() != b.len() {
-                    *fr = vec![0.0; b.len()];
-                }
-                let (mu_field, mu_uniform) = match self.uniform {
-                    Some((_, m)) => (None, m),
-                    None => (Some(&self.mu[..]), 0.0),
-                };
-                crate::gap::plate_friction(dom, mu_field, mu_uniform, c, &self.penalty[c], fr);
+                crate::gap::plate_friction(dom, props, c, &self.penalty[c], fr);
                 let (fr, uc) = (&*fr, &u[c]);
                 par_for_each(b, face_counts(b, c), &mut self.rhs, |_, _, _, f, out| *out -= fr[f] * uc[f]);
             }
@@ -378,17 +371,16 @@ impl FlowSolver {
             None => (&self.rho, self.uniform.map(|(r, _)| r)),
             Some(gap) => {
                 let k = crate::gap::PLATE_FRICTION * dt / (gap * gap);
-                if self.rho_projection.len() != self.rho.len() {
-                    self.rho_projection = vec![0.0; self.rho.len()];
-                }
-                if self.uniform.is_none() {
-                    fill_flow_ghosts(dom, &mut self.rho);
-                    fill_flow_ghosts(dom, &mut self.mu);
-                }
-                for ((out, r), m) in self.rho_projection.iter_mut().zip(&self.rho).zip(&self.mu) {
-                    *out = r + k * m;
-                }
-                if dt != self.projection_dt {
+                // Rebuilt only when the step or the properties changed (the coupled step
+                // projects two or more times with the same ones).
+                if dt != self.projection_dt || self.projection.stale {
+                    if self.uniform.is_none() {
+                        fill_flow_ghosts(dom, &mut self.rho);
+                        fill_flow_ghosts(dom, &mut self.mu);
+                    }
+                    for ((out, r), m) in self.rho_projection.iter_mut().zip(&self.rho).zip(&self.mu) {
+                        *out = r + k * m;
+                    }
                     self.projection.stale = true;
                     self.projection_dt = dt;
                 }

@@ -13,35 +13,33 @@ use wetpack_grid::BoundaryKind::{Periodic, Wall};
 
 /// `F / (mu U b)` with `n` cells across the gap.
 pub fn disk_drag(n: usize) -> f64 {
-    let (b, rho, mu, g) = (1.0, 1.0, 1.0, 1e-3);
-    let l = 8.0 * b;
-    let h = b / n as f64;
-    let cells = [8 * n, 8 * n, n];
-    let dt = 4.0 * h * h * rho / mu;
-    let mut flow =
-        fluid(domain([l, l, b], cells, [Periodic, Periodic, Periodic, Periodic, Wall, Wall]), rho, mu, dt, [0.0; 3]);
-    flow.body[0].iter_mut().for_each(|v| *v = g);
-    let mut grains = Grains::new(Shape::Disk { length: b });
-    grains.push([0.5 * l + 0.013 * h, 0.5 * l - 0.021 * h, 0.5 * b], 2.0 * b, 2000.0, 0).expect("grain");
-    let mut sys = couple(flow, grains, vec![], Mobility::Fixed, ForcingKind::Ghost, true);
-    let (f, u) = steady_drag(&mut sys, dt, 1e-6, 20_000);
-    f / (mu * u * b)
+    array_drag(n, false)
 }
 
 /// `F / (mu U b)` of the same array in the gap-averaged model ([`wetpack_fluid::gap`]), with
 /// `n` in-plane cells per gap width b on one layer.
 pub fn disk_drag_averaged(n: usize) -> f64 {
+    array_drag(n, true)
+}
+
+/// The array's `F / (mu U b)` at `n` cells per gap width, the gap resolved by `n` cubic cells
+/// or `averaged` on one layer.
+fn array_drag(n: usize, averaged: bool) -> f64 {
     let (b, rho, mu, g) = (1.0, 1.0, 1.0, 1e-3);
     let l = 8.0 * b;
     let h = b / n as f64;
     let dt = 4.0 * h * h * rho / mu;
-    let dom = domain([l, l, h], [8 * n, 8 * n, 1], [Periodic, Periodic, Periodic, Periodic, Wall, Wall])
-        .with_gap(b)
-        .expect("2D grid");
+    let bc = [Periodic, Periodic, Periodic, Periodic, Wall, Wall];
+    let dom = if averaged {
+        domain([l, l, h], [8 * n, 8 * n, 1], bc).with_gap(b).expect("2D grid")
+    } else {
+        domain([l, l, b], [8 * n, 8 * n, n], bc)
+    };
+    let z = 0.5 * dom.block.global_size()[2];
     let mut flow = fluid(dom, rho, mu, dt, [0.0; 3]);
     flow.body[0].iter_mut().for_each(|v| *v = g);
     let mut grains = Grains::new(Shape::Disk { length: b });
-    grains.push([0.5 * l + 0.013 * h, 0.5 * l - 0.021 * h, 0.5 * h], 2.0 * b, 2000.0, 0).expect("grain");
+    grains.push([0.5 * l + 0.013 * h, 0.5 * l - 0.021 * h, z], 2.0 * b, 2000.0, 0).expect("grain");
     let mut sys = couple(flow, grains, vec![], Mobility::Fixed, ForcingKind::Ghost, true);
     let (f, u) = steady_drag(&mut sys, dt, 1e-6, 20_000);
     f / (mu * u * b)

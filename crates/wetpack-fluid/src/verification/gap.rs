@@ -2,7 +2,7 @@
 //! source between plates against the Hele-Shaw law, and the pressure jump of the meniscus
 //! across the gap.
 
-use super::{run_steady, Check};
+use super::{ring_pressure, run_steady, Check};
 use crate::domain::{FlowDomain, InletShape, InletSpec};
 use crate::solver::{FlowParams, FlowSolver};
 use wetpack_grid::{Block, BoundaryKind, CellMask, Face, FaceBoundaries};
@@ -29,22 +29,9 @@ pub fn radial_averaged(density: f64, viscosity: f64) -> (f64, f64) {
     let params = FlowParams { dt_max: 0.02, theta: 1.0, ..Default::default() };
     let mut s = FlowSolver::new(dom, density, viscosity, params);
     run_steady(&mut s, 2.0, 1e-9);
-    let b = &s.dom.block;
-    let mean_p = |r: f64| {
-        let (mut sum, mut cnt) = (0.0, 0.0);
-        for (i, j, k) in b.owned() {
-            let c = b.centre(i, j, k);
-            let rr = ((c[0] - centre[0]).powi(2) + (c[1] - centre[1]).powi(2)).sqrt();
-            if (rr - r).abs() < 0.5 * h {
-                sum += s.p[b.idx(i, j, k)];
-                cnt += 1.0;
-            }
-        }
-        sum / cnt
-    };
     let (r1, r2): (f64, f64) = (0.015, 0.035);
     let exact = 6.0 * viscosity * q * (r2 / r1).ln() / (std::f64::consts::PI * gap.powi(3));
-    (mean_p(r1) - mean_p(r2), exact)
+    (ring_pressure(&s, centre, r1) - ring_pressure(&s, centre, r2), exact)
 }
 
 /// [`radial_averaged`] for both reference fluids, within 1 %.

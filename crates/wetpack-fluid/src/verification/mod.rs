@@ -11,7 +11,6 @@ pub mod gap;
 pub mod wetting;
 
 use crate::domain::{FlowDomain, InletShape, InletSpec};
-use crate::loops::face_counts;
 use crate::solver::{FlowParams, FlowSolver};
 use wetpack_grid::{Block, BoundaryKind, CellMask, Face, FaceBoundaries};
 pub use wetpack_verify::Check;
@@ -242,24 +241,26 @@ pub fn hele_shaw_radial() -> Vec<Check> {
     let params = FlowParams { dt_max: 0.5, theta: 1.0, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1.0, 1.0, params);
     run_steady(&mut s, 30.0, 1e-5);
-    let b = &s.dom.block;
-    let mean_p = |r: f64| {
-        let (mut sum, mut cnt) = (0.0, 0.0);
-        for (i, j, k) in b.owned() {
-            let c = b.centre(i, j, k);
-            let rr = ((c[0] - r_cell).powi(2) + (c[1] - r_cell).powi(2)).sqrt();
-            if (rr - r).abs() < 0.5 * h {
-                sum += s.p[b.idx(i, j, k)];
-                cnt += 1.0;
-            }
-        }
-        sum / cnt
-    };
     let (r1, r2) = (4.0, 6.0);
-    let dp = mean_p(r1) - mean_p(r2);
+    let dp = ring_pressure(&s, [r_cell, r_cell], r1) - ring_pressure(&s, [r_cell, r_cell], r2);
     let exact = 6.0 * 1.0 * 1.0 * (r2 / r1).ln() / std::f64::consts::PI;
-    let _ = face_counts(b, 0);
     vec![Check::new("hele_shaw_radial", "pressure drop r = 4 -> 6 gaps (Pa)", dp, exact, 0.03)]
+}
+
+/// Mean pressure of the cells whose centres lie within half a cell of the circle of radius
+/// `r` about `centre` (x, y), Pa.
+pub(crate) fn ring_pressure(s: &FlowSolver, centre: [f64; 2], r: f64) -> f64 {
+    let b = &s.dom.block;
+    let (mut sum, mut cnt) = (0.0, 0.0);
+    for (i, j, k) in b.owned() {
+        let c = b.centre(i, j, k);
+        let rr = ((c[0] - centre[0]).powi(2) + (c[1] - centre[1]).powi(2)).sqrt();
+        if (rr - r).abs() < 0.5 * b.h {
+            sum += s.p[b.idx(i, j, k)];
+            cnt += 1.0;
+        }
+    }
+    sum / cnt
 }
 
 /// Advect the shape `inside(x, y)` (cell fractions by 64^2 sub-sampling) on an n x n grid of
