@@ -7,12 +7,12 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum CaseError {
     /// The case file could not be read.
-    #[error("cannot read case file {}: {source}", path.display())]
+    #[error("cannot read case file {}: {cause}", path.display())]
     Read {
         /// The file.
         path: PathBuf,
-        /// Why.
-        source: std::io::Error,
+        /// Why (in the message, not a separate error source, so that it is printed once).
+        cause: std::io::Error,
     },
     /// The file is not valid TOML.
     #[error("{}: not valid TOML: {message}", path.display())]
@@ -48,13 +48,21 @@ pub enum CaseError {
         /// What is wrong.
         message: String,
     },
+    /// A checkpoint cannot be used.
+    #[error("checkpoint {}: {reason}", path.display())]
+    Checkpoint {
+        /// The checkpoint file.
+        path: PathBuf,
+        /// What is wrong with it.
+        reason: String,
+    },
     /// Writing results failed.
-    #[error("cannot write {}: {source}", path.display())]
+    #[error("cannot write {}: {cause}", path.display())]
     Write {
         /// The file.
         path: PathBuf,
-        /// Why.
-        source: std::io::Error,
+        /// Why (in the message, not a separate error source, so that it is printed once).
+        cause: std::io::Error,
     },
 }
 

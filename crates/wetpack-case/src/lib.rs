@@ -6,6 +6,7 @@
 //! from it, advances it and writes the run folder of DESIGN section 3.
 
 pub mod build;
+pub mod checkpoint;
 pub mod error;
 pub mod load;
 pub mod model;

@@ -19,7 +19,7 @@ pub struct LoadedCase {
 
 /// Read, override, deserialise and validate a case file.
 pub fn load_case(path: &Path, overrides: &[String]) -> Result<LoadedCase, CaseError> {
-    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read { path: path.into(), source })?;
+    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read { path: path.into(), cause: source })?;
     let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     let mut case = parse_case(&text, path, overrides)?;
     case.resolve_defaults();

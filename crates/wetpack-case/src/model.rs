@@ -10,6 +10,7 @@ use wetpack_fluid::{FlowSolver, StepStats};
 use wetpack_grid::Block;
 
 /// The physics of one run.
+#[derive(serde::Serialize, serde::Deserialize)]
 pub enum Model {
     /// Grains alone (no `[fluids]`).
     Grains(Box<BuiltGrains>),

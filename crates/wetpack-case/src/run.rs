@@ -6,8 +6,9 @@
 use crate::build::coupled::build_coupled;
 use crate::build::flow::build_flow;
 use crate::build::grains::build_grains;
+use crate::checkpoint::{self, DriverState};
 use crate::error::CaseError;
-use crate::load::{case_to_toml, LoadedCase};
+use crate::load::{case_to_toml, parse_case, LoadedCase};
 use crate::model::Model;
 use crate::output::image::write_top_view;
 use crate::output::plot::write_series_plot;
@@ -18,7 +19,9 @@ use crate::output::vtp::write_grains_vtp;
 use crate::output::FloatWidth;
 use crate::schema::{Case, Precision};
 use crate::summary::RunSummary;
+use crate::validate::validate;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 use wetpack_couple::SolidFractionScratch;
 use wetpack_dem::diagnostics::pack_means;
@@ -73,10 +76,30 @@ struct Writer {
 }
 
 fn io(path: &Path) -> impl Fn(std::io::Error) -> CaseError + '_ {
-    move |source| CaseError::Write { path: path.into(), source }
+    move |source| CaseError::Write { path: path.into(), cause: source }
 }
 
 impl Writer {
+    /// A writer for `case` into `out`, continuing after `count` outputs listed in `pvd`.
+    fn new(case: &Case, out: &Path, series: SeriesWriter, pvd: Vec<PvdEntry>, count: usize) -> Self {
+        // The case was validated, so its grid is valid.
+        let block = block_of(case).expect("validated grid");
+        let mask = mask_of(case, &block);
+        let width = if case.output.precision == Precision::F64 { FloatWidth::F64 } else { FloatWidth::F32 };
+        let lambda = vec![0.0; block.len()];
+        Writer {
+            out: out.into(),
+            block,
+            mask,
+            lambda,
+            scratch: SolidFractionScratch::default(),
+            pvd,
+            series,
+            count,
+            width,
+        }
+    }
+
     fn output(&mut self, case: &Case, sim: &Sim, row: SeriesRow, time: f64) -> Result<(), CaseError> {
         let grains = sim.model.grains();
         let flow = sim.model.flow();
@@ -162,7 +185,7 @@ impl Writer {
                 lam.iter().zip(&open).map(|(l, o)| if *o < 0.5 { f64::NAN } else { 1.0 - l }).collect();
             let p = self.out.join(format!("images/void_fraction_{k:05}.png"));
             write_top_view(&p, &format!("void fraction, t = {time:.4e} s"), b.n, &void, Some((0.0, 1.0)), &[])
-                .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
+                .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
         }
         if case.output.images && !colour.is_empty() {
             let p = self.out.join(format!("images/volume_fraction_{k:05}.png"));
@@ -174,14 +197,14 @@ impl Writer {
                 Some((0.0, 1.0)),
                 &outlines,
             )
-            .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
+            .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
         }
         if case.output.images && flow.is_some() {
             let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
             for (name, values) in [("pressure", &pres), ("speed", &speed)] {
                 let p = self.out.join(format!("images/{name}_{k:05}.png"));
                 write_top_view(&p, &format!("{name}, t = {time:.4e} s"), b.n, values, None, &outlines)
-                    .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?;
+                    .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
             }
         }
         let p = self.out.join("run.pvd");
@@ -246,8 +269,40 @@ fn row_of(dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
     row
 }
 
-/// Run a loaded case, writing the run folder `out`.
+/// How a run ended.
+#[derive(Debug, Clone)]
+pub enum RunEnd {
+    /// It reached `time.end`; what summary.json holds.
+    Finished(RunSummary),
+    /// A signal stopped it after a whole step; the state is in the checkpoint.
+    Interrupted {
+        /// The signal's number (2 SIGINT, 15 SIGTERM).
+        signal: usize,
+        /// Simulated time reached, s.
+        time: f64,
+        /// Steps taken.
+        steps: u64,
+        /// The checkpoint to restart from.
+        checkpoint: PathBuf,
+    },
+}
+
+/// Run a loaded case, writing the run folder `out`, to its end.
 pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> Result<RunSummary, CaseError> {
+    match run_case_until(loaded, out, obs, &AtomicUsize::new(0))? {
+        RunEnd::Finished(s) => Ok(s),
+        RunEnd::Interrupted { .. } => unreachable!("nothing raises the stop flag"),
+    }
+}
+
+/// Run a loaded case, writing the run folder `out`; a nonzero `stop` (a signal's number, set by
+/// a handler) ends it after the current step with a checkpoint.
+pub fn run_case_until(
+    loaded: &LoadedCase,
+    out: &Path,
+    obs: &mut dyn RunObserver,
+    stop: &AtomicUsize,
+) -> Result<RunEnd, CaseError> {
     let case = &loaded.case;
     for sub in ["fields", "particles", "images", "plots"] {
         let p = out.join(sub);
@@ -290,42 +345,117 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
         _ => (0.0, 0.0),
     };
     let mut sim = Sim { model, last: None, phase1 };
-    let series = SeriesWriter::create(&out.join("series.csv")).map_err(io(&out.join("series.csv")))?;
-    let width = if case.output.precision == Precision::F64 { FloatWidth::F64 } else { FloatWidth::F32 };
-    let lambda = vec![0.0; block.len()];
-    let mut w = Writer {
-        out: out.into(),
-        block,
-        mask,
-        lambda,
-        scratch: SolidFractionScratch::default(),
-        pvd: vec![],
-        series,
-        count: 0,
-        width,
-    };
-
-    let start = Instant::now();
-    let end = case.time.end;
-    obs.start(end);
     if let Some(g) = sim.model.grains_mut() {
         g.refresh_forces();
     }
+    let series = SeriesWriter::create(&out.join("series.csv")).map_err(io(&out.join("series.csv")))?;
+    let mut w = Writer::new(case, out, series, Vec::new(), 0);
+    let dt = sim.model.next_dt(case.time.dt);
+    w.output(case, &sim, row_of(dt, &sim, 0.0), 0.0)?;
+    let next_checkpoint = case.output.checkpoint_interval.unwrap_or(f64::INFINITY);
+    let driver = Drive { next_output: case.output.interval, next_checkpoint, wall_before: 0.0 };
+    drive(loaded, out, sim, w, driver, obs, stop)
+}
+
+/// Continue the run in `dir` from its checkpoint. `overrides` may change `time.end` and the
+/// `output` keys only (the model is the checkpoint's).
+pub fn restart_case(
+    dir: &Path,
+    overrides: &[String],
+    obs: &mut dyn RunObserver,
+    stop: &AtomicUsize,
+) -> Result<RunEnd, CaseError> {
+    let path = checkpoint::checkpoint_path(dir);
+    let snap = checkpoint::read(&path)?;
+    for arg in overrides {
+        let key = arg.split_once('=').map(|(k, _)| k.trim()).unwrap_or(arg);
+        if key != "time.end" && !key.starts_with("output.") {
+            return Err(CaseError::Override {
+                arg: arg.clone(),
+                message: "a restart continues the checkpoint's model; only time.end and output.* may change".into(),
+            });
+        }
+    }
+    let mut case = parse_case(&snap.case_toml, &dir.join("case.toml"), overrides)?;
+    case.resolve_defaults();
+    validate(&case, &snap.base_dir)?;
+    let loaded = LoadedCase { case, base_dir: snap.base_dir, path: dir.join("case.toml") };
+    let case = &loaded.case;
+    if case.time.end < snap.model.time() {
+        return Err(CaseError::invalid(
+            "time.end",
+            case.time.end,
+            format!("at least the checkpoint's time, {:e} s", snap.model.time()),
+        ));
+    }
+    for sub in ["fields", "particles", "images", "plots"] {
+        let p = dir.join(sub);
+        std::fs::create_dir_all(&p).map_err(io(&p))?;
+    }
+    let p = dir.join("case.toml");
+    std::fs::write(&p, case_to_toml(case)).map_err(io(&p))?;
+    let d = snap.driver;
+    let series = SeriesWriter::resume(&dir.join("series.csv"), d.rows).map_err(io(&dir.join("series.csv")))?;
+    let w = Writer::new(case, dir, series, d.pvd, d.count);
+    let sim = Sim { model: snap.model, last: d.last, phase1: d.phase1 };
+    let driver = Drive { next_output: d.next_output, next_checkpoint: d.next_checkpoint, wall_before: d.wall };
+    drive(&loaded, dir, sim, w, driver, obs, stop)
+}
+
+/// The driver's clocks that a checkpoint carries.
+struct Drive {
+    next_output: f64,
+    next_checkpoint: f64,
+    /// Wall seconds of earlier sessions of this run.
+    wall_before: f64,
+}
+
+/// Write the checkpoint of the current state.
+fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall: f64) -> Result<PathBuf, CaseError> {
+    let state = DriverState {
+        last: sim.last,
+        phase1: sim.phase1,
+        rows: w.series.rows.clone(),
+        pvd: w.pvd.clone(),
+        count: w.count,
+        next_output: d.next_output,
+        next_checkpoint: d.next_checkpoint,
+        wall,
+    };
+    let path = checkpoint::checkpoint_path(out);
+    checkpoint::write(&path, &case_to_toml(&loaded.case), &loaded.base_dir, &sim.model, &state)?;
+    Ok(path)
+}
+
+/// The time loop, from wherever `sim` stands to `time.end` or a stop.
+fn drive(
+    loaded: &LoadedCase,
+    out: &Path,
+    mut sim: Sim,
+    mut w: Writer,
+    mut d: Drive,
+    obs: &mut dyn RunObserver,
+    stop: &AtomicUsize,
+) -> Result<RunEnd, CaseError> {
+    let case = &loaded.case;
+    let start = Instant::now();
+    let wall = |start: &Instant| d.wall_before + start.elapsed().as_secs_f64();
+    let end = case.time.end;
+    obs.start(end);
     let fixed_dt = case.time.dt;
     let mut dt = sim.model.next_dt(fixed_dt);
-    w.output(case, &sim, row_of(dt, &sim, 0.0), 0.0)?;
     let interval = case.output.interval;
-    let mut next_output = interval;
     let mut last_report = Instant::now();
+    let mut last_checkpoint = Instant::now();
     while sim.model.time() < end * (1.0 - 1e-12) {
         let time = sim.model.time();
         dt = sim.model.next_dt(fixed_dt);
         // Land exactly on output times and on the end time.
-        let h = dt.min(end - time).min((next_output - time).max(1e-3 * dt));
+        let h = dt.min(end - time).min((d.next_output - time).max(1e-3 * dt));
         // Grains alone: the whole steps that fit before the next output go in one fused run
         // (at most `GRAIN_BATCH`, so the progress report and the divergence check still come).
         let batch = if sim.model.batches() && h == dt {
-            let room = (next_output.min(end) - time) / dt;
+            let room = (d.next_output.min(end) - time) / dt;
             (room.floor() as usize).clamp(1, GRAIN_BATCH)
         } else {
             1
@@ -343,7 +473,7 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
         }
         let (time, steps) = (sim.model.time(), sim.model.steps());
         if !time.is_finite() || sim.model.flow().is_some_and(|f| !max_speed(&f.dom, &f.u).is_finite()) {
-            let row = row_of(h, &sim, start.elapsed().as_secs_f64());
+            let row = row_of(h, &sim, wall(&start));
             w.output(case, &sim, row, time)?;
             return Err(CaseError::invalid(
                 "time",
@@ -351,11 +481,28 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
                 "the solution diverged (non-finite velocity); reduce time.dt_max or time.cfl",
             ));
         }
-        if time >= next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) {
-            let row = row_of(h, &sim, start.elapsed().as_secs_f64());
+        if time >= d.next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) {
+            let row = row_of(h, &sim, wall(&start));
             w.output(case, &sim, row, time)?;
-            while next_output <= time * (1.0 + 1e-9) {
-                next_output += interval;
+            while d.next_output <= time * (1.0 + 1e-9) {
+                d.next_output += interval;
+            }
+        }
+        let signal = stop.load(Ordering::Relaxed);
+        let by_time = time >= d.next_checkpoint * (1.0 - 1e-9);
+        let by_wall =
+            case.output.checkpoint_wall_interval.is_some_and(|s| last_checkpoint.elapsed().as_secs_f64() >= s);
+        if signal != 0 || by_time || by_wall {
+            if let Some(every) = case.output.checkpoint_interval {
+                while d.next_checkpoint <= time * (1.0 + 1e-9) {
+                    d.next_checkpoint += every;
+                }
+            }
+            let path = save(loaded, out, &sim, &w, &d, wall(&start))?;
+            last_checkpoint = Instant::now();
+            if signal != 0 {
+                obs.finish();
+                return Ok(RunEnd::Interrupted { signal, time, steps, checkpoint: path });
             }
         }
         if last_report.elapsed().as_secs_f64() > 0.1 {
@@ -371,7 +518,7 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
         name: case.name.clone(),
         steps,
         dem_steps: sim.model.grains().map(|g| g.steps).unwrap_or(0),
-        wall_seconds: start.elapsed().as_secs_f64(),
+        wall_seconds: wall(&start),
         cells: w.block.cells(),
         particles: sim.model.grains().map(|g| g.grains.len()).unwrap_or(0),
         end_time: time,
@@ -387,7 +534,7 @@ pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> R
     if case.output.plots {
         write_plots(out, &w.series.rows)?;
     }
-    Ok(summary)
+    Ok(RunEnd::Finished(summary))
 }
 
 /// Percentage of grains displaced by more than their radius from the start.
@@ -412,7 +559,7 @@ pub fn write_plots(out: &Path, rows: &[SeriesRow]) -> Result<Vec<PathBuf>, CaseE
         }
         let p = dir.join(format!("{name}.png"));
         if write_series_plot(&p, name, rows, c)
-            .map_err(|e| CaseError::Write { path: p.clone(), source: std::io::Error::other(e) })?
+            .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?
         {
             written.push(p);
         }

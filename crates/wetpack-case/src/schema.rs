@@ -691,6 +691,12 @@ pub struct Output {
     /// Write PNG series plots at the end.
     #[serde(default = "yes")]
     pub plots: bool,
+    /// Simulated time between checkpoints, s (none: only on SIGINT / SIGTERM).
+    #[serde(default)]
+    pub checkpoint_interval: Option<f64>,
+    /// Wall-clock time between checkpoints, s (none: by simulated time only).
+    #[serde(default)]
+    pub checkpoint_wall_interval: Option<f64>,
 }
 
 fn default_interval() -> f64 {
@@ -709,6 +715,8 @@ impl Default for Output {
             particles: true,
             images: true,
             plots: true,
+            checkpoint_interval: None,
+            checkpoint_wall_interval: None,
         }
     }
 }

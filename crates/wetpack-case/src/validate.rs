@@ -328,6 +328,12 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
     }
     let o = &case.output;
     positive("output.interval", o.interval)?;
+    if let Some(t) = o.checkpoint_interval {
+        positive("output.checkpoint_interval", t)?;
+    }
+    if let Some(t) = o.checkpoint_wall_interval {
+        positive("output.checkpoint_wall_interval", t)?;
+    }
     for f in &o.fields {
         if matches!(f.as_str(), "colour" | "curvature") && !case.is_two_phase() {
             return Err(CaseError::invalid(

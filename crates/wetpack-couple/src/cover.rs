@@ -21,7 +21,7 @@ use wetpack_grid::Block;
 pub const CELL: usize = 3;
 
 /// A place one grain covers.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Entry {
     /// Flat index of the cell or face.
     pub idx: u32,
@@ -34,7 +34,7 @@ pub struct Entry {
 }
 
 /// A place covered by at least one grain.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Record {
     /// Flat index of the cell or face.
     pub idx: usize,
@@ -125,7 +125,7 @@ pub fn entry_position(block: &Block, e: &Entry) -> [f64; 3] {
 }
 
 /// Which places the grains cover, and by how much.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Cover {
     /// Per grain (in the grains' current order), the places it covers.
     pub per_grain: Vec<Vec<Entry>>,

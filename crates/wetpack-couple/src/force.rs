@@ -25,7 +25,7 @@ use wetpack_fluid::projection::face_density;
 use wetpack_fluid::FlowDomain;
 
 /// What the fluid does to every grain in one step.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct GrainLoads {
     /// Force, N.
     pub force: Vec<V3>,

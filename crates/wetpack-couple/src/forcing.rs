@@ -40,7 +40,7 @@ pub const MAX_WEIGHT: f64 = 1e8;
 pub const IMAGE_DISTANCE: f64 = 1.5;
 
 /// How the forcing chooses its targets and weights (module doc).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum ForcingKind {
     /// The paper's fraction-weighted forcing.
     Fraction,

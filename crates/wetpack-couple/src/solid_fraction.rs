@@ -11,7 +11,7 @@ use wetpack_dem::Grains;
 use wetpack_grid::Block;
 
 /// Reusable scratch: the cover of the grains, built on first use for the block.
-#[derive(Debug, Default)]
+#[derive(Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct SolidFractionScratch {
     cover: Option<Cover>,
 }

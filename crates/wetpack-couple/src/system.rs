@@ -34,7 +34,7 @@ use wetpack_fluid::{FlowDomain, FlowSolver, SolveStats, StepStats};
 pub const GRAIN_CFL: f64 = 0.05;
 
 /// How grains and fluid interact.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Mobility {
     /// They ignore each other: the grains move under contacts and gravity alone.
     Uncoupled,
@@ -45,7 +45,7 @@ pub enum Mobility {
 }
 
 /// Knobs of the coupling.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CouplingParams {
     /// Interaction mode.
     pub mobility: Mobility,
@@ -82,7 +82,7 @@ impl Default for CouplingParams {
 }
 
 /// What one coupled step did.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct CoupledStats {
     /// The flow step (its pressure solve is the first projection).
     pub flow: StepStats,
@@ -99,7 +99,7 @@ pub struct CoupledStats {
 }
 
 /// Wall time of the stages of one coupled step, s.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct StageSeconds {
     /// DEM sub-steps.
     pub dem: f64,
@@ -125,6 +125,7 @@ impl StageSeconds {
 }
 
 /// Grains and fluid in one box.
+#[derive(serde::Serialize, serde::Deserialize)]
 pub struct CoupledSystem {
     /// The fluid.
     pub flow: FlowSolver,

@@ -4,7 +4,7 @@ use crate::grains::Grains;
 use crate::vec3::{norm, sub};
 
 /// Means over all grains.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct PackMeans {
     /// Mean speed |v|, m/s.
     pub speed: f64,

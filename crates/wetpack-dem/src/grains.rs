@@ -5,7 +5,7 @@ use crate::DemError;
 use std::f64::consts::PI;
 
 /// Grain geometry, the same for every grain of a set.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Shape {
     /// Spheres, free in 3D.
     Sphere,
@@ -39,7 +39,7 @@ impl Shape {
 }
 
 /// All grains of a run, one entry per grain in each array.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Grains {
     /// Geometry of every grain.
     pub shape: Shape,

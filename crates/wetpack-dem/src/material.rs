@@ -11,7 +11,7 @@
 use crate::DemError;
 
 /// Elastic and frictional properties of a grain or wall material.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Material {
     /// Name, for messages.
     pub name: String,
@@ -56,7 +56,7 @@ impl Material {
 }
 
 /// Properties of a contact between two materials that do not depend on the grains' sizes.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PairProps {
     /// Effective Young's modulus E*, Pa.
     pub e_star: f64,
@@ -96,7 +96,7 @@ impl PairProps {
 }
 
 /// Table of pair properties for every pair of `n` materials, row-major.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct PairTable {
     n: usize,
     props: Vec<PairProps>,

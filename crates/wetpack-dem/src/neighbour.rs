@@ -15,7 +15,7 @@ use crate::vec3::V3;
 use rayon::prelude::*;
 
 /// Verlet half list with per-pair tangential history.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct NeighbourList {
     /// Skin distance, m.
     pub skin: f64,

@@ -14,7 +14,7 @@ use std::collections::HashMap;
 use std::f64::consts::PI;
 
 /// Where grains may be placed. Planar regions place disk centres at a fixed z.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Region {
     /// Annulus `r_in <= |x - centre| <= r_out` in the plane z = `z` (a disk when r_in = 0).
     Annulus {
@@ -116,7 +116,7 @@ impl Region {
 }
 
 /// How many grains a random pack should have.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum PackTarget {
     /// Exactly this many grains.
     Count(usize),

@@ -2,7 +2,7 @@
 //! case file with a seed always gives the same pack on every machine.
 
 /// SplitMix64 generator.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct SplitMix64(u64);
 
 impl SplitMix64 {

@@ -18,7 +18,7 @@ use crate::DemError;
 use rayon::prelude::*;
 
 /// Knobs of the grain time step.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DemParams {
     /// Gravitational acceleration, m/s2.
     pub gravity: V3,
@@ -44,12 +44,12 @@ unsafe impl Sync for HistoryPtr {}
 
 /// One grain's pair sums in a chunk buffer: force, torque, normal-force sum (and a pad), one
 /// cache line.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 #[repr(C, align(64))]
 struct Acc([f64; 8]);
 
 /// Grains, walls and materials, advanced together in time.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct DemSystem {
     /// The grains.
     pub grains: Grains,

@@ -18,7 +18,7 @@ pub fn hertz_contact_time(m_star: f64, r_star: f64, e_star: f64, speed: f64) -> 
 }
 
 /// Time-step estimates of a grain system.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DemTimeStep {
     /// Smallest Rayleigh time over all grains, s.
     pub rayleigh: f64,

@@ -9,7 +9,7 @@ use crate::FluidError;
 use wetpack_grid::{Block, BoundaryKind, CellMask, Face, FaceBoundaries};
 
 /// What a face is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[repr(u8)]
 pub enum FaceKind {
     /// Unknown normal velocity between two fluid cells (or across a periodic boundary).
@@ -25,7 +25,7 @@ pub enum FaceKind {
 }
 
 /// Shape of an inlet patch, in the face's two in-plane coordinates (ascending axis order).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum InletShape {
     /// Disk of `radius` about `centre`.
     Disk {
@@ -44,7 +44,7 @@ pub enum InletShape {
 }
 
 /// An inlet patch as asked for.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct InletSpec {
     /// Box face it sits on (a wall face).
     pub face: Face,
@@ -55,7 +55,7 @@ pub struct InletSpec {
 }
 
 /// An inlet patch on the grid: the faces it covers and their velocity.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct InletPatch {
     /// Box face.
     pub face: Face,
@@ -75,7 +75,7 @@ pub struct InletPatch {
 }
 
 /// Geometry, face kinds and boundary data of a flow problem.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FlowDomain {
     /// The grid block.
     pub block: Block,

@@ -15,7 +15,7 @@ use rayon::prelude::*;
 use wetpack_grid::Block;
 
 /// `f[dst] = a0 f[s0] + a1 f[s1] + w` along one axis (indices along that axis).
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
 pub struct LayerOp {
     /// Layer written.
     pub dst: isize,
@@ -33,7 +33,7 @@ impl LayerOp {
 }
 
 /// Up to eight layer assignments along one axis, applied in order.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
 pub struct LayerOps {
     ops: [LayerOp; 8],
     len: usize,

@@ -46,7 +46,7 @@ pub fn face_gradient(dom: &FlowDomain, field: &[f64], outside: f64, a: usize, f:
 
 /// The projection step and its Poisson solver. The operator depends on the density only (not
 /// on dt), so it is rebuilt only when the density changes.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Projection {
     /// The pressure solver.
     pub poisson: Poisson,

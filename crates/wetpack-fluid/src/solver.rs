@@ -35,7 +35,7 @@ use crate::vof::contact::ColourGhosts;
 use crate::vof::solid::{GrainCell, GrainSurface};
 
 /// Knobs of the flow step.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FlowParams {
     /// Gravitational acceleration, m/s2.
     pub gravity: [f64; 3],
@@ -68,7 +68,7 @@ impl Default for FlowParams {
 }
 
 /// What one step did.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct StepStats {
     /// Time step, s.
     pub dt: f64,
@@ -79,7 +79,7 @@ pub struct StepStats {
 }
 
 /// Two immiscible fluids: the colour and the phase properties (paper eq. 5-10).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct TwoPhase {
     /// Colour c in [0, 1] per cell (1 = phase 1, the invading fluid).
     pub c: Vec<f64>,
@@ -108,7 +108,7 @@ pub struct TwoPhase {
 }
 
 /// State and work arrays of the flow.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FlowSolver {
     /// Geometry and boundaries.
     pub dom: FlowDomain,

@@ -126,7 +126,7 @@ impl Props<'_> {
 
 /// A face where the predictor is drawn implicitly towards a target velocity: the momentum
 /// equation gains `(rho_f/dt) w (target - u*)` (docs/method.md, "Implicit forcing").
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PenaltyFace {
     /// Flat index of the face.
     pub idx: usize,
@@ -143,7 +143,7 @@ const FIXED: u8 = 5;
 const SCALE: [f64; 8] = [1.0, 0.75, 0.5625, 0.421875, 0.31640625, 0.0, 0.0, 0.0];
 
 /// Solver state for the implicit viscous step (work vectors owned here).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Viscous {
     /// Relative tolerance on the residual max-norm.
     pub tol: f64,

@@ -3,7 +3,7 @@
 use crate::GridError;
 
 /// A coordinate axis.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum Axis {
     /// x
     X = 0,
@@ -30,7 +30,7 @@ impl Axis {
 ///
 /// Cell `(i, j, k)` (local indices, `0 <= i < n[0]` for owned cells, negative or `>= n` for
 /// ghosts) has its centre at `origin + h (offset + (i, j, k) + 1/2)`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Block {
     /// Owned cells per axis.
     pub n: [usize; 3],

@@ -1,7 +1,7 @@
 //! Boundary kinds of the six box faces.
 
 /// One of the six faces of the box.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum Face {
     /// x = 0
     XMin,
@@ -41,7 +41,7 @@ impl Face {
 }
 
 /// How a box face treats the flow.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum BoundaryKind {
     /// No-slip, impermeable wall.
     Wall,
@@ -64,7 +64,7 @@ impl BoundaryKind {
 }
 
 /// Boundary kind of each face, indexed as [`Face::ALL`].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FaceBoundaries(pub [BoundaryKind; 6]);
 
 impl FaceBoundaries {

@@ -19,7 +19,7 @@ pub trait Communicator: Send + Sync {
 }
 
 /// The communicator of a run on one process: reductions are the identity.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
 pub struct SingleProcess;
 
 impl Communicator for SingleProcess {

@@ -3,7 +3,7 @@
 use crate::Block;
 
 /// A scalar per cell (owned and ghost), flat in the block's padded layout.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CellField {
     /// Values, indexed by [`Block::idx`].
     pub data: Vec<f64>,
@@ -29,7 +29,7 @@ impl CellField {
 
 /// Three staggered components: `comp[a]` at cell `(i, j, k)` is the value on the low face of
 /// the cell normal to axis `a` (MAC layout).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FaceField {
     /// Components normal to x, y and z.
     pub comp: [Vec<f64>; 3],

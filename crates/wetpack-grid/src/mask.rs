@@ -7,7 +7,7 @@ use crate::geometry::ball_fraction;
 use crate::Block;
 
 /// Open (fluid) fraction of each cell.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CellMask {
     /// Open fraction per cell in the block's padded layout (ghosts copy their nearest owned cell).
     pub open: Vec<f64>,

@@ -18,8 +18,15 @@ struct Cli {
 enum Command {
     /// Run a case and write its run folder.
     Run {
-        /// The case file (TOML).
-        case: PathBuf,
+        /// The case file (TOML); not with --restart, which reads the case from the checkpoint.
+        #[arg(required_unless_present = "restart", conflicts_with = "restart")]
+        case: Option<PathBuf>,
+        /// Continue the run in this folder from its checkpoint (checkpoint/state.bin).
+        #[arg(long, value_name = "DIR")]
+        restart: Option<PathBuf>,
+        /// Overwrite the output folder when it already holds a run.
+        #[arg(long)]
+        force: bool,
         /// Output folder (default: runs/<case file stem>).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -73,7 +80,14 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run { case, out, set, threads, quiet } => cmd::run::run(&case, out, &set, threads, quiet),
+        Command::Run { case, restart, force, out, set, threads, quiet } => {
+            let opts = cmd::run::RunOptions { out, force, threads, quiet };
+            match (case, restart) {
+                (_, Some(dir)) => cmd::run::restart(&dir, &set, opts),
+                (Some(case), None) => cmd::run::run(&case, &set, opts),
+                (None, None) => unreachable!("clap requires the case or --restart"),
+            }
+        }
         Command::Check { case, set } => cmd::check::check(&case, &set),
         Command::Validate { full, name, plots } => cmd::validate::validate(full, name.as_deref(), plots.as_deref()),
         Command::Bench { name, threads, quick } => cmd::bench::bench(&name, threads, quick),

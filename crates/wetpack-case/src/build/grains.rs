@@ -171,6 +171,7 @@ pub fn walls_of(case: &Case, disk: bool, material: usize) -> Vec<Wall> {
 }
 
 /// The grain system of a case, settled when the case asks, with its time step.
+#[derive(serde::Serialize, serde::Deserialize)]
 pub struct BuiltGrains {
     /// The system.
     pub system: DemSystem,

@@ -46,6 +46,16 @@ impl SeriesWriter {
         Ok(SeriesWriter { file, rows: Vec::new() })
     }
 
+    /// Rewrite the file with the header and `rows` (a run continued from a checkpoint drops
+    /// what an interrupted session wrote after it), ready to append.
+    pub fn resume(path: &Path, rows: Vec<SeriesRow>) -> std::io::Result<Self> {
+        let mut w = SeriesWriter::create(path)?;
+        for row in rows {
+            w.push(row)?;
+        }
+        Ok(w)
+    }
+
     /// Append and flush one row of `COLUMNS.len()` cells.
     pub fn push(&mut self, row: SeriesRow) -> std::io::Result<()> {
         assert_eq!(row.len(), COLUMNS.len());

@@ -24,7 +24,7 @@ use crate::vec3::{add, cross, scale, sub};
 pub const LANES: usize = 32;
 
 /// One lane per contact: inputs, the history (updated in place) and outputs.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 #[repr(C, align(64))]
 pub struct ContactBatch {
     /// Centre offset x_i - x_j, m.

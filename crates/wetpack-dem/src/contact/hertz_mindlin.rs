@@ -32,7 +32,7 @@ pub struct ContactGeometry {
 }
 
 /// Result of one contact evaluation.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactForce {
     /// Total force on the receiving grain (normal + tangential), N.
     pub force: V3,

@@ -7,7 +7,7 @@ pub use batch::{ContactBatch, LANES};
 pub use hertz_mindlin::{hertz_mindlin, ContactForce, ContactGeometry};
 
 /// Switches of the contact law.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct ContactOptions {
     /// Clamp the normal force at zero so that damping never pulls grains together. Off by
     /// default, as in LIGGGHTS: with the clamp the measured restitution exceeds the input e

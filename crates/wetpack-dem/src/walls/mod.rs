@@ -3,7 +3,7 @@
 use crate::vec3::{dot, V3};
 
 /// A wall and its material index.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Wall {
     /// The half-space `(x - point) . normal >= 0` is open; `normal` is a unit vector.
     Plane {
@@ -27,7 +27,7 @@ pub enum Wall {
 
 /// Contact of a grain with a wall: overlap, normal into the grain side, effective radius and the
 /// lever from the grain centre to the contact point.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct WallContact {
     /// Overlap, m (> 0 in contact).
     pub overlap: f64,

@@ -18,7 +18,7 @@ unsafe impl Send for ConstPtr {}
 unsafe impl Sync for ConstPtr {}
 
 /// Operator on one level.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Level {
     /// Geometry of the level.
     pub block: Block,

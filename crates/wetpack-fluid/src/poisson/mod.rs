@@ -18,7 +18,7 @@ pub use level::Level;
 pub use pcg::Poisson;
 
 /// What a linear solve did.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct SolveStats {
     /// Iterations taken.
     pub iterations: usize,

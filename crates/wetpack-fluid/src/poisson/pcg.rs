@@ -7,7 +7,7 @@ use crate::loops::{par_for_each, par_for_each2};
 use wetpack_grid::Block;
 
 /// The Poisson solver: its level hierarchy and the CG work vectors (no allocation per solve).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Poisson {
     /// Levels, finest first. Callers fill `levels[0]`'s `active`, `c`, `d`, then call
     /// [`Poisson::update`].

@@ -24,7 +24,7 @@ use crate::vof::normal::myc_normal;
 use wetpack_grid::Block;
 
 /// How many interfacial cells each level of the cascade served.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct CascadeStats {
     /// Height functions.
     pub heights: usize,

@@ -19,7 +19,7 @@ use wetpack_grid::Block;
 pub const EMPTY: f64 = 1e-12;
 
 /// Scratch and state of the colour advection.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct VofAdvection {
     flux: Vec<f64>,
     cc: Vec<f64>,

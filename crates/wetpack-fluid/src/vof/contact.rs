@@ -43,7 +43,7 @@ use wetpack_grid::{BoundaryKind, Face};
 const REACH: isize = 2;
 
 /// The contact angles of the box walls and the scratch of the ghost fill.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct ColourGhosts {
     /// Contact angle of each box face (radians, `Face::ALL` order); None: 90 degrees (mirror).
     pub angle: [Option<f64>; 6],
@@ -65,7 +65,7 @@ pub struct ColourGhosts {
 }
 
 /// Scratch of the ghost fill.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct GhostScratch {
     planes: Vec<Option<Wetting>>,
     nearest: Vec<(usize, isize)>,
@@ -213,7 +213,7 @@ pub fn contact_normal(m: [f64; 3], a: usize, low: bool, theta: f64) -> Option<[f
 
 /// The interface of an interfacial boundary cell S turned to meet its wall at the contact
 /// angle, in S's cell coordinates, and how it is continued below the wall.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct Wetting {
     /// Wall normal into the fluid (a unit axis vector).
     n_w: [f64; 3],

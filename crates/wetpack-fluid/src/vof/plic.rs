@@ -80,7 +80,7 @@ pub fn cube_alpha(m: [f64; 3], c: f64) -> f64 {
 
 /// A cut cell's interface: phase 1 is `{x : n . x <= alpha}` in cell coordinates `x in
 /// [0, 1]^3` (n of unit L1 norm, any signs).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Plane {
     /// Normal pointing out of phase 1 (L1-normalised).
     pub n: [f64; 3],

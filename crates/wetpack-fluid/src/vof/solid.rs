@@ -25,7 +25,7 @@ const CONTACT_PASSES: usize = 3;
 pub const SOLID_DEPTH: isize = 3;
 
 /// The solid cells that carry a contact angle, nearest to the fluid first.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct SolidWetting {
     /// The solid cells, in order of depth.
     pub cells: Vec<SolidCell>,
@@ -38,7 +38,7 @@ pub struct SolidWetting {
 
 /// A grain's surface as the contact fill needs it: a ball of `radius` about `centre`, or, when
 /// `planar`, a disk whose axis is z.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct GrainSurface {
     /// Centre, m.
     pub centre: [f64; 3],
@@ -67,7 +67,7 @@ impl GrainSurface {
 }
 
 /// One solid cell of a [`SolidWetting`].
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct SolidCell {
     /// Index in the padded layout.
     pub id: usize,
@@ -89,7 +89,7 @@ pub struct SolidCell {
 /// A cell inside a grain, as the coupling hands it over: index in the padded layout, local
 /// (i, j, k), the unit normal of the grain's surface out of the grain (into the fluid) at the
 /// cell centre, and the grain's contact angle (radians, through phase 1).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct GrainCell {
     /// Index in the padded layout.
     pub id: usize,
@@ -234,7 +234,7 @@ impl SolidWetting {
 }
 
 /// Scratch of [`solid_contact`].
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct ContactScratch {
     values: Vec<f64>,
     sources: Vec<Option<(Wetting, [isize; 3])>>,
