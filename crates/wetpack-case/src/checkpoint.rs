@@ -46,6 +46,27 @@ pub struct DriverState {
     pub next_checkpoint: f64,
     /// Wall seconds spent before this checkpoint (over every earlier session of the run).
     pub wall: f64,
+    /// The run's monitors so far.
+    pub monitors: Monitors,
+    /// Largest step CFL number since the last series row.
+    pub row_cfl: f64,
+}
+
+/// Largest values over the run of what a run watches (summary.json's `monitors`).
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct Monitors {
+    /// Largest step CFL number of the run.
+    pub max_cfl: f64,
+    /// Largest |volume_error| of the series.
+    pub max_volume_error: f64,
+    /// Largest number of grains outside the domain (0 in a healthy run).
+    pub grains_lost: usize,
+    /// Most pressure iterations of one step.
+    pub max_pressure_iterations: usize,
+    /// Most viscous iterations (all components) of one step.
+    pub max_viscous_iterations: usize,
+    /// Largest max_divergence of the series, 1/s.
+    pub max_divergence: f64,
 }
 
 /// What a checkpoint holds, borrowed for writing.

@@ -56,6 +56,16 @@ pub enum CaseError {
         /// What is wrong with it.
         reason: String,
     },
+    /// The run went wrong (a non-finite value, a bound or a limit broken) and was stopped.
+    #[error("fault at {fault}; {}{}", checkpoint.as_ref().map(|p| format!("the last good state is in {} (wetpack run --restart continues from it)", p.display())).unwrap_or_else(|| "the last good state could not be saved".into()), diagnostic.as_ref().map(|p| format!(", details in {}", p.display())).unwrap_or_default())]
+    Fault {
+        /// What went wrong, where.
+        fault: Box<crate::faults::Fault>,
+        /// The checkpoint of the last good state, if it was written.
+        checkpoint: Option<PathBuf>,
+        /// fault.json, if it was written.
+        diagnostic: Option<PathBuf>,
+    },
     /// Writing results failed.
     #[error("cannot write {}: {cause}", path.display())]
     Write {

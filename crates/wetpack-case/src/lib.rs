@@ -8,6 +8,7 @@
 pub mod build;
 pub mod checkpoint;
 pub mod error;
+pub mod faults;
 pub mod load;
 pub mod model;
 pub mod output;

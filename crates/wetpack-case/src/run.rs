@@ -3,11 +3,10 @@
 //! Results are written as the run goes: series.csv is flushed after every row, and the .pvd
 //! collection is rewritten after every output, so an interrupted run keeps what it computed.
 
-use crate::build::coupled::build_coupled;
-use crate::build::flow::build_flow;
-use crate::build::grains::build_grains;
-use crate::checkpoint::{self, DriverState};
+use crate::build::build_model;
+use crate::checkpoint::{self, DriverState, Monitors};
 use crate::error::CaseError;
+use crate::faults::{self, Fault};
 use crate::load::{case_to_toml, parse_case, LoadedCase};
 use crate::model::Model;
 use crate::output::image::write_top_view;
@@ -216,12 +215,16 @@ impl Writer {
 struct Sim {
     model: Model,
     last: Option<StepStats>,
+    /// Largest values of the monitors over the run.
+    monitors: Monitors,
+    /// Largest step CFL number since the last series row.
+    row_cfl: f64,
     /// Phase-1 volume at the start, m3, and the rate its inlets inject, m3/s.
     phase1: (f64, f64),
 }
 
 /// Series row of the current state.
-fn row_of(dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
+fn row_of(case: &Case, block: &Block, dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
     let (time, steps) = (sim.model.time(), sim.model.steps());
     let grains = sim.model.grains();
     let mut row: SeriesRow = vec![None; COLUMNS.len()];
@@ -242,6 +245,7 @@ fn row_of(dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
         set(&mut row, "kinetic_energy", g.grains.kinetic_energy());
         set(&mut row, "contacts", g.contact_count() as f64);
         set(&mut row, "dem_steps", g.steps as f64);
+        set(&mut row, "grains_lost", faults::grains_lost(case, block, &g.grains) as f64);
         if sim.model.is_coupled() {
             set(&mut row, "mean_drag", m.external_force);
         }
@@ -261,6 +265,7 @@ fn row_of(dt: f64, sim: &Sim, wall: f64) -> SeriesRow {
         if let Some(d) = sim.model.max_divergence() {
             set(&mut row, "max_divergence", d);
         }
+        set(&mut row, "max_cfl", sim.row_cfl);
         if let Some(st) = &sim.last {
             set(&mut row, "pressure_iterations", st.pressure.iterations as f64);
             set(&mut row, "viscous_iterations", st.viscous.iter().map(|v| v.iterations as f64).sum());
@@ -311,31 +316,7 @@ pub fn run_case_until(
     let p = out.join("case.toml");
     std::fs::write(&p, case_to_toml(case)).map_err(io(&p))?;
 
-    let block = block_of(case)?;
-    let mask = mask_of(case, &block);
-    let grains = build_grains(case, &loaded.base_dir)?;
-    let flow = build_flow(case, &block, &mask)?;
-    if let Some(g) = &grains {
-        if let Some(est) = g.estimates {
-            if est.too_large(g.dt) {
-                obs.warn(&format!(
-                    "time.dem_dt = {:e} s exceeds 20 % of the Rayleigh time ({:e} s); contacts may be unstable",
-                    g.dt, est.rayleigh
-                ));
-            }
-        }
-        if g.settle_steps > 0 {
-            obs.warn(&format!("settled the pack in {} grain steps", g.settle_steps));
-        }
-    }
-    let model = match (grains, flow) {
-        (Some(g), Some(f)) => Model::Coupled(Box::new(build_coupled(case, g, f))),
-        (Some(g), None) => Model::Grains(Box::new(g)),
-        (None, Some(f)) => Model::Flow(Box::new(f)),
-        (None, None) => {
-            return Err(CaseError::invalid("grains / fluids", "both absent", "a case needs [grains], [fluids] or both"))
-        }
-    };
+    let model = build_model(loaded, obs)?;
     // Phase 1 at the start, counted once the grains are in (their cells are not fluid).
     let phase1 = match model.flow() {
         Some(f) if f.two_phase.is_some() => {
@@ -344,14 +325,15 @@ pub fn run_case_until(
         }
         _ => (0.0, 0.0),
     };
-    let mut sim = Sim { model, last: None, phase1 };
+    let mut sim = Sim { model, last: None, monitors: Monitors::default(), row_cfl: 0.0, phase1 };
     if let Some(g) = sim.model.grains_mut() {
         g.refresh_forces();
     }
     let series = SeriesWriter::create(&out.join("series.csv")).map_err(io(&out.join("series.csv")))?;
     let mut w = Writer::new(case, out, series, Vec::new(), 0);
     let dt = sim.model.next_dt(case.time.dt);
-    w.output(case, &sim, row_of(dt, &sim, 0.0), 0.0)?;
+    let row = row_of(case, &w.block, dt, &sim, 0.0);
+    w.output(case, &sim, row, 0.0)?;
     let next_checkpoint = case.output.checkpoint_interval.unwrap_or(f64::INFINITY);
     let driver = Drive { next_output: case.output.interval, next_checkpoint, wall_before: 0.0 };
     drive(loaded, out, sim, w, driver, obs, stop)
@@ -397,7 +379,7 @@ pub fn restart_case(
     let d = snap.driver;
     let series = SeriesWriter::resume(&dir.join("series.csv"), d.rows).map_err(io(&dir.join("series.csv")))?;
     let w = Writer::new(case, dir, series, d.pvd, d.count);
-    let sim = Sim { model: snap.model, last: d.last, phase1: d.phase1 };
+    let sim = Sim { model: snap.model, last: d.last, monitors: d.monitors, row_cfl: d.row_cfl, phase1: d.phase1 };
     let driver = Drive { next_output: d.next_output, next_checkpoint: d.next_checkpoint, wall_before: d.wall };
     drive(&loaded, dir, sim, w, driver, obs, stop)
 }
@@ -410,9 +392,9 @@ struct Drive {
     wall_before: f64,
 }
 
-/// Write the checkpoint of the current state.
-fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall: f64) -> Result<PathBuf, CaseError> {
-    let state = DriverState {
+/// The driver's bookkeeping of the current state.
+fn driver_state(sim: &Sim, w: &Writer, d: &Drive, wall: f64) -> DriverState {
+    DriverState {
         last: sim.last,
         phase1: sim.phase1,
         rows: w.series.rows.clone(),
@@ -421,10 +403,36 @@ fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall:
         next_output: d.next_output,
         next_checkpoint: d.next_checkpoint,
         wall,
-    };
+        monitors: sim.monitors,
+        row_cfl: sim.row_cfl,
+    }
+}
+
+/// Write the checkpoint of the current state.
+fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall: f64) -> Result<PathBuf, CaseError> {
+    let state = driver_state(sim, w, d, wall);
     let path = checkpoint::checkpoint_path(out);
     checkpoint::write(&path, &case_to_toml(&loaded.case), &loaded.base_dir, &sim.model, &state)?;
     Ok(path)
+}
+
+/// Encode the current state into `good` (its capacity reused).
+fn snapshot(good: &mut Vec<u8>, loaded: &LoadedCase, sim: &Sim, w: &Writer, d: &Drive, wall: f64) {
+    let state = driver_state(sim, w, d, wall);
+    checkpoint::encode(good, &case_to_toml(&loaded.case), &loaded.base_dir, &sim.model, &state);
+}
+
+/// A fault: the last good state (`good`, from the last output) becomes the checkpoint, the
+/// diagnostic goes to fault.json, and the error says where both are.
+fn stop_on_fault(out: &Path, fault: Fault, good: &[u8]) -> CaseError {
+    let ckpt = checkpoint::checkpoint_path(out);
+    let saved = checkpoint::write_bytes(&ckpt, good).map(|_| ckpt);
+    let diag = out.join("fault.json");
+    let written = serde_json::to_string_pretty(&fault)
+        .map_err(std::io::Error::other)
+        .and_then(|text| std::fs::write(&diag, text))
+        .map(|_| diag);
+    CaseError::Fault { fault: Box::new(fault), checkpoint: saved.ok(), diagnostic: written.ok() }
 }
 
 /// The time loop, from wherever `sim` stands to `time.end` or a stop.
@@ -447,6 +455,9 @@ fn drive(
     let interval = case.output.interval;
     let mut last_report = Instant::now();
     let mut last_checkpoint = Instant::now();
+    // The state at the last output, encoded: what a fault leaves as the checkpoint.
+    let mut good = Vec::new();
+    snapshot(&mut good, loaded, &sim, &w, &d, wall(&start));
     while sim.model.time() < end * (1.0 - 1e-12) {
         let time = sim.model.time();
         dt = sim.model.next_dt(fixed_dt);
@@ -460,33 +471,33 @@ fn drive(
         } else {
             1
         };
-        if let Some(st) = sim.model.advance(h, batch) {
-            if !st.pressure.converged {
-                obs.warn(&format!(
-                    "step {}: pressure solve stopped at residual {:e} after {} iterations",
-                    sim.model.steps(),
-                    st.pressure.final_residual,
-                    st.pressure.iterations
-                ));
-            }
-            sim.last = Some(st);
+        let speed = sim.model.flow().map(|f| max_speed(&f.dom, &f.u)).unwrap_or(0.0);
+        let cfl = faults::step_cfl(speed, h, w.block.h);
+        sim.last = sim.model.advance(h, batch).or(sim.last);
+        sim.row_cfl = sim.row_cfl.max(cfl);
+        let m = &mut sim.monitors;
+        m.max_cfl = m.max_cfl.max(cfl);
+        if let Some(st) = &sim.last {
+            m.max_pressure_iterations = m.max_pressure_iterations.max(st.pressure.iterations);
+            m.max_viscous_iterations = m.max_viscous_iterations.max(st.viscous.iter().map(|v| v.iterations).sum());
         }
         let (time, steps) = (sim.model.time(), sim.model.steps());
-        if !time.is_finite() || sim.model.flow().is_some_and(|f| !max_speed(&f.dom, &f.u).is_finite()) {
-            let row = row_of(h, &sim, wall(&start));
-            w.output(case, &sim, row, time)?;
-            return Err(CaseError::invalid(
-                "time",
-                format!("step {steps}"),
-                "the solution diverged (non-finite velocity); reduce time.dt_max or time.cfl",
-            ));
+        if let Some(fault) = faults::detect(case, &w.block, &sim.model, cfl, sim.last.as_ref()) {
+            return Err(stop_on_fault(out, fault, &good));
         }
         if time >= d.next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) {
-            let row = row_of(h, &sim, wall(&start));
+            let row = row_of(case, &w.block, h, &sim, wall(&start));
+            let col = |name: &str| COLUMNS.iter().position(|c| *c == name).and_then(|c| row[c]);
+            let m = &mut sim.monitors;
+            m.max_volume_error = m.max_volume_error.max(col("volume_error").map(f64::abs).unwrap_or(0.0));
+            m.max_divergence = m.max_divergence.max(col("max_divergence").unwrap_or(0.0));
+            m.grains_lost = m.grains_lost.max(col("grains_lost").unwrap_or(0.0) as usize);
+            sim.row_cfl = 0.0;
             w.output(case, &sim, row, time)?;
             while d.next_output <= time * (1.0 + 1e-9) {
                 d.next_output += interval;
             }
+            snapshot(&mut good, loaded, &sim, &w, &d, wall(&start));
         }
         let signal = stop.load(Ordering::Relaxed);
         let by_time = time >= d.next_checkpoint * (1.0 - 1e-9);
@@ -519,6 +530,7 @@ fn drive(
         steps,
         dem_steps: sim.model.grains().map(|g| g.steps).unwrap_or(0),
         wall_seconds: wall(&start),
+        monitors: sim.monitors,
         cells: w.block.cells(),
         particles: sim.model.grains().map(|g| g.grains.len()).unwrap_or(0),
         end_time: time,

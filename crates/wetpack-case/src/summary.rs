@@ -27,6 +27,9 @@ pub struct RunSummary {
     pub fracture_percent: Option<f64>,
     /// Last series row, by column name (missing where not applicable).
     pub final_values: BTreeMap<String, f64>,
+    /// Largest values over the run of the monitors (max_cfl, max_volume_error, grains_lost,
+    /// solver iterations, max_divergence).
+    pub monitors: crate::checkpoint::Monitors,
 }
 
 impl RunSummary {

@@ -711,6 +711,33 @@ impl DemSystem {
             .count()
     }
 
+    /// The deepest contact relative to the smaller radius, `delta / min(r_i, r_j)` (a wall
+    /// counts the grain's radius): `(grain index, the other grain or None for a wall, ratio)`;
+    /// None without contacts.
+    pub fn deepest_overlap(&self) -> Option<(usize, Option<usize>, f64)> {
+        let g = &self.grains;
+        let nl = &self.neighbours;
+        let mut worst: Option<(usize, Option<usize>, f64)> = None;
+        let mut keep = |i: usize, j: Option<usize>, ratio: f64| {
+            if ratio > 0.0 && worst.is_none_or(|w| ratio > w.2) {
+                worst = Some((i, j, ratio));
+            }
+        };
+        for k in 0..nl.pairs() {
+            let (i, j) = (nl.owner[k] as usize, nl.partner[k] as usize);
+            let d = g.radius[i] + g.radius[j] - norm(sub(g.pos[i], g.pos[j]));
+            keep(i, Some(j), d / g.radius[i].min(g.radius[j]));
+        }
+        for i in 0..g.len() {
+            for w in &self.walls {
+                if let Some(wc) = w.contact(g.pos[i], g.radius[i]) {
+                    keep(i, None, wc.overlap / g.radius[i]);
+                }
+            }
+        }
+        worst
+    }
+
     /// Pair properties of materials `a` and `b`.
     pub fn pair_props(&self, a: usize, b: usize) -> &crate::PairProps {
         self.table.get(a, b)

@@ -214,3 +214,33 @@ fn an_existing_run_folder_is_kept_without_force() {
     c.args(["--set", "time.end=0.004"]);
     assert!(c.status().unwrap().success());
 }
+
+#[test]
+fn a_fault_exits_3_with_a_diagnostic_and_keeps_the_last_good_state() {
+    let dir = tempfile::tempdir().unwrap();
+    // A fixed step 40 times the CFL limit of the water inlet: caught after the first step.
+    let out = dir.path().join("cfl");
+    let o = run("cases/injection.toml", &out, &["time.dt=0.02".into(), "time.end=0.2".into()]);
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+    assert!(err.contains("step 1") && err.contains("cfl = ") && err.contains("fault.json"), "{err}");
+    let diag: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("fault.json")).unwrap()).unwrap();
+    assert_eq!(diag["quantity"], "cfl");
+    assert!(diag["value"].as_f64().unwrap() > 0.5);
+    // The last good state is the start; the restart from it meets the same fault.
+    let o = restart(&out);
+    assert_eq!(o.status.code(), Some(3));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("step 1"));
+
+    // Grains: a grain step a hundred times the Rayleigh limit drives the pack into itself.
+    let out = dir.path().join("dem");
+    let o = run("cases/quickstart.toml", &out, &["time.dem_dt=2e-3".into(), "time.end=0.5".into()]);
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(err.contains("grain") && !err.contains("panicked"), "{err}");
+    let diag: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("fault.json")).unwrap()).unwrap();
+    assert!(diag["place"]["grain"]["id"].is_u64(), "{diag}");
+}

@@ -25,6 +25,8 @@ pub const COLUMNS: &[&str] = &[
     "max_divergence",
     "pressure_iterations",
     "viscous_iterations",
+    "max_cfl",
+    "grains_lost",
 ];
 
 /// One row; `None` writes an empty cell.

@@ -9,6 +9,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize};
 use std::sync::Arc;
 use std::time::Instant;
 use wetpack_case::run::{restart_case, run_case_until, RunEnd, RunObserver};
+use wetpack_case::CaseError;
 
 /// Progress bar over simulated time: time / end, dt, steps per second, ETA.
 struct Bar {
@@ -109,8 +110,7 @@ pub fn run(case: &Path, set: &[String], opts: RunOptions) -> anyhow::Result<Exit
     }
     let stop = stop_flag()?;
     let mut bar = Bar { bar: None, end: 1.0, started: Instant::now(), quiet: opts.quiet };
-    let end = run_case_until(&loaded, &out, &mut bar, &stop)?;
-    Ok(report(end, &out, opts.quiet))
+    finish(run_case_until(&loaded, &out, &mut bar, &stop), &out, opts.quiet)
 }
 
 /// Continue the run in `dir` from its checkpoint.
@@ -128,8 +128,19 @@ pub fn restart(dir: &Path, set: &[String], opts: RunOptions) -> anyhow::Result<E
     }
     let stop = stop_flag()?;
     let mut bar = Bar { bar: None, end: 1.0, started: Instant::now(), quiet: opts.quiet };
-    let end = restart_case(dir, set, &mut bar, &stop)?;
-    Ok(report(end, dir, opts.quiet))
+    finish(restart_case(dir, set, &mut bar, &stop), dir, opts.quiet)
+}
+
+/// A fault exits with status 3 and its one-line message; other errors go up (status 2).
+fn finish(end: Result<RunEnd, CaseError>, out: &Path, quiet: bool) -> anyhow::Result<ExitCode> {
+    match end {
+        Ok(end) => Ok(report(end, out, quiet)),
+        Err(e @ CaseError::Fault { .. }) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(3))
+        }
+        Err(e) => Err(e.into()),
+    }
 }
 
 /// Say how the run ended; the exit status (0 finished, 128 + the signal when interrupted).
