@@ -239,6 +239,9 @@ impl FlowSolver {
     /// gravity, the body and the tension accelerations (a fluid at rest under gravity then
     /// stays at rest, instead of shedding the splitting error of a zero initial pressure).
     pub fn begin_step(&mut self, dt: f64) {
+        if self.steps == 0 && !self.dom.source_cells.is_empty() {
+            self.start_sources(dt);
+        }
         if self.two_phase.is_some() {
             self.advance_interface(dt);
         }
@@ -534,6 +537,16 @@ impl FlowSolver {
     /// accelerations a = g + f: div((1/rho) grad p) = div a (a projection of a with dt = 1), so
     /// that the first predictor does not carry the whole Laplace jump through the viscous
     /// solve.
+    /// Before the first step of a grid with sources: project the rest state so that the
+    /// velocity the interface is first advected with already carries them (`div u = s`), as an
+    /// inlet face carries its velocity from the start; otherwise the first step would inject
+    /// nothing. The pressure is left as it was.
+    fn start_sources(&mut self, dt: f64) {
+        self.rhs.copy_from_slice(&self.p);
+        self.project(dt);
+        self.p.copy_from_slice(&self.rhs);
+    }
+
     fn balance_initial_pressure(&mut self) {
         let dom = &self.dom;
         let b = &dom.block;
@@ -547,6 +560,9 @@ impl FlowSolver {
             });
         }
         self.projection.project(dom, &mut self.delta, &mut self.p, &self.rho, None, 1.0, false);
+        // The operator now holds the plain density; the step's projection must rebuild its own
+        // (on a gap-averaged grid it carries the plates' friction).
+        self.projection.stale = true;
     }
 
     /// max |div u - s| over fluid cells, 1/s (`s` the sources of a gap-averaged grid).

@@ -313,3 +313,82 @@ fn overlapping_grains_are_refused_by_name() {
         }
     }
 }
+
+/// Invading volume of every series row.
+fn invading_volumes(out: &Path) -> Vec<(f64, f64)> {
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
+    let (t, v) = (
+        header.iter().position(|h| *h == "time").unwrap(),
+        header.iter().position(|h| *h == "invading_volume").unwrap(),
+    );
+    series
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let c: Vec<&str> = l.split(',').collect();
+            (c[t].parse().unwrap(), c[v].parse().unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn the_first_step_injects_like_every_other() {
+    // A plate inlet of the gap-averaged cell (a source) and a bottom-face inlet of a resolved
+    // 3D box: each step, the first included, adds Q dt of water (to the digits series.csv prints).
+    let dir = tempfile::tempdir().unwrap();
+    let bottom = r#"
+name = "bottom"
+[domain]
+size = [0.004, 0.004, 0.001]
+cells = [32, 32, 8]
+[boundary]
+x_max = "outlet"
+[[inlet]]
+face = "z_min"
+shape = "disk"
+centre = [0.002, 0.002]
+radius = 0.0004
+flow_rate = 5.0e-10
+phase = 1
+[fluids]
+invading = { density = 1000.0, viscosity = 1.0e-3 }
+defending = { density = 960.0, viscosity = 0.034 }
+surface_tension = 0.013
+[wetting]
+walls = 120.0
+[time]
+end = 5e-5
+dt_max = 1.0e-5
+[output]
+interval = 1e-5
+images = false
+"#;
+    let cases = [
+        (repo().join("cases/hele-shaw-averaged.toml"), 5.0e-8, vec!["time.end=5e-4", "output.interval=1e-4"]),
+        (write_case(dir.path(), bottom), 5.0e-10, vec![]),
+    ];
+    for (k, (case, q, sets)) in cases.iter().enumerate() {
+        let out = dir.path().join(format!("run{k}"));
+        let mut c = wetpack();
+        c.args(["run", "--quiet", "--set", "output.images=false", "--out"]).arg(&out).arg(case);
+        for s in sets {
+            c.args(["--set", s]);
+        }
+        assert!(c.status().unwrap().success());
+        let rows = invading_volumes(&out);
+        assert!(rows.len() >= 6, "{} rows", rows.len());
+        for w in rows.windows(2) {
+            let (dt, dv) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
+            // series.csv prints 11 significant digits: each volume is rounded by 5e-11 of itself.
+            let tol = 1e-10 * w[1].1 / (q * dt) + 1e-9;
+            assert!(
+                (dv / (q * dt) - 1.0).abs() < tol,
+                "{}: step to t = {:e} injected {:e} of Q dt",
+                case.display(),
+                w[1].0,
+                dv / (q * dt)
+            );
+        }
+    }
+}
