@@ -18,17 +18,21 @@ use rayon::prelude::*;
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct NeighbourList {
     /// Skin distance, m.
-    pub skin: f64,
+    skin: f64,
     /// Row starts, `len = grains + 1`.
-    pub start: Vec<usize>,
+    start: Vec<usize>,
     /// Partner `j > i` of each pair.
-    pub partner: Vec<u32>,
+    partner: Vec<u32>,
     /// Tangential history of each pair (the Mindlin spring), m.
-    pub history: Vec<V3>,
+    history: Vec<V3>,
     /// Owner `i` of each pair.
-    pub owner: Vec<u32>,
+    owner: Vec<u32>,
     /// Number of builds so far.
-    pub builds: usize,
+    builds: usize,
+    /// The grain count the list was last checked against ([`NeighbourList::checked`]); not
+    /// stored, so a list read back from bytes is checked again before it is used.
+    #[serde(skip)]
+    verified: Option<usize>,
     ref_pos: Vec<V3>,
     cell_start: Vec<usize>,
     cell_grains: Vec<u32>,
@@ -60,10 +64,83 @@ impl<T> DisjointWriter<T> {
     }
 }
 
+/// A neighbour list checked against a grain count: slices whose lengths and indices the
+/// unchecked pair loops rely on (see [`NeighbourList::checked`]).
+pub(crate) struct CheckedList<'a> {
+    /// Row starts, `n + 1` of them, from 0 to the pair count, non-decreasing.
+    pub start: &'a [usize],
+    /// Partner of each pair, below `n` and above its owner.
+    pub partner: &'a [u32],
+    /// Owner of each pair, the row the pair lies in.
+    pub owner: &'a [u32],
+    /// History of each pair (values only; the length cannot change through a slice).
+    pub history: &'a mut [V3],
+}
+
 impl NeighbourList {
     /// An empty list with the given skin.
     pub fn new(skin: f64) -> Self {
         NeighbourList { skin, ..Default::default() }
+    }
+
+    /// Skin distance, m.
+    pub fn skin(&self) -> f64 {
+        self.skin
+    }
+
+    /// Number of builds so far.
+    pub fn builds(&self) -> usize {
+        self.builds
+    }
+
+    /// Row starts (`grains + 1` after a build).
+    pub fn start(&self) -> &[usize] {
+        &self.start
+    }
+
+    /// Partner `j > i` of each pair.
+    pub fn partner(&self) -> &[u32] {
+        &self.partner
+    }
+
+    /// Owner `i` of each pair.
+    pub fn owner(&self) -> &[u32] {
+        &self.owner
+    }
+
+    /// Tangential history of each pair, m.
+    pub fn history(&self) -> &[V3] {
+        &self.history
+    }
+
+    /// The list as slices checked for `n` grains: panics unless it was built for exactly `n`
+    /// grains and every length and index is consistent (rows from 0 to the pair count, one
+    /// owner, partner and history per pair, owner < partner < n, each pair in its owner's row).
+    /// The full check runs once per build or renumbering (or after reading the list back).
+    pub(crate) fn checked(&mut self, n: usize) -> CheckedList<'_> {
+        if self.verified != Some(n) {
+            let pairs = self.partner.len();
+            assert!(
+                self.start.len() == n + 1
+                    && self.start[0] == 0
+                    && self.start[n] == pairs
+                    && self.owner.len() == pairs
+                    && self.history.len() == pairs,
+                "neighbour list inconsistent with {n} grains"
+            );
+            for i in 0..n {
+                let (a, b) = (self.start[i], self.start[i + 1]);
+                assert!(a <= b, "neighbour list rows out of order at grain {i}");
+                for k in a..b {
+                    assert!(
+                        self.owner[k] as usize == i && (self.partner[k] as usize) > i && (self.partner[k] as usize) < n,
+                        "neighbour list pair {k} is not a pair of grain {i} with a later grain"
+                    );
+                }
+            }
+            self.verified = Some(n);
+        }
+        CheckedList { start: &self.start, partner: &self.partner, owner: &self.owner, history: &mut self.history }
     }
 
     /// Number of listed pairs.
@@ -196,6 +273,7 @@ impl NeighbourList {
         self.history.clear();
         self.history.extend(pairs.iter().map(|p| p.2));
         self.index_pairs(n);
+        self.verified = None;
         // Reference positions follow the grains so the skin test stays meaningful.
         let mut ref_pos = vec![[0.0; 3]; n];
         for (old, &new) in inv.iter().enumerate() {
@@ -311,6 +389,8 @@ impl NeighbourList {
         std::mem::swap(&mut self.history, &mut self.new_history);
 
         self.index_pairs(n);
+        self.verified = None;
+        self.checked(n);
         self.ref_pos.clear();
         self.ref_pos.extend_from_slice(pos);
     }

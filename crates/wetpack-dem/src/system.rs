@@ -67,6 +67,8 @@ pub struct DemSystem {
     pub steps: u64,
     table: PairTable,
     wall_history: Vec<V3>,
+    /// The wall count `wall_history` is laid out for (`walls.len().max(1)` slots per grain).
+    history_walls: usize,
     /// Per-chunk accumulators: force, torque, normal-force sum of every grain.
     acc: Vec<Acc>,
     /// Owner ranges of the chunks.
@@ -173,6 +175,7 @@ impl DemSystem {
             steps: 0,
             table,
             wall_history: vec![[0.0; 3]; n * nw.max(1)],
+            history_walls: nw.max(1),
             acc: Vec::new(),
             bounds: Vec::new(),
             near_walls: Vec::new(),
@@ -272,7 +275,7 @@ impl DemSystem {
         if rebuild {
             if self.params.reorder
                 && self.grains.len() >= SORT_MIN_GRAINS
-                && self.neighbours.builds.is_multiple_of(SORT_EVERY_BUILDS)
+                && self.neighbours.builds().is_multiple_of(SORT_EVERY_BUILDS)
             {
                 self.sort_grains();
             }
@@ -287,6 +290,18 @@ impl DemSystem {
         }
     }
 
+    /// Size the grain-wall histories for the current grains and walls: grains added after
+    /// construction start without history; a changed wall count clears every history (the
+    /// slots no longer name the same walls).
+    fn fit_wall_history(&mut self) {
+        let (n, nw) = (self.grains.len(), self.walls.len().max(1));
+        if nw != self.history_walls {
+            self.wall_history.clear();
+            self.history_walls = nw;
+        }
+        self.wall_history.resize(n * nw, [0.0; 3]);
+    }
+
     /// The per-pair effective mass, radius and squared contact distance, the uniform pair
     /// properties and the per-grain inverses, for the current
     /// list. A fixed grain counts as infinitely heavy: m* is then the free grain's mass (the
@@ -296,7 +311,7 @@ impl DemSystem {
         let nl = &self.neighbours;
         self.pair_mr.clear();
         self.pair_reach2.clear();
-        for (&i, &j) in nl.owner.iter().zip(&nl.partner) {
+        for (&i, &j) in nl.owner().iter().zip(nl.partner()) {
             let (i, j) = (i as usize, j as usize);
             let (ri, rj) = (g.radius[i], g.radius[j]);
             let sum_r = ri + rj;
@@ -329,7 +344,7 @@ impl DemSystem {
     /// moves more than half a skin, so an unflagged wall cannot be touched and is skipped.
     fn mark_near_walls(&mut self) {
         self.marked_walls = Some(self.walls.len());
-        let skin = self.neighbours.skin;
+        let skin = self.neighbours.skin();
         let walls = &self.walls;
         let g = &self.grains;
         if walls.len() > 64 {
@@ -359,6 +374,7 @@ impl DemSystem {
             inv[o as usize] = k as u32;
         }
         self.neighbours.renumber(&inv);
+        self.fit_wall_history();
         let nw = self.walls.len().max(1);
         let old = std::mem::take(&mut self.wall_history);
         self.wall_history
@@ -410,6 +426,7 @@ impl DemSystem {
         if self.inv_mass.len() != self.grains.len() {
             self.grain_consts();
         }
+        self.fit_wall_history();
         let g = &self.grains;
         let nl = &mut self.neighbours;
         let table = &self.table;
@@ -424,15 +441,24 @@ impl DemSystem {
         let n = g.len();
         let chunks = if n < SORT_MIN_GRAINS { 1 } else { rayon::current_num_threads().clamp(1, 8) };
         let pairs = nl.pairs();
-        // The unchecked reads below rely on these: a list built for these n grains (so every
-        // owner and partner is below n) and one pair constant per listed pair.
-        assert!(nl.start.len() == n + 1 && self.pair_mr.len() == pairs && self.pair_reach2.len() == pairs);
+        // The unchecked reads below rely on these: a list built for these n grains (`checked`:
+        // every owner and partner below n, one owner and history per pair, each pair in its
+        // owner's row), the grain arrays read unchecked n long, and one pair constant per pair.
+        let list = nl.checked(n);
+        assert!(
+            g.vel.len() == n && g.omega.len() == n && g.radius.len() == n,
+            "grain arrays of unequal length: {n} positions, {} velocities, {} spins, {} radii",
+            g.vel.len(),
+            g.omega.len(),
+            g.radius.len()
+        );
+        assert!(self.pair_mr.len() == pairs && self.pair_reach2.len() == pairs, "pair constants out of date");
         self.bounds.clear();
-        self.bounds.extend((0..=chunks).map(|c| nl.start.partition_point(|&s| s < c * pairs / chunks).min(n)));
+        self.bounds.extend((0..=chunks).map(|c| list.start.partition_point(|&s| s < c * pairs / chunks).min(n)));
         self.bounds[chunks] = n;
         self.acc.resize(chunks * n.max(1), Acc([0.0; 8]));
-        let hist = HistoryPtr(nl.history.as_mut_ptr());
-        let (start, partner, owner, bounds) = (&nl.start, &nl.partner, &nl.owner, &self.bounds);
+        let hist = HistoryPtr(list.history.as_mut_ptr());
+        let (start, partner, owner, bounds) = (list.start, list.partner, list.owner, &self.bounds);
         let (pair_mr, reach2, uniform) = (&self.pair_mr, &self.pair_reach2, self.uniform_props);
         self.touching.resize_with(chunks, Vec::new);
         self.batches.resize_with(chunks, Default::default);
@@ -673,7 +699,7 @@ impl DemSystem {
         let nl = &self.neighbours;
         let mut e = 0.0;
         for k in 0..nl.pairs() {
-            let (i, j) = (nl.owner[k] as usize, nl.partner[k] as usize);
+            let (i, j) = (nl.owner()[k] as usize, nl.partner()[k] as usize);
             let d = g.radius[i] + g.radius[j] - norm(sub(g.pos[i], g.pos[j]));
             if d > 0.0 {
                 let rs = g.radius[i] * g.radius[j] / (g.radius[i] + g.radius[j]);
@@ -705,7 +731,7 @@ impl DemSystem {
         let nl = &self.neighbours;
         (0..nl.pairs())
             .filter(|&k| {
-                let (i, j) = (nl.owner[k] as usize, nl.partner[k] as usize);
+                let (i, j) = (nl.owner()[k] as usize, nl.partner()[k] as usize);
                 g.radius[i] + g.radius[j] > norm(sub(g.pos[i], g.pos[j]))
             })
             .count()
@@ -724,7 +750,7 @@ impl DemSystem {
             }
         };
         for k in 0..nl.pairs() {
-            let (i, j) = (nl.owner[k] as usize, nl.partner[k] as usize);
+            let (i, j) = (nl.owner()[k] as usize, nl.partner()[k] as usize);
             let d = g.radius[i] + g.radius[j] - norm(sub(g.pos[i], g.pos[j]));
             keep(i, Some(j), d / g.radius[i].min(g.radius[j]));
         }

@@ -47,7 +47,7 @@ fn energy_drift_below_1e_4_over_1e5_steps() {
     let drift = ((e1 - e0) / e0).abs();
     println!(
         "energy drift {drift:.3e} (tolerance 1e-4), contacts sampled {collisions}, list builds {}",
-        sys.neighbours.builds
+        sys.neighbours.builds()
     );
     assert!(drift < 1e-4, "energy drift {drift}");
 }

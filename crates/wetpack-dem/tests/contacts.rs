@@ -76,3 +76,38 @@ fn fast_grain_from_afar_still_hits_the_wall() {
     assert!((vz - 20.0).abs() < 0.2, "rebound speed {vz}");
     assert!(sys.grains.pos[0][2] > 0.002);
 }
+
+/// Grains and walls added after the system was built take part like the others: the second
+/// grain, pushed onto the floor after construction, and a wall added later both push back.
+#[test]
+fn grains_and_walls_added_after_construction_feel_their_contacts() {
+    use wetpack_dem::verification::material;
+    use wetpack_dem::{DemParams, DemSystem, Grains, Shape, Wall};
+    let floor = || Wall::Plane { point: [0.0; 3], normal: [0.0, 0.0, 1.0], material: 0 };
+    let mut g = Grains::new(Shape::Sphere);
+    g.push([0.0, 0.0, 0.0009], 0.001, 2500.0, 0).unwrap();
+    let params = DemParams { gravity: [0.0; 3], ..Default::default() };
+    let mut sys = DemSystem::new(g, vec![floor()], vec![material("m", 1e7, 0.3, 0.6, 0.4)], params).unwrap();
+    sys.step(1e-7);
+    // A second grain, 0.1 mm into the floor, far from the first.
+    sys.grains.push([0.01, 0.0, 0.0009], 0.001, 2500.0, 0).unwrap();
+    // And a side wall the first grain overlaps by 0.1 mm.
+    sys.walls.push(Wall::Plane { point: [-0.0009, 0.0, 0.0], normal: [1.0, 0.0, 0.0], material: 0 });
+    sys.invalidate_forces();
+    for _ in 0..10 {
+        sys.step(1e-7);
+    }
+    let g = &sys.grains;
+    let (a, b) = (g.id.iter().position(|&i| i == 0).unwrap(), g.id.iter().position(|&i| i == 1).unwrap());
+    assert!(g.vel[b][2] > 0.0, "the late grain is pushed off the floor: {:?}", g.vel[b]);
+    assert!(g.vel[a][0] > 0.0, "the late wall pushes the first grain: {:?}", g.vel[a]);
+    // The late grain moves as it would in a system built with it.
+    let mut g = Grains::new(Shape::Sphere);
+    g.push([0.01, 0.0, 0.0009], 0.001, 2500.0, 0).unwrap();
+    let params = DemParams { gravity: [0.0; 3], ..Default::default() };
+    let mut alone = DemSystem::new(g, vec![floor()], vec![material("m", 1e7, 0.3, 0.6, 0.4)], params).unwrap();
+    for _ in 0..10 {
+        alone.step(1e-7);
+    }
+    assert_eq!(sys.grains.vel[b], alone.grains.vel[0], "same floor contact, same response");
+}

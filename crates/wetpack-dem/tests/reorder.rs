@@ -42,7 +42,7 @@ fn reordering_keeps_ids_histories_and_trajectories() {
         a.step(5e-6);
         b.step(5e-6);
     }
-    assert!(a.neighbours.builds >= 2, "the run must rebuild the list");
+    assert!(a.neighbours.builds() >= 2, "the run must rebuild the list");
     assert!(a.grains.id.iter().enumerate().any(|(k, &id)| k != id), "the grains must have been reordered");
     // Every grain keeps its own start position.
     for k in 0..a.grains.len() {
@@ -76,7 +76,7 @@ fn advance_over_many_steps_equals_single_steps() {
     for _ in 0..3000 {
         b.step(5e-6);
     }
-    assert!(a.neighbours.builds >= 2, "the run must rebuild the list");
+    assert!(a.neighbours.builds() >= 2, "the run must rebuild the list");
     assert_eq!(a.steps, b.steps);
     assert_eq!(a.time, b.time);
     assert_eq!(a.grains.pos, b.grains.pos);

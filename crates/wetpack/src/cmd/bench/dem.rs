@@ -88,7 +88,7 @@ fn write_liggghts(dir: &Path, bed: &Bed, steps: usize) -> anyhow::Result<()> {
         ));
     }
     std::fs::write(dir.join("bed.data"), data)?;
-    let skin = bed.sys.neighbours.skin;
+    let skin = bed.sys.neighbours.skin();
     let (lo, hi) = (bed.lo, bed.hi);
     let script = format!(
         "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\ncommunicate single vel yes\nunits si\n\
