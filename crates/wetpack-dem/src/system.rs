@@ -136,6 +136,8 @@ unsafe fn grain<T: Copy>(v: &[T], i: usize) -> T {
 
 /// Grains are reordered in memory only in systems at least this large.
 const SORT_MIN_GRAINS: usize = 1024;
+/// Chunks the pair loop of a large system is split into (one task each).
+const PAIR_CHUNKS: usize = 8;
 /// Reorder the grains at every this many neighbour-list builds.
 const SORT_EVERY_BUILDS: usize = 20;
 
@@ -439,7 +441,9 @@ impl DemSystem {
         // its pairs into a buffer of its own, so no two tasks write the same value, and updates
         // the histories of its own pairs.
         let n = g.len();
-        let chunks = if n < SORT_MIN_GRAINS { 1 } else { rayon::current_num_threads().clamp(1, 8) };
+        // A fixed number of chunks, whatever the thread count: each grain's sum then adds the
+        // same terms in the same order on any number of threads (bitwise reproducible).
+        let chunks = if n < SORT_MIN_GRAINS { 1 } else { PAIR_CHUNKS };
         let pairs = nl.pairs();
         // The unchecked reads below rely on these: a list built for these n grains (`checked`:
         // every owner and partner below n, one owner and history per pair, each pair in its

@@ -77,8 +77,84 @@ where
     if serial(counts) {
         (0..rows).map(row).fold(identity, combine)
     } else {
-        (0..rows).into_par_iter().with_min_len(min_rows(rows)).map(row).reduce(|| identity, combine)
+        tree_fold(rows, identity, &row, &combine)
     }
+}
+
+/// Blocks a deterministic reduction cuts its rows into (fewer when there are fewer rows).
+const LEAVES: usize = 64;
+
+/// First row of leaf `k` of `leaves` over `rows` rows.
+#[inline(always)]
+fn leaf_start(rows: usize, leaves: usize, k: usize) -> usize {
+    rows * k / leaves
+}
+
+/// Parallel fold of `row(r)` over `0..rows` whose result does not depend on the thread count
+/// or on scheduling: the rows are cut into at most [`LEAVES`] contiguous blocks fixed by the
+/// row count alone, each block folds its rows in order, and the blocks combine in a fixed
+/// binary tree (`rayon::join` at each node). Floating-point sums are thereby reproducible bit
+/// for bit on any number of threads (docs/method.md, "Determinism").
+fn tree_fold<T, F, C>(rows: usize, zero: T, row: &F, combine: &C) -> T
+where
+    T: Copy + Send + Sync,
+    F: Fn(usize) -> T + Sync,
+    C: Fn(T, T) -> T + Sync,
+{
+    fn go<T: Copy + Send + Sync, F: Fn(usize) -> T + Sync, C: Fn(T, T) -> T + Sync>(
+        rows: usize,
+        leaves: usize,
+        (a, b): (usize, usize),
+        zero: T,
+        row: &F,
+        combine: &C,
+    ) -> T {
+        if b - a == 1 {
+            return (leaf_start(rows, leaves, a)..leaf_start(rows, leaves, b)).map(row).fold(zero, combine);
+        }
+        let m = (a + b) / 2;
+        let (x, y) = rayon::join(
+            || go(rows, leaves, (a, m), zero, row, combine),
+            || go(rows, leaves, (m, b), zero, row, combine),
+        );
+        combine(x, y)
+    }
+    let leaves = rows.clamp(1, LEAVES);
+    go(rows, leaves, (0, leaves), zero, row, combine)
+}
+
+/// [`tree_fold`] over the rows of `out` (each `len` values long), every row handed to
+/// `row(r, &mut out[r * len..(r + 1) * len])`.
+fn tree_fold_rows<T, F, C>(out: &mut [f64], len: usize, zero: T, row: &F, combine: &C) -> T
+where
+    T: Copy + Send + Sync,
+    F: Fn(usize, &mut [f64]) -> T + Sync,
+    C: Fn(T, T) -> T + Sync,
+{
+    fn go<T: Copy + Send + Sync, F: Fn(usize, &mut [f64]) -> T + Sync, C: Fn(T, T) -> T + Sync>(
+        out: &mut [f64],
+        len: usize,
+        (rows, leaves): (usize, usize),
+        (a, b): (usize, usize),
+        zero: T,
+        row: &F,
+        combine: &C,
+    ) -> T {
+        let first = leaf_start(rows, leaves, a);
+        if b - a == 1 {
+            return out.chunks_mut(len).enumerate().fold(zero, |acc, (r, chunk)| combine(acc, row(first + r, chunk)));
+        }
+        let m = (a + b) / 2;
+        let (lo, hi) = out.split_at_mut((leaf_start(rows, leaves, m) - first) * len);
+        let (x, y) = rayon::join(
+            || go(lo, len, (rows, leaves), (a, m), zero, row, combine),
+            || go(hi, len, (rows, leaves), (m, b), zero, row, combine),
+        );
+        combine(x, y)
+    }
+    let rows = out.len() / len;
+    let leaves = rows.clamp(1, LEAVES);
+    go(&mut out[..rows * len], len, (rows, leaves), (0, leaves), zero, row, combine)
 }
 
 /// Parallel sum of `f(i, j, k, idx)` over `0 <= (i, j, k) < counts`.
@@ -103,37 +179,15 @@ pub fn par_for_each2<F>(b: &Block, counts: [usize; 3], o1: &mut [f64], o2: &mut 
 where
     F: Fn(usize, &mut f64, &mut f64) -> (f64, f64) + Sync + Send,
 {
-    let s = b.stride();
-    let g = b.ghost;
-    let py = s[2] / s[1];
-    let body = |(row, (c1, c2)): (usize, (&mut [f64], &mut [f64]))| -> (f64, f64) {
-        let j = (row % py) as isize - g[1] as isize;
-        let k = (row / py) as isize - g[2] as isize;
-        if j < 0 || k < 0 || j >= counts[1] as isize || k >= counts[2] as isize {
-            return (0.0, 0.0);
-        }
-        let base = row * s[1];
+    par_rows2(b, counts, o1, o2, |start, r1, r2| {
         let (mut m, mut sum) = (0.0f64, 0.0);
-        for i in 0..counts[0] {
-            let local = i + g[0];
-            let (a, b) = f(base + local, &mut c1[local], &mut c2[local]);
+        for (i, (x1, x2)) in r1.iter_mut().zip(r2.iter_mut()).enumerate() {
+            let (a, b) = f(start + i, x1, x2);
             m = m.max(a);
             sum += b;
         }
         (m, sum)
-    };
-    let join = |x: (f64, f64), y: (f64, f64)| (x.0.max(y.0), x.1 + y.1);
-    if serial(counts) {
-        o1.chunks_mut(s[1]).zip(o2.chunks_mut(s[1])).enumerate().map(body).fold((0.0, 0.0), join)
-    } else {
-        let rows = o1.len() / s[1];
-        o1.par_chunks_mut(s[1])
-            .zip(o2.par_chunks_mut(s[1]))
-            .with_min_len(min_rows(rows))
-            .enumerate()
-            .map(body)
-            .reduce(|| (0.0, 0.0), join)
-    }
+    })
 }
 
 /// Visit the owned rows of `counts` in `out` (rows of `stride[1]` values): `body(start, row)`
@@ -159,8 +213,7 @@ where
     if serial(counts) {
         out.chunks_mut(s[1]).enumerate().map(row).fold(zero, join)
     } else {
-        let n = out.len() / s[1];
-        out.par_chunks_mut(s[1]).with_min_len(min_rows(n)).enumerate().map(row).reduce(|| zero, join)
+        tree_fold_rows(out, s[1], zero, &|r, chunk| row((r, chunk)), &join)
     }
 }
 
