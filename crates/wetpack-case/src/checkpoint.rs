@@ -160,13 +160,6 @@ fn encode_to<W: Write + Seek>(
     Ok(w)
 }
 
-/// Encode the state into `out` (cleared first; its capacity is reused): the bytes of the file.
-pub fn encode(out: &mut Vec<u8>, case_toml: &str, base_dir: &Path, model: &Model, driver: &DriverState) {
-    out.clear();
-    // Writing into memory cannot fail, nor can encoding plain numbers and strings.
-    let _ = encode_to(std::io::Cursor::new(out), case_toml, base_dir, model, driver);
-}
-
 /// Create `path`'s folder and write `fill`'s output to a temporary file beside it, synced, then
 /// renamed over the old file: a crash mid-write keeps the previous checkpoint whole.
 fn write_atomically(
@@ -186,20 +179,17 @@ fn write_atomically(
     std::fs::rename(&tmp, path).map_err(err)
 }
 
-/// Write checkpoint bytes made by [`encode`] to `path` atomically.
-pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), CaseError> {
-    write_atomically(path, |mut f| f.write_all(bytes).map(|_| f))
-}
-
-/// Encode and write a checkpoint atomically, streaming (no second copy of the state in memory).
+/// Encode and write a checkpoint atomically, streaming (no second copy of the state in
+/// memory); the file's size in bytes.
 pub fn write(
     path: &Path,
     case_toml: &str,
     base_dir: &Path,
     model: &Model,
     driver: &DriverState,
-) -> Result<(), CaseError> {
-    write_atomically(path, |f| encode_to(f, case_toml, base_dir, model, driver))
+) -> Result<u64, CaseError> {
+    write_atomically(path, |f| encode_to(f, case_toml, base_dir, model, driver))?;
+    std::fs::metadata(path).map(|m| m.len()).map_err(|cause| CaseError::Write { path: path.into(), cause })
 }
 
 /// Read and check a checkpoint: magic, format version, length and checksum, then decode.

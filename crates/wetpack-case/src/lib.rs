@@ -10,6 +10,7 @@ pub mod checkpoint;
 pub mod error;
 pub mod faults;
 pub mod load;
+pub mod memory;
 pub mod model;
 pub mod output;
 pub mod run;

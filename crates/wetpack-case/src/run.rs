@@ -408,31 +408,22 @@ fn driver_state(sim: &Sim, w: &Writer, d: &Drive, wall: f64) -> DriverState {
     }
 }
 
-/// Write the checkpoint of the current state.
-fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall: f64) -> Result<PathBuf, CaseError> {
+/// Write the checkpoint of the current state; its size in bytes.
+fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall: f64) -> Result<u64, CaseError> {
     let state = driver_state(sim, w, d, wall);
     let path = checkpoint::checkpoint_path(out);
-    checkpoint::write(&path, &case_to_toml(&loaded.case), &loaded.base_dir, &sim.model, &state)?;
-    Ok(path)
+    checkpoint::write(&path, &case_to_toml(&loaded.case), &loaded.base_dir, &sim.model, &state)
 }
 
-/// Encode the current state into `good` (its capacity reused).
-fn snapshot(good: &mut Vec<u8>, loaded: &LoadedCase, sim: &Sim, w: &Writer, d: &Drive, wall: f64) {
-    let state = driver_state(sim, w, d, wall);
-    checkpoint::encode(good, &case_to_toml(&loaded.case), &loaded.base_dir, &sim.model, &state);
-}
-
-/// A fault: the last good state (`good`, from the last output) becomes the checkpoint, the
-/// diagnostic goes to fault.json, and the error says where both are.
-fn stop_on_fault(out: &Path, fault: Fault, good: &[u8]) -> CaseError {
-    let ckpt = checkpoint::checkpoint_path(out);
-    let saved = checkpoint::write_bytes(&ckpt, good).map(|_| ckpt);
+/// A fault: the diagnostic goes to fault.json, the last checkpoint (the last good state) stays
+/// as it is, and the error says where both are.
+fn stop_on_fault(out: &Path, fault: Fault, checkpoint: Option<PathBuf>) -> CaseError {
     let diag = out.join("fault.json");
     let written = serde_json::to_string_pretty(&fault)
         .map_err(std::io::Error::other)
         .and_then(|text| std::fs::write(&diag, text))
         .map(|_| diag);
-    CaseError::Fault { fault: Box::new(fault), checkpoint: saved.ok(), diagnostic: written.ok() }
+    CaseError::Fault { fault: Box::new(fault), checkpoint, diagnostic: written.ok() }
 }
 
 /// The time loop, from wherever `sim` stands to `time.end` or a stop.
@@ -455,9 +446,15 @@ fn drive(
     let interval = case.output.interval;
     let mut last_report = Instant::now();
     let mut last_checkpoint = Instant::now();
-    // The state at the last output, encoded: what a fault leaves as the checkpoint.
-    let mut good = Vec::new();
-    snapshot(&mut good, loaded, &sim, &w, &d, wall(&start));
+    // Without an interval of their own, checkpoints come with every output; a fresh run
+    // writes one at its start, so that a fault always leaves a good state behind.
+    let o = &case.output;
+    let with_outputs = o.checkpoint_interval.is_none() && o.checkpoint_wall_interval.is_none();
+    let ckpt = checkpoint::checkpoint_path(out);
+    let mut state_bytes = std::fs::metadata(&ckpt).map(|m| m.len()).unwrap_or(0);
+    if state_bytes == 0 {
+        state_bytes = save(loaded, out, &sim, &w, &d, wall(&start))?;
+    }
     while sim.model.time() < end * (1.0 - 1e-12) {
         let time = sim.model.time();
         dt = sim.model.next_dt(fixed_dt);
@@ -483,9 +480,10 @@ fn drive(
         }
         let (time, steps) = (sim.model.time(), sim.model.steps());
         if let Some(fault) = faults::detect(case, &w.block, &sim.model, cfl, sim.last.as_ref()) {
-            return Err(stop_on_fault(out, fault, &good));
+            return Err(stop_on_fault(out, fault, ckpt.exists().then(|| ckpt.clone())));
         }
-        if time >= d.next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) {
+        let output_due = time >= d.next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12);
+        if output_due {
             let row = row_of(case, &w.block, h, &sim, wall(&start));
             let col = |name: &str| COLUMNS.iter().position(|c| *c == name).and_then(|c| row[c]);
             let m = &mut sim.monitors;
@@ -497,23 +495,22 @@ fn drive(
             while d.next_output <= time * (1.0 + 1e-9) {
                 d.next_output += interval;
             }
-            snapshot(&mut good, loaded, &sim, &w, &d, wall(&start));
         }
         let signal = stop.load(Ordering::Relaxed);
         let by_time = time >= d.next_checkpoint * (1.0 - 1e-9);
         let by_wall =
             case.output.checkpoint_wall_interval.is_some_and(|s| last_checkpoint.elapsed().as_secs_f64() >= s);
-        if signal != 0 || by_time || by_wall {
+        if signal != 0 || by_time || by_wall || (with_outputs && output_due) {
             if let Some(every) = case.output.checkpoint_interval {
                 while d.next_checkpoint <= time * (1.0 + 1e-9) {
                     d.next_checkpoint += every;
                 }
             }
-            let path = save(loaded, out, &sim, &w, &d, wall(&start))?;
+            state_bytes = save(loaded, out, &sim, &w, &d, wall(&start))?;
             last_checkpoint = Instant::now();
             if signal != 0 {
                 obs.finish();
-                return Ok(RunEnd::Interrupted { signal, time, steps, checkpoint: path });
+                return Ok(RunEnd::Interrupted { signal, time, steps, checkpoint: ckpt });
             }
         }
         if last_report.elapsed().as_secs_f64() > 0.1 {
@@ -531,6 +528,8 @@ fn drive(
         dem_steps: sim.model.grains().map(|g| g.steps).unwrap_or(0),
         wall_seconds: wall(&start),
         monitors: sim.monitors,
+        peak_memory_bytes: crate::memory::peak_resident_bytes(),
+        state_bytes,
         cells: w.block.cells(),
         particles: sim.model.grains().map(|g| g.grains.len()).unwrap_or(0),
         end_time: time,

@@ -30,6 +30,10 @@ pub struct RunSummary {
     /// Largest values over the run of the monitors (max_cfl, max_volume_error, grains_lost,
     /// solver iterations, max_divergence).
     pub monitors: crate::checkpoint::Monitors,
+    /// Peak resident memory of the process, bytes (null where the system does not tell).
+    pub peak_memory_bytes: Option<u64>,
+    /// Size of the last checkpoint, bytes (the whole state of the run).
+    pub state_bytes: u64,
 }
 
 impl RunSummary {

@@ -94,7 +94,7 @@ fn leaf_start(rows: usize, leaves: usize, k: usize) -> usize {
 /// or on scheduling: the rows are cut into at most [`LEAVES`] contiguous blocks fixed by the
 /// row count alone, each block folds its rows in order, and the blocks combine in a fixed
 /// binary tree (`rayon::join` at each node). Floating-point sums are thereby reproducible bit
-/// for bit on any number of threads (docs/method.md, "Determinism").
+/// for bit on any number of threads (docs/reliability.md, "Reproducibility").
 fn tree_fold<T, F, C>(rows: usize, zero: T, row: &F, combine: &C) -> T
 where
     T: Copy + Send + Sync,

@@ -57,9 +57,12 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
             }
         }
     }
-    // Two-phase state: about 24 cell arrays (velocities, pressure, colour, coefficients, solver levels).
-    let mem = block.len() as f64 * 24.0 * 8.0 + ng as f64 * 600.0;
-    println!("memory estimate {:.1} MiB", mem / (1024.0 * 1024.0));
+    let mem = wetpack_case::memory::estimate(c, ng);
+    println!("memory estimate {:.1} MiB ({:.0} bytes per cell)", mem.bytes / (1024.0 * 1024.0), mem.per_cell);
+    if let Err(e) = wetpack_case::build::fits_this_machine(c, ng) {
+        eprintln!("error: {e}");
+        return Ok(ExitCode::from(2));
+    }
     if let Some(g) = &grains {
         if let Some(est) = g.estimates {
             println!(
