@@ -15,7 +15,7 @@ use crate::output::pvd::{write_pvd, PvdEntry};
 use crate::output::series::{SeriesRow, SeriesWriter, COLUMNS};
 use crate::output::vti::{write_vti, CellArray};
 use crate::output::vtp::write_grains_vtp;
-use crate::output::FloatWidth;
+use crate::output::{write_atomic, FloatWidth};
 use crate::schema::{Case, Precision};
 use crate::summary::RunSummary;
 use crate::validate::validate;
@@ -314,7 +314,7 @@ pub fn run_case_until(
         std::fs::create_dir_all(&p).map_err(io(&p))?;
     }
     let p = out.join("case.toml");
-    std::fs::write(&p, case_to_toml(case)).map_err(io(&p))?;
+    write_atomic(&p, case_to_toml(case).as_bytes()).map_err(io(&p))?;
 
     let model = build_model(loaded, obs)?;
     // Phase 1 at the start, counted once the grains are in (their cells are not fluid).
@@ -375,7 +375,7 @@ pub fn restart_case(
         std::fs::create_dir_all(&p).map_err(io(&p))?;
     }
     let p = dir.join("case.toml");
-    std::fs::write(&p, case_to_toml(case)).map_err(io(&p))?;
+    write_atomic(&p, case_to_toml(case).as_bytes()).map_err(io(&p))?;
     let d = snap.driver;
     let series = SeriesWriter::resume(&dir.join("series.csv"), d.rows).map_err(io(&dir.join("series.csv")))?;
     let w = Writer::new(case, dir, series, d.pvd, d.count);
@@ -421,7 +421,7 @@ fn stop_on_fault(out: &Path, fault: Fault, checkpoint: Option<PathBuf>) -> CaseE
     let diag = out.join("fault.json");
     let written = serde_json::to_string_pretty(&fault)
         .map_err(std::io::Error::other)
-        .and_then(|text| std::fs::write(&diag, text))
+        .and_then(|text| write_atomic(&diag, text.as_bytes()))
         .map(|_| diag);
     CaseError::Fault { fault: Box::new(fault), checkpoint, diagnostic: written.ok() }
 }
@@ -541,7 +541,7 @@ fn drive(
         summary.set_final(last);
     }
     let p = out.join("summary.json");
-    std::fs::write(&p, serde_json::to_string_pretty(&summary).unwrap_or_default()).map_err(io(&p))?;
+    write_atomic(&p, serde_json::to_string_pretty(&summary).unwrap_or_default().as_bytes()).map_err(io(&p))?;
     if case.output.plots {
         write_plots(out, &w.series.rows)?;
     }

@@ -31,7 +31,10 @@ fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
         .collect();
     files.push(("series.csv".into(), series.join("\n").into_bytes()));
     let summary = std::fs::read_to_string(dir.join("summary.json")).unwrap();
-    let summary: Vec<&str> = summary.lines().filter(|l| !l.contains("wall_seconds")).collect();
+    let summary: Vec<&str> = summary
+        .lines()
+        .filter(|l| !["wall_seconds", "peak_memory_bytes", "state_bytes"].iter().any(|k| l.contains(k)))
+        .collect();
     files.push(("summary.json".into(), summary.join("\n").into_bytes()));
     for sub in ["fields", "particles"] {
         let mut names: Vec<_> = std::fs::read_dir(dir.join(sub)).unwrap().map(|e| e.unwrap().path()).collect();

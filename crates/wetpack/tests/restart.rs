@@ -42,7 +42,10 @@ fn series_without_wall(dir: &Path) -> Vec<String> {
 
 fn summary_without_wall(dir: &Path) -> String {
     let text = std::fs::read_to_string(dir.join("summary.json")).unwrap();
-    text.lines().filter(|l| !l.contains("wall_seconds")).collect::<Vec<_>>().join("\n")
+    text.lines()
+        .filter(|l| !["wall_seconds", "peak_memory_bytes", "state_bytes"].iter().any(|k| l.contains(k)))
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 fn outputs(dir: &Path) -> Vec<PathBuf> {
@@ -56,6 +59,18 @@ fn outputs(dir: &Path) -> Vec<PathBuf> {
     files
 }
 
+/// Files are written under a temporary name and renamed: none may be left behind.
+fn assert_no_partial_files(dir: &Path) {
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            assert_no_partial_files(&p);
+        } else {
+            assert!(!p.to_string_lossy().contains(".partial"), "left behind: {}", p.display());
+        }
+    }
+}
+
 /// Every output file of `part` equals the one of `full`, byte for byte; series and summary
 /// agree but for wall time. Returns how many output files `part` holds.
 fn assert_identical(full: &Path, part: &Path) -> usize {
@@ -67,6 +82,9 @@ fn assert_identical(full: &Path, part: &Path) -> usize {
         assert!(a == b, "{} differs after the restart", f.display());
     }
     assert_eq!(std::fs::read(full.join("run.pvd")).unwrap(), std::fs::read(part.join("run.pvd")).unwrap());
+    for dir in [full, part] {
+        assert_no_partial_files(dir);
+    }
     files.len()
 }
 

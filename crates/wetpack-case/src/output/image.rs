@@ -57,7 +57,8 @@ pub fn write_top_view(
     let scale = (600.0 / nx.max(ny) as f64).max(1.0);
     let (w, h) = ((nx as f64 * scale) as u32, (ny as f64 * scale) as u32);
     let (width, height) = (w + 140, h + 60);
-    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
+    let tmp = super::partial_path(path);
+    let root = BitMapBackend::new(&tmp, (width, height)).into_drawing_area();
     let err = |e: &dyn std::fmt::Display| format!("cannot draw {}: {e}", path.display());
     root.fill(&WHITE).map_err(|e| err(&e))?;
     root.draw(&Text::new(title.to_string(), (10, 8), ("sans-serif", 18).into_font())).map_err(|e| err(&e))?;
@@ -95,5 +96,7 @@ pub fn write_top_view(
     root.draw(&Text::new(label(hi), (bx + 24, y0), ("sans-serif", 14).into_font())).map_err(|e| err(&e))?;
     root.draw(&Text::new(label(lo), (bx + 24, y0 + h as i32 - 14), ("sans-serif", 14).into_font()))
         .map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))
+    root.present().map_err(|e| err(&e))?;
+    drop(root);
+    std::fs::rename(&tmp, path).map_err(|e| err(&e))
 }

@@ -8,6 +8,8 @@ pub mod series;
 pub mod vti;
 pub mod vtp;
 
+use std::path::{Path, PathBuf};
+
 /// Float width of binary VTK arrays.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FloatWidth {
@@ -49,13 +51,45 @@ pub(crate) fn type_name(width: FloatWidth) -> &'static str {
     }
 }
 
-/// Write `header`, then the appended binary block, then the closing tags.
-pub(crate) fn write_appended(path: &std::path::Path, header: &str, data: &[u8]) -> std::io::Result<()> {
+/// The temporary name a file is written under before it is renamed into place:
+/// `name.partial.ext` (the extension kept, for encoders that choose the format by it).
+pub(crate) fn partial_path(path: &Path) -> PathBuf {
+    let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = match path.extension() {
+        Some(ext) => format!("{stem}.partial.{}", ext.to_string_lossy()),
+        None => format!("{stem}.partial"),
+    };
+    path.with_file_name(name)
+}
+
+/// Write a file through [`partial_path`] and a rename, so that no reader (ParaView following a
+/// run, a script, a restart) ever sees half a file: `fill` writes the whole content.
+pub(crate) fn write_via_partial(
+    path: &Path,
+    fill: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     use std::io::Write;
-    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
-    f.write_all(header.as_bytes())?;
-    f.write_all(b"  <AppendedData encoding=\"raw\">\n   _")?;
-    f.write_all(data)?;
-    f.write_all(b"\n  </AppendedData>\n</VTKFile>\n")?;
-    f.flush()
+    let tmp = partial_path(path);
+    let mut f = std::io::BufWriter::new(std::fs::File::create(&tmp)?);
+    fill(&mut f)?;
+    f.flush()?;
+    drop(f);
+    std::fs::rename(&tmp, path)
+}
+
+/// Write `bytes` to `path` through a temporary file and a rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    write_via_partial(path, |f| f.write_all(bytes))
+}
+
+/// Write `header`, then the appended binary block, then the closing tags.
+pub(crate) fn write_appended(path: &Path, header: &str, data: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    write_via_partial(path, |f| {
+        f.write_all(header.as_bytes())?;
+        f.write_all(b"  <AppendedData encoding=\"raw\">\n   _")?;
+        f.write_all(data)?;
+        f.write_all(b"\n  </AppendedData>\n</VTKFile>\n")
+    })
 }

@@ -18,7 +18,8 @@ pub fn write_series_plot(path: &Path, name: &str, rows: &[Vec<Option<f64>>], col
     let (t0, t1) = if t1 > t0 { (t0, t1) } else { (t0 - 0.5, t0 + 0.5) };
     let pad = if v1 > v0 { 0.05 * (v1 - v0) } else { 0.5 * v0.abs().max(1e-30) };
     let err = |e: &dyn std::fmt::Display| format!("cannot plot {}: {e}", path.display());
-    let root = BitMapBackend::new(path, (800, 500)).into_drawing_area();
+    let tmp = super::partial_path(path);
+    let root = BitMapBackend::new(&tmp, (800, 500)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let mut chart = ChartBuilder::on(&root)
         .caption(name, ("sans-serif", 22))
@@ -37,5 +38,8 @@ pub fn write_series_plot(path: &Path, name: &str, rows: &[Vec<Option<f64>>], col
         .map_err(|e| err(&e))?;
     chart.draw_series(LineSeries::new(pts, &BLUE)).map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))?;
+    drop(chart);
+    drop(root);
+    std::fs::rename(&tmp, path).map_err(|e| err(&e))?;
     Ok(true)
 }

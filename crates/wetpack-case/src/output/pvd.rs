@@ -27,5 +27,5 @@ pub fn write_pvd(path: &Path, entries: &[PvdEntry]) -> std::io::Result<()> {
     }
     let _ = writeln!(s, "  </Collection>");
     let _ = writeln!(s, "</VTKFile>");
-    std::fs::write(path, s)
+    super::write_atomic(path, s.as_bytes())
 }
