@@ -5,26 +5,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn wetpack() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wetpack"))
-}
-
-/// Two disks in a small box, grains only.
-const GRAINS: &str = r#"
-name = "grains"
-[domain]
-size = [0.02, 0.01, 0.001]
-cells = [40, 20, 2]
-[time]
-end = 0.001
-[grains]
-shape = "disk"
-density = 2500.0
-material = { young = 1e7, poisson = 0.3, restitution = 0.5, friction = 0.3 }
-list = [[0.0071, 0.0052, 0.0005, 0.0031], [0.015, 0.005, 0.0005, 0.002]]
-[output]
-interval = 0.0005
-"#;
+mod common;
+use common::{wetpack, GRAINS};
 
 /// Water pushed into an oil-filled 2D channel.
 const FLOW: &str = r#"
@@ -106,13 +88,7 @@ const TABLE: &[Bad] = &[
         "cells = [40, 20, 2]\ngap = { model = \"darcy\" }",
         &["darcy"],
     ),
-    bad(
-        "unknown precision",
-        GRAINS,
-        "interval = 0.0005",
-        "interval = 0.0005\nprecision = \"f16\"",
-        &["precision", "f16"],
-    ),
+    bad("unknown precision", GRAINS, "precision = \"f64\"", "precision = \"f16\"", &["precision", "f16"]),
     bad(
         "unknown output field",
         GRAINS,

@@ -1,40 +1,11 @@
 //! End-to-end tests of the `wetpack` binary: runs, bad cases, and the VTK files read back by
 //! VTK's own readers.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-fn wetpack() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wetpack"))
-}
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-const GOOD: &str = r#"
-name = "one-disk"
-[domain]
-size = [0.02, 0.01, 0.001]
-cells = [40, 20, 2]
-origin = [0.0, 0.0, 0.0]
-[time]
-end = 0.001
-[grains]
-shape = "disk"
-density = 2500.0
-material = { young = 1e7, poisson = 0.3, restitution = 0.5, friction = 0.3 }
-list = [[0.0071, 0.0052, 0.0005, 0.0031], [0.015, 0.005, 0.0005, 0.002]]
-[output]
-interval = 0.0005
-precision = "f64"
-"#;
-
-fn write_case(dir: &Path, text: &str) -> PathBuf {
-    let p = dir.join("case.toml");
-    std::fs::write(&p, text).unwrap();
-    p
-}
+mod common;
+use common::{repo, wetpack, write_case, BOTTOM_INLET, GRAINS as GOOD};
 
 #[test]
 fn quickstart_writes_the_run_folder() {
@@ -337,36 +308,9 @@ fn the_first_step_injects_like_every_other() {
     // A plate inlet of the gap-averaged cell (a source) and a bottom-face inlet of a resolved
     // 3D box: each step, the first included, adds Q dt of water (to the digits series.csv prints).
     let dir = tempfile::tempdir().unwrap();
-    let bottom = r#"
-name = "bottom"
-[domain]
-size = [0.004, 0.004, 0.001]
-cells = [32, 32, 8]
-[boundary]
-x_max = "outlet"
-[[inlet]]
-face = "z_min"
-shape = "disk"
-centre = [0.002, 0.002]
-radius = 0.0004
-flow_rate = 5.0e-10
-phase = 1
-[fluids]
-invading = { density = 1000.0, viscosity = 1.0e-3 }
-defending = { density = 960.0, viscosity = 0.034 }
-surface_tension = 0.013
-[wetting]
-walls = 120.0
-[time]
-end = 5e-5
-dt_max = 1.0e-5
-[output]
-interval = 1e-5
-images = false
-"#;
     let cases = [
         (repo().join("cases/hele-shaw-averaged.toml"), 5.0e-8, vec!["time.end=5e-4", "output.interval=1e-4"]),
-        (write_case(dir.path(), bottom), 5.0e-10, vec![]),
+        (write_case(dir.path(), BOTTOM_INLET), 5.0e-10, vec![]),
     ];
     for (k, (case, q, sets)) in cases.iter().enumerate() {
         let out = dir.path().join(format!("run{k}"));

@@ -2,15 +2,13 @@
 //! and on two (the reductions combine in a fixed order, the grain engine's pair loop is cut
 //! into a fixed number of chunks), so results never depend on the machine's core count.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod common;
+use common::{repo, wetpack};
 
 fn run(case: &str, out: &Path, threads: usize, sets: &[&str]) {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_wetpack"));
+    let mut c = wetpack();
     c.args(["run", "--quiet", "--threads", &threads.to_string()]).arg(repo().join(case)).arg("--out").arg(out);
     for s in sets.iter().chain(&["output.precision=\"f64\"", "output.images=false", "output.plots=false"]) {
         c.args(["--set", s]);

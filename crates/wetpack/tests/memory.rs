@@ -2,40 +2,9 @@
 //! case reports (summary.json's `peak_memory_bytes`), for each kind of run: within 20 %.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn wetpack() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wetpack"))
-}
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-const BOX3D: &str = r#"
-name = "box3d"
-[domain]
-size = [0.004, 0.004, 0.001]
-cells = [128, 128, 32]
-[boundary]
-x_max = "outlet"
-[[inlet]]
-face = "z_min"
-shape = "disk"
-centre = [0.002, 0.002]
-radius = 0.0004
-flow_rate = 5.0e-10
-phase = 1
-[fluids]
-invading = { density = 1000.0, viscosity = 1.0e-3 }
-defending = { density = 960.0, viscosity = 0.034 }
-surface_tension = 0.013
-[time]
-end = 2e-6
-dt = 1e-6
-[output]
-interval = 2e-6
-"#;
+mod common;
+use common::{repo, wetpack, BOTTOM_INLET};
 
 /// `check`'s estimate and the run's peak, bytes.
 fn estimate_and_peak(case: &Path, sets: &[&str], out: &Path) -> (f64, f64) {
@@ -65,7 +34,7 @@ fn estimate_and_peak(case: &Path, sets: &[&str], out: &Path) -> (f64, f64) {
 fn the_memory_estimate_is_within_20_percent_of_the_peak() {
     let dir = tempfile::tempdir().unwrap();
     let box3d = dir.path().join("box3d.toml");
-    std::fs::write(&box3d, BOX3D).unwrap();
+    std::fs::write(&box3d, BOTTOM_INLET).unwrap();
     let two_steps = ["output.images=false", "output.plots=false"];
     let cases: Vec<(&str, PathBuf, Vec<&str>)> = vec![
         (
@@ -89,7 +58,11 @@ fn the_memory_estimate_is_within_20_percent_of_the_peak() {
                 "output.interval=2e-7",
             ],
         ),
-        ("two-phase 3D, 0.5 M cells", box3d, vec![]),
+        (
+            "two-phase 3D, 0.5 M cells",
+            box3d,
+            vec!["domain.cells=[128, 128, 32]", "time.end=2e-6", "time.dt=1e-6", "output.interval=2e-6"],
+        ),
         (
             "grains in a gap-averaged two-phase flow, 0.8 M cells",
             repo().join("cases/pack-injection-averaged.toml"),

@@ -4,13 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn wetpack() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wetpack"))
-}
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod common;
+use common::{repo, wetpack};
 
 /// Overrides shared by both runs: f64 fields, no images or plots (they hold nothing the
 /// fields do not).
