@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use wetpack_fluid::StepStats;
 
 /// Version of the checkpoint layout and of the state it holds; bumped whenever either changes.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 const MAGIC: &[u8; 12] = b"WETPACK-CKPT";
 
@@ -50,6 +50,8 @@ pub struct DriverState {
     pub monitors: Monitors,
     /// Largest step CFL number since the last series row.
     pub row_cfl: f64,
+    /// When phase 1 first reached an outlet, s.
+    pub breakthrough: Option<f64>,
 }
 
 /// Largest values over the run of what a run watches (summary.json's `monitors`).

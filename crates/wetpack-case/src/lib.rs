@@ -9,6 +9,7 @@ pub mod build;
 pub mod checkpoint;
 pub mod error;
 pub mod faults;
+pub mod fracture;
 pub mod load;
 pub mod memory;
 pub mod model;

@@ -7,6 +7,7 @@ use crate::build::build_model;
 use crate::checkpoint::{self, DriverState, Monitors};
 use crate::error::CaseError;
 use crate::faults::{self, Fault};
+use crate::fracture::{displaced_percent, fracture_percent};
 use crate::load::{case_to_toml, parse_case, LoadedCase};
 use crate::model::Model;
 use crate::output::image::write_top_view;
@@ -24,7 +25,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 use wetpack_couple::SolidFractionScratch;
 use wetpack_dem::diagnostics::pack_means;
-use wetpack_fluid::diagnostics::{centred_velocity, injection_pressure, max_speed};
+use wetpack_fluid::diagnostics::{centred_velocity, injection_pressure, max_speed, phase1_at_outlet};
 use wetpack_fluid::StepStats;
 use wetpack_grid::{Block, CellMask};
 
@@ -219,6 +220,8 @@ struct Sim {
     monitors: Monitors,
     /// Largest step CFL number since the last series row.
     row_cfl: f64,
+    /// When phase 1 first reached an outlet, s.
+    breakthrough: Option<f64>,
     /// Phase-1 volume at the start, m3, and the rate its inlets inject, m3/s.
     phase1: (f64, f64),
 }
@@ -325,7 +328,7 @@ pub fn run_case_until(
         }
         _ => (0.0, 0.0),
     };
-    let mut sim = Sim { model, last: None, monitors: Monitors::default(), row_cfl: 0.0, phase1 };
+    let mut sim = Sim { model, last: None, monitors: Monitors::default(), row_cfl: 0.0, breakthrough: None, phase1 };
     if let Some(g) = sim.model.grains_mut() {
         g.refresh_forces();
     }
@@ -379,7 +382,14 @@ pub fn restart_case(
     let d = snap.driver;
     let series = SeriesWriter::resume(&dir.join("series.csv"), d.rows).map_err(io(&dir.join("series.csv")))?;
     let w = Writer::new(case, dir, series, d.pvd, d.count);
-    let sim = Sim { model: snap.model, last: d.last, monitors: d.monitors, row_cfl: d.row_cfl, phase1: d.phase1 };
+    let sim = Sim {
+        model: snap.model,
+        last: d.last,
+        monitors: d.monitors,
+        row_cfl: d.row_cfl,
+        breakthrough: d.breakthrough,
+        phase1: d.phase1,
+    };
     let driver = Drive { next_output: d.next_output, next_checkpoint: d.next_checkpoint, wall_before: d.wall };
     drive(&loaded, dir, sim, w, driver, obs, stop)
 }
@@ -405,6 +415,7 @@ fn driver_state(sim: &Sim, w: &Writer, d: &Drive, wall: f64) -> DriverState {
         wall,
         monitors: sim.monitors,
         row_cfl: sim.row_cfl,
+        breakthrough: sim.breakthrough,
     }
 }
 
@@ -413,6 +424,14 @@ fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall:
     let state = driver_state(sim, w, d, wall);
     let path = checkpoint::checkpoint_path(out);
     checkpoint::write(&path, &case_to_toml(&loaded.case), &loaded.base_dir, &sim.model, &state)
+}
+
+/// True when phase 1 has reached an outlet of a two-phase flow.
+fn reached_outlet(model: &Model) -> bool {
+    match model.flow() {
+        Some(f) => f.two_phase.as_ref().is_some_and(|tp| phase1_at_outlet(&f.dom, &tp.c, |c| f.colour_counts(c))),
+        None => false,
+    }
 }
 
 /// A fault: the diagnostic goes to fault.json, the last checkpoint (the last good state) stays
@@ -479,10 +498,14 @@ fn drive(
             m.max_viscous_iterations = m.max_viscous_iterations.max(st.viscous.iter().map(|v| v.iterations).sum());
         }
         let (time, steps) = (sim.model.time(), sim.model.steps());
+        if sim.breakthrough.is_none() && reached_outlet(&sim.model) {
+            sim.breakthrough = Some(time);
+        }
+        let stop_here = case.time.stop_at_breakthrough && sim.breakthrough.is_some();
         if let Some(fault) = faults::detect(case, &w.block, &sim.model, cfl, sim.last.as_ref()) {
             return Err(stop_on_fault(out, fault, ckpt.exists().then(|| ckpt.clone())));
         }
-        let output_due = time >= d.next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12);
+        let output_due = time >= d.next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) || stop_here;
         if output_due {
             let row = row_of(case, &w.block, h, &sim, wall(&start));
             let col = |name: &str| COLUMNS.iter().position(|c| *c == name).and_then(|c| row[c]);
@@ -517,6 +540,9 @@ fn drive(
             obs.progress(time, h, steps);
             last_report = Instant::now();
         }
+        if stop_here {
+            break;
+        }
     }
     let (time, steps) = (sim.model.time(), sim.model.steps());
     obs.progress(time, dt, steps);
@@ -533,8 +559,9 @@ fn drive(
         cells: w.block.cells(),
         particles: sim.model.grains().map(|g| g.grains.len()).unwrap_or(0),
         end_time: time,
-        breakthrough_time: None,
-        fracture_percent: sim.model.grains().map(|g| fracture_percent(&g.grains)),
+        breakthrough_time: sim.breakthrough,
+        fracture_percent: sim.model.grains().map(|g| fracture_percent(case, &w.block, &w.mask, &g.grains)),
+        displaced_percent: sim.model.grains().map(|g| displaced_percent(&g.grains)),
         final_values: Default::default(),
     };
     if let Some(last) = w.series.rows.last() {
@@ -546,17 +573,6 @@ fn drive(
         write_plots(out, &w.series.rows)?;
     }
     Ok(RunEnd::Finished(summary))
-}
-
-/// Percentage of grains displaced by more than their radius from the start.
-pub fn fracture_percent(g: &wetpack_dem::Grains) -> f64 {
-    if g.is_empty() {
-        return 0.0;
-    }
-    let moved = (0..g.len())
-        .filter(|&i| ((0..3).map(|a| (g.pos[i][a] - g.start_pos[i][a]).powi(2)).sum::<f64>()).sqrt() > g.radius[i])
-        .count();
-    100.0 * moved as f64 / g.len() as f64
 }
 
 /// One PNG per series column that holds values (time, step and wall_seconds excepted).

@@ -389,6 +389,9 @@ pub struct Time {
     pub dem_dt: Option<f64>,
     /// A fixed flow time step, s (the adaptive one when absent).
     pub dt: Option<f64>,
+    /// End the run when phase 1 first reaches an outlet (breakthrough) instead of at `end`.
+    #[serde(default)]
+    pub stop_at_breakthrough: bool,
 }
 
 fn default_dt_max() -> f64 {
@@ -562,6 +565,10 @@ pub struct Generator {
     pub solid_fraction: Option<f64>,
     /// Centre spacing of lattices, m (default 2.2 radius).
     pub spacing: Option<f64>,
+    /// Lattices: each centre moves by a seeded random offset up to this fraction of half the
+    /// gap between neighbours, `(spacing - 2 radius) / 2`, so that grains never overlap.
+    #[serde(default)]
+    pub jitter: f64,
     /// Random seed.
     #[serde(default = "default_seed")]
     pub seed: u64,

@@ -23,8 +23,11 @@ pub struct RunSummary {
     pub end_time: f64,
     /// First time the invading fluid reached an outlet, s (null without fluid or before it happens).
     pub breakthrough_time: Option<f64>,
-    /// Share of the pack's grains that moved more than one radius, percent (null without grains).
+    /// Share of the pack region's top-view pixels that are open fluid at the end but were grain
+    /// at the start, percent (null without grains; see `fracture.rs` and docs/method.md).
     pub fracture_percent: Option<f64>,
+    /// Share of the grains that moved more than their radius, percent (null without grains).
+    pub displaced_percent: Option<f64>,
     /// Last series row, by column name (missing where not applicable).
     pub final_values: BTreeMap<String, f64>,
     /// Largest values over the run of the monitors (max_cfl, max_volume_error, grains_lost,

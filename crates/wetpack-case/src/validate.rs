@@ -480,6 +480,13 @@ fn validate_grains(g: &GrainsSpec, case: &Case, base_dir: &Path) -> Result<(), C
                         "ring lattices need an annulus",
                     ));
                 }
+                if !(0.0..1.0).contains(&gen.jitter) {
+                    return Err(CaseError::invalid(
+                        "grains.generator.jitter",
+                        gen.jitter,
+                        "must lie in [0, 1): a fraction of half the gap between lattice neighbours",
+                    ));
+                }
                 if let Some(s) = gen.spacing {
                     if !(s >= 2.0 * gen.radius) {
                         return Err(CaseError::invalid(

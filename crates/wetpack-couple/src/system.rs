@@ -287,8 +287,9 @@ impl CoupledSystem {
         stats
     }
 
-    /// max |div u| over the fluid cells whose centre lies outside every grain, 1/s (inside,
-    /// the rigid interior meets the projected field and the divergence is not the fluid's).
+    /// max |div u - s| over the fluid cells whose centre lies outside every grain, 1/s
+    /// (inside, the rigid interior meets the projected field and the divergence is not the
+    /// fluid's; `s` is the source of a plate inlet on a gap-averaged grid, 0 elsewhere).
     pub fn max_fluid_divergence(&self) -> f64 {
         let dom = &self.flow.dom;
         let b = &dom.block;
@@ -300,8 +301,12 @@ impl CoupledSystem {
             if !dom.fluid[c] || self.cover.record(crate::cover::CELL, c).is_some_and(|r| r.depth < 0.0) {
                 continue;
             }
-            let d: f64 = (0..dom.dims).map(|a| u[a][c + s[a]] - u[a][c]).sum();
-            worst = worst.max(d.abs() / b.h);
+            let d: f64 = (0..dom.dims).map(|a| u[a][c + s[a]] - u[a][c]).sum::<f64>() / b.h;
+            let source = match dom.source_cells.binary_search(&c) {
+                Ok(_) => dom.sources().find(|&(_, cell, _)| cell == c).map_or(0.0, |(_, _, rate)| rate),
+                Err(_) => 0.0,
+            };
+            worst = worst.max((d - source).abs());
         }
         worst
     }

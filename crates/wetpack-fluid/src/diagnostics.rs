@@ -28,3 +28,18 @@ pub fn centred_velocity(dom: &FlowDomain, u: &[Vec<f64>; 3], c: usize) -> [f64; 
     }
     v
 }
+
+/// True when phase 1 has reached an outlet: some cell next to an outlet face (box face or
+/// cylinder rim) whose colour is the fluid's (`counts`, false inside grains) holds `c > 1/2`
+/// (breakthrough).
+pub fn phase1_at_outlet(dom: &FlowDomain, c: &[f64], counts: impl Fn(usize) -> bool) -> bool {
+    let s = dom.block.stride();
+    (0..dom.dims).any(|a| {
+        dom.outlets[a].iter().any(|&f| {
+            // The face's fluid side: the cell above it (index f) or below it (f - s[a]).
+            [f, f.wrapping_sub(s[a])]
+                .iter()
+                .any(|&cell| cell < c.len() && dom.fluid[cell] && counts(cell) && c[cell] > 0.5)
+        })
+    })
+}

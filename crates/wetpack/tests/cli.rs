@@ -336,3 +336,96 @@ fn the_first_step_injects_like_every_other() {
         }
     }
 }
+
+#[test]
+fn a_flat_front_breaks_through_when_it_has_filled_the_channel() {
+    // Water displacing water-like oil (equal properties, no tension) along a channel with slip
+    // walls, fed across its whole inlet face: the front stays flat, so phase 1 fills the cell
+    // next to the outlet past half (breakthrough) when the injected volume is the channel's
+    // minus half a column of cells, V_b = (L - h/2) W b. The run stops there.
+    let dir = tempfile::tempdir().unwrap();
+    let case = r#"
+name = "plug"
+[domain]
+size = [0.02, 0.005, 2.5e-4]
+cells = [80, 20, 1]
+[boundary]
+x_max = "outlet"
+y_min = "slip"
+y_max = "slip"
+[[inlet]]
+face = "x_min"
+shape = "rectangle"
+centre = [0.0025, 1.25e-4]
+size = [0.005, 2.5e-4]
+flow_rate = 1.25e-8
+phase = 1
+[fluids]
+invading = { density = 1000.0, viscosity = 1.0e-3 }
+defending = { density = 1000.0, viscosity = 1.0e-3 }
+surface_tension = 0.0
+[time]
+end = 10.0
+dt_max = 2e-3
+stop_at_breakthrough = true
+[output]
+interval = 0.5
+images = false
+plots = false
+"#;
+    let p = write_case(dir.path(), case);
+    let out = dir.path().join("run");
+    let o = wetpack().args(["run", "--quiet"]).arg(&p).arg("--out").arg(&out).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let tb = s["breakthrough_time"].as_f64().expect("a breakthrough");
+    let (l, h, w, b, q) = (0.02, 2.5e-4, 0.005, 2.5e-4, 1.25e-8);
+    let exact = (l - 0.5 * h) * w * b / q;
+    // Within one step of dt_max (the front crosses a cell in 0.025 s).
+    assert!((tb - exact).abs() < 2e-3 + 1e-9, "breakthrough at {tb} s, the plug gives {exact} s");
+    assert_eq!(s["end_time"].as_f64(), Some(tb), "the run stops at breakthrough");
+}
+
+#[test]
+fn fracture_percent_counts_the_pixels_a_moved_grain_left_open() {
+    // One disk (radius 20 cells) falls freely in the plane. The pack region is the square the
+    // start disk spans; the pixels it opened are the start disk minus its lens with the moved
+    // disk: (pi r^2 - A_lens(d)) / (2 r)^2, with A_lens = 2 r^2 acos(d / 2r) - d/2 sqrt(4r^2 - d^2)
+    // and d the displacement the run reports.
+    let dir = tempfile::tempdir().unwrap();
+    let case = r#"
+name = "falling"
+[domain]
+size = [0.04, 0.04, 2.5e-4]
+cells = [160, 160, 1]
+[physics]
+gravity = [0.0, -9.81, 0.0]
+[time]
+end = 0.03
+[grains]
+shape = "disk"
+density = 2500.0
+material = { young = 1e7, poisson = 0.3, restitution = 0.5, friction = 0.3 }
+list = [[0.02, 0.025, 0.0, 0.005]]
+[output]
+interval = 0.03
+images = false
+plots = false
+"#;
+    let p = write_case(dir.path(), case);
+    let out = dir.path().join("run");
+    assert!(wetpack().args(["run", "--quiet"]).arg(&p).arg("--out").arg(&out).status().unwrap().success());
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let d = s["final_values"]["max_dislocation"].as_f64().unwrap();
+    let r = 0.005f64;
+    assert!((d - 0.5 * 9.81 * 0.03f64.powi(2)).abs() < 1e-6, "free fall: {d}");
+    let lens = 2.0 * r * r * (d / (2.0 * r)).acos() - 0.5 * d * (4.0 * r * r - d * d).sqrt();
+    let expected = 100.0 * (std::f64::consts::PI * r * r - lens) / (4.0 * r * r);
+    let got = s["fracture_percent"].as_f64().unwrap();
+    // Pixels on the two circles' edges go either way: half a pixel along each perimeter.
+    let tol = 100.0 * (2.0 * std::f64::consts::PI * r * 2.5e-4 * 0.5) / (4.0 * r * r);
+    assert!((got - expected).abs() < tol, "fracture {got} %, geometry gives {expected} % (tolerance {tol})");
+    assert_eq!(s["displaced_percent"].as_f64(), Some(0.0), "it moved less than its radius");
+}

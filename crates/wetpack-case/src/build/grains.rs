@@ -53,7 +53,13 @@ pub fn pack_of(spec: &GrainsSpec, case: &Case, base_dir: &Path) -> Result<Vec<(V
             GeneratorKind::Hex => hex_lattice(&region, g.radius, spacing),
             GeneratorKind::Ring => ring_lattice(&region, g.radius, spacing),
         };
-        r.map_err(|e| CaseError::invalid("grains.generator", format!("{:?}", g.kind).to_lowercase(), e.to_string()))?
+        let mut pack = r.map_err(|e| {
+            CaseError::invalid("grains.generator", format!("{:?}", g.kind).to_lowercase(), e.to_string())
+        })?;
+        if g.jitter > 0.0 && g.kind != GeneratorKind::Random {
+            jitter(&mut pack, g.jitter * 0.5 * (spacing - 2.0 * g.radius), disk, g.seed);
+        }
+        pack
     } else {
         Vec::new()
     };
@@ -104,6 +110,23 @@ pub fn pack_of(spec: &GrainsSpec, case: &Case, base_dir: &Path) -> Result<Vec<(V
         ));
     }
     Ok(pack)
+}
+
+/// Move every centre by a seeded random offset of length below `reach`, uniform over the disk
+/// (in the plane for disks) or the ball of that radius.
+fn jitter(pack: &mut [(V3, f64)], reach: f64, disk: bool, seed: u64) {
+    let mut rng = wetpack_dem::rng::SplitMix64::new(seed);
+    for (x, _) in pack.iter_mut() {
+        let d = loop {
+            let d = [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), if disk { 0.0 } else { rng.range(-1.0, 1.0) }];
+            if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 1.0 {
+                break d;
+            }
+        };
+        for a in 0..3 {
+            x[a] += reach * d[a];
+        }
+    }
 }
 
 /// Largest overlap of two grains at the start, as a fraction of the smaller radius.

@@ -20,20 +20,10 @@ pub fn colour_map(t: f64) -> RGBColor {
     RGBColor((a.0 + f * (b.0 - a.0)) as u8, (a.1 + f * (b.1 - a.1)) as u8, (a.2 + f * (b.2 - a.2)) as u8)
 }
 
-/// Write a top view (x right, y up) of `values` (x fastest, `cells` cells) averaged over z,
-/// coloured between `range` (or the data's min and max), with a titled colour bar, and the
-/// `outlines` (circles `[x, y, r]` in cell units from the grid's low corner) drawn in white.
-pub fn write_top_view(
-    path: &Path,
-    title: &str,
-    cells: [usize; 3],
-    values: &[f64],
-    range: Option<(f64, f64)>,
-    outlines: &[[f64; 3]],
-) -> Result<(), String> {
-    ensure_font();
+/// The top view of `values` (x fastest, `cells` cells): the mean over z of each column's
+/// finite values, NaN where a column has none (solid, no fluid).
+pub fn top_view_mean(cells: [usize; 3], values: &[f64]) -> Vec<f64> {
     let [nx, ny, nz] = cells;
-    // Mean over z of the finite values; NaN (solid, no fluid) where the column has none.
     let mut top = vec![0.0; nx * ny];
     let mut count = vec![0u32; nx * ny];
     for k in 0..nz {
@@ -50,6 +40,23 @@ pub fn write_top_view(
     for (t, &n) in top.iter_mut().zip(&count) {
         *t = if n > 0 { *t / n as f64 } else { f64::NAN };
     }
+    top
+}
+
+/// Write a top view (x right, y up) of `values` (x fastest, `cells` cells) averaged over z,
+/// coloured between `range` (or the data's min and max), with a titled colour bar, and the
+/// `outlines` (circles `[x, y, r]` in cell units from the grid's low corner) drawn in white.
+pub fn write_top_view(
+    path: &Path,
+    title: &str,
+    cells: [usize; 3],
+    values: &[f64],
+    range: Option<(f64, f64)>,
+    outlines: &[[f64; 3]],
+) -> Result<(), String> {
+    ensure_font();
+    let [nx, ny, _] = cells;
+    let top = top_view_mean(cells, values);
     let (lo, hi) = range.unwrap_or_else(|| {
         top.iter().filter(|v| v.is_finite()).fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)))
     });
