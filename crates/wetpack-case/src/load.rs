@@ -58,13 +58,46 @@ pub fn apply_override(table: &mut toml::Table, arg: &str) -> Result<(), CaseErro
         Err(_) => toml::Value::String(raw.trim().into()),
     };
     let parts: Vec<&str> = key.split('.').collect();
-    let mut cur = table;
-    for p in &parts[..parts.len() - 1] {
-        let entry = cur.entry(p.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
-        cur = entry.as_table_mut().ok_or_else(|| bad(&format!("`{p}` is not a table")))?;
+    // On a clone, so that a bad path leaves the table as it was (cases are small).
+    set_path(&mut toml::Value::Table(table.clone()), &parts, value, &bad).map(|t| *table = t)
+}
+
+/// Set `parts` (a dotted path; a number indexes an array, as in `inlet.0.flow_rate`) in `root`
+/// to `value`, creating tables on the way; the table back.
+fn set_path(
+    root: &mut toml::Value,
+    parts: &[&str],
+    value: toml::Value,
+    bad: &dyn Fn(&str) -> CaseError,
+) -> Result<toml::Table, CaseError> {
+    let mut cur = &mut *root;
+    for (n, p) in parts.iter().enumerate() {
+        let last = n + 1 == parts.len();
+        cur = match cur {
+            toml::Value::Table(t) => {
+                if last {
+                    t.insert(p.to_string(), value);
+                    break;
+                }
+                t.entry(p.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()))
+            }
+            toml::Value::Array(a) => {
+                let len = a.len();
+                let i: usize = p.parse().map_err(|_| bad(&format!("`{}` is an array: index it with a number, 0 to {}", parts[..n].join("."), len.saturating_sub(1))))?;
+                let slot = a.get_mut(i).ok_or_else(|| bad(&format!("`{}` has {len} entries; index {i} is past its end", parts[..n].join("."))))?;
+                if last {
+                    *slot = value;
+                    break;
+                }
+                slot
+            }
+            _ => return Err(bad(&format!("`{}` is not a table", parts[..n].join(".")))),
+        };
     }
-    cur.insert(parts[parts.len() - 1].to_string(), value);
-    Ok(())
+    match std::mem::replace(root, toml::Value::Boolean(false)) {
+        toml::Value::Table(t) => Ok(t),
+        _ => unreachable!("the root is a table"),
+    }
 }
 
 /// The resolved case as TOML text (written to `case.toml` in the run folder).
@@ -86,6 +119,15 @@ mod tests {
         assert_eq!(t["output"]["fields"][0].as_str(), Some("open"));
         assert_eq!(t["name"].as_str(), Some("my run"));
         assert!(apply_override(&mut t, "novalue").is_err());
+        // Entries of arrays of tables by index.
+        let mut t: toml::Table = "[[inlet]]\nflow_rate = 1.0\n[[inlet]]\nflow_rate = 2.0\n".parse().unwrap();
+        apply_override(&mut t, "inlet.1.flow_rate=3e-9").unwrap();
+        assert_eq!(t["inlet"][1]["flow_rate"].as_float(), Some(3e-9));
+        assert_eq!(t["inlet"][0]["flow_rate"].as_float(), Some(1.0));
+        let e = apply_override(&mut t, "inlet.2.flow_rate=1").unwrap_err().to_string();
+        assert!(e.contains("2 entries"), "{e}");
+        let e = apply_override(&mut t, "inlet.first.flow_rate=1").unwrap_err().to_string();
+        assert!(e.contains("index it with a number"), "{e}");
         assert!(apply_override(&mut t, "time..end=1").is_err());
     }
 }
