@@ -16,6 +16,7 @@ pub mod model;
 pub mod output;
 pub mod run;
 pub mod schema;
+pub mod study;
 pub mod summary;
 pub mod validate;
 

@@ -83,8 +83,16 @@ fn set_path(
             }
             toml::Value::Array(a) => {
                 let len = a.len();
-                let i: usize = p.parse().map_err(|_| bad(&format!("`{}` is an array: index it with a number, 0 to {}", parts[..n].join("."), len.saturating_sub(1))))?;
-                let slot = a.get_mut(i).ok_or_else(|| bad(&format!("`{}` has {len} entries; index {i} is past its end", parts[..n].join("."))))?;
+                let i: usize = p.parse().map_err(|_| {
+                    bad(&format!(
+                        "`{}` is an array: index it with a number, 0 to {}",
+                        parts[..n].join("."),
+                        len.saturating_sub(1)
+                    ))
+                })?;
+                let slot = a.get_mut(i).ok_or_else(|| {
+                    bad(&format!("`{}` has {len} entries; index {i} is past its end", parts[..n].join(".")))
+                })?;
                 if last {
                     *slot = value;
                     break;

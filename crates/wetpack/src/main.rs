@@ -48,6 +48,26 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
     },
+    /// Run every case of a study (a base case, presets, axes of values) and write its report.
+    Study {
+        /// The study file (TOML).
+        study: PathBuf,
+        /// Preset of the study file (default: the file's own).
+        #[arg(long)]
+        preset: Option<String>,
+        /// Output folder (default: runs/<study stem>-<preset>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Cases run at once (default: one per core).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Override a key of every case (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// No progress lines.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Run the verification cases and print value, reference, error and tolerance.
     Validate {
         /// Also run the long, fine-resolution cases.
@@ -89,6 +109,9 @@ fn main() -> ExitCode {
             }
         }
         Command::Check { case, set } => cmd::check::check(&case, &set),
+        Command::Study { study, preset, out, jobs, set, quiet } => {
+            cmd::study::study(&study, cmd::study::StudyOptions { preset, out, jobs, set, quiet })
+        }
         Command::Validate { full, name, plots } => cmd::validate::validate(full, name.as_deref(), plots.as_deref()),
         Command::Bench { name, threads, quick } => cmd::bench::bench(&name, threads, quick),
         Command::Plot { dir } => cmd::plot::plot(&dir),

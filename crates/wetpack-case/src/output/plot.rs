@@ -1,20 +1,88 @@
-//! PNG line plots of series.csv columns against time.
+//! PNG line plots: a series.csv column against time, or several labelled curves in one figure
+//! (the study report).
 
 use super::font::ensure_font;
 use plotters::prelude::*;
 use std::path::Path;
 
-/// Plot column `col` of `rows` against column 0 (time); rows with an empty cell are skipped.
-/// Returns `Ok(false)` when the column holds no values.
-pub fn write_series_plot(path: &Path, name: &str, rows: &[Vec<Option<f64>>], col: usize) -> Result<bool, String> {
+/// One labelled curve.
+pub struct Curve<'a> {
+    /// Legend label (empty: no legend entry).
+    pub label: &'a str,
+    /// Points (x, y); non-finite ones are dropped.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A figure's title and axis labels (with units).
+pub struct Labels<'a> {
+    /// Title above the plot.
+    pub title: &'a str,
+    /// x axis, e.g. "time (s)".
+    pub x: &'a str,
+    /// y axis, e.g. "injection pressure (Pa)".
+    pub y: &'a str,
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+];
+
+/// Human label with units of a series.csv column (the raw name for a column not listed).
+pub fn column_label(name: &str) -> String {
+    let label = match name {
+        "time" => "time (s)",
+        "dt" => "time step (s)",
+        "injection_pressure" => "injection pressure (Pa)",
+        "mean_drag" => "mean fluid force on a grain (N)",
+        "mean_particle_speed" => "mean grain speed (m/s)",
+        "mean_normal_contact_force" => "mean normal contact force (N)",
+        "mean_dislocation" => "mean grain displacement (m)",
+        "max_dislocation" => "largest grain displacement (m)",
+        "invading_volume" => "invading volume (m3)",
+        "volume_error" => "relative volume error",
+        "kinetic_energy" => "grain kinetic energy (J)",
+        "contacts" => "grain contacts",
+        "max_speed" => "largest fluid speed (m/s)",
+        "max_divergence" => "largest divergence (1/s)",
+        "pressure_iterations" => "pressure iterations per step",
+        "viscous_iterations" => "viscous iterations per step",
+        "max_cfl" => "largest CFL number",
+        "grains_lost" => "grains outside the domain",
+        other => other,
+    };
+    label.to_string()
+}
+
+/// Axis numbers: plain where that reads well, else in engineering-style exponent form.
+fn tick(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 {
+        "0".into()
+    } else if (1e-2..1e4).contains(&a) {
+        let s = format!("{v:.3}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        format!("{v:.2e}")
+    }
+}
+
+/// Draw `curves` into `path`; false (no file) when no curve holds a finite point.
+pub fn write_curves(path: &Path, labels: &Labels, curves: &[Curve]) -> Result<bool, String> {
     ensure_font();
-    let pts: Vec<(f64, f64)> =
-        rows.iter().filter_map(|r| Some((r[0]?, r[col]?))).filter(|(t, v)| t.is_finite() && v.is_finite()).collect();
-    if pts.is_empty() {
+    let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
+    let all: Vec<(f64, f64)> = curves.iter().flat_map(|c| c.points.iter().filter(finite).copied()).collect();
+    if all.is_empty() {
         return Ok(false);
     }
-    let (t0, t1) = pts.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
-    let (v0, v1) = pts.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    let (t0, t1) = all.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+    let (v0, v1) = all.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
     let (t0, t1) = if t1 > t0 { (t0, t1) } else { (t0 - 0.5, t0 + 0.5) };
     let pad = if v1 > v0 { 0.05 * (v1 - v0) } else { 0.5 * v0.abs().max(1e-30) };
     let err = |e: &dyn std::fmt::Display| format!("cannot plot {}: {e}", path.display());
@@ -22,24 +90,52 @@ pub fn write_series_plot(path: &Path, name: &str, rows: &[Vec<Option<f64>>], col
     let root = BitMapBackend::new(&tmp, (800, 500)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let mut chart = ChartBuilder::on(&root)
-        .caption(name, ("sans-serif", 22))
+        .caption(labels.title, ("sans-serif", 22))
         .margin(12)
         .x_label_area_size(40)
-        .y_label_area_size(90)
+        .y_label_area_size(80)
         .build_cartesian_2d(t0..t1, (v0 - pad)..(v1 + pad))
         .map_err(|e| err(&e))?;
     chart
         .configure_mesh()
-        .x_desc("time (s)")
-        .y_desc(name)
-        .y_label_formatter(&|v| format!("{v:.3e}"))
+        .x_desc(labels.x)
+        .y_desc(labels.y)
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
         .label_style(("sans-serif", 13))
         .draw()
         .map_err(|e| err(&e))?;
-    chart.draw_series(LineSeries::new(pts, &BLUE)).map_err(|e| err(&e))?;
+    let mut legend = false;
+    for (k, c) in curves.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        let pts: Vec<(f64, f64)> = c.points.iter().filter(finite).copied().collect();
+        let series = chart.draw_series(LineSeries::new(pts, colour.stroke_width(2))).map_err(|e| err(&e))?;
+        if !c.label.is_empty() {
+            legend = true;
+            series.label(c.label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour));
+        }
+    }
+    if legend {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(|e| err(&e))?;
+    }
     root.present().map_err(|e| err(&e))?;
     drop(chart);
     drop(root);
     std::fs::rename(&tmp, path).map_err(|e| err(&e))?;
     Ok(true)
+}
+
+/// Plot column `col` (named `name`) of `rows` against column 0 (time); rows with an empty cell
+/// are skipped. Returns `Ok(false)` when the column holds no values.
+pub fn write_series_plot(path: &Path, name: &str, rows: &[Vec<Option<f64>>], col: usize) -> Result<bool, String> {
+    let points = rows.iter().filter_map(|r| Some((r[0]?, r[col]?))).collect();
+    let y = column_label(name);
+    let labels = Labels { title: &y, x: "time (s)", y: &y };
+    write_curves(path, &labels, &[Curve { label: "", points }])
 }

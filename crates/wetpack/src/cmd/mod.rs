@@ -4,6 +4,7 @@ pub mod bench;
 pub mod check;
 pub mod plot;
 pub mod run;
+pub mod study;
 pub mod validate;
 
 /// Set the size of the global thread pool (once per process).

@@ -1,0 +1,161 @@
+//! Study files: one base case, named presets of overrides, and axes of values whose every
+//! combination is one case (`wetpack study`).
+//!
+//! ```toml
+//! case = "reference.toml"          # the base case, relative to the study file
+//! preset = "quick"                 # the default preset (`--preset` chooses another)
+//! [presets.quick]
+//! set = []                         # --set overrides of the base case
+//! [[vary]]
+//! name = "theta"                   # short name, used in case folder names
+//! keys = ["wetting.walls", "wetting.grains"]   # varied together
+//! values = [30, 60, 90, 120, 150]
+//! [[vary]]
+//! name = "mode"
+//! keys = ["coupling.mode"]
+//! values = ["fixed", "mobile"]
+//! ```
+
+use crate::error::CaseError;
+use crate::load::load_case;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// A study file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudySpec {
+    /// The base case, relative to the study file.
+    pub case: PathBuf,
+    /// The preset used when the command line names none.
+    pub preset: Option<String>,
+    /// Named sets of overrides.
+    #[serde(default)]
+    pub presets: BTreeMap<String, Preset>,
+    /// The axes: every combination of their values is one case.
+    #[serde(default)]
+    pub vary: Vec<Axis>,
+}
+
+/// Overrides of the base case.
+#[derive(Debug, Clone, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Preset {
+    /// `key=value` overrides, as `--set` takes them.
+    #[serde(default)]
+    pub set: Vec<String>,
+    /// What the preset is (for the report).
+    #[serde(default)]
+    pub about: String,
+}
+
+/// One axis of the study.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axis {
+    /// Short name, used in case folder names.
+    pub name: String,
+    /// Case keys set to each value together.
+    pub keys: Vec<String>,
+    /// The values (numbers, strings, booleans).
+    pub values: Vec<toml::Value>,
+}
+
+/// One case of a study: its folder name, the axis values and the overrides that make it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyCase {
+    /// Folder name, `theta_120-mode_mobile` style.
+    pub name: String,
+    /// The value of each axis, rendered (in axis order).
+    pub values: Vec<String>,
+    /// All overrides: the preset's, then the axes'.
+    pub set: Vec<String>,
+    /// The case's `time.end`, s (for progress).
+    pub end: f64,
+}
+
+/// A study read and expanded.
+#[derive(Debug, Clone)]
+pub struct Study {
+    /// The base case file.
+    pub case: PathBuf,
+    /// The preset chosen.
+    pub preset: String,
+    /// Its description.
+    pub about: String,
+    /// Axis names, in order.
+    pub axes: Vec<String>,
+    /// Every combination, the first axis varying slowest.
+    pub cases: Vec<StudyCase>,
+}
+
+/// A value as `--set` takes it (strings quoted) and as a folder name shows it.
+fn render(v: &toml::Value) -> (String, String) {
+    match v {
+        toml::Value::String(s) => (format!("\"{s}\""), s.clone()),
+        other => (other.to_string(), other.to_string()),
+    }
+}
+
+/// Read a study file, choose the preset (`preset` or the file's default), expand the axes and
+/// check every case loads (so that a bad value is refused before anything runs).
+pub fn read_study(path: &Path, preset: Option<&str>, extra: &[String]) -> Result<Study, CaseError> {
+    let text = std::fs::read_to_string(path).map_err(|cause| CaseError::Read { path: path.into(), cause })?;
+    let spec: StudySpec =
+        toml::from_str(&text).map_err(|e| CaseError::Syntax { path: path.into(), message: e.to_string() })?;
+    let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let case = base_dir.join(&spec.case);
+    let chosen = preset.map(str::to_string).or(spec.preset.clone());
+    let (name, p) = match chosen {
+        Some(n) => {
+            let p = spec.presets.get(&n).cloned().ok_or_else(|| {
+                CaseError::invalid(
+                    "preset",
+                    &n,
+                    format!(
+                        "one of the study's presets: {}",
+                        spec.presets.keys().cloned().collect::<Vec<_>>().join(", ")
+                    ),
+                )
+            })?;
+            (n, p)
+        }
+        None => ("default".to_string(), Preset::default()),
+    };
+    for (k, a) in spec.vary.iter().enumerate() {
+        if a.keys.is_empty() || a.values.is_empty() {
+            return Err(CaseError::invalid(
+                format!("vary[{k}]"),
+                &a.name,
+                "an axis needs at least one key and one value",
+            ));
+        }
+    }
+    let set = [p.set.clone(), extra.to_vec()].concat();
+    let mut cases = vec![StudyCase { name: String::new(), values: vec![], set, end: 0.0 }];
+    for a in &spec.vary {
+        let mut next = Vec::new();
+        for c in &cases {
+            for v in &a.values {
+                let (arg, shown) = render(v);
+                let mut c = c.clone();
+                let part = format!("{}_{}", a.name, shown.replace(['/', ' ', '"'], "_"));
+                c.name = if c.name.is_empty() { part } else { format!("{}-{part}", c.name) };
+                c.values.push(shown);
+                c.set.extend(a.keys.iter().map(|k| format!("{k}={arg}")));
+                next.push(c);
+            }
+        }
+        cases = next;
+    }
+    if spec.vary.is_empty() {
+        cases[0].name = "case".into();
+    }
+    for c in &mut cases {
+        let loaded = load_case(&case, &c.set)
+            .map_err(|e| CaseError::invalid(format!("study case {}", c.name), e, "a valid case"))?;
+        c.end = loaded.case.time.end;
+    }
+    Ok(Study { case, preset: name, about: p.about, axes: spec.vary.iter().map(|a| a.name.clone()).collect(), cases })
+}

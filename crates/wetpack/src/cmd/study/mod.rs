@@ -1,0 +1,185 @@
+//! `wetpack study STUDY.toml`: run every case of a study, as many at once as the cores allow,
+//! each in its own process and folder (`OUT/cases/NAME`), then write the report
+//! (`OUT/report/report.md` and its figures).
+//!
+//! A finished case (its summary.json exists) is skipped on a second call; a case that was
+//! stopped (a checkpoint without a summary) continues from its checkpoint. SIGINT or SIGTERM
+//! stops the cases after their current step, each with a checkpoint, so that the next call
+//! goes on where this one stopped.
+
+mod report;
+mod trends;
+
+use trends::report_trends;
+
+use anyhow::Context;
+use signal_hook::consts::{SIGINT, SIGTERM};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, ExitCode, Stdio};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use wetpack_case::study::{read_study, Study, StudyCase};
+
+/// How a case of the study stands.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CaseState {
+    /// Not run yet, or stopped: to run.
+    Pending,
+    /// Finished (summary.json written).
+    Done,
+    /// Its run failed: exit status and the last line it printed.
+    Failed(String),
+}
+
+/// Options of `wetpack study`.
+pub struct StudyOptions {
+    /// Preset (default: the study's).
+    pub preset: Option<String>,
+    /// Output folder (default runs/<study stem>-<preset>).
+    pub out: Option<PathBuf>,
+    /// Cases at once (default: one per core).
+    pub jobs: Option<usize>,
+    /// Overrides for every case.
+    pub set: Vec<String>,
+    /// No progress lines.
+    pub quiet: bool,
+}
+
+fn folder(out: &Path, c: &StudyCase) -> PathBuf {
+    out.join("cases").join(&c.name)
+}
+
+/// Start the run of one case; its output goes to the case folder's log.txt.
+fn launch(study: &Study, c: &StudyCase, dir: &Path, threads: usize) -> anyhow::Result<Child> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let log = std::fs::File::create(dir.join("log.txt"))
+        .with_context(|| format!("cannot write {}/log.txt", dir.display()))?;
+    let exe = std::env::current_exe().context("cannot find the wetpack executable")?;
+    let mut cmd = Command::new(exe);
+    cmd.arg("run").arg("--quiet").args(["--threads", &threads.to_string()]);
+    if dir.join("checkpoint/state.bin").exists() && !dir.join("summary.json").exists() {
+        cmd.arg("--restart").arg(dir);
+    } else {
+        cmd.arg(&study.case).arg("--out").arg(dir).arg("--force");
+        for s in &c.set {
+            cmd.args(["--set", s]);
+        }
+    }
+    cmd.stdout(log.try_clone()?).stderr(log).stdin(Stdio::null());
+    cmd.spawn().context("cannot start a case")
+}
+
+/// Simulated time a running case has reached (its series' last row), s.
+fn reached(dir: &Path) -> f64 {
+    std::fs::read_to_string(dir.join("series.csv"))
+        .ok()
+        .and_then(|t| t.lines().last().and_then(|l| l.split(',').next()).and_then(|v| v.parse().ok()))
+        .unwrap_or(0.0)
+}
+
+/// The last line a failed case printed.
+fn last_words(dir: &Path) -> String {
+    std::fs::read_to_string(dir.join("log.txt"))
+        .ok()
+        .and_then(|t| t.lines().rev().find(|l| !l.trim().is_empty()).map(str::to_string))
+        .unwrap_or_default()
+}
+
+/// Run the study and write its report; exit 1 when a case failed, 130/143 when stopped.
+pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
+    let study = match read_study(path, opts.preset.as_deref(), &opts.set) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "study".into());
+    let out = opts.out.unwrap_or_else(|| PathBuf::from("runs").join(format!("{stem}-{}", study.preset)));
+    if opts.jobs == Some(0) {
+        anyhow::bail!("--jobs = 0: give at least 1");
+    }
+    let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+    let jobs = opts.jobs.unwrap_or(cores).clamp(1, study.cases.len().max(1));
+    let threads = (cores / jobs).max(1);
+    let stop = Arc::new(AtomicUsize::new(0));
+    for sig in [SIGINT, SIGTERM] {
+        signal_hook::flag::register_usize(sig, Arc::clone(&stop), sig as usize)?;
+    }
+    let mut state: Vec<CaseState> = study
+        .cases
+        .iter()
+        .map(|c| if folder(&out, c).join("summary.json").exists() { CaseState::Done } else { CaseState::Pending })
+        .collect();
+    let done_before = state.iter().filter(|s| **s == CaseState::Done).count();
+    if !opts.quiet {
+        eprintln!(
+            "wetpack study: {} cases ({} finished before), preset {}, {jobs} at a time with {threads} thread(s) each, into {}",
+            study.cases.len(),
+            done_before,
+            study.preset,
+            out.display()
+        );
+    }
+    let mut running: Vec<(usize, Child, Instant)> = Vec::new();
+    let mut next = 0;
+    let mut last_report = Instant::now();
+    loop {
+        while stop.load(Ordering::Relaxed) == 0 && running.len() < jobs && next < study.cases.len() {
+            if state[next] == CaseState::Pending {
+                let c = &study.cases[next];
+                running.push((next, launch(&study, c, &folder(&out, c), threads)?, Instant::now()));
+            }
+            next += 1;
+        }
+        if running.is_empty() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(200));
+        let mut k = 0;
+        while k < running.len() {
+            let (i, child, _) = &mut running[k];
+            match child.try_wait()? {
+                Some(status) => {
+                    let dir = folder(&out, &study.cases[*i]);
+                    state[*i] = match status.code() {
+                        Some(0) => CaseState::Done,
+                        Some(130 | 143) => CaseState::Pending,
+                        code => CaseState::Failed(format!("exit {code:?}: {}", last_words(&dir))),
+                    };
+                    if !opts.quiet {
+                        eprintln!("  {}: {:?}", study.cases[*i].name, state[*i]);
+                    }
+                    running.remove(k);
+                }
+                None => k += 1,
+            }
+        }
+        if !opts.quiet && last_report.elapsed() > Duration::from_secs(10) {
+            for (i, _, started) in &running {
+                let c = &study.cases[*i];
+                let t = reached(&folder(&out, c));
+                let frac = (t / c.end).clamp(0.0, 1.0);
+                let eta = if frac > 0.0 { started.elapsed().as_secs_f64() * (1.0 - frac) / frac } else { f64::NAN };
+                eprintln!("  {}: t = {t:.3e} of {:.3e} s ({:.0} %), ETA {eta:.0} s", c.name, c.end, 100.0 * frac);
+            }
+            last_report = Instant::now();
+        }
+    }
+    let signal = stop.load(Ordering::Relaxed);
+    if signal != 0 {
+        eprintln!("wetpack study: stopped; every case left a checkpoint. Run the same command again to go on.");
+        return Ok(ExitCode::from(128 + signal as u8));
+    }
+    let written = report::write_report(&study, &out, &state)?;
+    let failed = state.iter().filter(|s| matches!(s, CaseState::Failed(_))).count();
+    if !opts.quiet {
+        eprintln!(
+            "wetpack study: report in {}{}",
+            written.display(),
+            if failed > 0 { format!("; {failed} case(s) failed") } else { String::new() }
+        );
+    }
+    Ok(if failed > 0 { ExitCode::from(1) } else { ExitCode::SUCCESS })
+}

@@ -1,0 +1,247 @@
+//! The study report: report.md with the final metrics of every case, the trends the reference
+//! paper reports checked against these runs, the pressure scale, and the figures.
+
+use super::CaseState;
+use anyhow::Context;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use wetpack_case::output::plot::{column_label, write_curves, Curve, Labels};
+use wetpack_case::output::series::read_series;
+use wetpack_case::study::Study;
+
+/// Series columns drawn against time, one figure per value of the first axis.
+const METRICS: &[&str] = &[
+    "injection_pressure",
+    "mean_drag",
+    "mean_particle_speed",
+    "mean_normal_contact_force",
+    "mean_dislocation",
+    "invading_volume",
+];
+
+/// What one finished case gave.
+struct Result {
+    summary: serde_json::Value,
+    header: Vec<String>,
+    rows: Vec<Vec<Option<f64>>>,
+}
+
+impl Result {
+    fn column(&self, name: &str) -> Vec<(f64, f64)> {
+        let Some(c) = self.header.iter().position(|h| h == name) else { return vec![] };
+        self.rows.iter().filter_map(|r| Some((r[0]?, r[c]?))).collect()
+    }
+    fn number(&self, key: &str) -> Option<f64> {
+        self.summary[key].as_f64()
+    }
+    fn last(&self, name: &str) -> Option<f64> {
+        self.column(name).last().map(|p| p.1)
+    }
+}
+
+fn load(dir: &Path) -> Option<Result> {
+    let summary = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).ok()?).ok()?;
+    let (header, rows) = read_series(&dir.join("series.csv")).ok()?;
+    Some(Result { summary, header, rows })
+}
+
+fn cell(v: Option<f64>) -> String {
+    match v {
+        Some(x) if x.abs() >= 1e4 || (x != 0.0 && x.abs() < 1e-2) => format!("{x:.3e}"),
+        Some(x) => format!("{x:.3}"),
+        None => "-".into(),
+    }
+}
+
+/// Write the report folder; the path of report.md.
+pub fn write_report(study: &Study, out: &Path, state: &[CaseState]) -> anyhow::Result<PathBuf> {
+    let dir = out.join("report");
+    std::fs::create_dir_all(dir.join("figures")).with_context(|| format!("cannot create {}", dir.display()))?;
+    std::fs::create_dir_all(dir.join("images"))?;
+    let results: Vec<Option<Result>> = study.cases.iter().map(|c| load(&out.join("cases").join(&c.name))).collect();
+    let mut md = String::new();
+    let _ = writeln!(md, "# Study report: {}\n", study.case.display());
+    let _ = writeln!(
+        md,
+        "Preset `{}`{}. {} cases.\n",
+        study.preset,
+        if study.about.is_empty() { String::new() } else { format!(": {}", study.about) },
+        study.cases.len()
+    );
+
+    // Final metrics.
+    let _ = writeln!(md, "## Final metrics\n");
+    let mut head = study.axes.clone();
+    head.extend(
+        [
+            "breakthrough (s)",
+            "end (s)",
+            "injection pressure at the end (Pa)",
+            "largest injection pressure (Pa)",
+            "fracture (%)",
+            "displaced (%)",
+            "mean drag (N)",
+            "wall (s)",
+            "state",
+        ]
+        .map(str::to_string),
+    );
+    let _ = writeln!(md, "| {} |", head.join(" | "));
+    let _ = writeln!(md, "|{}", "---|".repeat(head.len()));
+    for ((c, r), s) in study.cases.iter().zip(&results).zip(state) {
+        let mut row = c.values.clone();
+        match r {
+            Some(r) => {
+                let p_max = r.column("injection_pressure").iter().map(|p| p.1).fold(f64::NAN, f64::max);
+                row.extend([
+                    cell(r.number("breakthrough_time")),
+                    cell(r.number("end_time")),
+                    cell(r.last("injection_pressure")),
+                    cell(Some(p_max).filter(|v| v.is_finite())),
+                    cell(r.number("fracture_percent")),
+                    cell(r.number("displaced_percent")),
+                    cell(r.last("mean_drag")),
+                    cell(r.number("wall_seconds")),
+                ]);
+            }
+            None => row.extend(std::iter::repeat_n("-".to_string(), 8)),
+        }
+        row.push(match s {
+            CaseState::Done => "finished".into(),
+            CaseState::Pending => "not run".into(),
+            CaseState::Failed(why) => format!("failed ({})", why.replace('|', "/")),
+        });
+        let _ = writeln!(md, "| {} |", row.join(" | "));
+    }
+
+    // Figures: per value of the first axis, one curve per combination of the others.
+    let groups = group_by_first_axis(study);
+    let _ = writeln!(md, "\n## Against time\n");
+    for metric in METRICS {
+        let label = column_label(metric);
+        let _ = writeln!(md, "### {label}\n");
+        for (value, members) in &groups {
+            let curves: Vec<Curve> = members
+                .iter()
+                .filter_map(|&i| {
+                    results[i].as_ref().map(|r| Curve { label: &study.cases[i].name, points: r.column(metric) })
+                })
+                .collect();
+            let title = format!("{label}, {} = {value}", study.axes.first().map(String::as_str).unwrap_or("case"));
+            let file = format!("figures/{metric}_{}.png", value.replace(['/', ' '], "_"));
+            let labels = Labels { title: &title, x: "time (s)", y: &label };
+            if write_curves(&dir.join(&file), &labels, &curves).map_err(anyhow::Error::msg)? {
+                let _ = writeln!(md, "![{title}]({file})\n");
+            }
+        }
+    }
+
+    // Final values against the first axis (numeric values only).
+    let _ = writeln!(md, "## Against {}\n", study.axes.first().map(String::as_str).unwrap_or("the case"));
+    let others = other_combinations(study);
+    for (key, label) in [
+        ("fracture_percent", "fracture (%)"),
+        ("breakthrough_time", "breakthrough time (s)"),
+        ("displaced_percent", "grains displaced by more than a radius (%)"),
+    ] {
+        let curves: Vec<Curve> = others
+            .iter()
+            .map(|(name, members)| Curve {
+                label: name,
+                points: members
+                    .iter()
+                    .filter_map(|&i| {
+                        let x: f64 = study.cases[i].values.first()?.parse().ok()?;
+                        Some((x, results[i].as_ref()?.number(key)?))
+                    })
+                    .collect(),
+            })
+            .collect();
+        let file = format!("figures/{key}.png");
+        let axis = study.axes.first().cloned().unwrap_or_default();
+        let labels = Labels { title: label, x: &axis, y: label };
+        if write_curves(&dir.join(&file), &labels, &curves).map_err(anyhow::Error::msg)? {
+            let _ = writeln!(md, "![{label}]({file})\n");
+        }
+    }
+
+    // Image grid: the last volume-fraction image of every case.
+    let _ = writeln!(md, "## Final volume fraction of the invading fluid\n");
+    let names: Vec<&String> = others.iter().map(|o| &o.0).collect();
+    let _ = writeln!(
+        md,
+        "| {} | {} |",
+        study.axes.first().map(String::as_str).unwrap_or(""),
+        names.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(" | ")
+    );
+    let _ = writeln!(md, "|---|{}", "---|".repeat(names.len()));
+    for (value, members) in &groups {
+        let mut row = vec![value.clone()];
+        for &i in members {
+            let c = &study.cases[i];
+            row.push(match last_image(&out.join("cases").join(&c.name)) {
+                Some(img) => {
+                    let to = format!("images/{}.png", c.name);
+                    std::fs::copy(&img, dir.join(&to)).with_context(|| format!("cannot copy {}", img.display()))?;
+                    format!("![{}]({to})", c.name)
+                }
+                None => "-".into(),
+            });
+        }
+        let _ = writeln!(md, "| {} |", row.join(" | "));
+    }
+
+    let _ = writeln!(
+        md,
+        "\n{}",
+        super::report_trends(
+            study,
+            &results
+                .iter()
+                .map(|r| r.as_ref().map(|r| (r.summary.clone(), r.column("injection_pressure"))))
+                .collect::<Vec<_>>()
+        )
+    );
+    let path = dir.join("report.md");
+    wetpack_case::output::write_atomic(&path, md.as_bytes())
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(path)
+}
+
+/// The last volume-fraction image of a case folder.
+fn last_image(dir: &Path) -> Option<PathBuf> {
+    let mut imgs: Vec<PathBuf> = std::fs::read_dir(dir.join("images"))
+        .ok()?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().starts_with("volume_fraction_")))
+        .collect();
+    imgs.sort();
+    imgs.pop()
+}
+
+/// Cases grouped by the value of the first axis, in order.
+fn group_by_first_axis(study: &Study) -> Vec<(String, Vec<usize>)> {
+    let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
+    for (i, c) in study.cases.iter().enumerate() {
+        let v = c.values.first().cloned().unwrap_or_else(|| c.name.clone());
+        match groups.iter_mut().find(|g| g.0 == v) {
+            Some(g) => g.1.push(i),
+            None => groups.push((v, vec![i])),
+        }
+    }
+    groups
+}
+
+/// Cases grouped by the values of every axis but the first, in order.
+pub fn other_combinations(study: &Study) -> Vec<(String, Vec<usize>)> {
+    let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
+    for (i, c) in study.cases.iter().enumerate() {
+        let rest: Vec<String> = study.axes.iter().zip(&c.values).skip(1).map(|(a, v)| format!("{a} {v}")).collect();
+        let key = if rest.is_empty() { "all".to_string() } else { rest.join(", ") };
+        match groups.iter_mut().find(|g| g.0 == key) {
+            Some(g) => g.1.push(i),
+            None => groups.push((key, vec![i])),
+        }
+    }
+    groups
+}

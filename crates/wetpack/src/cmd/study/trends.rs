@@ -1,0 +1,110 @@
+//! The report's statements on the trends the reference paper reports, and the pressure scale:
+//! each one computed from the runs, with the numbers, whatever they show.
+
+use super::report::other_combinations;
+use std::fmt::Write as _;
+use wetpack_case::study::Study;
+
+/// What the report needs of one finished case: summary.json and its injection pressure series.
+pub type Outcome = Option<(serde_json::Value, Vec<(f64, f64)>)>;
+
+fn final_value(o: &Outcome, key: &str) -> Option<f64> {
+    let (s, _) = o.as_ref()?;
+    s[key].as_f64().or_else(|| s["final_values"][key].as_f64())
+}
+
+/// "yes" when `v` rises strictly along the axis, "no change" when it is constant, "largest at
+/// the highest value" when only the end is the largest, "no" otherwise.
+fn rises(v: &[(f64, f64)]) -> &'static str {
+    if v.len() < 2 {
+        return "too few values";
+    }
+    if v.iter().all(|p| p.1 == v[0].1) {
+        return "no change";
+    }
+    if v.windows(2).all(|w| w[1].1 > w[0].1) {
+        "yes"
+    } else if v.iter().all(|p| p.1 <= v[v.len() - 1].1) {
+        "largest at the highest value, not monotone"
+    } else {
+        "no"
+    }
+}
+
+fn list(v: &[(f64, f64)]) -> String {
+    v.iter().map(|(x, y)| format!("{x}: {y:.3e}")).collect::<Vec<_>>().join(", ")
+}
+
+/// The trends section of report.md.
+pub fn report_trends(study: &Study, outcomes: &[Outcome]) -> String {
+    let mut md = String::new();
+    let axis = study.axes.first().cloned().unwrap_or_default();
+    let _ = writeln!(md, "## Trends the reference paper reports, in these runs\n");
+    let _ = writeln!(md, "Each line is computed from the runs above; nothing is scaled or fitted.\n");
+    let numeric = |i: usize| study.cases[i].values.first().and_then(|v| v.parse::<f64>().ok());
+    for (combo, members) in other_combinations(study) {
+        for (key, what) in [
+            ("fracture_percent", "fracture"),
+            ("mean_drag", "mean drag at the end"),
+            ("mean_particle_speed", "mean grain speed at the end"),
+            ("mean_normal_contact_force", "mean contact force at the end"),
+        ] {
+            let v: Vec<(f64, f64)> =
+                members.iter().filter_map(|&i| Some((numeric(i)?, final_value(&outcomes[i], key)?))).collect();
+            if v.is_empty() {
+                continue;
+            }
+            let _ = writeln!(md, "- {combo}: {what} rises with {axis}: **{}** ({})", rises(&v), list(&v));
+        }
+    }
+    // Mobile against fixed at the start.
+    if let Some(k) = study.cases.first().and_then(|c| {
+        (0..c.values.len()).find(|&k| {
+            let vals: Vec<&str> = study.cases.iter().map(|c| c.values[k].as_str()).collect();
+            vals.contains(&"fixed") && vals.contains(&"mobile")
+        })
+    }) {
+        let _ = writeln!(md, "\nInjection pressure of mobile against fixed packs at the first output after the start (the paper: 10 to 25 % below):\n");
+        for (i, c) in study.cases.iter().enumerate() {
+            if c.values[k] != "mobile" {
+                continue;
+            }
+            let twin = study.cases.iter().position(|d| {
+                d.values.iter().enumerate().all(|(a, v)| if a == k { v == "fixed" } else { *v == c.values[a] })
+            });
+            let first = |o: &Outcome| o.as_ref().and_then(|(_, p)| p.iter().find(|q| q.0 > 0.0).map(|q| q.1));
+            if let (Some(m), Some(f)) = (first(&outcomes[i]), twin.and_then(|j| first(&outcomes[j]))) {
+                let _ = writeln!(
+                    md,
+                    "- {}: mobile {m:.3e} Pa, fixed {f:.3e} Pa: mobile {:.1} % {}",
+                    c.name,
+                    100.0 * (1.0 - m / f).abs(),
+                    if m < f { "below" } else { "above" }
+                );
+            }
+        }
+    }
+    // Jamming: does the pressure rise again after its lowest value past the start?
+    let _ = writeln!(md, "\nPressure rising again late in the run (the paper: as the pack jams at the rim):\n");
+    for (c, o) in study.cases.iter().zip(outcomes) {
+        let Some((_, p)) = o else { continue };
+        let later: Vec<&(f64, f64)> = p.iter().filter(|q| q.0 > 0.0).collect();
+        let Some(low) = later.iter().min_by(|a, b| a.1.total_cmp(&b.1)) else { continue };
+        let last = later.last().map(|q| q.1).unwrap_or(low.1);
+        let scale = low.1.abs().max(last.abs());
+        let up = if scale > 0.0 { (last - low.1) / scale } else { 0.0 };
+        let _ = writeln!(
+            md,
+            "- {}: lowest {:.3e} Pa at {:.3e} s, last {last:.3e} Pa: {}",
+            c.name,
+            low.1,
+            low.0,
+            if up > 0.1 {
+                format!("rises again by {:.0} % of the larger of the two", 100.0 * up)
+            } else {
+                "no rise of more than 10 %".into()
+            }
+        );
+    }
+    md
+}

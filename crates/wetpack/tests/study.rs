@@ -1,0 +1,79 @@
+//! `wetpack study`: every combination of the axes runs once, in parallel, into its own folder;
+//! finished cases are skipped and stopped ones continued on a second call; the report holds a
+//! row per case, the figures and the trend statements.
+
+mod common;
+use common::{repo, wetpack};
+
+fn tiny_study(dir: &std::path::Path, values: &str) -> std::path::PathBuf {
+    let text = format!(
+        r#"
+case = "{}"
+preset = "short"
+[presets.short]
+set = ["time.end=0.01", "output.interval=0.005"]
+about = "two outputs"
+[[vary]]
+name = "theta"
+keys = ["wetting.walls", "wetting.grains"]
+values = {values}
+[[vary]]
+name = "mode"
+keys = ["coupling.mode"]
+values = ["fixed", "mobile"]
+"#,
+        repo().join("cases/pack-injection-averaged.toml").display()
+    );
+    let p = dir.join("study.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn a_study_runs_every_case_once_and_reports_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = tiny_study(dir.path(), "[60, 120]");
+    let out = dir.path().join("out");
+    let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(o.status.success(), "{err}");
+    let names = ["theta_60-mode_fixed", "theta_60-mode_mobile", "theta_120-mode_fixed", "theta_120-mode_mobile"];
+    for n in names {
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("cases").join(n).join("summary.json")).unwrap())
+                .unwrap();
+        assert_eq!(s["end_time"].as_f64(), Some(0.01), "{n}");
+        let case = std::fs::read_to_string(out.join("cases").join(n).join("case.toml")).unwrap();
+        let theta = if n.contains("60") { "60.0" } else { "120.0" };
+        assert!(case.contains(&format!("walls = {theta}")) && case.contains(&format!("grains = {theta}")), "{n}");
+    }
+    let report = std::fs::read_to_string(out.join("report/report.md")).unwrap();
+    assert_eq!(report.matches("| finished |").count(), 4, "{report}");
+    for f in ["figures/injection_pressure_60.png", "figures/fracture_percent.png", "images/theta_120-mode_mobile.png"] {
+        assert!(out.join("report").join(f).exists(), "{f} missing");
+        assert!(report.contains(f), "{f} not in the report");
+    }
+    assert!(report.contains("mode mobile: fracture rises with theta"), "{report}");
+
+    // A second call finds every case finished; a case stopped with a checkpoint continues.
+    std::fs::remove_file(out.join("cases/theta_60-mode_mobile/summary.json")).unwrap();
+    let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(o.status.success() && err.contains("3 finished before"), "{err}");
+    assert!(out.join("cases/theta_60-mode_mobile/summary.json").exists());
+}
+
+#[test]
+fn a_study_with_a_bad_value_is_refused_before_anything_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = tiny_study(dir.path(), "[60, 200]");
+    let out = dir.path().join("out");
+    let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("theta_200-mode_fixed") && err.contains("wetting.walls"), "{err}");
+    assert!(!out.exists(), "nothing was written");
+    let o = wetpack().arg("study").arg(&study).args(["--preset", "huge"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("short"));
+}
