@@ -126,7 +126,8 @@ pub fn bench_capillary(quick: bool) -> anyhow::Result<ExitCode> {
         ),
         Some(f) => {
             row("interFoam", f.wall, f.height, f.max_speed);
-            println!("ratio wetpack/interFoam (wall time to t_end): {:.2}x", wall / f.wall);
+            // Larger is better for Wetpack: interFoam's wall time over ours.
+            println!("ratio wetpack/interFoam (wall time to t_end, interFoam's over ours): {:.2}x", f.wall / wall);
         }
     }
     Ok(ExitCode::SUCCESS)
