@@ -201,9 +201,9 @@ impl Writer {
         }
         if case.output.images && flow.is_some() {
             let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
-            for (name, values) in [("pressure", &pres), ("speed", &speed)] {
+            for (name, unit, values) in [("pressure", "Pa", &pres), ("speed", "m/s", &speed)] {
                 let p = self.out.join(format!("images/{name}_{k:05}.png"));
-                write_top_view(&p, &format!("{name}, t = {time:.4e} s"), b.n, values, None, &outlines)
+                write_top_view(&p, &format!("{name} ({unit}), t = {time:.4e} s"), b.n, values, None, &outlines)
                     .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
             }
         }
