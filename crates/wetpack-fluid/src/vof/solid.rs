@@ -237,6 +237,9 @@ impl SolidWetting {
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct ContactScratch {
     values: Vec<f64>,
+    /// Per cell, the least and largest colour of the open cells within two cells of the cell
+    /// whose interface it continues (its own for a cell next to the fluid).
+    bounds: Vec<[f64; 2]>,
     sources: Vec<Option<(Wetting, [isize; 3])>>,
     /// Per group, the cells (indices in `cells`) one cell from the fluid that found a source.
     by_group: Vec<Vec<u32>>,
@@ -265,8 +268,9 @@ pub fn solid_contact(
     let st = Stencil::new(b);
     let s = b.stride();
     let zr = |r: isize| if dims == 3 { -r..=r } else { 0..=0 };
-    let ContactScratch { values, sources, by_group } = scratch;
+    let ContactScratch { values, bounds, sources, by_group } = scratch;
     values.clear();
+    bounds.clear();
     sources.clear();
     by_group.iter_mut().for_each(Vec::clear);
     let cut = |src: &(Wetting, [isize; 3]), ijk: [isize; 3]| {
@@ -284,12 +288,15 @@ pub fn solid_contact(
                 Some(src) => cut(src, ijk),
                 None => values[p],
             };
-            values.push(value);
+            let range = from.map_or(bounds[p], |k| bounds[k]);
+            values.push(value.clamp(range[0], range[1]));
+            bounds.push(range);
             sources.push(source);
             continue;
         }
         let mut best: Option<(usize, [isize; 3], isize)> = None;
         let (mut sum, mut count) = (0.0, 0.0);
+        let mut range = [f64::INFINITY, f64::NEG_INFINITY];
         for dz in zr(2) {
             for dy in -2..=2isize {
                 for dx in -2..=2isize {
@@ -297,6 +304,7 @@ pub fn solid_contact(
                     if !open(nb) {
                         continue;
                     }
+                    range = [range[0].min(c[nb]), range[1].max(c[nb])];
                     if dx.abs() <= 1 && dy.abs() <= 1 && dz.abs() <= 1 {
                         sum += c[nb];
                         count += 1.0;
@@ -349,11 +357,18 @@ pub fn solid_contact(
             }
             Some((w, src))
         });
+        // The continued interface holds no more of either phase than the fluid around it: a
+        // faint trace of phase 1 next to a grain (a source with c = 1e-5) must not continue as
+        // a full cell of it inside the grain, which a moving grain would then carry out.
+        if range[0] > range[1] {
+            range = [0.0, 1.0];
+        }
         let v = match &turned {
             Some(src) => cut(src, ijk),
             None if count > 0.0 => sum / count,
             None => c[cell.id],
-        };
+        }
+        .clamp(range[0], range[1]);
         if sw.nearest && turned.is_some() {
             let g = cell.group as usize;
             if by_group.len() <= g {
@@ -362,6 +377,7 @@ pub fn solid_contact(
             by_group[g].push(at as u32);
         }
         values.push(v);
+        bounds.push(range);
         sources.push(turned);
     }
     if sw.nearest {
@@ -370,8 +386,11 @@ pub fn solid_contact(
         // interface along the surface, it crosses them.
         for (at, cell) in sw.cells.iter().enumerate() {
             if cell.parent.is_none() && sources[at].is_none() {
-                if let Some((w, src)) = nearest_source(sw, by_group, cell).and_then(|k| sources[k]) {
-                    values[at] = cut(&(w.unbent(), src), cell.ijk);
+                if let Some(k) = nearest_source(sw, by_group, cell) {
+                    if let Some((w, src)) = sources[k] {
+                        let range = bounds[k];
+                        values[at] = cut(&(w.unbent(), src), cell.ijk).clamp(range[0], range[1]);
+                    }
                 }
             }
         }
