@@ -17,6 +17,11 @@ use super::normal::myc_normal;
 use crate::domain::FlowDomain;
 use crate::tension::heights::{interfacial, Stencil};
 
+/// A neighbourhood holding less than this of a phase in every cell carries no resolvable
+/// interface of it: the ghost colour a grain continues from it is bounded by it (see
+/// [`solid_contact`]).
+const FAINT: f64 = 0.01;
+
 /// Passes that find a grain's normal at the contact line (see [`solid_contact`]).
 const CONTACT_PASSES: usize = 3;
 
@@ -357,10 +362,14 @@ pub fn solid_contact(
             }
             Some((w, src))
         });
-        // The continued interface holds no more of either phase than the fluid around it: a
-        // faint trace of phase 1 next to a grain (a source with c = 1e-5) must not continue as
-        // a full cell of it inside the grain, which a moving grain would then carry out.
-        if range[0] > range[1] {
+        // Inside a grain the continued interface of a faint trace holds no more of it than the
+        // fluid around it: c = 1e-5 next to a grain must not continue as a full cell of phase 1
+        // inside the grain, which a moving grain would then carry out.
+        // Only a faint neighbourhood bounds the ghost: a real contact line, a thin wedge near
+        // 0 or 180 degrees included, has at least FAINT of each phase within two cells, and
+        // its continued plane may rightly hold more than its neighbours. Masked solids do not
+        // move, so their colour never leaves them: they keep the plain continuation.
+        if range[0] > range[1] || !sw.nearest || (range[1] >= FAINT && range[0] <= 1.0 - FAINT) {
             range = [0.0, 1.0];
         }
         let v = match &turned {
