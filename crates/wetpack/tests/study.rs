@@ -54,6 +54,7 @@ fn a_study_runs_every_case_once_and_reports_them() {
         assert!(report.contains(f), "{f} not in the report");
     }
     assert!(report.contains("mode mobile: fracture rises with theta"), "{report}");
+    assert!(report.contains("## Pressure scale") && report.contains("no radial estimate"), "{report}");
 
     // A second call finds every case finished; a case stopped with a checkpoint continues.
     std::fs::remove_file(out.join("cases/theta_60-mode_mobile/summary.json")).unwrap();

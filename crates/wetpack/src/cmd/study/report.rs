@@ -191,17 +191,10 @@ pub fn write_report(study: &Study, out: &Path, state: &[CaseState]) -> anyhow::R
         let _ = writeln!(md, "| {} |", row.join(" | "));
     }
 
-    let _ = writeln!(
-        md,
-        "\n{}",
-        super::report_trends(
-            study,
-            &results
-                .iter()
-                .map(|r| r.as_ref().map(|r| (r.summary.clone(), r.column("injection_pressure"))))
-                .collect::<Vec<_>>()
-        )
-    );
+    let outcomes: Vec<super::trends::Outcome> =
+        results.iter().map(|r| r.as_ref().map(|r| (r.summary.clone(), r.column("injection_pressure")))).collect();
+    let _ = writeln!(md, "\n{}", super::report_trends(study, &outcomes));
+    md.push_str(&super::trends::pressure_scale(study, &outcomes));
     let path = dir.join("report.md");
     wetpack_case::output::write_atomic(&path, md.as_bytes())
         .with_context(|| format!("cannot write {}", path.display()))?;

@@ -108,3 +108,45 @@ pub fn report_trends(study: &Study, outcomes: &[Outcome]) -> String {
     }
     md
 }
+
+/// The pressure scale of each case next to what it measured: the radial Hele-Shaw pressure
+/// drop of the defending fluid from the inlet to the rim, `6 mu Q ln(R / r0) / (pi b^3)`, and
+/// the meniscus jump across the gap, `-2 sigma cos(theta) / b` (through phase 1).
+pub fn pressure_scale(study: &Study, outcomes: &[Outcome]) -> String {
+    let mut md = String::new();
+    let _ = writeln!(md, "\n## Pressure scale\n");
+    let _ = writeln!(
+        md,
+        "The single-phase radial Hele-Shaw drop of the oil, `6 mu Q ln(R/r0) / (pi b^3)`, and the meniscus jump across the gap, `-2 sigma cos(theta) / b`, against the injection pressure measured at the first output after the start and the largest one:\n"
+    );
+    let _ = writeln!(md, "| case | Hele-Shaw (Pa) | meniscus (Pa) | sum (Pa) | first (Pa) | largest (Pa) |");
+    let _ = writeln!(md, "|---|---|---|---|---|---|");
+    for (c, o) in study.cases.iter().zip(outcomes) {
+        let Ok(loaded) = wetpack_case::load_case(&study.case, &c.set) else { continue };
+        let case = &loaded.case;
+        let (Some(f), Some(cyl), Some(inlet)) = (&case.fluids, &case.domain.cylinder, case.inlet.first()) else {
+            let _ = writeln!(md, "| {} | (no cylinder with an inlet: no radial estimate) | | | | |", c.name);
+            continue;
+        };
+        let b = case.domain.averaged_gap().unwrap_or(case.domain.size[2]);
+        let r0 = if inlet.radius > 0.0 { inlet.radius } else { 0.5 * inlet.size[0].max(inlet.size[1]) };
+        let q: f64 = case.inlet.iter().map(|i| i.flow_rate).sum();
+        let hele_shaw = 6.0 * f.defending.viscosity * q * (cyl.radius / r0).ln() / (std::f64::consts::PI * b.powi(3));
+        let meniscus = -2.0 * f.surface_tension * case.wetting.walls.to_radians().cos() / b;
+        let p = o.as_ref().map(|(_, p)| p.as_slice()).unwrap_or(&[]);
+        let first = p.iter().find(|q| q.0 > 0.0).map(|q| format!("{:.3e}", q.1)).unwrap_or_else(|| "-".into());
+        let largest = p.iter().map(|q| q.1).fold(f64::NAN, f64::max);
+        let _ = writeln!(
+            md,
+            "| {} | {hele_shaw:.3e} | {meniscus:.3e} | {:.3e} | {first} | {} |",
+            c.name,
+            hele_shaw + meniscus,
+            if largest.is_finite() { format!("{largest:.3e}") } else { "-".into() }
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\nThe grains narrow the oil's path (throats of about a cell at the quick preset), which raises the pressure above the open cell's; the numbers are what the runs give, not scaled to the paper's Fig. 4."
+    );
+    md
+}
