@@ -93,8 +93,13 @@ fn cell_place(b: &Block, id: usize) -> Place {
     Place::Cell { index: [i, j, k], position: b.centre(i, j, k) }
 }
 
-/// First owned cell of `b` whose value breaks `bad`, with the value.
-fn first_cell(b: &Block, values: &[f64], bad: impl Fn(usize, f64) -> bool) -> Option<(usize, f64)> {
+/// First owned cell of `b` whose value breaks `bad`, with the value. The every-step test runs in
+/// parallel; only a run that has a fault walks the cells in order to name the first.
+fn first_cell(b: &Block, values: &[f64], bad: impl Fn(usize, f64) -> bool + Sync + Send) -> Option<(usize, f64)> {
+    let any = wetpack_fluid::loops::par_max(b, b.n, |_, _, _, id| if bad(id, values[id]) { 1.0 } else { 0.0 });
+    if any == 0.0 {
+        return None;
+    }
     b.owned().map(|(i, j, k)| b.idx(i, j, k)).find(|&id| bad(id, values[id])).map(|id| (id, values[id]))
 }
 
