@@ -500,6 +500,9 @@ pub struct GrainsSpec {
     /// Apply rolling resistance torques.
     #[serde(default)]
     pub rolling_resistance: bool,
+    /// Coulomb coefficient of the plates' friction on disks, which rest on a plate with their
+    /// submerged weight (gravity along z); absent: the disks slide on the plates freely.
+    pub plate_friction: Option<f64>,
 }
 
 fn default_skin() -> f64 {

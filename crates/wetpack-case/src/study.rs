@@ -14,6 +14,10 @@
 //! name = "mode"
 //! keys = ["coupling.mode"]
 //! values = ["fixed", "mobile"]
+//! [[extra]]                        # one more case outside the grid of the axes
+//! name = "theta_120-mode_mobile_plates"
+//! values = ["120", "mobile, plate friction 0.1"]   # what the report shows for each axis
+//! set = ["wetting.walls=120", "coupling.mode=mobile", "grains.plate_friction=0.1"]
 //! ```
 
 use crate::error::CaseError;
@@ -36,6 +40,21 @@ pub struct StudySpec {
     /// The axes: every combination of their values is one case.
     #[serde(default)]
     pub vary: Vec<Axis>,
+    /// Cases beside the axes' combinations.
+    #[serde(default)]
+    pub extra: Vec<ExtraCase>,
+}
+
+/// One case outside the grid of the axes.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExtraCase {
+    /// Folder name.
+    pub name: String,
+    /// What the report shows for each axis, in axis order.
+    pub values: Vec<String>,
+    /// Its overrides, after the preset's.
+    pub set: Vec<String>,
 }
 
 /// Overrides of the base case.
@@ -151,6 +170,25 @@ pub fn read_study(path: &Path, preset: Option<&str>, extra: &[String]) -> Result
     }
     if spec.vary.is_empty() {
         cases[0].name = "case".into();
+    }
+    for (k, e) in spec.extra.iter().enumerate() {
+        if e.values.len() != spec.vary.len() {
+            return Err(CaseError::invalid(
+                format!("extra[{k}].values"),
+                format!("{:?}", e.values),
+                format!("one value per axis ({})", spec.vary.len()),
+            ));
+        }
+        let bad_name = e.name.is_empty() || e.name.contains(['/', '\\']) || e.name.starts_with('.');
+        if bad_name || cases.iter().any(|c| c.name == e.name) {
+            return Err(CaseError::invalid(
+                format!("extra[{k}].name"),
+                &e.name,
+                "a folder name of its own (no slash, not taken by another case)",
+            ));
+        }
+        let set = [p.set.clone(), extra.to_vec(), e.set.clone()].concat();
+        cases.push(StudyCase { name: e.name.clone(), values: e.values.clone(), set, end: 0.0 });
     }
     for c in &mut cases {
         let loaded = load_case(&case, &c.set)

@@ -378,6 +378,25 @@ fn validate_grains(g: &GrainsSpec, case: &Case, base_dir: &Path) -> Result<(), C
     if let Some(m) = &g.wall_material {
         validate_material("grains.wall_material", m)?;
     }
+    if let Some(mu) = g.plate_friction {
+        if !(mu.is_finite() && mu >= 0.0) {
+            return Err(CaseError::invalid("grains.plate_friction", mu, "must be >= 0"));
+        }
+        if g.shape != GrainShape::Disk {
+            return Err(CaseError::invalid(
+                "grains.plate_friction",
+                mu,
+                "applies to disks between plates only (grains.shape = \"disk\")",
+            ));
+        }
+        if case.physics.gravity[2] == 0.0 && mu > 0.0 {
+            return Err(CaseError::invalid(
+                "grains.plate_friction",
+                mu,
+                "needs gravity normal to the plates, which presses the disks on them (physics.gravity = [0, 0, -9.81])",
+            ));
+        }
+    }
     if !(g.skin_fraction > 0.0 && g.skin_fraction <= 2.0) {
         return Err(CaseError::invalid("grains.skin_fraction", g.skin_fraction, "must lie in (0, 2]"));
     }

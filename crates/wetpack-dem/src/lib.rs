@@ -18,6 +18,7 @@ pub mod grains;
 pub mod material;
 pub mod neighbour;
 pub mod pack;
+pub mod plate;
 pub mod rng;
 pub mod system;
 pub mod timestep;
@@ -28,6 +29,7 @@ pub mod walls;
 pub use contact::ContactOptions;
 pub use grains::{Grains, Shape};
 pub use material::{Material, PairProps};
+pub use plate::PlateFriction;
 pub use system::{DemParams, DemSystem};
 pub use walls::Wall;
 

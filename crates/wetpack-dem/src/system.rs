@@ -12,6 +12,7 @@ use crate::contact::{hertz_mindlin, ContactBatch, ContactGeometry, ContactOption
 use crate::grains::Grains;
 use crate::material::{Material, PairProps, PairTable};
 use crate::neighbour::NeighbourList;
+use crate::plate::{resist, PlateFriction};
 use crate::vec3::{add, axpy, cross, dot, norm, scale, sub, V3};
 use crate::walls::Wall;
 use crate::DemError;
@@ -28,11 +29,20 @@ pub struct DemParams {
     pub contact: ContactOptions,
     /// Reorder large systems in memory by position for cache locality (default true).
     pub reorder: bool,
+    /// The plates' Coulomb friction on disks ([`crate::plate`]); None: the disks slide freely.
+    #[serde(default)]
+    pub plate_friction: Option<PlateFriction>,
 }
 
 impl Default for DemParams {
     fn default() -> Self {
-        DemParams { gravity: [0.0; 3], skin_fraction: 0.2, contact: ContactOptions::default(), reorder: true }
+        DemParams {
+            gravity: [0.0; 3],
+            skin_fraction: 0.2,
+            contact: ContactOptions::default(),
+            reorder: true,
+            plate_friction: None,
+        }
     }
 }
 
@@ -93,32 +103,49 @@ pub struct DemSystem {
     uniform_props: Option<PairProps>,
     /// Whether `pair_mr`, `uniform_props` and the inverses below match the list and the grains.
     pair_consts_valid: bool,
-    /// Per grain 1/m and 1/I (unused for fixed grains, which are held at rest).
-    inv_mass: Vec<[f64; 2]>,
+    /// Per grain 1/m, 1/I and the plates' largest decelerations (m/s2, rad/s2; zero without
+    /// plate friction); unused for fixed grains, which are held at rest.
+    inv_mass: Vec<[f64; 4]>,
 }
 
-/// Half kick `v += (h/m) F`, `w += (h/I) T` (in the plane for disks) and drift `x += dt v` of one
-/// grain; `free` holds `(h/m, h/I)`, None for a fixed grain, which is held at rest.
+/// What a half kick of `h` does to one free grain: `h/m`, `h/I` and the plates' friction
+/// capacities `h mu_p N / m`, `h 2/3 mu_p N R / I` ([`crate::plate`]).
+#[derive(Clone, Copy)]
+struct Kick([f64; 4]);
+
+impl Kick {
+    /// The kick of `h` for the grain constants `c` (1/m, 1/I, plate decelerations).
+    #[inline(always)]
+    fn of(h: f64, c: [f64; 4]) -> Self {
+        Kick(c.map(|x| h * x))
+    }
+    /// `v += (h/m) F`, `w += (h/I) T` (in the plane for disks), then the plates' friction.
+    #[inline(always)]
+    fn apply(self, v: &mut V3, w: &mut V3, (f, t): (V3, V3), planar: bool) {
+        let [h_m, h_i, dv, dw] = self.0;
+        *v = axpy(*v, h_m, f);
+        *w = axpy(*w, h_i, t);
+        if planar {
+            v[2] = 0.0;
+            w[0] = 0.0;
+            w[1] = 0.0;
+            if dv > 0.0 || dw > 0.0 {
+                resist(v, w, dv, dw);
+            }
+        }
+    }
+}
+
+/// Half kick ([`Kick::apply`]) and drift `x += dt v` of one grain; `free` is None for a fixed
+/// grain, which is held at rest.
 #[inline(always)]
-fn kick_drift_one(
-    (x, v, w): (&mut V3, &mut V3, &mut V3),
-    (f, t): (V3, V3),
-    free: Option<(f64, f64)>,
-    dt: f64,
-    planar: bool,
-) {
-    let Some((h_m, h_i)) = free else {
+fn kick_drift_one((x, v, w): (&mut V3, &mut V3, &mut V3), load: (V3, V3), free: Option<Kick>, dt: f64, planar: bool) {
+    let Some(kick) = free else {
         *v = [0.0; 3];
         *w = [0.0; 3];
         return;
     };
-    *v = axpy(*v, h_m, f);
-    *w = axpy(*w, h_i, t);
-    if planar {
-        v[2] = 0.0;
-        w[0] = 0.0;
-        w[1] = 0.0;
-    }
+    kick.apply(v, w, load, planar);
     *x = axpy(*x, dt, *v);
 }
 
@@ -335,11 +362,17 @@ impl DemSystem {
         self.pair_consts_valid = true;
     }
 
-    /// Per grain 1/m and 1/I, so the kicks multiply instead of divide.
+    /// Per grain 1/m, 1/I (so the kicks multiply instead of divide) and the plates' friction
+    /// decelerations of disks.
     fn grain_consts(&mut self) {
         let g = &self.grains;
+        let plate = self.params.plate_friction.filter(|_| g.shape.is_planar());
+        let g_z = self.params.gravity[2];
         self.inv_mass.clear();
-        self.inv_mass.extend((0..g.len()).map(|i| [1.0 / g.mass[i], 1.0 / g.inertia[i]]));
+        self.inv_mass.extend((0..g.len()).map(|i| {
+            let [a_v, a_w] = plate.map_or([0.0; 2], |p| p.capacity(g.density[i], g.radius[i], g_z));
+            [1.0 / g.mass[i], 1.0 / g.inertia[i], a_v, a_w]
+        }));
     }
 
     /// Flag, per grain, the walls within one skin of it. Until the next list build no grain
@@ -401,7 +434,7 @@ impl DemSystem {
             .zip(g.vel.par_iter_mut().zip(g.omega.par_iter_mut()))
             .enumerate()
             .map(|(i, (x, (v, w)))| {
-                let free = (!fixed[i]).then_some((h * inv_mass[i][0], h * inv_mass[i][1]));
+                let free = (!fixed[i]).then_some(Kick::of(h, inv_mass[i]));
                 kick_drift_one((x, v, w), (force[i], torque[i]), free, dt, planar);
                 if have_refs {
                     let d = sub(*x, refs[i]);
@@ -674,8 +707,7 @@ impl DemSystem {
                         *vel_i = [0.0; 3];
                         *omega_i = [0.0; 3];
                     } else {
-                        *vel_i = axpy(*vel_i, kick * inv_mass[i][0], force);
-                        *omega_i = axpy(*omega_i, kick * inv_mass[i][1], torque);
+                        Kick::of(kick, inv_mass[i]).apply(vel_i, omega_i, (force, torque), planar);
                     }
                 }
                 let Some(dt_next) = drift else {
@@ -683,7 +715,7 @@ impl DemSystem {
                 };
                 // The next step's opening half kick and drift (as in `kick_drift`).
                 let h = 0.5 * dt_next;
-                let free = (!fixed[i]).then_some((h * inv_mass[i][0], h * inv_mass[i][1]));
+                let free = (!fixed[i]).then_some(Kick::of(h, inv_mass[i]));
                 kick_drift_one((pos_i, vel_i, omega_i), (force, torque), free, dt_next, planar);
                 if have_refs {
                     let d = sub(*pos_i, refs[i]);

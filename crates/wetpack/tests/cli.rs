@@ -461,3 +461,54 @@ fn mobile_disks_in_the_gap_averaged_reference_cell_run_smoothly() {
         assert!(v[dt] > 1.0e-3, "step {} s in {line}", v[dt]);
     }
 }
+
+/// The last series row of a run of the reference cell for 0.05 s with `sets`, as (column, value).
+fn reference_row(out: &Path, sets: &[&str]) -> Vec<(String, f64)> {
+    let mut c = wetpack();
+    c.args(["run", "--quiet", "--set", "time.end=0.05", "--set", "output.interval=0.05"]);
+    c.args(["--set", "output.images=false", "--set", "output.plots=false"]);
+    for s in sets {
+        c.args(["--set", s]);
+    }
+    let st = c.arg("--out").arg(out).arg(repo().join("cases/reference/reference.toml")).status().unwrap();
+    assert!(st.success(), "{sets:?}");
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    let header: Vec<String> = series.lines().next().unwrap().split(',').map(String::from).collect();
+    let last: Vec<f64> = series.lines().last().unwrap().split(',').map(|x| x.parse().unwrap_or(f64::NAN)).collect();
+    header.into_iter().zip(last).collect()
+}
+
+#[test]
+fn plates_that_hold_mobile_disks_give_the_fixed_packs_pressure() {
+    // Mobile disks on plates of friction 100: the fluid's drag (below 1e-3 N) never reaches
+    // mu_p N (0.45 N), so no disk moves and the injection pressure is the fixed pack's. With
+    // the plates' friction off, the same disks are carried with the oil.
+    let dir = tempfile::tempdir().unwrap();
+    let value = |row: &[(String, f64)], name: &str| row.iter().find(|(h, _)| h == name).unwrap().1;
+    let gravity = "physics.gravity=[0, 0, -9.81]";
+    let fixed = reference_row(&dir.path().join("fixed"), &[]);
+    let held = reference_row(&dir.path().join("held"), &["coupling.mode=mobile", gravity, "grains.plate_friction=100"]);
+    let free = reference_row(&dir.path().join("free"), &["coupling.mode=mobile", gravity]);
+    assert_eq!(value(&held, "mean_dislocation"), 0.0);
+    assert!(value(&free, "mean_dislocation") > 1e-7, "{}", value(&free, "mean_dislocation"));
+    let (p_fixed, p_held, p_free) =
+        (value(&fixed, "injection_pressure"), value(&held, "injection_pressure"), value(&free, "injection_pressure"));
+    assert!((p_held / p_fixed - 1.0).abs() < 1e-3, "held {p_held} Pa, fixed {p_fixed} Pa");
+    assert!(p_free < 0.5 * p_fixed, "carried {p_free} Pa, fixed {p_fixed} Pa");
+}
+
+#[test]
+fn plate_friction_without_gravity_or_below_zero_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    for (set, says) in [("grains.plate_friction=0.2", "physics.gravity"), ("grains.plate_friction=-1", "must be >= 0")]
+    {
+        let out = wetpack()
+            .args(["run", "--quiet", "--set", set, "--out"])
+            .arg(dir.path().join("x"))
+            .arg(repo().join("cases/reference/reference.toml"))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains("grains.plate_friction") && err.contains(says), "{err}");
+    }
+}

@@ -5,7 +5,7 @@
 mod common;
 use common::{repo, wetpack};
 
-fn tiny_study(dir: &std::path::Path, values: &str) -> std::path::PathBuf {
+fn tiny_study(dir: &std::path::Path, values: &str, extra: &str) -> std::path::PathBuf {
     let text = format!(
         r#"
 case = "{}"
@@ -21,6 +21,7 @@ values = {values}
 name = "mode"
 keys = ["coupling.mode"]
 values = ["fixed", "mobile"]
+{extra}
 "#,
         repo().join("cases/pack-injection-averaged.toml").display()
     );
@@ -32,12 +33,25 @@ values = ["fixed", "mobile"]
 #[test]
 fn a_study_runs_every_case_once_and_reports_them() {
     let dir = tempfile::tempdir().unwrap();
-    let study = tiny_study(dir.path(), "[60, 120]");
+    let plates = r#"
+[[extra]]
+name = "theta_120-mode_mobile_plates"
+values = ["120", "mobile, plate friction 0.1"]
+set = ["wetting.walls=120", "wetting.grains=120", "coupling.mode=mobile", "grains.plate_friction=0.1",
+       "physics.gravity=[0, 0, -9.81]"]
+"#;
+    let study = tiny_study(dir.path(), "[60, 120]", plates);
     let out = dir.path().join("out");
     let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr).into_owned();
     assert!(o.status.success(), "{err}");
-    let names = ["theta_60-mode_fixed", "theta_60-mode_mobile", "theta_120-mode_fixed", "theta_120-mode_mobile"];
+    let names = [
+        "theta_60-mode_fixed",
+        "theta_60-mode_mobile",
+        "theta_120-mode_fixed",
+        "theta_120-mode_mobile",
+        "theta_120-mode_mobile_plates",
+    ];
     for n in names {
         let s: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(out.join("cases").join(n).join("summary.json")).unwrap())
@@ -48,7 +62,10 @@ fn a_study_runs_every_case_once_and_reports_them() {
         assert!(case.contains(&format!("walls = {theta}")) && case.contains(&format!("grains = {theta}")), "{n}");
     }
     let report = std::fs::read_to_string(out.join("report/report.md")).unwrap();
-    assert_eq!(report.matches("| finished |").count(), 4, "{report}");
+    assert_eq!(report.matches("| finished |").count(), 5, "{report}");
+    assert!(report.contains("mobile, plate friction 0.1"), "{report}");
+    let plates = std::fs::read_to_string(out.join("cases/theta_120-mode_mobile_plates/case.toml")).unwrap();
+    assert!(plates.contains("plate_friction = 0.1"), "{plates}");
     for f in ["figures/injection_pressure_60.png", "figures/fracture_percent.png", "images/theta_120-mode_mobile.png"] {
         assert!(out.join("report").join(f).exists(), "{f} missing");
         assert!(report.contains(f), "{f} not in the report");
@@ -60,14 +77,14 @@ fn a_study_runs_every_case_once_and_reports_them() {
     std::fs::remove_file(out.join("cases/theta_60-mode_mobile/summary.json")).unwrap();
     let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr).into_owned();
-    assert!(o.status.success() && err.contains("3 finished before"), "{err}");
+    assert!(o.status.success() && err.contains("4 finished before"), "{err}");
     assert!(out.join("cases/theta_60-mode_mobile/summary.json").exists());
 }
 
 #[test]
 fn a_study_with_a_bad_value_is_refused_before_anything_runs() {
     let dir = tempfile::tempdir().unwrap();
-    let study = tiny_study(dir.path(), "[60, 200]");
+    let study = tiny_study(dir.path(), "[60, 200]", "");
     let out = dir.path().join("out");
     let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr).into_owned();
@@ -77,4 +94,10 @@ fn a_study_with_a_bad_value_is_refused_before_anything_runs() {
     let o = wetpack().arg("study").arg(&study).args(["--preset", "huge"]).output().unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("short"));
+    let lone = "[[extra]]\nname = \"lone\"\nvalues = [\"120\"]\nset = []";
+    let study = tiny_study(dir.path(), "[60, 120]", lone);
+    let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("extra[0].values") && err.contains("one value per axis (2)"), "{err}");
 }

@@ -7,7 +7,7 @@ use std::path::Path;
 use wetpack_dem::pack::{hex_lattice, random_pack, ring_lattice, settle, PackTarget, Region};
 use wetpack_dem::timestep::DemTimeStep;
 use wetpack_dem::vec3::V3;
-use wetpack_dem::{ContactOptions, DemParams, DemSystem, Grains, Material, Shape, Wall};
+use wetpack_dem::{ContactOptions, DemParams, DemSystem, Grains, Material, PlateFriction, Shape, Wall};
 
 fn material(name: &str, m: &MaterialSpec) -> Material {
     Material {
@@ -243,6 +243,11 @@ pub fn build_grains(case: &Case, base_dir: &Path) -> Result<Option<BuiltGrains>,
             rolling_resistance: spec.rolling_resistance,
         },
         reorder: true,
+        plate_friction: spec.plate_friction.map(|coefficient| PlateFriction {
+            coefficient,
+            // The disks start in the defending fluid.
+            fluid_density: case.fluids.as_ref().map_or(0.0, |f| f.defending.density),
+        }),
     };
     let walls = walls_of(case, shape.is_planar(), 1);
     let mut system = DemSystem::new(grains, walls, materials, params)
