@@ -95,6 +95,9 @@ pub struct TwoPhase {
     advection: VofAdvection,
     /// Ghost colour fill with the walls' contact angles.
     pub ghosts: ColourGhosts,
+    /// Scratch: the cells the grains covered before the last [`FlowSolver::set_grain_cells`].
+    #[serde(skip)]
+    covered: Vec<usize>,
     /// Surface-tension acceleration on the faces, m/s2 (paper eq. 8-10), updated by
     /// [`FlowSolver::begin_step`].
     pub tension: [Vec<f64>; 3],
@@ -430,6 +433,7 @@ impl FlowSolver {
             work: vec![0.0; len],
             advection: VofAdvection::new(&self.dom.block),
             ghosts: ColourGhosts::default(),
+            covered: Vec::new(),
             tension: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
             plate_curvature: 0.0,
             source_colour: self.dom.sources().map(|_| 0.0).collect(),
@@ -460,7 +464,7 @@ impl FlowSolver {
             let mut work = tp.ghosts.take_work();
             let (ghosts, kappa) = (&tp.ghosts, &tp.kappa);
             let mut fill = |f: &mut [f64]| ghosts.fill_with(dom, f, kappa, &mut work);
-            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.held_inside());
+            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.inside());
             // A source cell gains its inlet's colour at the rate s; the sweeps credited it the
             // start-of-step indicator instead (the c_c div u terms), so the difference is
             // added (docs/method.md section 4, "Inlets on the plates").
@@ -516,14 +520,15 @@ impl FlowSolver {
         }
     }
 
-    /// Volume of phase 1 in the fluid cells outside every grain, m3 (a 2D grid counts a depth
-    /// of one cell, a gap-averaged one the gap).
+    /// Volume of phase 1 in the fluid cells outside every grain, plus the banks of the cells
+    /// inside grains ([`crate::vof::advect::VofAdvection::banked_volume`]), m3 (a 2D
+    /// grid counts a depth of one cell, a gap-averaged one the gap).
     pub fn phase_volume(&self) -> f64 {
         let Some(tp) = &self.two_phase else { return 0.0 };
         let b = &self.dom.block;
         let dom = &self.dom;
-        crate::loops::par_sum(b, b.n, |_, _, _, id| if tp.ghosts.is_open(dom, id) { tp.c[id] } else { 0.0 })
-            * dom.cell_volume()
+        let open = crate::loops::par_sum(b, b.n, |_, _, _, id| if tp.ghosts.is_open(dom, id) { tp.c[id] } else { 0.0 });
+        (open + tp.advection.banked_volume(b, tp.ghosts.inside())) * dom.cell_volume()
     }
 
     /// Whether the colour of cell `id` is the fluid's (a fluid cell outside every grain).
@@ -535,12 +540,20 @@ impl FlowSolver {
     }
 
     /// The cells inside grains (normal, contact angle) and the grains' surfaces (`held`: the
-    /// grains do not move): their colour becomes a ghost that imposes each grain's angle
-    /// (docs/method.md, section 3, "Contact angle on grains and capillary forces"). Needs
+    /// grains do not move): their colour
+    /// becomes a ghost that imposes each grain's angle, and phase 1 moves between the fluid and
+    /// the banks of the cells the grains cover (docs/method.md, section 3, "Contact angle on
+    /// grains and capillary forces" and "The colour at grain surfaces"). Needs
     /// [`FlowSolver::set_two_phase`] first.
     pub fn set_grain_cells(&mut self, cells: &[GrainCell], surfaces: &[GrainSurface], held: bool) {
         if let Some(tp) = &mut self.two_phase {
-            tp.ghosts.set_grain_cells(&self.dom, cells, surfaces, held);
+            let mut before = std::mem::take(&mut tp.covered);
+            before.clear();
+            before.extend_from_slice(tp.ghosts.grain_cell_ids());
+            tp.ghosts.set_grain_cells(&self.dom, cells, surfaces);
+            let g = &tp.ghosts;
+            tp.advection.exchange_banks(&mut tp.c, &before, g.grain_cell_ids(), g.inside(), held);
+            tp.covered = before;
         }
     }
 

@@ -512,3 +512,28 @@ fn plate_friction_without_gravity_or_below_zero_is_refused() {
         assert!(!out.status.success() && err.contains("grains.plate_friction") && err.contains(says), "{err}");
     }
 }
+
+#[test]
+fn water_meeting_a_fixed_wettable_pack_keeps_its_volume() {
+    // The front of `cases/pack-injection-wet.toml` reaches the first disks within 0.05 s.
+    // The fictitious flow through the disks' surface cells carries water in and out through
+    // their banks: the volume stays within 2.5e-4 of the injected one (carried with the fluid
+    // cell's own colour both ways, 0.6 % of the water was lost by 0.15 s).
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("wet");
+    let st = wetpack()
+        .args(["run", "--quiet", "--set", "time.end=0.1", "--set", "output.interval=0.025"])
+        .args(["--set", "output.images=false", "--set", "output.plots=false", "--out"])
+        .arg(&out)
+        .arg(repo().join("cases/pack-injection-wet.toml"))
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "volume_error").unwrap();
+    for line in series.lines().skip(1) {
+        let e: f64 = line.split(',').nth(col).unwrap().parse().unwrap();
+        assert!(e.abs() < 2.5e-4, "volume error {e} in {line}");
+    }
+}

@@ -23,6 +23,14 @@ pub const EMPTY: f64 = 1e-12;
 pub struct VofAdvection {
     flux: Vec<f64>,
     cc: Vec<f64>,
+    /// Phase 1 inside grains, per cell (in cell volumes; empty until grains are set): the
+    /// colour the cell held when a grain covered it, changed since by what the fictitious flow
+    /// carries in and out ([`VofAdvection::exchange_banks`]).
+    bank: Vec<f64>,
+    /// Whether each cell's bank is open (it lies inside a grain).
+    banked: Vec<bool>,
+    /// Whether the grains are held fixed.
+    fixed: bool,
     /// Steps advected (selects the sweep order).
     pub steps: u64,
 }
@@ -30,21 +38,31 @@ pub struct VofAdvection {
 impl VofAdvection {
     /// Work arrays for `block`.
     pub fn new(block: &Block) -> Self {
-        VofAdvection { flux: vec![0.0; block.len()], cc: vec![0.0; block.len()], steps: 0 }
+        VofAdvection {
+            flux: vec![0.0; block.len()],
+            cc: vec![0.0; block.len()],
+            bank: Vec::new(),
+            banked: Vec::new(),
+            fixed: false,
+            steps: 0,
+        }
     }
 
     /// Advance `c` by `dt` with face velocities `u`; `fill` fills c's ghost cells.
-    /// `inside[id]` marks the cells inside fixed grains (empty: none), whose colour is a ghost. Through a face between such a cell and a fluid cell the
-    /// flux carries the fluid cell's own colour whichever way the fictitious flow crosses it,
-    /// so that the ghost colour, refilled at every sweep, never enters the fluid as new volume.
-    /// The fluid cells' phase-1 volume then changes only by what the fictitious flow through
-    /// the grain surfaces carries out of interfacial cells: 0.6 % of the water in 0.15 s and
-    /// 1.5 % in 0.3 s in `cases/pack-injection-wet.toml` (a flux of zero lost 4.3 % in 0.15 s;
-    /// the ghost colour itself gained 16 % in 0.3 s). Without grains the scheme conserves to
-    /// round-off. Around moving grains the fluxes stay upwind: there the surface itself
+    /// `inside[id]` marks the cells inside grains (empty: none), whose colour `c` is a ghost
+    /// that carries the grain's contact angle. The fictitious flow the forcing leaves through
+    /// a fixed grain's surface cells carries phase 1 too, so each cell of a fixed grain also
+    /// keeps a conserved colour of its own, its bank ([`VofAdvection::banked_volume`]): a face
+    /// between a fluid cell and a grain cell, or between two grain cells, carries the upwind
+    /// cell's colour (the fluid's `c`, or the grain cell's bank) by the donor-cell rule, and the
+    /// bank changes by the fluxes alone. Phase 1 in the fluid cells plus the banks is then
+    /// conserved to round-off, and the ghost colour never enters the fluid (docs/method.md,
+    /// section 3, "The colour at grain surfaces"). Around moving grains the fluxes stay upwind
+    /// from the PLIC planes, the ghosts' included, and there are no banks: the surface itself
     /// crosses the faces, and the ghost colour it brings is the interface the grain carries
     /// (with the fluid cell's colour instead, the 30 degree floating disk sank to -1.07 R
-    /// instead of -0.87 R).
+    /// instead of -0.87 R; with banks, which also gave the cells a grain uncovers their bank,
+    /// to -0.98 R).
     #[allow(clippy::too_many_arguments)]
     pub fn advect(
         &mut self,
@@ -58,7 +76,11 @@ impl VofAdvection {
     ) {
         let h = block.h;
         let s = block.stride();
-        par_for_each(block, block.n, &mut self.cc, |_, _, _, id, out| *out = if c[id] > 0.5 { 1.0 } else { 0.0 });
+        let held = self.fixed && !inside.is_empty();
+        assert!(!held || self.bank.len() == c.len(), "grain cells set without their banks");
+        par_for_each(block, block.n, &mut self.cc, |_, _, _, id, out| {
+            *out = if c[id] > 0.5 && !(held && inside[id]) { 1.0 } else { 0.0 };
+        });
         let k = self.steps as usize;
         for sweep in 0..dims {
             let d = (k + sweep) % dims;
@@ -67,6 +89,7 @@ impl VofAdvection {
             {
                 let cr = &*c;
                 let ud = &u[d];
+                let bank = &self.bank;
                 par_for_each(block, face_counts(block, d), &mut self.flux, |_, _, _, f, out| {
                     let vel = ud[f];
                     if vel == 0.0 {
@@ -75,9 +98,9 @@ impl VofAdvection {
                     }
                     let w = (vel.abs() * dt / h).min(1.0);
                     let (up, down) = if vel > 0.0 { (f - s[d], f) } else { (f, f - s[d]) };
-                    if !inside.is_empty() && inside[up] != inside[down] {
-                        let fluid = if inside[up] { down } else { up };
-                        *out = vel.signum() * w * cr[fluid];
+                    if held && (inside[up] || inside[down]) {
+                        let donor = if inside[up] { bank[up] } else { cr[up] };
+                        *out = vel.signum() * w * donor;
                         return;
                     }
                     let cu = cr[up];
@@ -103,13 +126,64 @@ impl VofAdvection {
             }
             let (flux, cc, ud) = (&self.flux, &self.cc, &u[d]);
             par_for_each(block, block.n, c, |_, _, _, id, out| {
-                let div = (ud[id + s[d]] - ud[id]) * dt / h;
-                let v = *out - (flux[id + s[d]] - flux[id]) + cc[id] * div;
-                *out = v.clamp(0.0, 1.0);
+                if !(held && inside[id]) {
+                    let div = (ud[id + s[d]] - ud[id]) * dt / h;
+                    *out = (*out - (flux[id + s[d]] - flux[id]) + cc[id] * div).clamp(0.0, 1.0);
+                }
             });
+            if held {
+                // No divergence term and no clamp: the interior of a grain is not divergence
+                // free (its faces take the rigid motion after the projection), and a bank is a
+                // volume, not a fraction; donor-cell outflow keeps it >= 0 at CFL <= 1/2 per
+                // sweep.
+                par_for_each(block, block.n, &mut self.bank, |_, _, _, id, out| {
+                    if inside[id] {
+                        *out -= flux[id + s[d]] - flux[id];
+                    }
+                });
+            }
         }
         fill(c);
         self.steps += 1;
+    }
+
+    /// The grains now cover the cells `now` (`inside` marks them); before, they covered
+    /// `before`; `fixed`: they do not move, and their cells keep banks. A cell uncovered takes
+    /// its bank as its colour; a cell newly covered opens its bank with the colour it holds,
+    /// before its ghost colour replaces it. Phase 1 moves between the fluid and the banks, none
+    /// is made or lost. Moving grains keep no banks.
+    pub fn exchange_banks(&mut self, c: &mut [f64], before: &[usize], now: &[usize], inside: &[bool], fixed: bool) {
+        self.fixed = fixed;
+        if !fixed {
+            self.bank.clear();
+            self.banked.clear();
+            return;
+        }
+        if self.bank.len() != c.len() {
+            self.bank = vec![0.0; c.len()];
+            self.banked = vec![false; c.len()];
+        }
+        for &id in before {
+            if !inside[id] && self.banked[id] {
+                c[id] = self.bank[id];
+                self.bank[id] = 0.0;
+                self.banked[id] = false;
+            }
+        }
+        for &id in now {
+            if !self.banked[id] {
+                self.bank[id] = c[id];
+                self.banked[id] = true;
+            }
+        }
+    }
+
+    /// The banks' phase-1 volume, in cell volumes (0 without fixed grains).
+    pub fn banked_volume(&self, block: &Block, inside: &[bool]) -> f64 {
+        if self.bank.is_empty() || inside.is_empty() {
+            return 0.0;
+        }
+        crate::loops::par_sum(block, block.n, |_, _, _, id| if inside[id] { self.bank[id] } else { 0.0 })
     }
 }
 

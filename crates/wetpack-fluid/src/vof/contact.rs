@@ -56,8 +56,7 @@ pub struct ColourGhosts {
     /// Per padded cell, whether it lies inside a grain (its colour is a ghost, not fluid);
     /// empty when no grain is set.
     inside: Vec<bool>,
-    /// Whether the grains are held fixed.
-    held: bool,
+    /// The cells `inside` marks, in the order they were handed over.
     marked: Vec<usize>,
     listed: Vec<usize>,
     pending: Vec<usize>,
@@ -118,14 +117,9 @@ impl ColourGhosts {
         &self.inside
     }
 
-    /// The cells inside grains that do not move (empty otherwise): the advection seals their
-    /// surfaces ([`crate::vof::advect::VofAdvection::advect`]).
-    pub fn held_inside(&self) -> &[bool] {
-        if self.held {
-            &self.inside
-        } else {
-            &[]
-        }
+    /// The cells inside grains, as handed over by [`ColourGhosts::set_grain_cells`].
+    pub fn grain_cell_ids(&self) -> &[usize] {
+        &self.marked
     }
 
     /// Whether the colour of cell `id` is the fluid's: a fluid cell outside every grain.
@@ -134,11 +128,10 @@ impl ColourGhosts {
     }
 
     /// The cells inside grains (their centres inside a grain, fluid cells of `dom`) and the
-    /// grains' surfaces (indexed by the cells' group); `held`: the grains do not move. From
-    /// now on the cells' colour is a ghost that carries each grain's contact angle, and they no
-    /// longer count as fluid ([`ColourGhosts::is_open`]).
-    pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface], held: bool) {
-        self.held = held;
+    /// grains' surfaces (indexed by the cells' group). From now on the cells' colour is a
+    /// ghost that carries each grain's contact angle, and they no longer count as fluid
+    /// ([`ColourGhosts::is_open`]).
+    pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface]) {
         let len = dom.block.len();
         for &id in &self.marked {
             self.inside[id] = false;
