@@ -56,6 +56,9 @@ pub struct Record {
     /// True for a face wholly inside the grains, away from the surface: after the last
     /// projection it is set to its target again, so that the grains' interior moves rigidly.
     pub deep: bool,
+    /// What that last setting added to the projected velocity of a deep face, m/s: the colour
+    /// of the next step is carried with the projected, divergence-free field.
+    pub interior_shift: f64,
 }
 
 impl Record {

@@ -10,7 +10,9 @@
 //!    `u = u~ - dt/rho grad phi`, `p += phi` (paper eq. 13-16), repeated `forcing_iterations`
 //!    times (multi-direct forcing);
 //!    then the faces wholly inside grains take their rigid velocity once more, so that the
-//!    interior moves rigidly to round-off while the fluid keeps its projected field;
+//!    interior moves rigidly to round-off while the fluid keeps its projected field (around
+//!    fixed grains the next step's colour is advected with the projected field, which is
+//!    divergence free in the grains' cells too: [`crate::forcing::shift_interior`]);
 //! 5. the fluid's force and torque on every grain ([`crate::force`]), held over the next
 //!    step's DEM sub-steps.
 //!
@@ -20,7 +22,7 @@ use crate::cover::Cover;
 use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
     clear_forced, force_interior, force_velocity, forcing_momentum, record_penalty, set_penalty, set_targets,
-    ForcingKind,
+    shift_interior, ForcingKind,
 };
 use crate::wetting::grain_cells;
 use std::time::Instant;
@@ -248,7 +250,16 @@ impl CoupledSystem {
             self.flow.penalty.iter_mut().for_each(Vec::clear);
         }
         lap(&mut sec.tracking);
+        // Fixed grains keep their cover, and with it the last step's interior shift: their
+        // banks are carried with the divergence-free projected field.
+        let unshift = mobility == Mobility::Fixed && self.flow.steps > 0;
+        if unshift {
+            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, -1.0);
+        }
         self.flow.begin_step(dt);
+        if unshift {
+            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, 1.0);
+        }
         stats.flow = self.flow.predict(dt);
         lap(&mut sec.flow);
         if implicit {

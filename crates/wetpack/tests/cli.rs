@@ -515,10 +515,11 @@ fn plate_friction_without_gravity_or_below_zero_is_refused() {
 
 #[test]
 fn water_meeting_a_fixed_wettable_pack_keeps_its_volume() {
-    // The front of `cases/pack-injection-wet.toml` reaches the first disks within 0.05 s.
-    // The fictitious flow through the disks' surface cells carries water in and out through
-    // their banks: the volume stays within 2.5e-4 of the injected one (carried with the fluid
-    // cell's own colour both ways, 0.6 % of the water was lost by 0.15 s).
+    // The front of `cases/pack-injection-wet.toml` reaches the first disks within 0.05 s. The
+    // fictitious flow through the disks' surface cells carries water in and out through their
+    // banks, with the projected (divergence-free) field: between outputs the water volume
+    // grows by Q dt to 1e-5 of it (carried with the fluid cell's own colour both ways, 0.6 %
+    // of the water was lost by 0.15 s, about 5 % of each interval's injection).
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("wet");
     let st = wetpack()
@@ -529,11 +530,9 @@ fn water_meeting_a_fixed_wettable_pack_keeps_its_volume() {
         .status()
         .unwrap();
     assert!(st.success());
-    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
-    let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
-    let col = header.iter().position(|h| *h == "volume_error").unwrap();
-    for line in series.lines().skip(1) {
-        let e: f64 = line.split(',').nth(col).unwrap().parse().unwrap();
-        assert!(e.abs() < 2.5e-4, "volume error {e} in {line}");
+    let rows = invading_volumes(&out);
+    for w in rows.windows(2).skip(1) {
+        let (added, injected) = (w[1].1 - w[0].1, 6.0e-9 * (w[1].0 - w[0].0));
+        assert!((added / injected - 1.0).abs() < 1e-5, "{added} m3 added in {w:?}, {injected} m3 injected");
     }
 }

@@ -55,8 +55,10 @@ impl VofAdvection {
     /// keeps a conserved colour of its own, its bank ([`VofAdvection::banked_volume`]): a face
     /// between a fluid cell and a grain cell, or between two grain cells, carries the upwind
     /// cell's colour (the fluid's `c`, or the grain cell's bank) by the donor-cell rule, and the
-    /// bank changes by the fluxes alone. Phase 1 in the fluid cells plus the banks is then
-    /// conserved to round-off, and the ghost colour never enters the fluid (docs/method.md,
+    /// bank changes by the fluxes alone. With `u` discretely divergence free in every cell, the
+    /// grain cells' included (the coupling hands the projected field over), the banks stay
+    /// within one cell volume, and phase 1 in the fluid cells plus the banks is conserved to
+    /// round-off, and the ghost colour never enters the fluid (docs/method.md,
     /// section 3, "The colour at grain surfaces"). Around moving grains the fluxes stay upwind
     /// from the PLIC planes, the ghosts' included, and there are no banks: the surface itself
     /// crosses the faces, and the ghost colour it brings is the interface the grain carries
