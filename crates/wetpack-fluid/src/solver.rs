@@ -240,7 +240,7 @@ impl FlowSolver {
     /// gravity, the body and the tension accelerations (a fluid at rest under gravity then
     /// stays at rest, instead of shedding the splitting error of a zero initial pressure).
     pub fn begin_step(&mut self, dt: f64) {
-        if self.steps == 0 && !self.dom.source_cells.is_empty() {
+        if self.steps == 0 && (!self.dom.source_cells.is_empty() || !self.dom.inlets.is_empty()) {
             self.start_sources(dt);
         }
         if self.two_phase.is_some() {
@@ -561,10 +561,13 @@ impl FlowSolver {
     /// accelerations a = g + f: div((1/rho) grad p) = div a (a projection of a with dt = 1), so
     /// that the first predictor does not carry the whole Laplace jump through the viscous
     /// solve.
-    /// Before the first step of a grid with sources: project the rest state so that the
-    /// velocity the interface is first advected with already carries them (`div u = s`), as an
-    /// inlet face carries its velocity from the start; otherwise the first step would inject
-    /// nothing. The pressure is left as it was.
+    /// Before the first step of a grid with sources or inlet faces: project the rest state so
+    /// that the velocity the interface is first advected with carries them and is divergence
+    /// free (`div u = s`). Otherwise the first step would inject nothing: an inlet face carries
+    /// its velocity from the start, but with the fluid beyond it at rest the cells behind it
+    /// are sources, and where they hold phase 1 the advection's `c_c div u` term takes back
+    /// what the inlet brought in (a deficit of Q dt in `cases/pack-injection-wet.toml`). The
+    /// pressure is left as it was.
     fn start_sources(&mut self, dt: f64) {
         self.rhs.copy_from_slice(&self.p);
         self.project(dt);

@@ -517,9 +517,10 @@ fn plate_friction_without_gravity_or_below_zero_is_refused() {
 fn water_meeting_a_fixed_wettable_pack_keeps_its_volume() {
     // The front of `cases/pack-injection-wet.toml` reaches the first disks within 0.05 s. The
     // fictitious flow through the disks' surface cells carries water in and out through their
-    // banks, with the projected (divergence-free) field: between outputs the water volume
-    // grows by Q dt to 1e-5 of it (carried with the fluid cell's own colour both ways, 0.6 %
-    // of the water was lost by 0.15 s, about 5 % of each interval's injection).
+    // banks, with the projected (divergence-free) field: between outputs, the first included,
+    // the water volume grows by Q dt to 1e-5 of it (carried with the fluid cell's own colour
+    // both ways, 0.6 % of the water was lost by 0.15 s, about 5 % of each interval's
+    // injection; before the first step projected the rest state, it injected nothing).
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("wet");
     let st = wetpack()
@@ -531,7 +532,7 @@ fn water_meeting_a_fixed_wettable_pack_keeps_its_volume() {
         .unwrap();
     assert!(st.success());
     let rows = invading_volumes(&out);
-    for w in rows.windows(2).skip(1) {
+    for w in rows.windows(2) {
         let (added, injected) = (w[1].1 - w[0].1, 6.0e-9 * (w[1].0 - w[0].0));
         assert!((added / injected - 1.0).abs() < 1e-5, "{added} m3 added in {w:?}, {injected} m3 injected");
     }
