@@ -184,14 +184,15 @@ pub fn force_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &mut Cover
     }
 }
 
-/// Take back (`sign` -1) or put again (+1) what [`force_interior`] added to the deep faces:
-/// the colour is advected with the projected field, which is divergence free in every cell,
-/// the grains' included, while the momentum keeps the rigid interior (docs/method.md,
-/// section 3, "The colour at grain surfaces").
-pub fn shift_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &Cover, sign: f64) {
+/// Set the deep faces to the velocity the last projection gave them (`projected`), or to their
+/// rigid target again as [`force_interior`] left them: the colour is advected with the
+/// projected field, which is divergence free in every cell, the grains' included, while the
+/// momentum keeps the rigid interior (docs/method.md, section 3, "The colour at grain
+/// surfaces").
+pub fn shift_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &Cover, projected: bool) {
     for a in 0..dom.dims {
         for r in cover.records[a].iter().filter(|r| r.deep && dom.is_unknown(a, r.idx)) {
-            u[a][r.idx] += sign * r.interior_shift;
+            u[a][r.idx] = if projected { r.target - r.interior_shift } else { r.target };
         }
     }
 }

@@ -254,11 +254,11 @@ impl CoupledSystem {
         // banks are carried with the divergence-free projected field.
         let unshift = mobility == Mobility::Fixed && self.flow.steps > 0;
         if unshift {
-            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, -1.0);
+            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, true);
         }
         self.flow.begin_step(dt);
         if unshift {
-            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, 1.0);
+            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, false);
         }
         stats.flow = self.flow.predict(dt);
         lap(&mut sec.flow);

@@ -540,11 +540,10 @@ impl FlowSolver {
     }
 
     /// The cells inside grains (normal, contact angle) and the grains' surfaces (`held`: the
-    /// grains do not move): their colour
-    /// becomes a ghost that imposes each grain's angle, and phase 1 moves between the fluid and
-    /// the banks of the cells the grains cover (docs/method.md, section 3, "Contact angle on
-    /// grains and capillary forces" and "The colour at grain surfaces"). Needs
-    /// [`FlowSolver::set_two_phase`] first.
+    /// grains do not move): their colour becomes a ghost that imposes each grain's angle, and
+    /// around fixed grains phase 1 moves between the fluid and the banks of the cells they
+    /// cover (docs/method.md, section 3, "Contact angle on grains and capillary forces" and
+    /// "The colour at grain surfaces"). Needs [`FlowSolver::set_two_phase`] first.
     pub fn set_grain_cells(&mut self, cells: &[GrainCell], surfaces: &[GrainSurface], held: bool) {
         if let Some(tp) = &mut self.two_phase {
             let mut before = std::mem::take(&mut tp.covered);
