@@ -20,6 +20,7 @@ use crate::output::{write_atomic, FloatWidth};
 use crate::schema::{Case, Precision};
 use crate::summary::RunSummary;
 use crate::validate::validate;
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
@@ -471,8 +472,12 @@ fn drive(
     let with_outputs = o.checkpoint_interval.is_none() && o.checkpoint_wall_interval.is_none();
     let ckpt = checkpoint::checkpoint_path(out);
     let mut state_bytes = std::fs::metadata(&ckpt).map(|m| m.len()).unwrap_or(0);
+    // Wall time spent writing outputs and checkpoints, s (summary.json's stage_seconds).
+    let mut output_seconds = 0.0;
     if state_bytes == 0 {
+        let clock = Instant::now();
         state_bytes = save(loaded, out, &sim, &w, &d, wall(&start))?;
+        output_seconds += clock.elapsed().as_secs_f64();
     }
     while sim.model.time() < end * (1.0 - 1e-12) {
         let time = sim.model.time();
@@ -514,7 +519,9 @@ fn drive(
             m.max_divergence = m.max_divergence.max(col("max_divergence").unwrap_or(0.0));
             m.grains_lost = m.grains_lost.max(col("grains_lost").unwrap_or(0.0) as usize);
             sim.row_cfl = 0.0;
+            let clock = Instant::now();
             w.output(case, &sim, row, time)?;
+            output_seconds += clock.elapsed().as_secs_f64();
             while d.next_output <= time * (1.0 + 1e-9) {
                 d.next_output += interval;
             }
@@ -529,7 +536,9 @@ fn drive(
                     d.next_checkpoint += every;
                 }
             }
+            let clock = Instant::now();
             state_bytes = save(loaded, out, &sim, &w, &d, wall(&start))?;
+            output_seconds += clock.elapsed().as_secs_f64();
             last_checkpoint = Instant::now();
             if signal != 0 {
                 obs.finish();
@@ -563,6 +572,15 @@ fn drive(
         fracture_percent: sim.model.grains().map(|g| fracture_percent(case, &w.block, &w.mask, &g.grains)),
         displaced_percent: sim.model.grains().map(|g| displaced_percent(&g.grains)),
         final_values: Default::default(),
+        stage_seconds: match &sim.model {
+            Model::Coupled(c) if sim.model.is_coupled() => {
+                let mut stages: BTreeMap<String, f64> =
+                    c.seconds.named().iter().map(|(name, s)| (name.to_string(), *s)).collect();
+                stages.insert("output".into(), output_seconds);
+                Some(stages)
+            }
+            _ => None,
+        },
     };
     if let Some(last) = w.series.rows.last() {
         summary.set_final(last);

@@ -37,6 +37,11 @@ pub struct RunSummary {
     pub peak_memory_bytes: Option<u64>,
     /// Size of the last checkpoint, bytes (the whole state of the run).
     pub state_bytes: u64,
+    /// Wall time of each stage of the coupled steps, and of the outputs, summed over this
+    /// process's part of the run, s (DEM, tracking, VOF, curvature, predictor, pressure,
+    /// forcing with the second projection, forces, output; null for runs without grains and
+    /// fluid together).
+    pub stage_seconds: Option<BTreeMap<String, f64>>,
 }
 
 impl RunSummary {

@@ -105,10 +105,17 @@ pub struct CoupledStats {
 pub struct StageSeconds {
     /// DEM sub-steps.
     pub dem: f64,
-    /// Grain tracking (the cover).
+    /// Grain tracking: the cover, its solid fractions and the grain cells of the colour.
     pub tracking: f64,
-    /// The flow step: interface, predictor and its projection.
-    pub flow: f64,
+    /// The colour's advection (with the ghost fills that carry the contact angles) and the
+    /// phase properties.
+    pub advection: f64,
+    /// Curvature and the surface-tension acceleration.
+    pub curvature: f64,
+    /// The momentum predictor (advection of momentum and the implicit viscous solve).
+    pub predictor: f64,
+    /// The first projection.
+    pub pressure: f64,
     /// Targets, forcing and the second projections.
     pub forcing: f64,
     /// Forces on the grains.
@@ -120,9 +127,37 @@ impl StageSeconds {
     pub fn coupling(&self) -> f64 {
         self.tracking + self.forcing + self.forces
     }
+    /// The flow step: interface, curvature, predictor and the first projection.
+    pub fn flow(&self) -> f64 {
+        self.advection + self.curvature + self.predictor + self.pressure
+    }
     /// The whole step.
     pub fn total(&self) -> f64 {
-        self.dem + self.coupling() + self.flow
+        self.dem + self.coupling() + self.flow()
+    }
+    /// Add `other`, stage by stage.
+    pub fn add(&mut self, other: &StageSeconds) {
+        self.dem += other.dem;
+        self.tracking += other.tracking;
+        self.advection += other.advection;
+        self.curvature += other.curvature;
+        self.predictor += other.predictor;
+        self.pressure += other.pressure;
+        self.forcing += other.forcing;
+        self.forces += other.forces;
+    }
+    /// Each stage's name and seconds, in the order of the step.
+    pub fn named(&self) -> [(&'static str, f64); 8] {
+        [
+            ("DEM", self.dem),
+            ("tracking", self.tracking),
+            ("VOF", self.advection),
+            ("curvature", self.curvature),
+            ("predictor", self.predictor),
+            ("pressure", self.pressure),
+            ("forcing", self.forcing),
+            ("forces", self.forces),
+        ]
     }
 }
 
@@ -143,6 +178,9 @@ pub struct CoupledSystem {
     pub loads: GrainLoads,
     /// The last step's statistics.
     pub last: CoupledStats,
+    /// Wall time of each stage summed over the steps of this process, s (not checkpointed).
+    #[serde(skip)]
+    pub seconds: StageSeconds,
     tracked: bool,
     /// Scratch: the cells inside grains handed to the colour's ghost fill.
     wet: Vec<GrainCell>,
@@ -162,6 +200,7 @@ impl CoupledSystem {
             cover,
             loads: GrainLoads::default(),
             last: Default::default(),
+            seconds: StageSeconds::default(),
             tracked: false,
             wet: Vec::new(),
             surfaces: Vec::new(),
@@ -256,25 +295,29 @@ impl CoupledSystem {
         if unshift {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, true);
         }
+        let before = self.flow.seconds;
         self.flow.begin_step(dt);
         if unshift {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, false);
         }
+        lap(&mut sec.advection);
+        sec.curvature = self.flow.seconds.curvature - before.curvature;
+        sec.advection -= sec.curvature;
         stats.flow = self.flow.predict(dt);
-        lap(&mut sec.flow);
+        lap(&mut sec.predictor);
         if implicit {
             record_penalty(&self.flow.dom, &self.flow.u, &mut self.cover, &self.flow.penalty);
         }
         lap(&mut sec.forcing);
         stats.flow.pressure = self.flow.project(dt);
-        lap(&mut sec.flow);
+        lap(&mut sec.pressure);
         if coupled {
             for _ in 0..self.params.forcing_iterations.max(1) {
                 if kind == ForcingKind::Ghost {
                     set_targets(&self.flow.dom, &self.flow.u, &mut self.cover, &self.dem.grains, kind);
                 }
                 stats.last_forcing = force_velocity(&self.flow.dom, &mut self.flow.u, &mut self.cover);
-                stats.second_projection = self.flow.project(dt);
+                stats.second_projection = self.flow.project_forced(dt);
             }
             force_interior(&self.flow.dom, &mut self.flow.u, &mut self.cover);
             lap(&mut sec.forcing);
@@ -294,6 +337,7 @@ impl CoupledSystem {
         self.flow.end_step(dt);
         self.dem.time = self.flow.time;
         stats.seconds = sec;
+        self.seconds.add(&sec);
         self.last = stats;
         stats
     }

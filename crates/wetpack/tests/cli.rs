@@ -460,6 +460,19 @@ fn mobile_disks_in_the_gap_averaged_reference_cell_run_smoothly() {
         assert!(v[p] > 0.0 && v[p] < 200.0, "injection pressure {} Pa in {line}", v[p]);
         assert!(v[dt] > 1.0e-3, "step {} s in {line}", v[dt]);
     }
+    // summary.json splits the run's wall time over the stages of the coupled step and the
+    // outputs: every stage is there, DEM and the pressure took time, and the stages add up
+    // to no more than the run's wall time.
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let stages = summary["stage_seconds"].as_object().expect("stage_seconds");
+    let names = ["DEM", "tracking", "VOF", "curvature", "predictor", "pressure", "forcing", "forces", "output"];
+    assert_eq!(stages.len(), names.len(), "{stages:?}");
+    let secs = |name: &str| stages[name].as_f64().unwrap_or_else(|| panic!("{name} in {stages:?}"));
+    assert!(names.iter().all(|n| secs(n) >= 0.0), "{stages:?}");
+    assert!(secs("DEM") > 0.0 && secs("pressure") > 0.0, "{stages:?}");
+    let wall = summary["wall_seconds"].as_f64().unwrap();
+    assert!(names.iter().map(|n| secs(n)).sum::<f64>() <= wall, "{stages:?} over {wall} s");
 }
 
 /// The last series row of a run of the reference cell for 0.05 s with `sets`, as (column, value).

@@ -35,12 +35,19 @@ fn series_without_wall(dir: &Path) -> Vec<String> {
         .collect()
 }
 
+/// summary.json without what measures the machine: the wall times (the run's, the last row's
+/// and the stages'), the peak memory and the checkpoint's size.
 fn summary_without_wall(dir: &Path) -> String {
-    let text = std::fs::read_to_string(dir.join("summary.json")).unwrap();
-    text.lines()
-        .filter(|l| !["wall_seconds", "peak_memory_bytes", "state_bytes"].iter().any(|k| l.contains(k)))
-        .collect::<Vec<_>>()
-        .join("\n")
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let o = v.as_object_mut().unwrap();
+    for k in ["wall_seconds", "peak_memory_bytes", "state_bytes", "stage_seconds"] {
+        o.remove(k);
+    }
+    if let Some(f) = o.get_mut("final_values").and_then(|f| f.as_object_mut()) {
+        f.remove("wall_seconds");
+    }
+    v.to_string()
 }
 
 fn outputs(dir: &Path) -> Vec<PathBuf> {

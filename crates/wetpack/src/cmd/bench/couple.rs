@@ -148,12 +148,7 @@ fn measure(
         }
         let mut sum = StageSeconds::default();
         for _ in 0..steps {
-            let t = s.step(1e-4).seconds;
-            sum.dem += t.dem;
-            sum.tracking += t.tracking;
-            sum.flow += t.flow;
-            sum.forcing += t.forcing;
-            sum.forces += t.forces;
+            sum.add(&s.step(1e-4).seconds);
         }
         if best.total() == 0.0 || sum.total() < best.total() {
             best = sum;
@@ -192,8 +187,10 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
             share(many.forcing),
             share(many.forces),
             share(many.dem),
-            share(many.flow)
+            share(many.flow())
         );
+        let split: Vec<String> = many.named().iter().map(|(n, t)| format!("{n} {:.1} %", share(*t))).collect();
+        println!("  stages on {all} threads: {}", split.join(", "));
         println!(
             "  cell-steps per second: {:.3e} (1 thread), {:.3e} ({all} threads)",
             work / one.total(),
