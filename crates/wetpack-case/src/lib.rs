@@ -14,6 +14,7 @@ pub mod load;
 pub mod memory;
 pub mod model;
 pub mod output;
+pub mod pattern;
 pub mod run;
 pub mod schema;
 pub mod study;

@@ -17,6 +17,7 @@ use crate::output::series::{SeriesRow, SeriesWriter, COLUMNS};
 use crate::output::vti::{write_vti, CellArray};
 use crate::output::vtp::write_grains_vtp;
 use crate::output::{write_atomic, FloatWidth};
+use crate::pattern::invasion;
 use crate::schema::{Case, Precision};
 use crate::summary::RunSummary;
 use crate::validate::validate;
@@ -282,7 +283,7 @@ fn row_of(case: &Case, block: &Block, dt: f64, sim: &Sim, wall: f64) -> SeriesRo
 #[derive(Debug, Clone)]
 pub enum RunEnd {
     /// It reached `time.end`; what summary.json holds.
-    Finished(RunSummary),
+    Finished(Box<RunSummary>),
     /// A signal stopped it after a whole step; the state is in the checkpoint.
     Interrupted {
         /// The signal's number (2 SIGINT, 15 SIGTERM).
@@ -299,7 +300,7 @@ pub enum RunEnd {
 /// Run a loaded case, writing the run folder `out`, to its end.
 pub fn run_case(loaded: &LoadedCase, out: &Path, obs: &mut dyn RunObserver) -> Result<RunSummary, CaseError> {
     match run_case_until(loaded, out, obs, &AtomicUsize::new(0))? {
-        RunEnd::Finished(s) => Ok(s),
+        RunEnd::Finished(s) => Ok(*s),
         RunEnd::Interrupted { .. } => unreachable!("nothing raises the stop flag"),
     }
 }
@@ -557,6 +558,7 @@ fn drive(
     obs.progress(time, dt, steps);
     obs.finish();
 
+    let invasion = sim.model.flow().and_then(|f| invasion(f, sim.model.grains().map(|g| &g.grains)));
     let mut summary = RunSummary {
         name: case.name.clone(),
         steps,
@@ -571,6 +573,10 @@ fn drive(
         breakthrough_time: sim.breakthrough,
         fracture_percent: sim.model.grains().map(|g| fracture_percent(case, &w.block, &w.mask, &g.grains)),
         displaced_percent: sim.model.grains().map(|g| displaced_percent(&g.grains)),
+        displacement_efficiency: invasion.as_ref().map(|v| v.efficiency),
+        fractal_dimension: invasion.as_ref().and_then(|v| v.fractal.as_ref().map(|f| f.0)),
+        fractal_box_sizes: invasion.as_ref().and_then(|v| v.fractal.as_ref().map(|f| f.1.clone())),
+        finger_width: invasion.as_ref().and_then(|v| v.finger_width),
         final_values: Default::default(),
         stage_seconds: match &sim.model {
             Model::Coupled(c) if sim.model.is_coupled() => {
@@ -590,7 +596,7 @@ fn drive(
     if case.output.plots {
         write_plots(out, &w.series.rows)?;
     }
-    Ok(RunEnd::Finished(summary))
+    Ok(RunEnd::Finished(Box::new(summary)))
 }
 
 /// One PNG per series column that holds values (time, step and wall_seconds excepted).

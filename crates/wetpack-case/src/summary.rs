@@ -28,6 +28,16 @@ pub struct RunSummary {
     pub fracture_percent: Option<f64>,
     /// Share of the grains that moved more than their radius, percent (null without grains).
     pub displaced_percent: Option<f64>,
+    /// Share of the pore volume that holds the invading fluid at the end (at breakthrough when
+    /// the run stops there; null for a single-phase flow; `pattern.rs`, docs/method.md).
+    pub displacement_efficiency: Option<f64>,
+    /// Box-counting dimension of the invaded pixels of the top view at the end (null for a
+    /// single phase or a pattern spanning fewer than three box sizes).
+    pub fractal_dimension: Option<f64>,
+    /// The box sizes of that fit, pixels.
+    pub fractal_box_sizes: Option<Vec<usize>>,
+    /// Finger width `2 A / L` of the invaded top view at the end, m (null without an interface).
+    pub finger_width: Option<f64>,
     /// Last series row, by column name (missing where not applicable).
     pub final_values: BTreeMap<String, f64>,
     /// Largest values over the run of the monitors (max_cfl, max_volume_error, grains_lost,

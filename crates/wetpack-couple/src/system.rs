@@ -317,7 +317,7 @@ impl CoupledSystem {
                     set_targets(&self.flow.dom, &self.flow.u, &mut self.cover, &self.dem.grains, kind);
                 }
                 stats.last_forcing = force_velocity(&self.flow.dom, &mut self.flow.u, &mut self.cover);
-                stats.second_projection = self.flow.project_forced(dt);
+                stats.second_projection = self.flow.project(dt);
             }
             force_interior(&self.flow.dom, &mut self.flow.u, &mut self.cover);
             lap(&mut sec.forcing);

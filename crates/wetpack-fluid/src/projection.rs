@@ -78,10 +78,6 @@ pub struct Projection {
     phi: Vec<f64>,
     /// Step of the increment held in `phi` (0 before the first projection).
     phi_dt: f64,
-    /// The increment and step of the other kind of projection ([`Projection::select`]).
-    other: (Vec<f64>, f64),
-    /// Which kind of projection `phi` belongs to.
-    kind: usize,
     /// True when the coefficients must be rebuilt before the next projection.
     pub stale: bool,
 }
@@ -100,8 +96,6 @@ impl Projection {
             rhs: vec![0.0; b.len()],
             phi: vec![0.0; b.len()],
             phi_dt: 0.0,
-            other: (Vec::new(), 0.0),
-            kind: 0,
             stale: true,
         }
     }
@@ -143,22 +137,6 @@ impl Projection {
             }
         }
         self.poisson.update();
-    }
-
-    /// Select the kind of projection that comes next (0: the flow's own, 1: the coupling's
-    /// second projection after the forcing). Each kind keeps its own last increment as the
-    /// initial guess: the two increments differ in size and shape (the whole pressure change
-    /// of the step against the local correction of the forcing), and one started from the
-    /// other's took more iterations than one started from zero.
-    pub fn select(&mut self, kind: usize) {
-        if kind != self.kind {
-            if self.other.0.len() != self.phi.len() {
-                self.other.0 = vec![0.0; self.phi.len()];
-            }
-            std::mem::swap(&mut self.phi, &mut self.other.0);
-            std::mem::swap(&mut self.phi_dt, &mut self.other.1);
-            self.kind = kind;
-        }
     }
 
     /// Project `u` (in: u*, out: divergence-free, or `div u = s` in the source cells of a

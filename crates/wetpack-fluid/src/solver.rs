@@ -390,18 +390,6 @@ impl FlowSolver {
     /// reached the grains damped by `rho / (rho + 12 mu dt / b^2)` and mobile disks in the
     /// reference cell were unstable above dt of about 5e-4 s.
     pub fn project(&mut self, dt: f64) -> SolveStats {
-        self.projection.select(0);
-        self.project_now(dt)
-    }
-
-    /// [`FlowSolver::project`] after a forcing: the same projection, started from the last
-    /// forced projection's increment ([`Projection::select`]).
-    pub fn project_forced(&mut self, dt: f64) -> SolveStats {
-        self.projection.select(1);
-        self.project_now(dt)
-    }
-
-    fn project_now(&mut self, dt: f64) -> SolveStats {
         fill_velocity_ghosts(&self.dom, &mut self.u, false);
         let (friction, uniform) = match self.dom.gap {
             None => (None, self.uniform.map(|(r, _)| r)),

@@ -385,6 +385,12 @@ plots = false
     // Within one step of dt_max (the front crosses a cell in 0.025 s).
     assert!((tb - exact).abs() < 2e-3 + 1e-9, "breakthrough at {tb} s, the plug gives {exact} s");
     assert_eq!(s["end_time"].as_f64(), Some(tb), "the run stops at breakthrough");
+    // The plug then holds (L - h/2) / L of the channel: the displacement efficiency, within
+    // the water one step of dt_max brings (Q dt_max / V = 1e-3). No interface is left inside
+    // the channel, so there is no finger width.
+    let e = s["displacement_efficiency"].as_f64().expect("an efficiency");
+    assert!((e - (1.0 - 0.5 * h / l)).abs() < 1e-3 + 1e-9, "efficiency {e}");
+    assert!(s["finger_width"].is_null(), "{}", s["finger_width"]);
 }
 
 #[test]

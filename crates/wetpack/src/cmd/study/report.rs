@@ -80,6 +80,9 @@ pub fn write_report(study: &Study, out: &Path, state: &[CaseState]) -> anyhow::R
             "largest injection pressure (Pa)",
             "fracture (%)",
             "displaced (%)",
+            "displacement efficiency",
+            "fractal dimension",
+            "finger width (mm)",
             "mean drag (N)",
             "wall (s)",
             "state",
@@ -100,11 +103,14 @@ pub fn write_report(study: &Study, out: &Path, state: &[CaseState]) -> anyhow::R
                     cell(Some(p_max).filter(|v| v.is_finite())),
                     cell(r.number("fracture_percent")),
                     cell(r.number("displaced_percent")),
+                    cell(r.number("displacement_efficiency")),
+                    cell(r.number("fractal_dimension")),
+                    cell(r.number("finger_width").map(|w| 1e3 * w)),
                     cell(r.last("mean_drag")),
                     cell(r.number("wall_seconds")),
                 ]);
             }
-            None => row.extend(std::iter::repeat_n("-".to_string(), 8)),
+            None => row.extend(std::iter::repeat_n("-".to_string(), 11)),
         }
         row.push(match s {
             CaseState::Done => "finished".into(),
@@ -143,6 +149,8 @@ pub fn write_report(study: &Study, out: &Path, state: &[CaseState]) -> anyhow::R
         ("fracture_percent", "fracture (%)"),
         ("breakthrough_time", "breakthrough time (s)"),
         ("displaced_percent", "grains displaced by more than a radius (%)"),
+        ("displacement_efficiency", "displacement efficiency"),
+        ("fractal_dimension", "fractal dimension"),
     ] {
         let curves: Vec<Curve> = others
             .iter()
