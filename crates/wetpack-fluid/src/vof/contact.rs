@@ -146,6 +146,7 @@ impl ColourGhosts {
         let inside = &self.inside;
         let open = |id: usize| dom.fluid[id] && !inside[id];
         SolidWetting::in_grains(dom, cells, &open, &mut self.listed, &mut self.pending, &mut self.grains.cells);
+        self.grains.set_rings(dom, &open);
         self.grains.nearest = true;
         self.grains.surfaces.clear();
         self.grains.surfaces.extend_from_slice(surfaces);

@@ -39,6 +39,14 @@ pub struct SolidWetting {
     pub nearest: bool,
     /// The grains' surfaces, by group (empty for a masked solid).
     pub surfaces: Vec<GrainSurface>,
+    /// The open cells the fill reads for each group's cells next to the fluid (those within
+    /// two cells of them), group `g`'s in `ring[ring_start[g]..ring_start[g + 1]]`: where they
+    /// all hold one pure phase, so do the group's cells ([`SolidWetting::set_rings`]). Empty:
+    /// not built (the fill then reads every neighbourhood).
+    #[serde(skip)]
+    ring: Vec<usize>,
+    #[serde(skip)]
+    ring_start: Vec<usize>,
 }
 
 /// A grain's surface as the contact fill needs it: a ball of `radius` about `centre`, or, when
@@ -171,7 +179,7 @@ impl SolidWetting {
                 cells.push(SolidCell { id, ijk, normal: n, theta, depth: d, group: u32::MAX, parent });
             }
         }
-        SolidWetting { cells, nearest: false, surfaces: Vec::new() }
+        SolidWetting { cells, nearest: false, surfaces: Vec::new(), ring: Vec::new(), ring_start: Vec::new() }
     }
 
     /// The cells inside grains, layered through the whole interior: depth 1 where a neighbour
@@ -236,6 +244,45 @@ impl SolidWetting {
             listed[cell.id] = usize::MAX;
         }
     }
+
+    /// List, per group, the open cells within two cells of the group's cells next to the
+    /// fluid: everything [`solid_contact`] reads for them. A group whose listed cells all hold
+    /// exactly 0 (or all exactly 1) has no interface within reach, and each of its cells next
+    /// to the fluid takes that colour, the mean of its open neighbours; the fill then skips
+    /// their neighbourhoods, with the same result to the bit. Call after the cells change.
+    pub fn set_rings(&mut self, dom: &FlowDomain, open: &dyn Fn(usize) -> bool) {
+        let st = Stencil::new(&dom.block);
+        let groups = self.cells.iter().map(|c| c.group as usize + 1).max().unwrap_or(0);
+        let mut lists: Vec<Vec<usize>> = vec![Vec::new(); groups];
+        for cell in self.cells.iter().filter(|c| c.parent.is_none() && c.group != u32::MAX) {
+            for off in block(dom.dims, 2) {
+                if let Some(nb) = st.at(cell.ijk, off).filter(|&nb| open(nb)) {
+                    lists[cell.group as usize].push(nb);
+                }
+            }
+        }
+        self.ring.clear();
+        self.ring_start.clear();
+        for list in &mut lists {
+            list.sort_unstable();
+            list.dedup();
+            self.ring_start.push(self.ring.len());
+            self.ring.extend_from_slice(list);
+        }
+        self.ring_start.push(self.ring.len());
+    }
+
+    /// Per group, the one pure colour (exactly 0 or 1) every listed open cell holds, if any
+    /// (none where the rings are not built).
+    fn pure_groups(&self, c: &[f64], out: &mut Vec<Option<f64>>) {
+        out.clear();
+        for g in 0..self.ring_start.len().saturating_sub(1) {
+            let cells = &self.ring[self.ring_start[g]..self.ring_start[g + 1]];
+            let first = cells.first().map(|&id| c[id]);
+            let pure = first.filter(|&v| (v == 0.0 || v == 1.0) && cells.iter().all(|&id| c[id] == v));
+            out.push(pure);
+        }
+    }
 }
 
 /// Scratch of [`solid_contact`].
@@ -248,6 +295,9 @@ pub struct ContactScratch {
     sources: Vec<Option<(Wetting, [isize; 3])>>,
     /// Per group, the cells (indices in `cells`) one cell from the fluid that found a source.
     by_group: Vec<Vec<u32>>,
+    /// Per group, its pure colour ([`SolidWetting::set_rings`]).
+    #[serde(skip)]
+    pure: Vec<Option<f64>>,
 }
 
 /// Colour of the solid cells of `sw` (see the module doc); `open(id)` tells a fluid cell whose
@@ -273,11 +323,12 @@ pub fn solid_contact(
     let st = Stencil::new(b);
     let s = b.stride();
     let zr = |r: isize| if dims == 3 { -r..=r } else { 0..=0 };
-    let ContactScratch { values, bounds, sources, by_group } = scratch;
+    let ContactScratch { values, bounds, sources, by_group, pure } = scratch;
     values.clear();
     bounds.clear();
     sources.clear();
     by_group.iter_mut().for_each(Vec::clear);
+    sw.pure_groups(c, pure);
     let cut = |src: &(Wetting, [isize; 3]), ijk: [isize; 3]| {
         src.0.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src.1[a]) as f64))
     };
@@ -297,6 +348,13 @@ pub fn solid_contact(
             values.push(value.clamp(range[0], range[1]));
             bounds.push(range);
             sources.push(source);
+            continue;
+        }
+        if let Some(&Some(v)) = pure.get(cell.group as usize) {
+            // No interface within reach: the open neighbours' colour (see set_rings).
+            values.push(v);
+            bounds.push([v, v]);
+            sources.push(None);
             continue;
         }
         let mut best: Option<(usize, [isize; 3], isize)> = None;
@@ -422,4 +480,67 @@ fn nearest_source(sw: &SolidWetting, by_group: &[Vec<u32>], cell: &SolidCell) ->
             .min_by_key(|&(_, d2)| d2)
             .map(|(k, _)| k)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vof::contact::ColourGhosts;
+    use wetpack_grid::{Block, BoundaryKind, CellMask, FaceBoundaries};
+
+    /// Two disks, one in pure oil and one cut by an interface: the fill that skips the pure
+    /// grain's neighbourhoods (`set_rings`) gives every ghost the colour the full fill gives,
+    /// to the bit.
+    #[test]
+    fn skipping_pure_grains_changes_no_ghost() {
+        let n = 40;
+        let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
+        let dom = FlowDomain::new(
+            block.clone(),
+            FaceBoundaries([BoundaryKind::Wall; 6]),
+            [[0.0; 3]; 6],
+            &CellMask::all_open(&block),
+            false,
+            &[],
+            0.0,
+        )
+        .unwrap();
+        let disks = [[12.0, 20.0], [28.0, 20.0]];
+        let (mut cells, mut surfaces) = (Vec::new(), Vec::new());
+        for (g, d) in disks.iter().enumerate() {
+            surfaces.push(GrainSurface { centre: [d[0], d[1], 0.5], radius: 6.0, planar: true });
+            for (i, j, k) in block.owned() {
+                let x = block.centre(i, j, k);
+                let (dx, dy) = (x[0] - d[0], x[1] - d[1]);
+                let r = (dx * dx + dy * dy).sqrt();
+                if r < 6.0 {
+                    let normal = if r > 0.0 { [dx / r, dy / r, 0.0] } else { [1.0, 0.0, 0.0] };
+                    let id = block.idx(i, j, k);
+                    cells.push(GrainCell { id, ijk: [i, j, k], normal, theta: 1.2, group: g as u32 });
+                }
+            }
+        }
+        let mut c = vec![0.0; block.len()];
+        for (i, j, k) in block.owned() {
+            let x = block.centre(i, j, k);
+            if x[0] > 22.0 {
+                c[block.idx(i, j, k)] = (20.4 - (x[1] - 0.5)).clamp(0.0, 1.0);
+            }
+        }
+        let mut ghosts = ColourGhosts::new([None; 6]);
+        ghosts.set_grain_cells(&dom, &cells, &surfaces);
+        let mut full = ghosts.clone();
+        full.grains.ring.clear();
+        full.grains.ring_start.clear();
+        let (mut fast_c, mut full_c) = (c.clone(), c);
+        ghosts.fill(&dom, &mut fast_c, &[]);
+        full.fill(&dom, &mut full_c, &[]);
+        let mut pure = Vec::new();
+        ghosts.grains.pure_groups(&fast_c, &mut pure);
+        assert_eq!(pure, vec![Some(0.0), None], "the first disk lies in pure oil, the second at the interface");
+        assert!(cells.iter().any(|g| g.group == 1 && full_c[g.id] > 0.0 && full_c[g.id] < 1.0), "ghosts cut");
+        for g in &cells {
+            assert_eq!(fast_c[g.id].to_bits(), full_c[g.id].to_bits(), "cell {:?}", g.ijk);
+        }
+    }
 }
