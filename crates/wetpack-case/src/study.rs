@@ -159,7 +159,12 @@ pub fn read_study(path: &Path, preset: Option<&str>, extra: &[String]) -> Result
             for v in &a.values {
                 let (arg, shown) = render(v);
                 let mut c = c.clone();
-                let part = format!("{}_{}", a.name, shown.replace(['/', ' ', '"'], "_"));
+                // A folder name: an array's entries joined by x ([100, 100, 1] -> 100x100x1).
+                let folder: String = match v {
+                    toml::Value::Array(items) => items.iter().map(|i| render(i).1).collect::<Vec<_>>().join("x"),
+                    _ => shown.clone(),
+                };
+                let part = format!("{}_{}", a.name, folder.replace(['/', ' ', '"', '[', ']', ','], "_"));
                 c.name = if c.name.is_empty() { part } else { format!("{}-{part}", c.name) };
                 c.values.push(shown);
                 c.set.extend(a.keys.iter().map(|k| format!("{k}={arg}")));
@@ -196,4 +201,33 @@ pub fn read_study(path: &Path, preset: Option<&str>, extra: &[String]) -> Result
         c.end = loaded.case.time.end;
     }
     Ok(Study { case, preset: name, about: p.about, axes: spec.vary.iter().map(|a| a.name.clone()).collect(), cases })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shipped study files read, with every preset, into cases that each load and
+    /// validate: the reference study's ten cases and its extra one, the grid study's three
+    /// averaged and two resolved grids.
+    #[test]
+    fn shipped_studies_expand_into_valid_cases() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/reference");
+        for (file, presets, count) in
+            [("study.toml", &["quick", "paper", "fine"][..], 11), ("grid.toml", &["full", "early"][..], 5)]
+        {
+            for preset in presets {
+                let study =
+                    read_study(&root.join(file), Some(preset), &[]).unwrap_or_else(|e| panic!("{file} {preset}: {e}"));
+                assert_eq!(study.cases.len(), count, "{file} {preset}");
+            }
+        }
+        let grid = read_study(&root.join("grid.toml"), Some("early"), &[]).unwrap();
+        let names: Vec<&str> = grid.cases.iter().map(|c| c.name.as_str()).collect();
+        assert_eq!(
+            names,
+            ["cells_100x100x1", "cells_200x200x1", "cells_400x400x1", "resolved_200x200x2", "resolved_400x400x4"]
+        );
+        assert!(grid.cases.iter().all(|c| (c.end - 1.0).abs() < 1e-12), "the early preset stops at 1 s");
+    }
 }

@@ -33,7 +33,7 @@ fn flow_mut(model: &mut Model) -> &mut wetpack_fluid::FlowSolver {
 
 #[test]
 fn a_healthy_model_has_no_fault() {
-    for case in ["cases/cavity.toml", "cases/injection.toml", "cases/quickstart.toml", "cases/pack-injection.toml"] {
+    for case in ["cases/cavity.toml", "cases/injection.toml", "cases/collapse.toml", "cases/pack-injection.toml"] {
         let (loaded, model) = model_of(case);
         assert_eq!(check(&loaded, &model, 0.4, Some(&StepStats::default())), None, "{case}");
     }
@@ -111,7 +111,7 @@ fn grains_mut(model: &mut Model) -> &mut wetpack_dem::DemSystem {
 
 #[test]
 fn broken_grains_are_named_by_their_id() {
-    let (loaded, mut model) = model_of("cases/quickstart.toml");
+    let (loaded, mut model) = model_of("cases/collapse.toml");
     let g = &mut grains_mut(&mut model).grains;
     let i = 7;
     let id = g.id[i];
@@ -132,7 +132,7 @@ fn broken_grains_are_named_by_their_id() {
 
 #[test]
 fn a_contact_deeper_than_a_fifth_of_the_radius_is_a_fault() {
-    let (loaded, mut model) = model_of("cases/quickstart.toml");
+    let (loaded, mut model) = model_of("cases/collapse.toml");
     let dem = grains_mut(&mut model);
     // Push grain b onto grain a along x by 30 % of the radius beyond touching; rebuild the
     // neighbour list as a step would.

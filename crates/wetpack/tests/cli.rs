@@ -8,13 +8,42 @@ mod common;
 use common::{repo, wetpack, write_case, BOTTOM_INLET, GRAINS as GOOD};
 
 #[test]
-fn quickstart_writes_the_run_folder() {
+fn the_quickstart_injects_water_into_the_reference_cell() {
+    // The README's main command, cut to 0.02 s: the reference cell at 120 degrees with its
+    // pack fixed. It injects Q t of water (the fixed pack conserves it to the solver's
+    // tolerance) and writes the images the README shows.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("qs");
     let st = wetpack()
-        .args(["run", "--quiet", "--set", "time.end=0.05", "--out"])
+        .args(["run", "--quiet", "--set", "time.end=0.02", "--out"])
         .arg(&out)
         .arg(repo().join("cases/quickstart.toml"))
+        .status()
+        .unwrap();
+    assert!(st.success());
+    for f in ["images/volume_fraction_00001.png", "images/void_fraction_00001.png", "plots/injection_pressure.png"] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let f = &summary["final_values"];
+    let (v, err) = (f["invading_volume"].as_f64().unwrap(), f["volume_error"].as_f64().unwrap());
+    let (q, r0, b) = (5.0e-8, 0.004, 0.001);
+    let start = std::f64::consts::PI * r0 * r0 * b;
+    assert!(err.abs() < 1e-6, "volume error {err}");
+    // The start region is drawn on the cells (within 2 % of pi r0^2 b at 8 cells per radius).
+    assert!((v - start - q * 0.02).abs() < 0.02 * start, "invading volume {v} m3");
+    assert!(f["injection_pressure"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn a_grain_run_writes_the_run_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("collapse");
+    let st = wetpack()
+        .args(["run", "--quiet", "--set", "time.end=0.05", "--out"])
+        .arg(&out)
+        .arg(repo().join("cases/collapse.toml"))
         .status()
         .unwrap();
     assert!(st.success());

@@ -84,7 +84,7 @@ fn coupled_settling_is_bitwise_reproducible_on_any_thread_count() {
 fn a_pack_of_1260_disks_is_bitwise_reproducible_on_any_thread_count() {
     // Above the size at which the grain engine splits its pair loop and reorders the grains.
     reproducible(
-        "cases/quickstart.toml",
+        "cases/collapse.toml",
         &["time.end=0.05", "output.interval=0.01", "grains.generator.radius=0.0012", "grains.generator.spacing=0.0026"],
     );
 }

@@ -39,7 +39,7 @@ fn the_memory_estimate_is_within_20_percent_of_the_peak() {
     let cases: Vec<(&str, PathBuf, Vec<&str>)> = vec![
         (
             "grains only, 2.6 M cells",
-            repo().join("cases/quickstart.toml"),
+            repo().join("cases/collapse.toml"),
             vec![
                 "domain.cells=[1600, 1600, 1]",
                 "domain.size=[0.1, 0.1, 6.25e-5]",

@@ -117,7 +117,7 @@ fn restart_reproduces(case: &str, end: f64, interval: f64) {
 
 #[test]
 fn grains_only_run_restarts_bitwise() {
-    restart_reproduces("cases/quickstart.toml", 0.1, 0.02);
+    restart_reproduces("cases/collapse.toml", 0.1, 0.02);
 }
 
 #[test]
@@ -256,7 +256,7 @@ fn a_fault_exits_3_with_a_diagnostic_and_keeps_the_last_good_state() {
 
     // Grains: a grain step a hundred times the Rayleigh limit drives the pack into itself.
     let out = dir.path().join("dem");
-    let o = run("cases/quickstart.toml", &out, &["time.dem_dt=2e-3".into(), "time.end=0.5".into()]);
+    let o = run("cases/collapse.toml", &out, &["time.dem_dt=2e-3".into(), "time.end=0.5".into()]);
     let err = String::from_utf8_lossy(&o.stderr).into_owned();
     assert_eq!(o.status.code(), Some(3), "{err}");
     assert!(err.contains("grain") && !err.contains("panicked"), "{err}");
