@@ -28,18 +28,7 @@ fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
         .map(|l| l.split(',').enumerate().filter(|(i, _)| *i != wall).map(|(_, c)| c).collect::<Vec<_>>().join(","))
         .collect();
     files.push(("series.csv".into(), series.join("\n").into_bytes()));
-    // summary.json without what measures the machine: the wall times (the run's, the last
-    // row's and the stages'), the peak memory and the checkpoint's size.
-    let mut summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
-    let o = summary.as_object_mut().unwrap();
-    for k in ["wall_seconds", "peak_memory_bytes", "state_bytes", "stage_seconds"] {
-        o.remove(k);
-    }
-    if let Some(f) = o.get_mut("final_values").and_then(|f| f.as_object_mut()) {
-        f.remove("wall_seconds");
-    }
-    files.push(("summary.json".into(), summary.to_string().into_bytes()));
+    files.push(("summary.json".into(), common::summary_without_machine(dir).into_bytes()));
     for sub in ["fields", "particles"] {
         let mut names: Vec<_> = std::fs::read_dir(dir.join(sub)).unwrap().map(|e| e.unwrap().path()).collect();
         names.sort();

@@ -35,21 +35,6 @@ fn series_without_wall(dir: &Path) -> Vec<String> {
         .collect()
 }
 
-/// summary.json without what measures the machine: the wall times (the run's, the last row's
-/// and the stages'), the peak memory and the checkpoint's size.
-fn summary_without_wall(dir: &Path) -> String {
-    let mut v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
-    let o = v.as_object_mut().unwrap();
-    for k in ["wall_seconds", "peak_memory_bytes", "state_bytes", "stage_seconds"] {
-        o.remove(k);
-    }
-    if let Some(f) = o.get_mut("final_values").and_then(|f| f.as_object_mut()) {
-        f.remove("wall_seconds");
-    }
-    v.to_string()
-}
-
 fn outputs(dir: &Path) -> Vec<PathBuf> {
     let mut files = Vec::new();
     for sub in ["fields", "particles"] {
@@ -77,7 +62,7 @@ fn assert_no_partial_files(dir: &Path) {
 /// agree but for wall time. Returns how many output files `part` holds.
 fn assert_identical(full: &Path, part: &Path) -> usize {
     assert_eq!(series_without_wall(full), series_without_wall(part), "series.csv differs");
-    assert_eq!(summary_without_wall(full), summary_without_wall(part), "summary.json differs");
+    assert_eq!(common::summary_without_machine(full), common::summary_without_machine(part), "summary.json differs");
     let files = outputs(part);
     for f in &files {
         let (a, b) = (std::fs::read(full.join(f)).unwrap(), std::fs::read(part.join(f)).unwrap());

@@ -68,3 +68,19 @@ pub fn write_case(dir: &Path, text: &str) -> PathBuf {
     std::fs::write(&p, text).unwrap();
     p
 }
+
+/// `summary.json` of the run in `dir` without what measures the machine and the session: the
+/// wall times (the run's, the last row's and the stages'), the peak memory and the
+/// checkpoint's size.
+pub fn summary_without_machine(dir: &Path) -> String {
+    let text = std::fs::read_to_string(dir.join("summary.json")).unwrap();
+    let mut summary: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let o = summary.as_object_mut().unwrap();
+    for k in ["wall_seconds", "peak_memory_bytes", "state_bytes", "stage_seconds"] {
+        o.remove(k);
+    }
+    if let Some(f) = o.get_mut("final_values").and_then(|f| f.as_object_mut()) {
+        f.remove("wall_seconds");
+    }
+    summary.to_string()
+}
