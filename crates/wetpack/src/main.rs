@@ -79,9 +79,9 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         plots: Option<PathBuf>,
     },
-    /// Run a benchmark (dem, flow, capillary-rise, couple) and print its figures and ratios.
+    /// Run a benchmark (dem, flow, capillary-rise, couple, reference) and print its figures and ratios.
     Bench {
-        /// Benchmark name: dem, flow, capillary-rise or couple.
+        /// Benchmark name: dem, flow, capillary-rise, couple or reference.
         name: String,
         /// Worker threads to measure (default: 1 and all cores).
         #[arg(long)]

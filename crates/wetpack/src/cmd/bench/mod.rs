@@ -4,6 +4,7 @@ mod capillary;
 mod couple;
 mod dem;
 mod flow;
+mod reference;
 
 use anyhow::bail;
 use std::process::ExitCode;
@@ -15,7 +16,8 @@ pub fn bench(name: &str, threads: Option<usize>, quick: bool) -> anyhow::Result<
         "flow" => flow::bench_flow(threads, quick),
         "capillary-rise" => capillary::bench_capillary(quick),
         "couple" => couple::bench_couple(threads, quick),
-        other => bail!("unknown benchmark `{other}`; available: dem, flow, capillary-rise, couple"),
+        "reference" => reference::bench_reference(threads, quick),
+        other => bail!("unknown benchmark `{other}`; available: dem, flow, capillary-rise, couple, reference"),
     }
 }
 
