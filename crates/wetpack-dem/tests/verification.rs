@@ -8,30 +8,42 @@ fn assert_all(checks: Vec<Check>) {
 
 #[test]
 fn chung_ooi_test_1_glass_spheres() {
-    assert_all(verification::chung_ooi_1());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::chung_ooi_1());
+    });
 }
 
 #[test]
 fn chung_ooi_test_2_sphere_on_rigid_plane() {
-    assert_all(verification::chung_ooi_2());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::chung_ooi_2());
+    });
 }
 
 #[test]
 fn chung_ooi_test_3_restitution_equals_input() {
-    assert_all(verification::chung_ooi_3());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::chung_ooi_3());
+    });
 }
 
 #[test]
 fn chung_ooi_test_4_oblique_gross_sliding() {
-    assert_all(verification::chung_ooi_4());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::chung_ooi_4());
+    });
 }
 
 #[test]
 fn sphere_on_incline_rolls_and_slides() {
-    assert_all(verification::incline());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::incline());
+    });
 }
 
 #[test]
 fn disk_and_cylinder_wall_contacts() {
-    assert_all(verification::wall_and_disk_contacts());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::wall_and_disk_contacts());
+    });
 }

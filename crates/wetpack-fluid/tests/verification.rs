@@ -8,92 +8,128 @@ fn assert_all(checks: Vec<Check>) {
 
 #[test]
 fn plane_poiseuille() {
-    assert_all(verification::plane_poiseuille());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::plane_poiseuille());
+    });
 }
 
 #[test]
 fn square_duct() {
-    assert_all(verification::square_duct());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::square_duct());
+    });
 }
 
 #[test]
 fn taylor_green_second_order() {
-    assert_all(verification::taylor_green());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::taylor_green());
+    });
 }
 
 #[test]
 fn cavity_re100() {
-    assert_all(verification::cavity(100, 128));
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::cavity(100, 128));
+    });
 }
 
 #[test]
 fn hele_shaw_radial() {
-    assert_all(verification::hele_shaw_radial());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::hele_shaw_radial());
+    });
 }
 
 #[test]
 fn hele_shaw_radial_gap_averaged_both_fluids() {
-    assert_all(verification::gap::radial_averaged_checks());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::gap::radial_averaged_checks());
+    });
 }
 
 #[test]
 fn reversed_vortex_vof() {
-    assert_all(verification::reversed_vortex());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::reversed_vortex());
+    });
 }
 
 #[test]
 fn zalesak_disk_vof() {
-    assert_all(verification::zalesak());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::zalesak());
+    });
 }
 
 #[test]
 fn laplace_pressure_of_a_drop() {
-    assert_all(verification::laplace_pressure_2d());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::laplace_pressure_2d());
+    });
 }
 
 #[test]
 fn static_drop_water_air() {
-    assert_all(verification::static_drop_water_air());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::static_drop_water_air());
+    });
 }
 
 #[test]
 fn static_drop_popinet() {
-    assert_all(verification::static_drop_popinet());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::static_drop_popinet());
+    });
 }
 
 #[test]
 fn static_drop_3d() {
-    assert_all(verification::drops::static_drop_3d_checks());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::drops::static_drop_3d_checks());
+    });
 }
 
 #[test]
 fn sessile_drops_2d() {
-    assert_all(verification::wetting::sessile_2d());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::wetting::sessile_2d());
+    });
 }
 
 #[test]
 fn sessile_drop_3d_at_30_degrees() {
-    assert_all(verification::wetting::sessile_3d_30());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::wetting::sessile_3d_30());
+    });
 }
 
 #[test]
 fn capillary_rise_between_plates() {
-    assert_all(verification::wetting::capillary_rise_checks());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::wetting::capillary_rise_checks());
+    });
 }
 
 #[test]
 fn hysing_rising_bubble_case_2() {
-    assert_all(verification::bubble::hysing_case2_checks());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::bubble::hysing_case2_checks());
+    });
 }
 
 #[test]
 fn prosperetti_capillary_wave() {
-    assert_all(verification::capillary_wave::capillary_wave_checks());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::capillary_wave::capillary_wave_checks());
+    });
 }
 
 #[test]
 fn sessile_drops_on_a_masked_solid() {
-    assert_all(verification::wetting::sessile_on_mask());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::wetting::sessile_on_mask());
+    });
 }
 
 /// The rim's in-plane angle in the gap-averaged model, plates at 60 degrees: the drop's shape
@@ -101,19 +137,25 @@ fn sessile_drops_on_a_masked_solid() {
 /// 2D grid meets least closely (all five in `wetpack validate sessile_mask_averaged`).
 #[test]
 fn sessile_drops_on_the_rim_of_a_gap_averaged_cell() {
-    assert_all(verification::wetting::sessile_on_mask_averaged_at(&[30.0, 120.0]));
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::wetting::sessile_on_mask_averaged_at(&[30.0, 120.0]));
+    });
 }
 
 /// Water pushing the oil along a strip at 0.1 mm/s: the gap-averaged pressure within 5 % of
 /// the gap resolved by 16 cells, plates at 60 and 120 degrees.
 #[test]
 fn strip_front_gap_averaged_against_resolved() {
-    assert_all(verification::gap::strip_front_checks());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::gap::strip_front_checks());
+    });
 }
 
 /// No pinning window at 50 degrees: a water drop in oil relaxes to within 0.5 degree of the
 /// imposed angle whether it starts flatter (40) or steeper (60), by its area and axis height.
 #[test]
 fn sessile_drop_has_no_pinning_window_at_50_degrees() {
-    assert_all(verification::apparent::pinning_window());
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::apparent::pinning_window());
+    });
 }

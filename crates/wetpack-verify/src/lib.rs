@@ -139,6 +139,14 @@ pub fn assert_all(checks: &[Check]) {
     assert!(failed.is_empty(), "failed: {failed:?}");
 }
 
+/// Run `f` on a worker thread of rayon's global pool and return what it gives. The parallel
+/// loops inside then run on the pool directly; called from a thread outside it (a test's own
+/// thread), every loop would wake a worker and sleep until the loop is done.
+pub fn on_pool<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    // A scope's body runs on a worker thread of the pool.
+    rayon::scope(|_| f())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
