@@ -225,6 +225,13 @@ impl FlowDomain {
         Ok(dom)
     }
 
+    /// A box with the same `kind` of boundary on all six faces: no mask, no inlets, walls at
+    /// rest, outlets at zero pressure.
+    pub fn boxed(block: Block, kind: BoundaryKind) -> Result<Self, FluidError> {
+        let mask = CellMask::all_open(&block);
+        FlowDomain::new(block, FaceBoundaries([kind; 6]), [[0.0; 3]; 6], &mask, false, &[], 0.0)
+    }
+
     fn inlet_patch(&self, spec: &InletSpec) -> Option<InletPatch> {
         let b = &self.block;
         let a = spec.face.axis();

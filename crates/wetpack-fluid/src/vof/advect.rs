@@ -194,7 +194,7 @@ mod tests {
     use super::*;
     use crate::boundary::fill_cell_ghosts;
     use crate::domain::FlowDomain;
-    use wetpack_grid::{BoundaryKind, CellMask, FaceBoundaries};
+    use wetpack_grid::BoundaryKind;
 
     /// A sphere carried once diagonally through a periodic 3D box: the 3D PLIC and normal
     /// paths conserve volume to round-off, stay in [0, 1] and keep the shape.
@@ -202,16 +202,7 @@ mod tests {
     fn sphere_translation_in_3d_conserves_volume() {
         let n = 24;
         let block = Block::single([1.0; 3], [n; 3], [0.0; 3]).unwrap();
-        let dom = FlowDomain::new(
-            block.clone(),
-            FaceBoundaries([BoundaryKind::Periodic; 6]),
-            [[0.0; 3]; 6],
-            &CellMask::all_open(&block),
-            false,
-            &[],
-            0.0,
-        )
-        .unwrap();
+        let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Periodic).unwrap();
         let h = block.h;
         let mut c = vec![0.0; block.len()];
         let m = 12;

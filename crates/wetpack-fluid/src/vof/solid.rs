@@ -486,7 +486,7 @@ fn nearest_source(sw: &SolidWetting, by_group: &[Vec<u32>], cell: &SolidCell) ->
 mod tests {
     use super::*;
     use crate::vof::contact::ColourGhosts;
-    use wetpack_grid::{Block, BoundaryKind, CellMask, FaceBoundaries};
+    use wetpack_grid::{Block, BoundaryKind};
 
     /// Two disks, one in pure oil and one cut by an interface: the fill that skips the pure
     /// grain's neighbourhoods (`set_rings`) gives every ghost the colour the full fill gives,
@@ -495,16 +495,7 @@ mod tests {
     fn skipping_pure_grains_changes_no_ghost() {
         let n = 40;
         let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
-        let dom = FlowDomain::new(
-            block.clone(),
-            FaceBoundaries([BoundaryKind::Wall; 6]),
-            [[0.0; 3]; 6],
-            &CellMask::all_open(&block),
-            false,
-            &[],
-            0.0,
-        )
-        .unwrap();
+        let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
         let disks = [[12.0, 20.0], [28.0, 20.0]];
         let (mut cells, mut surfaces) = (Vec::new(), Vec::new());
         for (g, d) in disks.iter().enumerate() {
