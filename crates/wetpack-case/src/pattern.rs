@@ -134,17 +134,18 @@ pub fn contour_length(view: &TopView) -> f64 {
                 continue;
             }
             let corner = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
-            let mut cross = Vec::with_capacity(4);
+            let (mut cross, mut count) = ([[0.0; 2]; 4], 0);
             for e in 0..4 {
                 let (a, b) = (v[e] - 0.5, v[(e + 1) % 4] - 0.5);
                 if (a > 0.0) != (b > 0.0) {
                     let t = a / (a - b);
                     let (p, q) = (corner[e], corner[(e + 1) % 4]);
-                    cross.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
+                    cross[count] = [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])];
+                    count += 1;
                 }
             }
             let seg = |a: [f64; 2], b: [f64; 2]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
-            total += match cross.len() {
+            total += match count {
                 2 => seg(cross[0], cross[1]),
                 // A saddle: the two crossings of each invaded corner are joined (the invading
                 // fluid's corners kept apart).

@@ -295,13 +295,13 @@ impl CoupledSystem {
         if unshift {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, true);
         }
-        let before = self.flow.seconds;
+        let before = self.flow.curvature_seconds;
         self.flow.begin_step(dt);
         if unshift {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, false);
         }
         lap(&mut sec.advection);
-        sec.curvature = self.flow.seconds.curvature - before.curvature;
+        sec.curvature = self.flow.curvature_seconds - before;
         sec.advection -= sec.curvature;
         stats.flow = self.flow.predict(dt);
         lap(&mut sec.predictor);

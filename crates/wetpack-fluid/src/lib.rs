@@ -32,7 +32,7 @@ pub mod vof;
 
 pub use domain::{FaceKind, FlowDomain, InletShape, InletSpec};
 pub use poisson::SolveStats;
-pub use solver::{FlowParams, FlowSolver, InterfaceSeconds, StepStats};
+pub use solver::{FlowParams, FlowSolver, StepStats};
 
 /// Errors from setting up a flow problem.
 #[derive(Debug, thiserror::Error, PartialEq)]

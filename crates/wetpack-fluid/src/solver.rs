@@ -155,18 +155,10 @@ pub struct FlowSolver {
     /// The step the projection's operator was built for on a gap-averaged grid (its density
     /// carries the plates' friction, `rho_f + dt k_f`; see [`FlowSolver::project`]).
     projection_dt: f64,
-    /// Wall time spent so far in the interface's stages (not checkpointed).
+    /// Wall time spent so far on the curvature and the surface-tension acceleration of
+    /// [`FlowSolver::begin_step`], s (not checkpointed).
     #[serde(skip)]
-    pub seconds: InterfaceSeconds,
-}
-
-/// Wall time of the interface's stages of [`FlowSolver::begin_step`], summed over the steps, s.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct InterfaceSeconds {
-    /// The colour's advection with its ghost fills.
-    pub advection: f64,
-    /// Curvature and the surface-tension acceleration.
-    pub curvature: f64,
+    pub curvature_seconds: f64,
 }
 
 impl FlowSolver {
@@ -205,7 +197,7 @@ impl FlowSolver {
             penalty: Default::default(),
             friction: if dom.gap.is_some() { z() } else { Default::default() },
             projection_dt: 0.0,
-            seconds: InterfaceSeconds::default(),
+            curvature_seconds: 0.0,
             dom,
         };
         fill_velocity_ghosts(&s.dom, &mut s.u, false);
@@ -468,7 +460,6 @@ impl FlowSolver {
     /// Carry the colour over dt with the current velocity, then update the properties, the
     /// curvature and the surface-tension acceleration.
     fn advance_interface(&mut self, dt: f64) {
-        let clock = std::time::Instant::now();
         let dom = &self.dom;
         fill_velocity_ghosts(dom, &mut self.u, false);
         if let Some(tp) = &mut self.two_phase {
@@ -493,14 +484,13 @@ impl FlowSolver {
         let dom = &self.dom;
         fill_flow_ghosts(dom, &mut self.rho);
         let advected = std::time::Instant::now();
-        self.seconds.advection += (advected - clock).as_secs_f64();
         if let Some(tp) = &mut self.two_phase {
             let contact = tp.ghosts.angle.map(|a| a.is_some());
             curvature(&dom.block, dom.dims, &tp.c, contact, &mut tp.kappa, &mut tp.work);
             let extra = tp.plate_curvature;
             surface_tension_acceleration(dom, &tp.c, &tp.kappa, extra, tp.sigma, &self.rho, &mut tp.tension);
         }
-        self.seconds.curvature += advected.elapsed().as_secs_f64();
+        self.curvature_seconds += advected.elapsed().as_secs_f64();
     }
 
     /// Contact angles (radians, through phase 1) of the box walls, `Face::ALL` order; None

@@ -140,8 +140,10 @@ pub fn assert_all(checks: &[Check]) {
 }
 
 /// Run `f` on a worker thread of rayon's global pool and return what it gives. The parallel
-/// loops inside then run on the pool directly; called from a thread outside it (a test's own
-/// thread), every loop would wake a worker and sleep until the loop is done.
+/// loops inside then run on the pool directly; called from a thread outside it (the main
+/// thread of `wetpack run`, a test's own thread), every loop would wake a worker and sleep
+/// until the loop is done: a wake-up per loop, thousands per step, a quarter of a one-thread
+/// run of the reference cell.
 pub fn on_pool<T: Send>(f: impl FnOnce() -> T + Send) -> T {
     // A scope's body runs on a worker thread of the pool.
     rayon::scope(|_| f())

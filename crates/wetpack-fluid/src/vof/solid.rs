@@ -47,6 +47,9 @@ pub struct SolidWetting {
     ring: Vec<usize>,
     #[serde(skip)]
     ring_start: Vec<usize>,
+    /// Scratch of [`SolidWetting::set_rings`]: (group, open cell) pairs.
+    #[serde(skip)]
+    pairs: Vec<(u32, usize)>,
 }
 
 /// A grain's surface as the contact fill needs it: a ball of `radius` about `centre`, or, when
@@ -179,7 +182,14 @@ impl SolidWetting {
                 cells.push(SolidCell { id, ijk, normal: n, theta, depth: d, group: u32::MAX, parent });
             }
         }
-        SolidWetting { cells, nearest: false, surfaces: Vec::new(), ring: Vec::new(), ring_start: Vec::new() }
+        SolidWetting {
+            cells,
+            nearest: false,
+            surfaces: Vec::new(),
+            ring: Vec::new(),
+            ring_start: Vec::new(),
+            pairs: Vec::new(),
+        }
     }
 
     /// The cells inside grains, layered through the whole interior: depth 1 where a neighbour
@@ -253,21 +263,24 @@ impl SolidWetting {
     pub fn set_rings(&mut self, dom: &FlowDomain, open: &dyn Fn(usize) -> bool) {
         let st = Stencil::new(&dom.block);
         let groups = self.cells.iter().map(|c| c.group as usize + 1).max().unwrap_or(0);
-        let mut lists: Vec<Vec<usize>> = vec![Vec::new(); groups];
+        self.pairs.clear();
         for cell in self.cells.iter().filter(|c| c.parent.is_none() && c.group != u32::MAX) {
             for off in block(dom.dims, 2) {
                 if let Some(nb) = st.at(cell.ijk, off).filter(|&nb| open(nb)) {
-                    lists[cell.group as usize].push(nb);
+                    self.pairs.push((cell.group, nb));
                 }
             }
         }
+        self.pairs.sort_unstable();
+        self.pairs.dedup();
         self.ring.clear();
         self.ring_start.clear();
-        for list in &mut lists {
-            list.sort_unstable();
-            list.dedup();
+        let mut next = self.pairs.iter().peekable();
+        for g in 0..groups as u32 {
             self.ring_start.push(self.ring.len());
-            self.ring.extend_from_slice(list);
+            while let Some(&(_, id)) = next.next_if(|p| p.0 == g) {
+                self.ring.push(id);
+            }
         }
         self.ring_start.push(self.ring.len());
     }

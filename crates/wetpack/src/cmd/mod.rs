@@ -17,12 +17,3 @@ pub fn set_threads(threads: Option<usize>) -> anyhow::Result<()> {
     }
     Ok(())
 }
-
-/// Run `f` on one of the worker threads of the global pool (see [`set_threads`]), so that the
-/// parallel loops inside it run on the pool directly. Called from a thread outside the pool,
-/// every loop hands its work over and puts the calling thread to sleep until it is done: a
-/// wake-up per loop, thousands per step, 8 % of a one-thread run of the reference cell.
-pub fn on_pool<T: Send>(f: impl FnOnce() -> T + Send) -> T {
-    // A scope's body runs on a worker thread of the pool.
-    rayon::scope(|_| f())
-}

@@ -110,7 +110,7 @@ pub fn run(case: &Path, set: &[String], opts: RunOptions) -> anyhow::Result<Exit
     }
     let stop = stop_flag()?;
     let mut bar = Bar { bar: None, end: 1.0, started: Instant::now(), quiet: opts.quiet };
-    finish(super::on_pool(|| run_case_until(&loaded, &out, &mut bar, &stop)), &out, opts.quiet)
+    finish(wetpack_verify::on_pool(|| run_case_until(&loaded, &out, &mut bar, &stop)), &out, opts.quiet)
 }
 
 /// Continue the run in `dir` from its checkpoint.
@@ -128,7 +128,7 @@ pub fn restart(dir: &Path, set: &[String], opts: RunOptions) -> anyhow::Result<E
     }
     let stop = stop_flag()?;
     let mut bar = Bar { bar: None, end: 1.0, started: Instant::now(), quiet: opts.quiet };
-    finish(super::on_pool(|| restart_case(dir, set, &mut bar, &stop)), dir, opts.quiet)
+    finish(wetpack_verify::on_pool(|| restart_case(dir, set, &mut bar, &stop)), dir, opts.quiet)
 }
 
 /// A fault exits with status 3 and its one-line message; other errors go up (status 2).

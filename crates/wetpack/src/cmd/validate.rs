@@ -160,7 +160,7 @@ pub fn validate(full: bool, name: Option<&str>, plots: Option<&Path>) -> anyhow:
     println!("{}", wetpack_verify::header());
     let mut failed = 0;
     for (_, f) in cases {
-        let checks = super::on_pool(f);
+        let checks = wetpack_verify::on_pool(f);
         for c in &checks {
             println!("{}", wetpack_verify::row(c));
         }
