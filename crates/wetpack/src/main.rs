@@ -79,7 +79,7 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         plots: Option<PathBuf>,
     },
-    /// Run a benchmark (dem, flow, capillary-rise, couple, reference) and print its figures and ratios.
+    /// Run a benchmark (dem, flow, capillary-rise, couple, reference, scaling, roofline) and print its figures and ratios.
     Bench {
         /// Benchmark name: dem, flow, capillary-rise, couple or reference.
         name: String,

@@ -313,63 +313,40 @@ pub struct ContactScratch {
     pure: Vec<Option<f64>>,
 }
 
-/// Colour of the solid cells of `sw` (see the module doc); `open(id)` tells a fluid cell whose
-/// colour counts. A cell one cell from the fluid takes the interface of the nearest interfacial
-/// open cell within two cells, turned to the contact angle about the solid's normal and cut
-/// from the solid cell; where no interface is near, the mean colour of its open neighbours. A
-/// deeper cell continues an interface found one cell from the fluid: for a masked solid its
-/// parent's (the same source plane, cut from the deeper cell); inside a grain the nearest of
-/// the grain's, so that the continued interface crosses the grain from one contact line to the
-/// next (a flat interface meeting a grain at its angle continues flat through it). Where there
-/// is none, the parent's colour. Values are gathered first so the result does not depend on
-/// the order of the cells.
-pub fn solid_contact(
-    dom: &FlowDomain,
-    sw: &SolidWetting,
-    open: &dyn Fn(usize) -> bool,
-    c: &mut [f64],
-    kappa: &[f64],
-    scratch: &mut ContactScratch,
-) {
-    let b = &dom.block;
-    let dims = dom.dims;
-    let st = Stencil::new(b);
-    let s = b.stride();
-    let zr = |r: isize| if dims == 3 { -r..=r } else { 0..=0 };
-    let ContactScratch { values, bounds, sources, by_group, pure } = scratch;
-    values.clear();
-    bounds.clear();
-    sources.clear();
-    by_group.iter_mut().for_each(Vec::clear);
-    sw.pure_groups(c, pure);
-    let cut = |src: &(Wetting, [isize; 3]), ijk: [isize; 3]| {
-        src.0.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src.1[a]) as f64))
-    };
-    for (at, cell) in sw.cells.iter().enumerate() {
+/// Solid cells per parallel task of [`solid_contact`].
+const CELLS_PER_TASK: usize = 64;
+
+/// The colour at `ijk` (cell coordinates of the solid cell) of the interface `src` turned at
+/// its source cell.
+fn cut(src: &(Wetting, [isize; 3]), ijk: [isize; 3]) -> f64 {
+    src.0.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src.1[a]) as f64))
+}
+
+/// What a depth-1 solid cell's ghost reads: the fields and the solid.
+struct SurfaceContext<'a> {
+    dom: &'a FlowDomain,
+    sw: &'a SolidWetting,
+    open: &'a (dyn Fn(usize) -> bool + Sync),
+    c: &'a [f64],
+    kappa: &'a [f64],
+    pure: &'a [Option<f64>],
+}
+
+impl SurfaceContext<'_> {
+    /// The ghost of a cell one cell from the fluid: its colour, the range of the open colours
+    /// within two cells that bounds it, and the turned interface it continues.
+    fn surface_cell(&self, cell: &SolidCell) -> (f64, [f64; 2], Source) {
+        let (dom, sw, c, kappa) = (self.dom, self.sw, self.c, self.kappa);
+        let b = &dom.block;
+        let dims = dom.dims;
+        let st = Stencil::new(b);
+        let s = b.stride();
         let (ijk, nw) = (cell.ijk, cell.normal);
-        if let Some(p) = cell.parent {
-            let from = if sw.nearest { nearest_source(sw, by_group, cell) } else { sources[p].is_some().then_some(p) };
-            let source = from.and_then(|k| sources[k]);
-            // Across a grain the continuation is straight: bent by the curvature of the
-            // interface at the contact line, it curls over a grain's width.
-            let value = match &source {
-                Some((w, at)) if sw.nearest => cut(&(w.unbent(), *at), ijk),
-                Some(src) => cut(src, ijk),
-                None => values[p],
-            };
-            let range = from.map_or(bounds[p], |k| bounds[k]);
-            values.push(value.clamp(range[0], range[1]));
-            bounds.push(range);
-            sources.push(source);
-            continue;
-        }
-        if let Some(&Some(v)) = pure.get(cell.group as usize) {
+        if let Some(&Some(v)) = self.pure.get(cell.group as usize) {
             // No interface within reach: the open neighbours' colour (see set_rings).
-            values.push(v);
-            bounds.push([v, v]);
-            sources.push(None);
-            continue;
+            return (v, [v, v], None);
         }
+        let zr = |r: isize| if dims == 3 { -r..=r } else { 0..=0 };
         let mut best: Option<(usize, [isize; 3], isize)> = None;
         let (mut sum, mut count) = (0.0, 0.0);
         let mut range = [f64::INFINITY, f64::NEG_INFINITY];
@@ -377,7 +354,7 @@ pub fn solid_contact(
             for dy in -2..=2isize {
                 for dx in -2..=2isize {
                     let Some(nb) = st.at(ijk, [dx, dy, dz]) else { continue };
-                    if !open(nb) {
+                    if !(self.open)(nb) {
                         continue;
                     }
                     range = [range[0].min(c[nb]), range[1].max(c[nb])];
@@ -449,37 +426,119 @@ pub fn solid_contact(
             None => c[cell.id],
         }
         .clamp(range[0], range[1]);
-        if sw.nearest && turned.is_some() {
-            let g = cell.group as usize;
-            if by_group.len() <= g {
-                by_group.resize_with(g + 1, Vec::new);
+        (v, range, turned)
+    }
+}
+
+/// A solid cell's ghost as [`solid_contact`] builds it: its colour, the colour range of the
+/// open cells it continues, and the turned interface it continues (with the source cell).
+type Source = Option<(Wetting, [isize; 3])>;
+
+/// Colour of the solid cells of `sw` (see the module doc); `open(id)` tells a fluid cell whose
+/// colour counts. A cell one cell from the fluid takes the interface of the nearest interfacial
+/// open cell within two cells, turned to the contact angle about the solid's normal and cut
+/// from the solid cell; where no interface is near, the mean colour of its open neighbours. A
+/// deeper cell continues an interface found one cell from the fluid: for a masked solid its
+/// parent's (the same source plane, cut from the deeper cell); inside a grain the nearest of
+/// the grain's, so that the continued interface crosses the grain from one contact line to the
+/// next (a flat interface meeting a grain at its angle continues flat through it). Where there
+/// is none, the parent's colour. Values are gathered first so the result does not depend on
+/// the order of the cells. The cells are listed in order of depth (depth 1, the only ones
+/// without a parent, first), and a cell reads only shallower cells, so each depth is one
+/// parallel pass.
+pub fn solid_contact(
+    dom: &FlowDomain,
+    sw: &SolidWetting,
+    open: &(dyn Fn(usize) -> bool + Sync),
+    c: &mut [f64],
+    kappa: &[f64],
+    scratch: &mut ContactScratch,
+) {
+    use rayon::prelude::*;
+    let ContactScratch { values, bounds, sources, by_group, pure } = scratch;
+    let n = sw.cells.len();
+    values.clear();
+    bounds.clear();
+    sources.clear();
+    values.resize(n, 0.0);
+    bounds.resize(n, [0.0; 2]);
+    sources.resize(n, None);
+    by_group.iter_mut().for_each(Vec::clear);
+    sw.pure_groups(c, pure);
+    let cr: &[f64] = &*c;
+    // Depth 1: each cell from the open cells around it.
+    let first = sw.cells.iter().take_while(|cell| cell.parent.is_none()).count();
+    let ctx = SurfaceContext { dom, sw, open, c: cr, kappa, pure };
+    (&mut values[..first], &mut bounds[..first], &mut sources[..first])
+        .into_par_iter()
+        .enumerate()
+        .with_min_len(CELLS_PER_TASK)
+        .for_each(|(at, (v, r, src))| (*v, *r, *src) = ctx.surface_cell(&sw.cells[at]));
+    if sw.nearest {
+        for (at, cell) in sw.cells[..first].iter().enumerate() {
+            if sources[at].is_some() {
+                let g = cell.group as usize;
+                if by_group.len() <= g {
+                    by_group.resize_with(g + 1, Vec::new);
+                }
+                by_group[g].push(at as u32);
             }
-            by_group[g].push(at as u32);
         }
-        values.push(v);
-        bounds.push(range);
-        sources.push(turned);
+    }
+    // Deeper cells, one depth at a time, from the shallower ones.
+    let by_group: &[Vec<u32>] = by_group;
+    let mut start = first;
+    while start < n {
+        let depth = sw.cells[start].depth;
+        let len = sw.cells[start..].iter().take_while(|cell| cell.depth == depth).count();
+        let (done_v, rest_v) = values.split_at_mut(start);
+        let (done_b, rest_b) = bounds.split_at_mut(start);
+        let (done_s, rest_s) = sources.split_at_mut(start);
+        let (done_v, done_b, done_s) = (&*done_v, &*done_b, &*done_s);
+        (&mut rest_v[..len], &mut rest_b[..len], &mut rest_s[..len])
+            .into_par_iter()
+            .enumerate()
+            .with_min_len(CELLS_PER_TASK)
+            .for_each(|(i, (v, r, src))| {
+                let cell = &sw.cells[start + i];
+                let p = cell.parent.expect("a cell below depth 1 has a parent");
+                let from =
+                    if sw.nearest { nearest_source(sw, by_group, cell) } else { done_s[p].is_some().then_some(p) };
+                let source = from.and_then(|k| done_s[k]);
+                // Across a grain the continuation is straight: bent by the curvature of the
+                // interface at the contact line, it curls over a grain's width.
+                let value = match &source {
+                    Some((w, at)) if sw.nearest => cut(&(w.unbent(), *at), cell.ijk),
+                    Some(src) => cut(src, cell.ijk),
+                    None => done_v[p],
+                };
+                let range = from.map_or(done_b[p], |k| done_b[k]);
+                (*v, *r, *src) = (value.clamp(range[0], range[1]), range, source);
+            });
+        start += len;
     }
     if sw.nearest {
         // Grain cells next to the fluid but far from any interface continue the nearest
         // contact too: where a contact angle near 0 or 180 degrees lays the continued
-        // interface along the surface, it crosses them.
-        for (at, cell) in sw.cells.iter().enumerate() {
-            if cell.parent.is_none() && sources[at].is_none() {
+        // interface along the surface, it crosses them. (They read only cells with a source,
+        // and change only cells without one.)
+        let (bounds, sources) = (&*bounds, &*sources);
+        values[..first].par_iter_mut().enumerate().with_min_len(CELLS_PER_TASK).for_each(|(at, v)| {
+            let cell = &sw.cells[at];
+            if sources[at].is_none() {
                 if let Some(k) = nearest_source(sw, by_group, cell) {
                     if let Some((w, src)) = sources[k] {
                         let range = bounds[k];
-                        values[at] = cut(&(w.unbent(), src), cell.ijk).clamp(range[0], range[1]);
+                        *v = cut(&(w.unbent(), src), cell.ijk).clamp(range[0], range[1]);
                     }
                 }
             }
-        }
+        });
     }
     for (cell, &v) in sw.cells.iter().zip(values.iter()) {
         c[cell.id] = v;
     }
 }
-
 /// The cell of `cell`'s group, one cell from the fluid and with a source, nearest to it.
 fn nearest_source(sw: &SolidWetting, by_group: &[Vec<u32>], cell: &SolidCell) -> Option<usize> {
     let ijk = cell.ijk;

@@ -1,8 +1,11 @@
 //! `wetpack bench capillary-rise`: OpenFOAM's capillaryRise tutorial (interFoam, Debian packages
 //! `openfoam` and `openfoam-examples`) against the same slit in wetpack (1 mm x 20 mm, 20 x 400
 //! cells, water under air, sigma 0.0707106 N/m, theta 45 degrees, water up to 8 mm at the start,
-//! g = 10 m/s2), both to the same end time: wall time, mean rise height V / d, its error against
-//! Jurin's 2 sigma cos(theta) / (drho g d), and max|u| at the end.
+//! g = 10 m/s2), both to the same end time, one process on one thread each: wall time, steps,
+//! cell-steps per second, mean rise height V / d, its error against Jurin's
+//! 2 sigma cos(theta) / (drho g d), and max|u| at the end. Then the same slit at 4 times the
+//! tutorial's cells in each direction of the plane (80 x 1600), both codes to a shorter end
+//! time, so that the ratios do not rest on a tiny mesh.
 
 use anyhow::{anyhow, bail, Context};
 use std::path::{Path, PathBuf};
@@ -10,9 +13,10 @@ use std::process::{Command, ExitCode};
 use std::time::Instant;
 use wetpack_fluid::verification::wetting::capillary_rise;
 
-/// What interFoam gave: wall time s, mean height m, max|U| m/s.
+/// What interFoam gave: wall time s, time steps, mean height m, max|U| m/s.
 struct FoamResult {
     wall: f64,
+    steps: usize,
     height: f64,
     max_speed: f64,
 }
@@ -45,8 +49,9 @@ fn read_field(path: &Path) -> anyhow::Result<Vec<f64>> {
         .collect())
 }
 
-/// Run the tutorial to `t_end` in a scratch copy; None when OpenFOAM is not installed.
-fn run_interfoam(t_end: f64, length: f64) -> anyhow::Result<Option<FoamResult>> {
+/// Run the tutorial to `t_end` in a scratch copy, its 20 x 400 cells refined `refine` times
+/// along both axes of the plane; None when OpenFOAM is not installed.
+fn run_interfoam(t_end: f64, length: f64, refine: usize) -> anyhow::Result<Option<FoamResult>> {
     let (Some(bashrc), Some(tutorial)) = (
         package_file("openfoam", "/etc/bashrc"),
         package_file("openfoam-examples", "/interFoam/laminar/capillaryRise"),
@@ -69,6 +74,12 @@ fn run_interfoam(t_end: f64, length: f64) -> anyhow::Result<Option<FoamResult>> 
         .collect::<Vec<_>>()
         .join("\n");
     std::fs::write(&control, text)?;
+    let mesh = dir.join("system/blockMeshDict");
+    let text = std::fs::read_to_string(&mesh)?;
+    if !text.contains("(20 400 1)") {
+        bail!("{}: the tutorial's block is not 20 x 400 x 1 cells", mesh.display());
+    }
+    std::fs::write(&mesh, text.replace("(20 400 1)", &format!("({} {} 1)", 20 * refine, 400 * refine)))?;
     let prep = format!(
         ". {} >/dev/null 2>&1; cd {} && blockMesh > log.blockMesh 2>&1 && cp 0/alpha.water.orig 0/alpha.water && setFields > log.setFields 2>&1",
         bashrc.display(),
@@ -95,40 +106,61 @@ fn run_interfoam(t_end: f64, length: f64) -> anyhow::Result<Option<FoamResult>> 
     let alpha = read_field(&last.1.join("alpha.water"))?;
     let u = read_field(&last.1.join("U"))?;
     let height = alpha.iter().sum::<f64>() / alpha.len() as f64 * length;
+    // interFoam logs one `Time = t` line per step (and `ExecutionTime` lines, not counted).
+    let log = std::fs::read_to_string(dir.join("log.interFoam"))?;
+    let steps = log.lines().filter(|l| l.starts_with("Time = ")).count();
     let max_speed = u.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).fold(0.0, f64::max);
     let _ = std::fs::remove_dir_all(&dir);
-    Ok(Some(FoamResult { wall, height, max_speed }))
+    Ok(Some(FoamResult { wall, steps, height, max_speed }))
 }
 
-/// Run the capillary-rise comparison (`quick`: to 0.05 s instead of the tutorial's 0.5 s).
-pub fn bench_capillary(quick: bool) -> anyhow::Result<ExitCode> {
-    let t_end = if quick { 0.05 } else { 0.5 };
-    println!(
-        "bench capillary-rise: slit 1 x 20 mm, 20 x 400 cells, water/air, sigma 0.0707106, theta 45, to t = {t_end} s"
-    );
+/// One mesh of the comparison: `across` cells across the slit (the tutorial's 20 times
+/// `refine`), both codes to `t_end`.
+fn compare(refine: usize, t_end: f64) -> anyhow::Result<()> {
+    let across = 20 * refine;
+    let cells = (across * 20 * across) as f64;
+    println!("slit {across} x {} cells, to t = {t_end} s:", 20 * across);
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let t0 = Instant::now();
-    let ours = capillary_rise(20, t_end);
+    let ours = pool.install(|| capillary_rise(across, t_end));
     let wall = t0.elapsed().as_secs_f64();
     let jurin = ours.jurin;
-    println!("Jurin height 2 sigma cos(theta) / (drho g d): {:.4} mm", 1e3 * jurin);
-    let row = |name: &str, wall: f64, height: f64, speed: f64| {
+    let row = |name: &str, wall: f64, steps: usize, height: f64, speed: f64| {
         println!(
-            "{name:<9} wall {wall:8.1} s  mean height {:.4} mm  error vs Jurin {:+.2} %  max|u| at end {speed:.3e} m/s",
+            "  {name:<9} wall {wall:8.2} s  {steps:>6} steps  {:.3e} cell-steps/s  mean height {:.4} mm (Jurin {:.4} mm, {:+.2} %)  max|u| at end {speed:.3e} m/s",
+            cells * steps as f64 / wall,
             1e3 * height,
+            1e3 * jurin,
             100.0 * (height / jurin - 1.0)
         );
     };
-    println!("wetpack runs on {} threads, interFoam as 1 process", rayon::current_num_threads());
-    row("wetpack", wall, ours.height(), ours.max_speed);
-    match run_interfoam(t_end, 20e-3)? {
+    row("wetpack", wall, ours.steps as usize, ours.height(), ours.max_speed);
+    match run_interfoam(t_end, 20e-3, refine)? {
         None => println!(
-            "interFoam not found (install the Debian packages `openfoam` and `openfoam-examples`); skipping the comparison"
+            "  interFoam not found (install the Debian packages `openfoam` and `openfoam-examples`); skipping the comparison"
         ),
         Some(f) => {
-            row("interFoam", f.wall, f.height, f.max_speed);
-            // Larger is better for Wetpack: interFoam's wall time over ours.
-            println!("ratio wetpack/interFoam (wall time to t_end, interFoam's over ours): {:.2}x", f.wall / wall);
+            row("interFoam", f.wall, f.steps, f.height, f.max_speed);
+            let what = format!("{across} x {} cells, to {t_end} s", 20 * across);
+            // Larger is better for Wetpack in both.
+            println!("ratio wetpack/interFoam (wall time, interFoam's over ours, {what}; target 10x): {:.2}x", f.wall / wall);
+            println!(
+                "ratio wetpack/interFoam (cell-steps per second, {what}; target 5x): {:.2}x",
+                (ours.steps as f64 / wall) / (f.steps as f64 / f.wall)
+            );
         }
     }
+    Ok(())
+}
+
+/// Run the capillary-rise comparison: the tutorial's mesh to its 0.5 s and the 4x mesh to
+/// 0.05 s (`quick`: 0.05 s and 0.01 s).
+pub fn bench_capillary(quick: bool) -> anyhow::Result<ExitCode> {
+    println!(
+        "bench capillary-rise: slit 1 x 20 mm, water/air, sigma 0.0707106, theta 45, OpenFOAM's capillaryRise tutorial; one process on one thread each"
+    );
+    let (t_tutorial, t_fine) = if quick { (0.05, 0.01) } else { (0.5, 0.05) };
+    compare(1, t_tutorial)?;
+    compare(4, t_fine)?;
     Ok(ExitCode::SUCCESS)
 }

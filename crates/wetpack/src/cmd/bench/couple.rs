@@ -24,7 +24,7 @@ fn pack(per_side: usize, d: f64, pitch: usize, three_d: bool) -> CoupledSystem {
 
 /// The same box, with `wet = Some(on)`: two-phase, water in the lower half and oil above
 /// (sigma 0.013 N/m), grains at 60 degrees, their contact angle applied when `on`.
-fn pack_of(per_side: usize, d: f64, pitch: usize, three_d: bool, wet: Option<bool>) -> CoupledSystem {
+pub(super) fn pack_of(per_side: usize, d: f64, pitch: usize, three_d: bool, wet: Option<bool>) -> CoupledSystem {
     let h = 1e-4;
     let n = per_side * pitch;
     let (cells, size) =

@@ -67,9 +67,9 @@ fn rate(
     Ok((cells * steps as f64 / t, iters.0, iters.1))
 }
 
-/// Seconds per unknown of one pressure solve (relative tolerance 1e-8) on an n^3 box with a
-/// Dirichlet face, density jump 1000 across the mid-plane.
-fn poisson_time(n: usize) -> (f64, usize) {
+/// The pressure operator of an n^3 box with a Dirichlet face and density jump 1000 across the
+/// mid-plane, and a smooth right-hand side for it.
+pub(super) fn density_jump_poisson(n: usize) -> (Poisson, Vec<f64>) {
     let block = Block::single([1.0; 3], [n; 3], [0.0; 3]).expect("grid");
     let active = vec![true; block.len()];
     let mut ps = Poisson::new(block.clone(), [false; 3], &active, 1e-8);
@@ -96,10 +96,17 @@ fn poisson_time(n: usize) -> (f64, usize) {
         let c = block.centre(i, j, k);
         b[block.idx(i, j, k)] = (7.0 * c[0]).sin() * (5.0 * c[1]).cos() + c[2];
     }
-    let mut x = vec![0.0; block.len()];
+    (ps, b)
+}
+
+/// Seconds per unknown of one pressure solve (relative tolerance 1e-8) on
+/// [`density_jump_poisson`]'s box.
+fn poisson_time(n: usize) -> (f64, usize) {
+    let (mut ps, mut b) = density_jump_poisson(n);
+    let mut x = vec![0.0; b.len()];
     let t0 = Instant::now();
     let st = ps.solve(&mut b, &mut x, 1.0);
-    (t0.elapsed().as_secs_f64() / block.cells() as f64, st.iterations)
+    (t0.elapsed().as_secs_f64() / (n * n * n) as f64, st.iterations)
 }
 
 /// Run the flow benchmark.

@@ -5,6 +5,8 @@ mod couple;
 mod dem;
 mod flow;
 mod reference;
+mod roofline;
+mod scaling;
 
 use anyhow::bail;
 use std::process::ExitCode;
@@ -17,7 +19,11 @@ pub fn bench(name: &str, threads: Option<usize>, quick: bool) -> anyhow::Result<
         "capillary-rise" => capillary::bench_capillary(quick),
         "couple" => couple::bench_couple(threads, quick),
         "reference" => reference::bench_reference(threads, quick),
-        other => bail!("unknown benchmark `{other}`; available: dem, flow, capillary-rise, couple, reference"),
+        "scaling" => scaling::bench_scaling(threads, quick),
+        "roofline" => roofline::bench_roofline(threads, quick),
+        other => bail!(
+            "unknown benchmark `{other}`; available: dem, flow, capillary-rise, couple, reference, scaling, roofline"
+        ),
     }
 }
 
