@@ -154,12 +154,14 @@ fn compare(refine: usize, t_end: f64) -> anyhow::Result<()> {
 }
 
 /// Run the capillary-rise comparison: the tutorial's mesh to its 0.5 s and the 4x mesh to
-/// 0.05 s (`quick`: 0.05 s and 0.01 s).
+/// 2 ms (`quick`: 0.05 s and 0.5 ms). interFoam's step is held near 1e-5 s on the tutorial's
+/// mesh by its Courant limit on the spurious currents (about 1 m/s), and shrinks with the
+/// cells: the 4x mesh costs it about 64 times as much per simulated second.
 pub fn bench_capillary(quick: bool) -> anyhow::Result<ExitCode> {
     println!(
         "bench capillary-rise: slit 1 x 20 mm, water/air, sigma 0.0707106, theta 45, OpenFOAM's capillaryRise tutorial; one process on one thread each"
     );
-    let (t_tutorial, t_fine) = if quick { (0.05, 0.01) } else { (0.5, 0.05) };
+    let (t_tutorial, t_fine) = if quick { (0.05, 5e-4) } else { (0.5, 2e-3) };
     compare(1, t_tutorial)?;
     compare(4, t_fine)?;
     Ok(ExitCode::SUCCESS)
