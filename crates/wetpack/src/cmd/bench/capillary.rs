@@ -70,7 +70,16 @@ fn run_interfoam(t_end: f64, length: f64, refine: usize) -> anyhow::Result<Optio
     let text = std::fs::read_to_string(&control)?;
     let text: String = text
         .lines()
-        .map(|l| if l.trim_start().starts_with("endTime") { format!("endTime         {t_end};") } else { l.into() })
+        .map(|l| {
+            // The end time, and a write there (the tutorial writes every 0.05 s).
+            if l.trim_start().starts_with("endTime") {
+                format!("endTime         {t_end};")
+            } else if l.trim_start().starts_with("writeInterval") {
+                format!("writeInterval   {t_end};")
+            } else {
+                l.into()
+            }
+        })
         .collect::<Vec<_>>()
         .join("\n");
     std::fs::write(&control, text)?;
@@ -154,14 +163,14 @@ fn compare(refine: usize, t_end: f64) -> anyhow::Result<()> {
 }
 
 /// Run the capillary-rise comparison: the tutorial's mesh to its 0.5 s and the 4x mesh to
-/// 2 ms (`quick`: 0.05 s and 0.5 ms). interFoam's step is held near 1e-5 s on the tutorial's
+/// 2 ms (`quick`: 0.05 s and 0.25 ms). interFoam's step is held near 1e-5 s on the tutorial's
 /// mesh by its Courant limit on the spurious currents (about 1 m/s), and shrinks with the
 /// cells: the 4x mesh costs it about 64 times as much per simulated second.
 pub fn bench_capillary(quick: bool) -> anyhow::Result<ExitCode> {
     println!(
         "bench capillary-rise: slit 1 x 20 mm, water/air, sigma 0.0707106, theta 45, OpenFOAM's capillaryRise tutorial; one process on one thread each"
     );
-    let (t_tutorial, t_fine) = if quick { (0.05, 5e-4) } else { (0.5, 2e-3) };
+    let (t_tutorial, t_fine) = if quick { (0.05, 2.5e-4) } else { (0.5, 2e-3) };
     compare(1, t_tutorial)?;
     compare(4, t_fine)?;
     Ok(ExitCode::SUCCESS)

@@ -8,9 +8,10 @@
 //! bytes per element, not the 16 the STREAM convention counts, and made the smoother seem
 //! faster than memory). Bytes are counted as every array a kernel passes over, once per pass
 //! it makes over it, a read as 8 bytes per cell and a write of the same array as 8 more;
-//! neighbour reads that hit the cache are not counted. A red-black sweep
-//! makes two passes (one per colour), each over `c_x, c_y, c_z, 1/diag, rhs` and `x` and
-//! writing `x`: 2 x 7 x 8 = 112 bytes per cell. A VOF step marks the cells with `c > 1/2`
+//! neighbour reads that hit the cache are not counted. A red-black sweep without periodic
+//! axes makes one fused pass over `c_x, c_y, c_z, 1/diag, rhs` and `x`, writing `x`: 7 x 8 =
+//! 56 bytes per cell (the two colours of one sweep each passing over the grid would move 112).
+//! A VOF step marks the cells with `c > 1/2`
 //! (read `c`, write `c_c`: 16 bytes) and then, per direction, computes the face fluxes (read
 //! `c`, `u_d`, write the flux: 24 bytes) and updates the colour (read flux, `c_c`, `u_d`, `c`,
 //! write `c`: 40 bytes): 16 + 3 x 64 = 208 bytes per cell.
@@ -24,7 +25,7 @@ use wetpack_fluid::vof::advect::VofAdvection;
 use wetpack_grid::Block;
 
 /// Bytes per cell of one red-black sweep, counted as the module's doc says.
-const SWEEP_BYTES: f64 = 112.0;
+const SWEEP_BYTES: f64 = 56.0;
 /// Bytes per cell of one 3D colour advection step, counted as the module's doc says.
 const VOF_BYTES: f64 = 208.0;
 
