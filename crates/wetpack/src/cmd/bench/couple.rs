@@ -212,6 +212,13 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
         off.total() / steps as f64,
         100.0 * (on.total() / off.total() - 1.0)
     );
+    let added: Vec<String> = on
+        .named()
+        .iter()
+        .zip(off.named())
+        .map(|((n, t), (_, t0))| format!("{n} {:+.1} %", 100.0 * (t - t0) / off.total()))
+        .collect();
+    println!("  what the angle adds, by stage (of the step without it): {}", added.join(", "));
     // At least 1/1.15 = 0.87x meets the limit.
     println!("ratio without/with (grain contact angle, {name}): {:.2}x", off.total() / on.total());
     // The two gap models at the same in-plane cells.
