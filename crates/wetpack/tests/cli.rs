@@ -590,3 +590,36 @@ fn water_meeting_a_fixed_wettable_pack_keeps_its_volume() {
     let expected = 6.4e-9 + 6.0e-9 * t;
     assert!((v / expected - 1.0).abs() < 1e-5, "{v} m3 of water at {t} s against {expected} m3");
 }
+
+/// The number a `ratio wetpack/...: N.NNx` line of `text` containing `what` ends with.
+fn ratio_line(text: &str, what: &str) -> f64 {
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("ratio ") && l.contains(what))
+        .unwrap_or_else(|| panic!("no ratio line with `{what}` in:\n{text}"));
+    let value = line.rsplit(' ').next().and_then(|v| v.strip_suffix('x')).and_then(|v| v.parse::<f64>().ok());
+    value.unwrap_or_else(|| panic!("`{line}` does not end with a ratio"))
+}
+
+#[test]
+fn the_machine_benchmarks_print_their_figures() {
+    let run = |name: &str| {
+        let out = wetpack().args(["bench", name, "--quick"]).output().expect("wetpack runs");
+        assert!(out.status.success(), "bench {name} failed: {}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let roofline = run("roofline");
+    for what in ["pressure smoother bandwidth, 1 thread", "VOF step bandwidth, 1 thread"] {
+        let r = ratio_line(&roofline, what);
+        // A fraction of the measured bandwidth: positive and finite (the kernels move at least
+        // the bytes they count, so far above the bandwidth would be a miscount).
+        assert!(r > 0.0 && r < 5.0, "{what}: {r}");
+    }
+    let scaling = run("scaling");
+    let spread = ratio_line(&scaling, "largest over smallest size");
+    assert!(spread.is_finite() && spread > 0.0, "spread ratio {spread}");
+    let memory = ratio_line(&scaling, "bytes per cell");
+    // 400 / bytes per cell: a two-phase coupled system holds more than 100 and less than 4 000
+    // bytes per cell.
+    assert!(memory > 0.1 && memory < 4.0, "memory ratio {memory}");
+}
