@@ -37,6 +37,10 @@ impl Poisson {
                 None => break,
             }
         }
+        // The V-cycle's work vectors live on the coarse levels; the finest level's x and b
+        // are the solve's own, and only its r is borrowed as work (16 bytes per cell saved).
+        levels[0].x = Vec::new();
+        levels[0].b = Vec::new();
         Poisson {
             levels,
             tol,
