@@ -155,7 +155,12 @@ impl Level {
         }
     }
 
-    /// The two-pass sweep: each colour over the whole grid, the periodic ghosts filled first.
+    /// The two-pass sweep: each colour over the whole grid, the periodic ghosts filled first,
+    /// and once more at the end, so that the residual that follows in the V-cycle reads the
+    /// second colour's new values across the periodic faces, not its values from before the
+    /// pass. (Without that last fill the V-cycle was not the symmetric preconditioner PCG
+    /// assumes: the periodic duct of `wetpack bench flow --quick` took 3.7 pressure iterations
+    /// per step instead of 2.5.)
     fn sweep_by_colour(&self, x: &mut [f64], rhs: &[f64], colours: [usize; 2]) {
         let b = &self.block;
         let rows = b.n[1] * b.n[2];
@@ -177,6 +182,7 @@ impl Level {
                     .for_each(row);
             }
         }
+        self.halo(x);
     }
 
     /// The fused sweep of [`Level::sweep`] (no periodic axis).
