@@ -72,6 +72,11 @@ fn proc_kb(file: &str, key: &str) -> Option<u64> {
     Some(kb * 1024)
 }
 
+/// Resident memory of this process now, bytes (Linux; None elsewhere).
+pub fn resident_bytes() -> Option<u64> {
+    proc_kb("/proc/self/status", "VmRSS:")
+}
+
 /// Peak resident memory of this process so far, bytes (Linux; None elsewhere).
 pub fn peak_resident_bytes() -> Option<u64> {
     proc_kb("/proc/self/status", "VmHWM:")

@@ -155,12 +155,9 @@ impl Level {
         }
     }
 
-    /// The two-pass sweep: each colour over the whole grid, the periodic ghosts filled first,
-    /// and once more at the end, so that the residual that follows in the V-cycle reads the
-    /// second colour's new values across the periodic faces, not its values from before the
-    /// pass. (Without that last fill the V-cycle was not the symmetric preconditioner PCG
-    /// assumes: the periodic duct of `wetpack bench flow --quick` took 3.7 pressure iterations
-    /// per step instead of 2.5.)
+    /// The two-pass sweep: each colour over the whole grid, the periodic ghosts filled first.
+    /// It leaves the ghosts of the second colour as they were before its pass; a caller that
+    /// reads across periodic faces next ([`Level::residual`]) fills them first.
     fn sweep_by_colour(&self, x: &mut [f64], rhs: &[f64], colours: [usize; 2]) {
         let b = &self.block;
         let rows = b.n[1] * b.n[2];
@@ -182,7 +179,6 @@ impl Level {
                     .for_each(row);
             }
         }
-        self.halo(x);
     }
 
     /// The fused sweep of [`Level::sweep`] (no periodic axis).
@@ -195,9 +191,9 @@ impl Level {
         let (xp, rp) = (SweepPtr(x.as_mut_ptr()), ConstPtr(rhs.as_ptr()));
         let [first, second] = colours;
         // SAFETY (both closures): a cell of one colour reads only its neighbours, all of the
-        // other colour, and itself. In `run`, the first colour of lines a..b reads the second
-        // colour of lines a-1..=b, which no task writes in this pass (the second colour is
-        // written only on lines a+1..=b-2 of each run, after their neighbours' first colour),
+        // other colour, and itself. In `run`, the first colour of lines a..z reads the second
+        // colour of lines a-1..=z, which no task writes in this pass (the second colour is
+        // written only on lines a+1..=z-2 of each run, after their neighbours' first colour),
         // and the second colour of a line reads the first colour of lines of its own run. In
         // `edges`, only the second colour is written, reading only the first, which no task
         // writes then. Every index lies inside the padded block (lengths asserted in `sweep`).

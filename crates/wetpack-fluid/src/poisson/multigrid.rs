@@ -167,6 +167,11 @@ pub fn v_cycle(levels: &mut [Level], l: usize, x: &mut [f64], rhs: &[f64], r: &m
     for _ in 0..PRE_SWEEPS {
         levels[l].sweep(x, rhs, [0, 1]);
     }
+    // The residual reads across periodic faces: their ghosts must hold the last colour's new
+    // values (without this the V-cycle was not the symmetric preconditioner conjugate gradients
+    // assume; the periodic duct of `wetpack bench flow --quick` took 3.7 pressure iterations
+    // per step instead of 2.5).
+    levels[l].halo(x);
     levels[l].residual(x, rhs, r);
     let (fine_part, coarse_part) = levels.split_at_mut(l + 1);
     let fine = &fine_part[l];

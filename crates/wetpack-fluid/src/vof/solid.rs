@@ -325,6 +325,7 @@ fn cut(src: &(Wetting, [isize; 3]), ijk: [isize; 3]) -> f64 {
 /// What a depth-1 solid cell's ghost reads: the fields and the solid.
 struct SurfaceContext<'a> {
     dom: &'a FlowDomain,
+    st: Stencil,
     sw: &'a SolidWetting,
     open: &'a (dyn Fn(usize) -> bool + Sync),
     c: &'a [f64],
@@ -337,9 +338,8 @@ impl SurfaceContext<'_> {
     /// within two cells that bounds it, and the turned interface it continues.
     fn surface_cell(&self, cell: &SolidCell) -> (f64, [f64; 2], Source) {
         let (dom, sw, c, kappa) = (self.dom, self.sw, self.c, self.kappa);
-        let b = &dom.block;
+        let (b, st) = (&dom.block, self.st);
         let dims = dom.dims;
-        let st = Stencil::new(b);
         let s = b.stride();
         let (ijk, nw) = (cell.ijk, cell.normal);
         if let Some(&Some(v)) = self.pure.get(cell.group as usize) {
@@ -430,8 +430,7 @@ impl SurfaceContext<'_> {
     }
 }
 
-/// A solid cell's ghost as [`solid_contact`] builds it: its colour, the colour range of the
-/// open cells it continues, and the turned interface it continues (with the source cell).
+/// The turned interface a solid cell's ghost continues, with the open cell it was turned at.
 type Source = Option<(Wetting, [isize; 3])>;
 
 /// Colour of the solid cells of `sw` (see the module doc); `open(id)` tells a fluid cell whose
@@ -468,7 +467,7 @@ pub fn solid_contact(
     let cr: &[f64] = &*c;
     // Depth 1: each cell from the open cells around it.
     let first = sw.cells.iter().take_while(|cell| cell.parent.is_none()).count();
-    let ctx = SurfaceContext { dom, sw, open, c: cr, kappa, pure };
+    let ctx = SurfaceContext { dom, st: Stencil::new(&dom.block), sw, open, c: cr, kappa, pure };
     (&mut values[..first], &mut bounds[..first], &mut sources[..first])
         .into_par_iter()
         .enumerate()
@@ -539,6 +538,7 @@ pub fn solid_contact(
         c[cell.id] = v;
     }
 }
+
 /// The cell of `cell`'s group, one cell from the fluid and with a source, nearest to it.
 fn nearest_source(sw: &SolidWetting, by_group: &[Vec<u32>], cell: &SolidCell) -> Option<usize> {
     let ijk = cell.ijk;

@@ -11,12 +11,9 @@ use std::process::ExitCode;
 use std::time::Instant;
 use wetpack_couple::system::StageSeconds;
 
-/// Resident memory of this process in bytes (Linux `/proc/self/status`), if known.
+/// Resident memory of this process, bytes, if known.
 fn resident_bytes() -> Option<f64> {
-    let text = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = text.lines().find(|l| l.starts_with("VmRSS:"))?;
-    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
-    Some(kib * 1024.0)
+    wetpack_case::memory::resident_bytes().map(|b| b as f64)
 }
 
 /// What stepping one size measured.
