@@ -28,7 +28,7 @@ use crate::poisson::SolveStats;
 use crate::projection::{face_gradient, FrictionDensity, Projection};
 use crate::tension::curvature::curvature;
 use crate::tension::force::surface_tension_acceleration;
-use crate::timestep::next_dt;
+use crate::timestep::{capillary_dt, next_dt};
 use crate::viscous::{cv_viscosity, PenaltyFace, Props, Viscous};
 use crate::vof::advect::VofAdvection;
 use crate::vof::contact::ColourGhosts;
@@ -207,11 +207,8 @@ impl FlowSolver {
     /// The time step the limits allow now (`extra` is a further cap, e.g. capillary).
     pub fn stable_dt(&self, extra: f64) -> f64 {
         let h = self.dom.block.h;
-        // Capillary limit sqrt((rho1 + rho2) h^3 / (2 pi sigma)).
         let capillary = match &self.two_phase {
-            Some(tp) if tp.sigma > 0.0 => {
-                ((tp.density[0] + tp.density[1]) * h * h * h / (std::f64::consts::TAU * tp.sigma)).sqrt()
-            }
+            Some(tp) if tp.sigma > 0.0 => capillary_dt(h, tp.density, tp.viscosity, tp.sigma, self.dom.gap),
             _ => f64::MAX,
         };
         next_dt(

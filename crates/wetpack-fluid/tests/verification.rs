@@ -151,6 +151,23 @@ fn strip_front_gap_averaged_against_resolved() {
     });
 }
 
+/// A capillary wave between plates relaxes at the Darcy-Brinkman rate at the capillary step
+/// between plates, the same at a quarter of it, and a grid-scale zigzag decays at twice it.
+#[test]
+fn capillary_wave_between_plates_relaxes_at_the_brinkman_rate() {
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::gap::plate_capillary_wave_checks());
+    });
+}
+
+/// A Saffman-Taylor finger at 1/B = 70 (mean speed) takes McLean & Saffman's width within 3 %.
+#[test]
+fn saffman_taylor_finger_takes_mclean_and_saffmans_width() {
+    wetpack_verify::on_pool(|| {
+        assert_all(verification::gap::saffman_taylor_checks(&[70.0]));
+    });
+}
+
 /// No pinning window at 50 degrees: a water drop in oil relaxes to within 0.5 degree of the
 /// imposed angle whether it starts flatter (40) or steeper (60), by its area and axis height.
 #[test]

@@ -2,6 +2,8 @@
 //! source between plates against the Hele-Shaw law, and the pressure jump of the meniscus
 //! across the gap.
 
+use super::analytic::finger::{mclean_saffman, FingerSpeed};
+use super::analytic::plate_wave::brinkman_decay_rate;
 use super::{ring_pressure, run_steady, Check};
 use crate::domain::{FlowDomain, InletShape, InletSpec};
 use crate::solver::{FlowParams, FlowSolver};
@@ -189,24 +191,123 @@ pub fn strip_front_checks() -> Vec<Check> {
         .collect()
 }
 
+/// A capillary wave between plates b = 1 mm apart (gap-averaged): water below the reference
+/// oil in a box periodic in x, one wavelength `l` = 1 cm long and 2 cm high (closed at y = 0
+/// and 2 cm), `n` cells per wavelength, the interface `y = 1 cm + a0 cos(2 pi x / l)` with
+/// `a0` = h/2, plus a zigzag of amplitude `zigzag` (m) alternating from column to column. Run
+/// for `t_end` at `dt_factor` times the capillary step between plates
+/// ([`crate::timestep::capillary_dt`]). Returns the decay rate of the first
+/// Fourier mode of the column heights between `t_end/4` and `t_end` (1/s), the rate of the
+/// model's own equations ([`brinkman_decay_rate`]: unbounded fluids; the walls, a wavelength
+/// away, change it by `e^(-4 pi)`), and the zigzag's amplitude over its initial one.
+pub fn plate_capillary_wave(n: usize, zigzag: f64, dt_factor: f64, t_end: f64) -> (f64, f64, f64) {
+    use BoundaryKind::*;
+    let (gap, l, sigma) = (1.0e-3f64, 0.01f64, 0.013);
+    let h = l / n as f64;
+    let block = Block::single([l, 2.0 * l, h], [n, 2 * n, 1], [0.0; 3]).expect("grid");
+    let mask = CellMask::all_open(&block);
+    let bc = [Periodic, Periodic, Wall, Wall, Wall, Wall];
+    let dom = FlowDomain::new(block, FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[], 0.0)
+        .and_then(|d| d.with_gap(gap))
+        .expect("domain");
+    let [(_, rho1, mu1), (_, rho2, mu2)] = REFERENCE_FLUIDS;
+    let params = FlowParams { dt_max: 1.0, theta: 1.0, ..Default::default() };
+    let mut s = FlowSolver::new(dom, rho2, mu2, params);
+    let b = s.dom.block.clone();
+    let k = std::f64::consts::TAU / l;
+    let a0 = 0.5 * h;
+    let height = |i: isize| l + a0 * (k * (i as f64 + 0.5) * h).cos() + if i % 2 == 0 { zigzag } else { -zigzag };
+    let mut c = vec![0.0; b.len()];
+    for (i, j, kk) in b.owned() {
+        let (lo, hi) = (j as f64 * h, (j + 1) as f64 * h);
+        c[b.idx(i, j, kk)] = ((height(i) - lo) / (hi - lo)).clamp(0.0, 1.0);
+    }
+    s.set_two_phase(c, [rho1, rho2], [mu1, mu2], sigma);
+    let columns = |s: &FlowSolver| -> Vec<f64> {
+        let c = &s.two_phase.as_ref().expect("two-phase").c;
+        (0..n as isize).map(|i| (0..2 * n as isize).map(|j| c[b.idx(i, j, 0)]).sum::<f64>() * h).collect()
+    };
+    let cosine = |y: &[f64]| {
+        2.0 / n as f64 * y.iter().enumerate().map(|(i, v)| v * (k * (i as f64 + 0.5) * h).cos()).sum::<f64>()
+    };
+    let alternating =
+        |y: &[f64]| y.iter().enumerate().map(|(i, v)| if i % 2 == 0 { *v } else { -*v }).sum::<f64>() / n as f64;
+    let zig0 = alternating(&columns(&s));
+    let bound = crate::timestep::capillary_dt(h, [rho1, rho2], [mu1, mu2], sigma, Some(gap));
+    let mut first = None;
+    while s.time < t_end {
+        let dt = (dt_factor * bound).min(t_end - s.time);
+        s.step(dt);
+        if first.is_none() && s.time >= 0.25 * t_end {
+            first = Some((s.time, cosine(&columns(&s))));
+        }
+    }
+    let y = columns(&s);
+    let (t1, a1) = first.expect("a quarter of the run");
+    let rate = (a1 / cosine(&y)).ln() / (s.time - t1);
+    let zig = if zig0 != 0.0 { alternating(&y) / zig0 } else { 0.0 };
+    (rate, brinkman_decay_rate(k, gap, sigma, [mu1, mu2]), zig)
+}
+
+/// [`plate_capillary_wave`] at the capillary step between plates, which is 2.9 times
+/// Brackbill's at 16 cells per wavelength (0.625 mm cells, 1 mm gap): the rate at 32 cells per
+/// wavelength within 2 % of the Darcy-Brinkman rate (measured -1.1 %; -4.2 % at 16, -0.3 % at
+/// 64); at 16 cells the rate at that step within 0.5 % of the rate at a quarter of it; and a
+/// grid-scale zigzag, stepped at twice the step, shrunk to at most 1 % after 2 s (measured
+/// 3e-6; it still decays at three times the step).
+pub fn plate_capillary_wave_checks() -> Vec<Check> {
+    let (rate, exact, _) = plate_capillary_wave(32, 0.0, 1.0, 2.0);
+    let (coarse, _, _) = plate_capillary_wave(16, 0.0, 1.0, 2.0);
+    let (small_step, _, _) = plate_capillary_wave(16, 0.0, 0.25, 2.0);
+    let (_, _, zigzag) = plate_capillary_wave(16, 1.0e-5, 2.0, 2.0);
+    vec![
+        Check::new(
+            "plate_capillary_wave",
+            "decay rate of a 1 cm capillary wave between plates 1 mm apart, 32 cells per wavelength (1/s)",
+            rate,
+            exact,
+            0.02,
+        ),
+        Check::new(
+            "plate_capillary_wave_step",
+            "decay rate at the capillary step between plates against a quarter of it, 16 cells per wavelength (1/s)",
+            coarse,
+            small_step,
+            0.005,
+        ),
+        Check::at_most(
+            "plate_capillary_wave_zigzag",
+            "grid-scale zigzag after 2 s at twice the capillary step, over its start",
+            zigzag.abs(),
+            0.01,
+        ),
+    ]
+}
+
 /// A Saffman-Taylor finger in the gap-averaged model: water displacing the reference oil
 /// (viscosity ratio 1/340) along a channel of width W = 2 cm between slip walls, plates
-/// b = 1 mm apart, `n` cells across W, 6 W long, at the mean speed U that gives
-/// `1/B = 12 Ca (W/b)^2` (`Ca = mu_oil U / sigma`). The water starts up to 0.5 W with a
+/// b = 1 mm apart, `n` cells across W, 6 W long, at the mean speed V that gives
+/// `1/B = 12 Ca (W/b)^2` (`Ca = mu_oil V / sigma`; with the finger's own speed `V / lambda`,
+/// the usual definition, 1/B is `1/lambda` times larger). The water starts up to 0.5 W with a
 /// Gaussian bump of 0.1 W at the centre line, and is injected across the whole inlet end;
 /// the run stops when the finger tip reaches 4.5 W. Returns the relative finger width
 /// lambda: the water's share of the cross-sections from 1.5 W to 0.5 W behind the tip.
-///
-/// Not yet a verification: with 64 cells across W, measured lambda = 0.564 at 1/B = 300,
-/// 0.568 at 1000 (282 s of wall time) and 0.600 at 3000: flat, then wider where McLean &
-/// Saffman's curve narrows towards 1/2; the tip's capillary length is about a cell at 3000.
+/// The width is steady by then: with the tip stopped at 3.5 W or 7.5 W (in a channel 9 W
+/// long) it differs by 0.15 % and 0.0 % at 1/B = 100.
 pub fn saffman_taylor(inverse_b: f64, n: usize) -> f64 {
+    saffman_taylor_in(inverse_b, n, 6.0, 4.5)
+}
+
+/// [`saffman_taylor`] in a channel `length` channel widths long, stopped when the tip
+/// reaches `stop` widths.
+pub fn saffman_taylor_in(inverse_b: f64, n: usize, length: f64, stop: f64) -> f64 {
     use BoundaryKind::*;
     let (gap, width, sigma, mu) = (1.0e-3f64, 0.02f64, 0.013, 0.34);
     let h = width / n as f64;
-    let length = 6.0 * width;
+    let cells_x = (length * n as f64).round() as usize;
+    let length = length * width;
     let speed = inverse_b * sigma / (12.0 * mu * (width / gap).powi(2));
-    let block = Block::single([length, width, h], [6 * n, n, 1], [0.0; 3]).expect("grid");
+    let block = Block::single([length, width, h], [cells_x, n, 1], [0.0; 3]).expect("grid");
     let mask = CellMask::all_open(&block);
     let bc = [Wall, Outlet { pressure: 0.0 }, Slip, Slip, Wall, Wall];
     let inlet = InletSpec {
@@ -239,15 +340,43 @@ pub fn saffman_taylor(inverse_b: f64, n: usize) -> f64 {
     let water_share = |s: &FlowSolver, i: isize| {
         (0..n as isize).map(|j| s.two_phase.as_ref().unwrap().c[b.idx(i, j, 0)]).sum::<f64>() / n as f64
     };
-    let tip = |s: &FlowSolver| (0..6 * n as isize).rev().find(|&i| water_share(s, i) > 1e-3).unwrap_or(0);
+    let tip = |s: &FlowSolver| (0..cells_x as isize).rev().find(|&i| water_share(s, i) > 1e-3).unwrap_or(0);
     let t_max = 20.0 * length / speed;
-    while s.time < t_max && (tip(&s) as f64 + 0.5) * h < 4.5 * width {
+    while s.time < t_max && (tip(&s) as f64 + 0.5) * h < stop * width {
         let dt = s.stable_dt(f64::MAX);
         s.step(dt);
     }
     let i_tip = tip(&s);
     let (from, to) = (i_tip - (1.5 * n as f64) as isize, i_tip - (0.5 * n as f64) as isize);
     (from..to).map(|i| water_share(&s, i)).sum::<f64>() / (to - from) as f64
+}
+
+/// The rows of the Saffman-Taylor finger: [`saffman_taylor`] with 32 cells across the
+/// channel against McLean & Saffman's steady finger ([`mclean_saffman`], 40 terms), its width
+/// averaged over the same stretch behind the tip, within 3 % at each of `inverse_b` (mean
+/// speed). Measured: +2.1 % at 1/B = 50 and 70, +2.7 % at 100 (+2.2 % with 48 cells); the
+/// runs take 140, 50 and 60 s on one core. Where the tip's capillary length `d0 W/2` falls
+/// below half a cell the finger comes out too wide: +5.0 % at 200 with 32 cells, and with 64
+/// cells +4.5 % at 300, +10 % at 1000, +18 % at 3000 (docs/method.md).
+pub fn saffman_taylor_checks(inverse_b: &[f64]) -> Vec<Check> {
+    use rayon::prelude::*;
+    inverse_b
+        .par_iter()
+        .map(|&ib| {
+            let measured = saffman_taylor(ib, 32);
+            let finger = mclean_saffman(ib, FingerSpeed::Mean, 40).expect("McLean-Saffman finger converges");
+            Check::new(
+                &format!("saffman_taylor_{ib:.0}"),
+                &format!(
+                    "finger width 0.5-1.5 W behind the tip at 1/B = {ib:.0} by the mean speed ({:.0} by the finger's), 32 cells across",
+                    ib / finger.lambda
+                ),
+                measured,
+                finger.mean_width(0.5, 1.5),
+                0.03,
+            )
+        })
+        .collect()
 }
 
 /// Mean pressure over the column of cells whose centres lie nearest to `x`, Pa.

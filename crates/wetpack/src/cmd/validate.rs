@@ -26,6 +26,8 @@ const FAST: &[Case] = &[
     ("hele_shaw_radial", flow::hele_shaw_radial),
     ("hele_shaw_averaged_radial", flow::gap::radial_averaged_checks),
     ("hele_shaw_front", flow::gap::strip_front_checks),
+    ("plate_capillary_wave", flow::gap::plate_capillary_wave_checks),
+    ("saffman_taylor", saffman_taylor_fast),
     ("sessile_mask_averaged", flow::wetting::sessile_on_mask_averaged),
     ("reversed_vortex", flow::reversed_vortex),
     ("zalesak", flow::zalesak),
@@ -63,7 +65,18 @@ const FULL: &[Case] = &[
     ("drop_on_disk", couple::grain_drop::drop_on_disk_checks),
     ("wetting_sweep_2d_water_oil", wetting_sweep_water_oil),
     ("wetting_sweep_2d_equal", wetting_sweep_equal),
+    ("saffman_taylor_curve", saffman_taylor_curve),
 ];
+
+/// The Saffman-Taylor finger at one 1/B (a minute).
+fn saffman_taylor_fast() -> Vec<Check> {
+    flow::gap::saffman_taylor_checks(&[70.0])
+}
+
+/// The Saffman-Taylor finger at three 1/B, run side by side (two to three minutes on 2 cores).
+fn saffman_taylor_curve() -> Vec<Check> {
+    flow::gap::saffman_taylor_checks(&[50.0, 70.0, 100.0])
+}
 
 /// The floating disk in the gap-averaged model at the two extreme angles.
 fn floating_disk_averaged() -> Vec<Check> {

@@ -39,6 +39,16 @@ impl C64 {
         c64(re, if self.im < 0.0 { -im } else { im })
     }
 
+    /// Principal logarithm, `ln|z| + i arg z` with `arg z` in (-pi, pi].
+    pub fn ln(self) -> C64 {
+        c64(self.abs().ln(), self.im.atan2(self.re))
+    }
+
+    /// Principal power `z^p = e^(p ln z)`.
+    pub fn powf(self, p: f64) -> C64 {
+        self.ln().scale(p).exp()
+    }
+
     /// z times a real number.
     pub fn scale(self, s: f64) -> C64 {
         c64(self.re * s, self.im * s)
