@@ -27,6 +27,7 @@ use crate::forcing::{
 use crate::wetting::grain_cells;
 use std::time::Instant;
 use wetpack_dem::DemSystem;
+use wetpack_fluid::timestep::capillary_dt;
 use wetpack_fluid::vof::solid::{GrainCell, GrainSurface};
 use wetpack_fluid::{FlowDomain, FlowSolver, SolveStats, StepStats};
 
@@ -237,15 +238,26 @@ impl CoupledSystem {
     }
 
     /// The time step the flow allows now, capped for mobile grains so that no grain surface
-    /// moves more than `grain_cfl` cells, s.
+    /// moves more than `grain_cfl` cells, s. Grains between plates (the gap-averaged model)
+    /// keep Brackbill's capillary step rather than the larger one the plates' friction allows
+    /// the fluid alone: the projection sees a grain's faces through the fictitious fluid's
+    /// inertia, without the friction, so the pressure around the grains builds up over many
+    /// steps, the more slowly the larger the step (docs/method.md section 4).
     pub fn stable_dt(&self) -> f64 {
         let mut cap = f64::MAX;
+        if let (Some(_), Some(tp), false) =
+            (self.flow.dom.gap, &self.flow.two_phase, self.params.mobility == Mobility::Uncoupled)
+        {
+            if tp.sigma > 0.0 {
+                cap = capillary_dt(self.flow.dom.block.h, tp.density, tp.viscosity, tp.sigma, None);
+            }
+        }
         if self.params.mobility == Mobility::Mobile {
             let g = &self.dem.grains;
             let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
             let speed = (0..g.len()).map(|i| norm(g.vel[i]) + norm(g.omega[i]) * g.radius[i]).fold(0.0, f64::max);
             if speed > 0.0 {
-                cap = self.params.grain_cfl * self.flow.dom.block.h / speed;
+                cap = cap.min(self.params.grain_cfl * self.flow.dom.block.h / speed);
             }
         }
         self.flow.stable_dt(cap)

@@ -22,11 +22,10 @@ pub fn next_dt(h: f64, umax: f64, cfl: f64, dt_max: f64, extra: f64, growth: f64
 /// plates"): the stability bound of that wave under backward-Euler friction, with the same
 /// wavenumber as Brackbill's.
 pub fn capillary_dt(h: f64, density: [f64; 2], viscosity: [f64; 2], sigma: f64, gap: Option<f64>) -> f64 {
-    let h3 = h * h * h;
-    let inertial = ((density[0] + density[1]) * h3 / (std::f64::consts::TAU * sigma)).sqrt();
+    let inertial = ((density[0] + density[1]) * h * h * h / (std::f64::consts::TAU * sigma)).sqrt();
     match gap {
         Some(b) => {
-            let friction = 3.0 * (viscosity[0] + viscosity[1]) * h3 / (std::f64::consts::TAU * b * b * sigma);
+            let friction = 3.0 * (viscosity[0] + viscosity[1]) * h * h * h / (std::f64::consts::TAU * b * b * sigma);
             friction + friction.hypot(inertial)
         }
         None => inertial,

@@ -4,6 +4,7 @@ use std::path::Path;
 use std::process::ExitCode;
 use wetpack_case::build::grains::build_grains;
 use wetpack_case::run::block_of;
+use wetpack_fluid::timestep::capillary_dt;
 
 /// Cells per grain diameter below which `check` warns.
 const RESOLUTION_WARNING: f64 = 8.0;
@@ -77,11 +78,19 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
         println!("grain steps     {:.0} to time.end", (c.time.end / g.dt).ceil());
     }
     if let Some(f) = &c.fluids {
-        let h = block.h;
-        let rho = f.invading.density + f.defending.density;
         if f.surface_tension > 0.0 {
-            let dt_cap = (rho * h * h * h / (2.0 * std::f64::consts::PI * f.surface_tension)).sqrt();
-            println!("capillary dt    {dt_cap:e} s (sqrt((rho1 + rho2) h^3 / (2 pi sigma)))");
+            let (density, viscosity) =
+                ([f.invading.density, f.defending.density], [f.invading.viscosity, f.defending.viscosity]);
+            // Coupled grains between plates keep Brackbill's step (CoupledSystem::stable_dt).
+            let coupled = c.grains.is_some() && c.coupling.mode != wetpack_case::schema::CouplingMode::None;
+            let gap = c.domain.averaged_gap().filter(|_| !coupled);
+            let dt_cap = capillary_dt(block.h, density, viscosity, f.surface_tension, gap);
+            let law = if gap.is_some() {
+                "dt_f + sqrt(dt_f^2 + dt_c^2): the plates' friction, dt_f = 3 (mu1 + mu2) h^3 / (2 pi b^2 sigma)"
+            } else {
+                "sqrt((rho1 + rho2) h^3 / (2 pi sigma))"
+            };
+            println!("capillary dt    {dt_cap:e} s ({law})");
         }
         println!("dt max          {:e} s, CFL {}", c.time.dt_max, c.time.cfl);
     }
