@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::OnceLock;
-use wetpack_case::output::plot::write_series_plot;
+use wetpack_case::output::plot::{write_curves, write_series_plot, Curve, Labels};
 use wetpack_couple::verification as couple;
 use wetpack_dem::verification as dem;
 use wetpack_fluid::verification as flow;
@@ -73,9 +73,32 @@ fn saffman_taylor_fast() -> Vec<Check> {
     flow::gap::saffman_taylor_checks(&[70.0])
 }
 
-/// The Saffman-Taylor finger at three 1/B, run side by side (two to three minutes on 2 cores).
+/// The Saffman-Taylor finger at three 1/B, run side by side (two to three minutes on 2 cores);
+/// with `--plots`, the measured widths on McLean & Saffman's curve as `saffman_taylor.png`.
 fn saffman_taylor_curve() -> Vec<Check> {
-    flow::gap::saffman_taylor_checks(&[50.0, 70.0, 100.0])
+    use flow::analytic::finger::{mclean_saffman, FingerSpeed};
+    let inverse_b = [50.0, 70.0, 100.0];
+    let mut rows = flow::gap::saffman_taylor_checks(&inverse_b);
+    if let Some(dir) = PLOTS.get() {
+        let curve = (0..=24)
+            .map(|k| 40.0 * 3f64.powf(k as f64 / 24.0))
+            .filter_map(|ib| mclean_saffman(ib, FingerSpeed::Mean, 40).map(|f| (ib, f.mean_width(0.5, 1.5))))
+            .collect();
+        let measured = inverse_b.iter().zip(&rows).map(|(&ib, c)| (ib, c.value)).collect();
+        let labels = Labels {
+            title: "Saffman-Taylor finger: width 0.5-1.5 W behind the tip",
+            x: "1/B = 12 mu V W^2 / (sigma b^2), V the mean speed",
+            y: "lambda",
+        };
+        let curves = [
+            Curve { label: "McLean & Saffman (1981), computed", points: curve },
+            Curve { label: "gap-averaged model, 32 cells across W", points: measured },
+        ];
+        if let Err(e) = write_curves(&dir.join("saffman_taylor.png"), &labels, &curves) {
+            rows.push(Check::at_most("saffman_taylor_plot", &e, 1.0, 0.0));
+        }
+    }
+    rows
 }
 
 /// The floating disk in the gap-averaged model at the two extreme angles.
