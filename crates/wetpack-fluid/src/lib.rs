@@ -15,6 +15,7 @@
 
 pub mod advect;
 pub mod boundary;
+pub mod dense;
 pub mod diagnostics;
 pub mod domain;
 pub mod gap;

@@ -119,19 +119,19 @@ pub fn fit_curvature(c: &[f64], st: &Stencil, ijk: [isize; 3], dims: usize) -> O
     let t2 = [nn[1] * t1[2] - nn[2] * t1[1], nn[2] * t1[0] - nn[0] * t1[2], nn[0] * t1[1] - nn[1] * t1[0]];
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     // Normal equations A^T A x = A^T z.
-    let mut m = [[0.0; 7]; 6];
+    let (mut m, mut coef) = ([0.0; 36], [0.0; 6]);
     for q in &pts.p[..pts.n] {
         let r = [q[0] - origin[0], q[1] - origin[1], q[2] - origin[2]];
         let (x, y, z) = (dot(r, t1), dot(r, t2), dot(r, nn));
         let row: [f64; 6] = if dims == 2 { [1.0, x, x * x, 0.0, 0.0, 0.0] } else { [1.0, x, y, x * x, y * y, x * y] };
         for i in 0..unknowns {
             for j in 0..unknowns {
-                m[i][j] += row[i] * row[j];
+                m[i * unknowns + j] += row[i] * row[j];
             }
-            m[i][6] += row[i] * z;
+            coef[i] += row[i] * z;
         }
     }
-    let coef = solve(&mut m, unknowns)?;
+    crate::dense::solve(&mut m[..unknowns * unknowns], &mut coef[..unknowns], 1e-10)?;
     let k = if dims == 2 {
         let (b, cc) = (coef[1], coef[2]);
         -2.0 * cc / (1.0 + b * b).powf(1.5)
@@ -140,33 +140,4 @@ pub fn fit_curvature(c: &[f64], st: &Stencil, ijk: [isize; 3], dims: usize) -> O
         -(2.0 * d * (1.0 + cc * cc) + 2.0 * e * (1.0 + b * b) - 2.0 * f * b * cc) / (1.0 + b * b + cc * cc).powf(1.5)
     };
     k.is_finite().then_some(k)
-}
-
-/// Gaussian elimination with partial pivoting of the `n x n` system in `m` (right-hand side in
-/// column 6); None when it is singular.
-fn solve(m: &mut [[f64; 7]; 6], n: usize) -> Option<[f64; 6]> {
-    let scale = (0..n).map(|i| m[i][i].abs()).fold(0.0, f64::max);
-    for col in 0..n {
-        let piv = (col..n).max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))?;
-        if m[piv][col].abs() <= 1e-10 * scale {
-            return None;
-        }
-        m.swap(col, piv);
-        for r in col + 1..n {
-            let f = m[r][col] / m[col][col];
-            for k in col..n {
-                m[r][k] -= f * m[col][k];
-            }
-            m[r][6] -= f * m[col][6];
-        }
-    }
-    let mut x = [0.0; 6];
-    for r in (0..n).rev() {
-        let mut v = m[r][6];
-        for k in r + 1..n {
-            v -= m[r][k] * x[k];
-        }
-        x[r] = v / m[r][r];
-    }
-    Some(x)
 }

@@ -26,7 +26,7 @@
 //! finds the selected one.
 
 use super::complex::{c64, C64};
-use super::solve_dense;
+use crate::dense;
 use std::f64::consts::PI;
 
 /// Which speed the parameter `1/B = 12 mu U W^2 / (sigma b^2)` is built with.
@@ -217,7 +217,7 @@ fn newton(x: &mut [f64], d0_of: impl Fn(f64) -> f64) -> Option<()> {
             }
         }
         let mut dx: Vec<f64> = r.iter().map(|v| -v).collect();
-        solve_dense(&mut jac, &mut dx)?;
+        dense::solve(&mut jac, &mut dx, 0.0)?;
         let start = x.to_vec();
         let mut step = 1.0;
         loop {

@@ -12,7 +12,7 @@
 //! the Brinkman term slows the wave by about `b^2 k^2 / 6` (the oil's viscous normal stress)
 //! and a little more (the boundary layers that make the tangential velocity continuous).
 
-use super::solve_dense;
+use crate::dense;
 
 /// The decay rate s (1/s) for wavenumber `k` (1/m), plates `gap` apart (m), tension `sigma`
 /// (N/m) and viscosities `mu` = [below, above] (Pa s).
@@ -33,7 +33,7 @@ pub fn brinkman_decay_rate(k: f64, gap: f64, sigma: f64, mu: [f64; 2]) -> f64 {
         -f * m1 - 2.0 * m1 * k * k, 2.0 * m1 * k * m, f * m2 + 2.0 * m2 * k * k, 2.0 * m2 * k * m,
     ];
     let mut amplitudes = vec![0.0, 0.0, 0.0, sigma * k * k];
-    solve_dense(&mut matrix, &mut amplitudes).expect("the interface conditions are independent");
+    dense::solve(&mut matrix, &mut amplitudes, 0.0).expect("the interface conditions are independent");
     -k * (amplitudes[0] - amplitudes[1])
 }
 
