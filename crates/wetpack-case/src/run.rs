@@ -266,6 +266,7 @@ fn row_of(case: &Case, block: &Block, dt: f64, sim: &Sim, wall: f64) -> SeriesRo
             let expected = sim.phase1.0 + sim.phase1.1 * time;
             set(&mut row, "invading_volume", v);
             set(&mut row, "volume_error", (v - expected) / expected.max(f64::MIN_POSITIVE));
+            set(&mut row, "volume_relocated", f.relocated_volume() / expected.max(f64::MIN_POSITIVE));
         }
         if let Some(d) = sim.model.max_divergence() {
             set(&mut row, "max_divergence", d);

@@ -10,9 +10,9 @@
 //!    `u = u~ - dt/rho grad phi`, `p += phi` (paper eq. 13-16), repeated `forcing_iterations`
 //!    times (multi-direct forcing);
 //!    then the faces wholly inside grains take their rigid velocity once more, so that the
-//!    interior moves rigidly to round-off while the fluid keeps its projected field (around
-//!    fixed grains the next step's colour is advected with the projected field, which is
-//!    divergence free in the grains' cells too: [`crate::forcing::shift_interior`]);
+//!    interior moves rigidly to round-off while the fluid keeps its projected field (the
+//!    next step's colour is advected with the projected field, which is divergence free in
+//!    the grains' cells too: [`crate::forcing::shift_interior`]);
 //! 5. the fluid's force and torque on every grain ([`crate::force`]), held over the next
 //!    step's DEM sub-steps.
 //!
@@ -286,6 +286,14 @@ impl CoupledSystem {
         }
         lap(&mut sec.dem);
         let coupled = mobility != Mobility::Uncoupled;
+        // The colour is carried with the last projection's field, divergence free in every cell,
+        // the grains' included, while the momentum keeps the rigid interior (docs/method.md
+        // section 3, "The colour at grain surfaces"): moving grains undo the interior shift with
+        // the cover that made it, before it is rebuilt; fixed grains keep their cover.
+        let moving = mobility == Mobility::Mobile && self.tracked && self.flow.steps > 0;
+        if moving {
+            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, true);
+        }
         if coupled && (mobility == Mobility::Mobile || !self.tracked) {
             self.track();
         }
@@ -301,15 +309,13 @@ impl CoupledSystem {
             self.flow.penalty.iter_mut().for_each(Vec::clear);
         }
         lap(&mut sec.tracking);
-        // Fixed grains keep their cover, and with it the last step's interior shift: their
-        // banks are carried with the divergence-free projected field.
         let unshift = mobility == Mobility::Fixed && self.flow.steps > 0;
         if unshift {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, true);
         }
         let before = self.flow.curvature_seconds;
         self.flow.begin_step(dt);
-        if unshift {
+        if unshift || moving {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, false);
         }
         lap(&mut sec.advection);

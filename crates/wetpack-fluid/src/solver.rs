@@ -466,7 +466,7 @@ impl FlowSolver {
             let mut work = tp.ghosts.take_work();
             let (ghosts, kappa) = (&tp.ghosts, &tp.kappa);
             let mut fill = |f: &mut [f64]| ghosts.fill_with(dom, f, kappa, &mut work);
-            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.inside());
+            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.grain_colour(dom));
             // A source cell gains its inlet's colour at the rate s; the sweeps credited it the
             // start-of-step indicator instead (the c_c div u terms), so the difference is
             // added (docs/method.md section 4, "Inlets on the plates").
@@ -524,15 +524,21 @@ impl FlowSolver {
         }
     }
 
-    /// Volume of phase 1 in the fluid cells outside every grain, plus the banks of the cells
-    /// inside grains ([`crate::vof::advect::VofAdvection::banked_volume`]), m3 (a 2D
-    /// grid counts a depth of one cell, a gap-averaged one the gap).
+    /// Volume of phase 1 in the fluid cells outside every grain, m3 (a 2D grid counts a depth
+    /// of one cell, a gap-averaged one the gap).
     pub fn phase_volume(&self) -> f64 {
         let Some(tp) = &self.two_phase else { return 0.0 };
         let b = &self.dom.block;
         let dom = &self.dom;
         let open = crate::loops::par_sum(b, b.n, |_, _, _, id| if tp.ghosts.is_open(dom, id) { tp.c[id] } else { 0.0 });
-        (open + tp.advection.banked_volume(b, tp.ghosts.inside())) * dom.cell_volume()
+        open * dom.cell_volume()
+    }
+
+    /// Phase-1 volume that the surfaces of moving grains put into the fluid (negative: took
+    /// out) and that the correction took back along the interface away from every grain,
+    /// summed with its sign over the run, m3 ([`crate::vof::spill::GrainSpill`]).
+    pub fn relocated_volume(&self) -> f64 {
+        self.two_phase.as_ref().map_or(0.0, |tp| tp.advection.spill.settled * self.dom.cell_volume())
     }
 
     /// Whether the colour of cell `id` is the fluid's (a fluid cell outside every grain).
@@ -543,19 +549,20 @@ impl FlowSolver {
         }
     }
 
-    /// The cells inside grains (normal, contact angle) and the grains' surfaces (`held`: the
-    /// grains do not move): their colour becomes a ghost that imposes each grain's angle, and
-    /// around fixed grains phase 1 moves between the fluid and the banks of the cells they
-    /// cover (docs/method.md, section 3, "Contact angle on grains and capillary forces" and
-    /// "The colour at grain surfaces"). Needs [`FlowSolver::set_two_phase`] first.
+    /// The cells inside grains (normal, contact angle) and the grains' surfaces: their colour
+    /// becomes a ghost that imposes each grain's angle, and what the grains uncover and cover
+    /// since the last call is booked so that phase 1 is conserved (docs/method.md, section 3,
+    /// "Contact angle on grains and capillary forces" and "The colour at grain surfaces").
+    /// Needs [`FlowSolver::set_two_phase`] first.
     pub fn set_grain_cells(&mut self, cells: &[GrainCell], surfaces: &[GrainSurface], held: bool) {
         if let Some(tp) = &mut self.two_phase {
             let mut before = std::mem::take(&mut tp.covered);
             before.clear();
             before.extend_from_slice(tp.ghosts.grain_cell_ids());
             tp.ghosts.set_grain_cells(&self.dom, cells, surfaces);
-            let g = &tp.ghosts;
-            tp.advection.exchange_banks(&mut tp.c, &before, g.grain_cell_ids(), g.inside(), held);
+            if let Some(g) = tp.ghosts.grain_colour(&self.dom) {
+                tp.advection.exchange(&self.dom.block, &mut tp.c, &before, cells, g, held);
+            }
             tp.covered = before;
         }
     }

@@ -564,11 +564,11 @@ fn plate_friction_without_gravity_or_below_zero_is_refused() {
 #[test]
 fn water_meeting_a_fixed_wettable_pack_keeps_its_volume() {
     // The front of `cases/pack-injection-wet.toml` reaches the first disks within 0.05 s. The
-    // fictitious flow through the disks' surface cells carries water in and out through their
-    // banks, with the projected (divergence-free) field. Between outputs, the first included,
-    // the water volume grows by Q dt to 1e-4 of it (measured: 1.4e-5 at worst, where the
-    // advection clamps interfacial cells), and after 0.1 s it is within 1e-5 of what was
-    // injected (measured: 3e-7). Carried with the fluid cell's own colour both ways, 0.6 %
+    // fictitious flow through the disks' surface cells carries the ghost's water out and the
+    // fluid's in, with the projected (divergence-free) field, and what it makes or loses is
+    // taken back along the interface away from the disks. Between outputs, the first
+    // included, the water volume grows by Q dt to 1e-4 of it, and after 0.1 s it is within
+    // 1e-5 of what was injected. Carried with the fluid cell's own colour both ways, 0.6 %
     // of the water was lost by 0.15 s, about 5 % of each interval's injection; before the
     // first step projected the rest state, it injected nothing.
     let dir = tempfile::tempdir().unwrap();

@@ -47,6 +47,7 @@ pub fn column_label(name: &str) -> String {
         "max_dislocation" => "largest grain displacement (m)",
         "invading_volume" => "invading volume (m3)",
         "volume_error" => "relative volume error",
+        "volume_relocated" => "water relocated at moving grains (relative)",
         "kinetic_energy" => "grain kinetic energy (J)",
         "contacts" => "grain contacts",
         "max_speed" => "largest fluid speed (m/s)",

@@ -27,6 +27,7 @@ pub const COLUMNS: &[&str] = &[
     "viscous_iterations",
     "max_cfl",
     "grains_lost",
+    "volume_relocated",
 ];
 
 /// One row; `None` writes an empty cell.

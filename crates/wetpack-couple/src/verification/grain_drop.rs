@@ -126,12 +126,11 @@ pub fn drop_on_disk(theta_deg: f64, per_radius: f64, t_end: f64, held: bool) -> 
 
 /// Rows: the apparent angle of a drop on a fixed disk at 30, 60, 90, 120 and 150 degrees, and
 /// on the immovable mobile disk at 30 and 150, 16 cells per drop radius, after 40 capillary
-/// times (0.18 s), within 1 % of the angle or 0.5 degree. Measured on the fixed disk (with
-/// the banks of docs/method.md section 3): 57.0 at 30 and 77.9 at 150, the area kept to
-/// 5e-5; on the mobile disk: 34.3 and 148.9 (150 passes). The drop on a fixed grain stops
-/// short of its angle on either side of 90; the same grain run as a mobile one lets the 150
-/// degree drop bead up. The cause is not found (tracking the fixed grain every step changes
-/// nothing).
+/// times (0.18 s), within 1 % of the angle or 0.5 degree. Measured on the fixed disk, with the
+/// ghost fluxes and the local correction of docs/method.md section 3 ("The colour at grain
+/// surfaces"): 33.6, 60.1, 90.3, 104.3 and 144.4 (60 and 90 pass), the area kept to 1e-10; on
+/// the mobile disk: 33.7 and 148.6 (150 passes). With the banks the fixed disk's drops had
+/// stopped at 57.0 for 30 and 77.9 for 150.
 pub fn drop_on_disk_checks() -> Vec<Check> {
     let mut rows = Vec::new();
     let runs = [30.0, 60.0, 90.0, 120.0, 150.0].map(|t| (t, true)).into_iter().chain([(30.0, false), (150.0, false)]);

@@ -318,7 +318,7 @@ fn advect_shape(
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
     for s in 0..steps {
         set_u(&mut u, (s as f64 + 0.5) * dt);
-        adv.advect(&b, 2, &mut c, &u, dt, &mut fill, &[]);
+        adv.advect(&b, 2, &mut c, &u, dt, &mut fill, None);
         for (i, j, k) in b.owned() {
             let v = c[b.idx(i, j, k)];
             lo = lo.min(v);

@@ -12,25 +12,39 @@
 
 use super::normal::myc_normal;
 use super::plic::Plane;
+use super::solid::{GrainCell, SolidWetting};
+use super::spill::GrainSpill;
 use crate::loops::{face_counts, par_for_each};
 use wetpack_grid::Block;
 
 /// Below this, a cell counts as empty; above 1 - this, as full.
 pub const EMPTY: f64 = 1e-12;
 
+/// The grains as the colour advection sees them.
+#[derive(Clone, Copy)]
+pub struct GrainColour<'a> {
+    /// Per padded cell, whether it lies inside a grain (its colour is a ghost).
+    pub inside: &'a [bool],
+    /// Per padded cell, whether it is a fluid cell of the grid (masked solids are not).
+    pub fluid: &'a [bool],
+    /// The grains' cells, layered, and the open cells around each grain.
+    pub wetting: &'a SolidWetting,
+}
+
+impl GrainColour<'_> {
+    /// Whether the colour of cell `id` counts: a fluid cell outside every grain.
+    pub fn open(&self, id: usize) -> bool {
+        self.fluid[id] && !self.inside[id]
+    }
+}
+
 /// Scratch and state of the colour advection.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct VofAdvection {
     flux: Vec<f64>,
     cc: Vec<f64>,
-    /// Phase 1 inside grains, per cell (in cell volumes; empty until grains are set): the
-    /// colour the cell held when a grain covered it, changed since by what the fictitious flow
-    /// carries in and out ([`VofAdvection::exchange_banks`]).
-    bank: Vec<f64>,
-    /// Whether each cell's bank is open (it lies inside a grain).
-    banked: Vec<bool>,
-    /// Whether the grains are held fixed.
-    fixed: bool,
+    /// What the ghost of the grains puts into the fluid, taken back away from them.
+    pub spill: GrainSpill,
     /// Steps advected (selects the sweep order).
     pub steps: u64,
 }
@@ -41,30 +55,20 @@ impl VofAdvection {
         VofAdvection {
             flux: vec![0.0; block.len()],
             cc: vec![0.0; block.len()],
-            bank: Vec::new(),
-            banked: Vec::new(),
-            fixed: false,
+            spill: GrainSpill::default(),
             steps: 0,
         }
     }
 
     /// Advance `c` by `dt` with face velocities `u`; `fill` fills c's ghost cells.
-    /// `inside[id]` marks the cells inside grains (empty: none), whose colour `c` is a ghost
-    /// that carries the grain's contact angle. The fictitious flow the forcing leaves through
-    /// a fixed grain's surface cells carries phase 1 too, so each cell of a fixed grain also
-    /// keeps a conserved colour of its own, its bank ([`VofAdvection::banked_volume`]): a face
-    /// between a fluid cell and a grain cell, or between two grain cells, carries the upwind
-    /// cell's colour (the fluid's `c`, or the grain cell's bank) by the donor-cell rule, and the
-    /// bank changes by the fluxes alone. With `u` discretely divergence free in every cell, the
-    /// grain cells' included (the coupling hands the projected field over), the banks stay
-    /// within one cell volume, and phase 1 in the fluid cells plus the banks is conserved to
-    /// round-off, and the ghost colour never enters the fluid (docs/method.md,
-    /// section 3, "The colour at grain surfaces"). Around moving grains the fluxes stay upwind
-    /// from the PLIC planes, the ghosts' included, and there are no banks: the surface itself
-    /// crosses the faces, and the ghost colour it brings is the interface the grain carries
-    /// (with the fluid cell's colour instead, the 30 degree floating disk sank to -1.07 R
-    /// instead of -0.87 R; with banks, which also gave the cells a grain uncovers their bank,
-    /// to -0.98 R).
+    /// `grains` marks the cells inside grains (None: none), whose colour `c` is a ghost that
+    /// carries the grain's contact angle. Every face, those between a fluid cell and a grain
+    /// cell included, carries the volume cut from its upwind cell's PLIC plane, the ghost's
+    /// continued interface on the grain's side: that keeps the menisci at the grains' angles.
+    /// What those fluxes put into the open cells, and what a moving grain uncovers and covers
+    /// ([`VofAdvection::exchange`]), is booked and taken back from the interface away from the
+    /// grains ([`GrainSpill`]), so phase 1 in the open cells is conserved (docs/method.md,
+    /// section 3, "The colour at grain surfaces").
     #[allow(clippy::too_many_arguments)]
     pub fn advect(
         &mut self,
@@ -74,14 +78,12 @@ impl VofAdvection {
         u: &[Vec<f64>; 3],
         dt: f64,
         fill: &mut dyn FnMut(&mut [f64]),
-        inside: &[bool],
+        grains: Option<GrainColour>,
     ) {
         let h = block.h;
         let s = block.stride();
-        let held = self.fixed && !inside.is_empty();
-        assert!(!held || self.bank.len() == c.len(), "grain cells set without their banks");
         par_for_each(block, block.n, &mut self.cc, |_, _, _, id, out| {
-            *out = if c[id] > 0.5 && !(held && inside[id]) { 1.0 } else { 0.0 };
+            *out = if c[id] > 0.5 { 1.0 } else { 0.0 };
         });
         let k = self.steps as usize;
         for sweep in 0..dims {
@@ -91,7 +93,6 @@ impl VofAdvection {
             {
                 let cr = &*c;
                 let ud = &u[d];
-                let bank = &self.bank;
                 par_for_each(block, face_counts(block, d), &mut self.flux, |_, _, _, f, out| {
                     let vel = ud[f];
                     if vel == 0.0 {
@@ -99,12 +100,7 @@ impl VofAdvection {
                         return;
                     }
                     let w = (vel.abs() * dt / h).min(1.0);
-                    let (up, down) = if vel > 0.0 { (f - s[d], f) } else { (f, f - s[d]) };
-                    if held && (inside[up] || inside[down]) {
-                        let donor = if inside[up] { bank[up] } else { cr[up] };
-                        *out = vel.signum() * w * donor;
-                        return;
-                    }
+                    let up = if vel > 0.0 { f - s[d] } else { f };
                     let cu = cr[up];
                     let vol = if cu <= EMPTY {
                         0.0
@@ -126,66 +122,38 @@ impl VofAdvection {
                     *out = vel.signum() * vol;
                 });
             }
+            if let Some(g) = grains {
+                self.spill.add_fluxes(g.wetting, &|id| g.open(id), &self.flux, s[d]);
+            }
             let (flux, cc, ud) = (&self.flux, &self.cc, &u[d]);
             par_for_each(block, block.n, c, |_, _, _, id, out| {
-                if !(held && inside[id]) {
-                    let div = (ud[id + s[d]] - ud[id]) * dt / h;
-                    *out = (*out - (flux[id + s[d]] - flux[id]) + cc[id] * div).clamp(0.0, 1.0);
-                }
+                let div = (ud[id + s[d]] - ud[id]) * dt / h;
+                *out = (*out - (flux[id + s[d]] - flux[id]) + cc[id] * div).clamp(0.0, 1.0);
             });
-            if held {
-                // No divergence term and no clamp: the interior of a grain is not divergence
-                // free (its faces take the rigid motion after the projection), and a bank is a
-                // volume, not a fraction; donor-cell outflow keeps it >= 0 at CFL <= 1/2 per
-                // sweep.
-                par_for_each(block, block.n, &mut self.bank, |_, _, _, id, out| {
-                    if inside[id] {
-                        *out -= flux[id + s[d]] - flux[id];
-                    }
-                });
-            }
+        }
+        if let Some(g) = grains {
+            self.spill.settle(block, g.wetting, &|id| g.open(id), c);
         }
         fill(c);
         self.steps += 1;
     }
 
-    /// The grains now cover the cells `now` (`inside` marks them); before, they covered
-    /// `before`; `fixed`: they do not move, and their cells keep banks. A cell uncovered takes
-    /// its bank as its colour; a cell newly covered opens its bank with the colour it holds,
-    /// before its ghost colour replaces it. Phase 1 moves between the fluid and the banks, none
-    /// is made or lost. Moving grains keep no banks.
-    pub fn exchange_banks(&mut self, c: &mut [f64], before: &[usize], now: &[usize], inside: &[bool], fixed: bool) {
-        self.fixed = fixed;
-        if !fixed {
-            self.bank.clear();
-            self.banked.clear();
-            return;
-        }
-        if self.bank.len() != c.len() {
-            self.bank = vec![0.0; c.len()];
-            self.banked = vec![false; c.len()];
-        }
-        for &id in before {
-            if !inside[id] && self.banked[id] {
-                c[id] = self.bank[id];
-                self.bank[id] = 0.0;
-                self.banked[id] = false;
-            }
-        }
-        for &id in now {
-            if !self.banked[id] {
-                self.bank[id] = c[id];
-                self.banked[id] = true;
-            }
-        }
-    }
-
-    /// The banks' phase-1 volume, in cell volumes (0 without fixed grains).
-    pub fn banked_volume(&self, block: &Block, inside: &[bool]) -> f64 {
-        if self.bank.is_empty() || inside.is_empty() {
-            return 0.0;
-        }
-        crate::loops::par_sum(block, block.n, |_, _, _, id| if inside[id] { self.bank[id] } else { 0.0 })
+    /// The grains now cover the cells `now` (`grains` marks them); before, they covered
+    /// `before`. A cell uncovered keeps its ghost colour, a cell newly covered leaves the fluid
+    /// with the colour it holds; both are booked and taken back away from the grains
+    /// ([`GrainSpill::exchange`]), so no phase 1 is made or lost.
+    pub fn exchange(
+        &mut self,
+        block: &Block,
+        c: &mut [f64],
+        before: &[usize],
+        now: &[GrainCell],
+        grains: GrainColour,
+        fixed: bool,
+    ) {
+        self.spill.local = fixed;
+        self.spill.exchange(grains.fluid, grains.inside, c, before, now);
+        self.spill.settle(block, grains.wetting, &|id| grains.open(id), c);
     }
 }
 
@@ -228,7 +196,7 @@ mod tests {
         let mut fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
         let (mut lo, mut hi) = (0.0f64, 1.0f64);
         for _ in 0..steps {
-            adv.advect(&block, 3, &mut c, &u, dt, &mut fill, &[]);
+            adv.advect(&block, 3, &mut c, &u, dt, &mut fill, None);
             for (i, j, k) in block.owned() {
                 lo = lo.min(c[block.idx(i, j, k)]);
                 hi = hi.max(c[block.idx(i, j, k)]);

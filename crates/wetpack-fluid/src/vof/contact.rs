@@ -30,6 +30,7 @@
 //! cells inside grains are filled the same way about the solid's surface normal
 //! ([`super::solid`]).
 
+use super::advect::GrainColour;
 use super::normal::myc_normal;
 use super::plic::Plane;
 use super::solid::{solid_contact, ContactScratch, GrainCell, GrainSurface, SolidWetting};
@@ -115,6 +116,15 @@ impl ColourGhosts {
     /// Per padded cell, whether it lies inside a grain (empty when no grain is set).
     pub fn inside(&self) -> &[bool] {
         &self.inside
+    }
+
+    /// The grains as the colour advection sees them (None before any grain is set).
+    pub fn grain_colour<'a>(&'a self, dom: &'a FlowDomain) -> Option<GrainColour<'a>> {
+        (!self.inside.is_empty()).then_some(GrainColour {
+            inside: &self.inside,
+            fluid: &dom.fluid,
+            wetting: &self.grains,
+        })
     }
 
     /// The cells inside grains, as handed over by [`ColourGhosts::set_grain_cells`].

@@ -285,6 +285,20 @@ impl SolidWetting {
         self.ring_start.push(self.ring.len());
     }
 
+    /// Number of grains (groups) the rings are built for.
+    pub fn groups(&self) -> usize {
+        self.ring_start.len().saturating_sub(1)
+    }
+
+    /// The open cells within two cells of grain `g`'s cells next to the fluid (empty where the
+    /// rings are not built).
+    pub fn ring(&self, g: usize) -> &[usize] {
+        match (self.ring_start.get(g), self.ring_start.get(g + 1)) {
+            (Some(&a), Some(&b)) => &self.ring[a..b],
+            _ => &[],
+        }
+    }
+
     /// Per group, the one pure colour (exactly 0 or 1) every listed open cell holds, if any
     /// (none where the rings are not built).
     fn pure_groups(&self, c: &[f64], out: &mut Vec<Option<f64>>) {

@@ -86,11 +86,11 @@ fn vof_seconds(n: usize, repeats: usize) -> f64 {
     let mut vof = VofAdvection::new(&block);
     // The sphere stays far from the box's faces over the steps timed: no ghost to fill.
     let mut fill = |_: &mut [f64]| {};
-    vof.advect(&block, 3, &mut c, &u, dt, &mut fill, &[]);
+    vof.advect(&block, 3, &mut c, &u, dt, &mut fill, None);
     let mut best = f64::MAX;
     for _ in 0..repeats {
         let t0 = Instant::now();
-        vof.advect(&block, 3, &mut c, &u, dt, &mut fill, &[]);
+        vof.advect(&block, 3, &mut c, &u, dt, &mut fill, None);
         best = best.min(t0.elapsed().as_secs_f64());
     }
     best

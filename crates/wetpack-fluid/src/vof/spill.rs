@@ -1,0 +1,189 @@
+//! Phase 1 that the ghost colour of moving grains puts into the fluid, and taking it back
+//! along the interface away from the grains (docs/method.md, section 3, "The colour at grain
+//! surfaces").
+//!
+//! Around a moving grain the colour is carried upwind from the ghost: the flux out of a grain
+//! cell into an open cell is cut from the ghost's continued interface, which is what keeps a
+//! grain at its contact angle, but the ghost is refilled before every sweep, so what leaves it
+//! is new phase 1 and what enters it is lost. A cell the grain uncovers keeps its ghost
+//! colour; a cell it covers leaves the fluid with the colour it holds. The phase-1 volume
+//! these add to the open cells in a step is
+//!
+//! ```text
+//! S = sum over faces (grain cell, open cell) of the flux into the open cell
+//!   + sum over uncovered cells of c - sum over covered cells of c.
+//! ```
+//!
+//! `S` is taken back from the open interfacial cells more than two cells from every grain, in
+//! proportion to `c (1 - c)`: the interface away from the grains shifts by `S` and keeps its
+//! shape, and the menisci at the grains, which set where a grain rests, are left as the ghost
+//! shaped them. Where no interface lies away from the grains, the cells beside them take it.
+
+use super::solid::{GrainCell, SolidWetting};
+use wetpack_grid::Block;
+
+/// Passes that hand on what clamping to [0, 1] left over.
+const PASSES: usize = 3;
+
+/// The account of the phase 1 the ghost of moving grains puts into the fluid.
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+pub struct GrainSpill {
+    /// Phase-1 volume put into the open cells since the last settling, cell volumes.
+    #[serde(skip)]
+    pending: f64,
+    /// Fixed grains: each grain's account is taken back beside it ([`GrainSpill::settle`]).
+    pub local: bool,
+    /// Per grain, its account when `local`, cell volumes.
+    #[serde(skip)]
+    per_grain: Vec<f64>,
+    /// Phase-1 volume the grains' surfaces put into the open cells (negative: took out) and
+    /// that was taken back away from them, summed with its sign over the run, cell volumes:
+    /// what the volume would be off by without the global correction.
+    pub settled: f64,
+    /// Phase-1 volume that found no open interfacial cell to be taken from (or given to),
+    /// summed over the run, cell volumes: what the scheme failed to conserve.
+    pub unsettled: f64,
+    #[serde(skip)]
+    before: Vec<usize>,
+    #[serde(skip)]
+    near: Vec<usize>,
+}
+
+impl GrainSpill {
+    /// After a sweep along an axis of stride `stride`: add the fluxes (`flux[f]`, phase-1
+    /// volume in cell volumes through the low face of cell `f`, positive along the axis)
+    /// through the faces between the grains' cells next to the fluid and `open` cells.
+    pub fn add_fluxes(&mut self, sw: &SolidWetting, open: &dyn Fn(usize) -> bool, flux: &[f64], stride: usize) {
+        if self.local {
+            self.per_grain.resize(sw.groups(), 0.0);
+        }
+        for cell in sw.cells.iter().take_while(|c| c.depth == 1) {
+            let id = cell.id;
+            let mut add = 0.0;
+            if open(id + stride) {
+                add += flux[id + stride];
+            }
+            if open(id - stride) {
+                add -= flux[id];
+            }
+            match self.per_grain.get_mut(cell.group as usize).filter(|_| self.local) {
+                Some(account) => *account += add,
+                None => self.pending += add,
+            }
+        }
+    }
+
+    /// The grains moved from the cells `before` to `now`: a cell uncovered keeps its ghost
+    /// colour and now counts, a cell newly covered no longer counts. The first grains set
+    /// (`before` empty) only define the fluid: nothing is booked.
+    pub fn exchange(&mut self, fluid: &[bool], inside: &[bool], c: &[f64], before: &[usize], now: &[GrainCell]) {
+        if before.is_empty() {
+            return;
+        }
+        self.before.clear();
+        self.before.extend_from_slice(before);
+        self.before.sort_unstable();
+        for g in now {
+            if self.before.binary_search(&g.id).is_err() {
+                self.pending -= c[g.id];
+            }
+        }
+        for &id in before {
+            if fluid[id] && !inside[id] {
+                self.pending += c[id];
+            }
+        }
+    }
+
+    /// Take the account back from the open interfacial cells more than two cells from every
+    /// grain of `sw` (`open(id)`: the colour of `id` counts), in proportion to `c (1 - c)`,
+    /// each cell kept in [0, 1]; where there are none, from those beside the grains. One
+    /// ordered pass over the cells, so the result does not depend on threads.
+    pub fn settle(&mut self, b: &Block, sw: &SolidWetting, open: &dyn Fn(usize) -> bool, c: &mut [f64]) {
+        if self.local {
+            self.settle_beside(sw, c);
+        }
+        let mut left = std::mem::take(&mut self.pending);
+        if left == 0.0 {
+            return;
+        }
+        self.settled += left;
+        self.near.clear();
+        for g in 0..sw.groups() {
+            self.near.extend_from_slice(sw.ring(g));
+        }
+        self.near.sort_unstable();
+        self.near.dedup();
+        for far_only in [true, false] {
+            for _ in 0..PASSES {
+                if left == 0.0 {
+                    break;
+                }
+                let near = &self.near;
+                let weight = |id: usize, v: f64| {
+                    if v <= 0.0 || v >= 1.0 || !open(id) || (far_only && near.binary_search(&id).is_ok()) {
+                        0.0
+                    } else {
+                        v * (1.0 - v)
+                    }
+                };
+                let total: f64 = b.owned().map(|(i, j, k)| b.idx(i, j, k)).map(|id| weight(id, c[id])).sum();
+                if total <= 0.0 {
+                    break;
+                }
+                let share = left / total;
+                left = 0.0;
+                for (i, j, k) in b.owned() {
+                    let id = b.idx(i, j, k);
+                    let w = weight(id, c[id]);
+                    if w > 0.0 {
+                        let want = share * w;
+                        let v = (c[id] - want).clamp(0.0, 1.0);
+                        left += want - (c[id] - v);
+                        c[id] = v;
+                    }
+                }
+            }
+        }
+        self.unsettled += left;
+    }
+
+    /// Take each fixed grain's account back from the open cells within two cells of its
+    /// surface, in proportion to `c (1 - c)` (else to the colour of the phase in excess), each
+    /// kept in [0, 1]; what finds no room joins the global account.
+    fn settle_beside(&mut self, sw: &SolidWetting, c: &mut [f64]) {
+        for (g, account) in self.per_grain.iter_mut().enumerate() {
+            let mut left = std::mem::take(account);
+            let ring = sw.ring(g);
+            for pass in 0..2 * PASSES {
+                if left == 0.0 {
+                    break;
+                }
+                let interface = pass < PASSES;
+                let excess = left > 0.0;
+                let weight = |v: f64| {
+                    if interface {
+                        v * (1.0 - v)
+                    } else if excess {
+                        v
+                    } else {
+                        1.0 - v
+                    }
+                };
+                let total: f64 = ring.iter().map(|&id| weight(c[id])).sum();
+                if total <= 0.0 {
+                    continue;
+                }
+                let share = left / total;
+                left = 0.0;
+                for &id in ring {
+                    let want = share * weight(c[id]);
+                    let v = (c[id] - want).clamp(0.0, 1.0);
+                    left += want - (c[id] - v);
+                    c[id] = v;
+                }
+            }
+            self.pending += left;
+        }
+    }
+}
