@@ -1,6 +1,6 @@
-//! Phase 1 that the ghost colour of moving grains puts into the fluid, and taking it back
-//! along the interface away from the grains (docs/method.md, section 3, "The colour at grain
-//! surfaces").
+//! Phase 1 that the ghost colour of grains puts into the fluid, and taking it back: beside
+//! each fixed grain, along the interface away from moving ones (docs/method.md, section 3,
+//! "The colour at grain surfaces").
 //!
 //! Around a moving grain the colour is carried upwind from the ghost: the flux out of a grain
 //! cell into an open cell is cut from the ghost's continued interface, which is what keeps a
@@ -14,10 +14,13 @@
 //!   + sum over uncovered cells of c - sum over covered cells of c.
 //! ```
 //!
-//! `S` is taken back from the open interfacial cells more than two cells from every grain, in
-//! proportion to `c (1 - c)`: the interface away from the grains shifts by `S` and keeps its
-//! shape, and the menisci at the grains, which set where a grain rests, are left as the ghost
-//! shaped them. Where no interface lies away from the grains, the cells beside them take it.
+//! `S` is taken back in the same step. Around fixed grains each grain's share is taken back
+//! from the open cells within two cells of its surface, in proportion to `c (1 - c)`: the water
+//! is conserved where it was made. Around moving grains, whose cover events come in whole
+//! cells and would jolt the menisci beside them, `S` is taken back from the open interfacial
+//! cells more than two cells from every grain, in proportion to `c (1 - c)`: a global
+//! correction that keeps the total and leaves the menisci at the grains as the ghost shaped
+//! them, but not the local distribution ([`GrainSpill::settled`] is its size).
 
 use super::solid::{GrainCell, SolidWetting};
 use wetpack_grid::Block;
@@ -95,10 +98,11 @@ impl GrainSpill {
         }
     }
 
-    /// Take the account back from the open interfacial cells more than two cells from every
-    /// grain of `sw` (`open(id)`: the colour of `id` counts), in proportion to `c (1 - c)`,
-    /// each cell kept in [0, 1]; where there are none, from those beside the grains. One
-    /// ordered pass over the cells, so the result does not depend on threads.
+    /// Take the accounts back: fixed grains' beside each grain first; then the rest, and the account of moving grains, from
+    /// the open interfacial cells more than two cells from every grain of `sw` (`open(id)`:
+    /// the colour of `id` counts), in proportion to `c (1 - c)`, each cell kept in [0, 1];
+    /// where there are none, from those beside the grains. Ordered passes over the cells, so
+    /// the result does not depend on threads.
     pub fn settle(&mut self, b: &Block, sw: &SolidWetting, open: &dyn Fn(usize) -> bool, c: &mut [f64]) {
         if self.local {
             self.settle_beside(sw, c);
@@ -127,21 +131,10 @@ impl GrainSpill {
                         v * (1.0 - v)
                     }
                 };
-                let total: f64 = b.owned().map(|(i, j, k)| b.idx(i, j, k)).map(|id| weight(id, c[id])).sum();
-                if total <= 0.0 {
-                    break;
-                }
-                let share = left / total;
-                left = 0.0;
-                for (i, j, k) in b.owned() {
-                    let id = b.idx(i, j, k);
-                    let w = weight(id, c[id]);
-                    if w > 0.0 {
-                        let want = share * w;
-                        let v = (c[id] - want).clamp(0.0, 1.0);
-                        left += want - (c[id] - v);
-                        c[id] = v;
-                    }
+                let cells = || b.owned().map(|(i, j, k)| b.idx(i, j, k));
+                match take_back(cells, weight, left, c) {
+                    Some(rest) => left = rest,
+                    None => break,
                 }
             }
         }
@@ -170,20 +163,37 @@ impl GrainSpill {
                         1.0 - v
                     }
                 };
-                let total: f64 = ring.iter().map(|&id| weight(c[id])).sum();
-                if total <= 0.0 {
-                    continue;
-                }
-                let share = left / total;
-                left = 0.0;
-                for &id in ring {
-                    let want = share * weight(c[id]);
-                    let v = (c[id] - want).clamp(0.0, 1.0);
-                    left += want - (c[id] - v);
-                    c[id] = v;
+                if let Some(rest) = take_back(|| ring.iter().copied(), |_, v| weight(v), left, c) {
+                    left = rest;
                 }
             }
             self.pending += left;
         }
     }
+}
+
+/// Take `left` (cell volumes of phase 1) out of `cells` in proportion to `weight(id, c)`,
+/// each cell kept in [0, 1]; what clamping left over, or None where every weight is zero.
+fn take_back<I: Iterator<Item = usize>>(
+    cells: impl Fn() -> I,
+    weight: impl Fn(usize, f64) -> f64,
+    left: f64,
+    c: &mut [f64],
+) -> Option<f64> {
+    let total: f64 = cells().map(|id| weight(id, c[id])).sum();
+    if total <= 0.0 {
+        return None;
+    }
+    let share = left / total;
+    let mut rest = 0.0;
+    for id in cells() {
+        let w = weight(id, c[id]);
+        if w > 0.0 {
+            let want = share * w;
+            let v = (c[id] - want).clamp(0.0, 1.0);
+            rest += want - (c[id] - v);
+            c[id] = v;
+        }
+    }
+    Some(rest)
 }
