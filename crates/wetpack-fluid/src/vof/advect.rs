@@ -66,9 +66,9 @@ impl VofAdvection {
     /// cell included, carries the volume cut from its upwind cell's PLIC plane, the ghost's
     /// continued interface on the grain's side: that keeps the menisci at the grains' angles.
     /// What those fluxes put into the open cells, and what a moving grain uncovers and covers
-    /// ([`VofAdvection::exchange`]), is booked and taken back from the interface away from the
-    /// grains ([`GrainSpill`]), so phase 1 in the open cells is conserved (docs/method.md,
-    /// section 3, "The colour at grain surfaces").
+    /// ([`VofAdvection::exchange`]), is booked and taken back: beside each fixed grain, along
+    /// the interface away from moving ones ([`GrainSpill`]; docs/method.md, section 3, "The
+    /// colour at grain surfaces").
     #[allow(clippy::too_many_arguments)]
     pub fn advect(
         &mut self,
@@ -140,8 +140,8 @@ impl VofAdvection {
 
     /// The grains now cover the cells `now` (`grains` marks them); before, they covered
     /// `before`. A cell uncovered keeps its ghost colour, a cell newly covered leaves the fluid
-    /// with the colour it holds; both are booked and taken back away from the grains
-    /// ([`GrainSpill::exchange`]), so no phase 1 is made or lost.
+    /// with the colour it holds; both are booked and taken back ([`GrainSpill::exchange`];
+    /// `fixed`: the grains do not move, and each one's account is settled beside it).
     pub fn exchange(
         &mut self,
         block: &Block,

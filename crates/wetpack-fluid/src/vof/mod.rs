@@ -3,8 +3,8 @@
 //! cut cell is a plane (PLIC, [`plic`]) with a Mixed-Youngs-Centred normal ([`normal`]), and
 //! the fluxes through the faces are the exact volumes of phase 1 swept through them, one
 //! direction at a time with the Weymouth-Yue correction ([`advect`]). Ghost cells carry the
-//! contact angle of the walls ([`contact`]), masked solids and grains ([`solid`]); what the ghost of a moving grain puts into the fluid
-//! is taken back beside it ([`spill`]).
+//! contact angle of the walls ([`contact`]), masked solids and grains ([`solid`]); what the
+//! ghost of a grain puts into the fluid is taken back ([`spill`]).
 
 pub mod advect;
 pub mod contact;

@@ -303,8 +303,8 @@ impl SolidWetting {
     /// (none where the rings are not built).
     fn pure_groups(&self, c: &[f64], out: &mut Vec<Option<f64>>) {
         out.clear();
-        for g in 0..self.ring_start.len().saturating_sub(1) {
-            let cells = &self.ring[self.ring_start[g]..self.ring_start[g + 1]];
+        for g in 0..self.groups() {
+            let cells = self.ring(g);
             let first = cells.first().map(|&id| c[id]);
             let pure = first.filter(|&v| (v == 0.0 || v == 1.0) && cells.iter().all(|&id| c[id] == v));
             out.push(pure);
