@@ -27,7 +27,7 @@ use crate::forcing::{
 use crate::wetting::grain_cells;
 use std::time::Instant;
 use wetpack_dem::DemSystem;
-use wetpack_fluid::timestep::capillary_dt;
+use wetpack_fluid::timestep::{capillary_dt, CapillaryDamping};
 use wetpack_fluid::vof::solid::{GrainCell, GrainSurface};
 use wetpack_fluid::{FlowDomain, FlowSolver, SolveStats, StepStats};
 
@@ -238,18 +238,17 @@ impl CoupledSystem {
     }
 
     /// The time step the flow allows now, capped for mobile grains so that no grain surface
-    /// moves more than `grain_cfl` cells, s. Grains between plates (the gap-averaged model)
-    /// keep Brackbill's capillary step rather than the larger one the plates' friction allows
-    /// the fluid alone: the projection sees a grain's faces through the fictitious fluid's
-    /// inertia, without the friction, so the pressure around the grains builds up over many
-    /// steps, the more slowly the larger the step (docs/method.md section 4).
+    /// moves more than `grain_cfl` cells, s. Coupled grains keep Brackbill's capillary step
+    /// rather than the larger one the plates' friction or the viscosity allows the fluid alone
+    /// (docs/method.md, "The capillary step"): between plates the projection sees a grain's
+    /// faces through the fictitious fluid's inertia, without the friction, so the pressure
+    /// around the grains builds up over many steps, the more slowly the larger the step; on a
+    /// resolved grid the floating disk's rest height moves by 5 % at the viscous step.
     pub fn stable_dt(&self) -> f64 {
         let mut cap = f64::MAX;
-        if let (Some(_), Some(tp), false) =
-            (self.flow.dom.gap, &self.flow.two_phase, self.params.mobility == Mobility::Uncoupled)
-        {
+        if let (Some(tp), false) = (&self.flow.two_phase, self.params.mobility == Mobility::Uncoupled) {
             if tp.sigma > 0.0 {
-                cap = capillary_dt(self.flow.dom.block.h, tp.density, tp.viscosity, tp.sigma, None);
+                cap = capillary_dt(self.flow.dom.block.h, tp.density, tp.viscosity, tp.sigma, CapillaryDamping::NONE);
             }
         }
         if self.params.mobility == Mobility::Mobile {

@@ -28,7 +28,7 @@ use crate::poisson::SolveStats;
 use crate::projection::{face_gradient, FrictionDensity, Projection};
 use crate::tension::curvature::curvature;
 use crate::tension::force::surface_tension_acceleration;
-use crate::timestep::{capillary_dt, next_dt};
+use crate::timestep::{capillary_dt, next_dt, CapillaryDamping};
 use crate::viscous::{cv_viscosity, PenaltyFace, Props, Viscous};
 use crate::vof::advect::VofAdvection;
 use crate::vof::contact::ColourGhosts;
@@ -208,7 +208,7 @@ impl FlowSolver {
     pub fn stable_dt(&self, extra: f64) -> f64 {
         let h = self.dom.block.h;
         let capillary = match &self.two_phase {
-            Some(tp) if tp.sigma > 0.0 => capillary_dt(h, tp.density, tp.viscosity, tp.sigma, self.dom.gap),
+            Some(tp) if tp.sigma > 0.0 => capillary_dt(h, tp.density, tp.viscosity, tp.sigma, self.capillary_damping()),
             _ => f64::MAX,
         };
         next_dt(
@@ -220,6 +220,17 @@ impl FlowSolver {
             self.params.dt_growth,
             self.last_dt,
         )
+    }
+
+    /// What damps the shortest capillary wave implicitly here (docs/method.md, "The capillary
+    /// step"): the plates of a gap-averaged grid; on a resolved 2D grid the viscosity, with the
+    /// weight `2 theta - 1` of the theta-scheme. 3D grids keep Brackbill's step: there the
+    /// explicit cross-component viscous part grows a drop's spurious flow at the 3D analogue of
+    /// the viscous bound. Between plates the in-plane viscosity is not counted.
+    pub fn capillary_damping(&self) -> CapillaryDamping {
+        let resolved_2d = self.dom.gap.is_none() && self.dom.block.is_2d();
+        let viscous = if resolved_2d { (2.0 * self.params.theta - 1.0).max(0.0) } else { 0.0 };
+        CapillaryDamping { viscous, plates: self.dom.gap }
     }
 
     /// Advance by `dt`: the three stages in order.

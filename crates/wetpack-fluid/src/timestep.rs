@@ -14,21 +14,49 @@ pub fn next_dt(h: f64, umax: f64, cfl: f64, dt_max: f64, extra: f64, growth: f64
     dt
 }
 
-/// Capillary limit of explicit surface tension on cells of size `h`: Brackbill's
-/// `dt_c = sqrt((rho1 + rho2) h^3 / (2 pi sigma))`. Between plates `b` apart (the gap-averaged
-/// model) the plates' implicit friction damps the grid's shortest capillary wave, and the
-/// limit becomes `dt_f + sqrt(dt_f^2 + dt_c^2)` with
-/// `dt_f = 3 (mu1 + mu2) h^3 / (2 pi b^2 sigma)` (docs/method.md, "The capillary step between
-/// plates"): the stability bound of that wave under backward-Euler friction, with the same
-/// wavenumber as Brackbill's.
-pub fn capillary_dt(h: f64, density: [f64; 2], viscosity: [f64; 2], sigma: f64, gap: Option<f64>) -> f64 {
-    let inertial = ((density[0] + density[1]) * h * h * h / (std::f64::consts::TAU * sigma)).sqrt();
-    match gap {
-        Some(b) => {
-            let friction = 3.0 * (viscosity[0] + viscosity[1]) * h * h * h / (std::f64::consts::TAU * b * b * sigma);
-            friction + friction.hypot(inertial)
-        }
-        None => inertial,
+/// What damps the grid's shortest capillary wave implicitly, besides its inertia.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CapillaryDamping {
+    /// Weight of the fluids' viscosity, `2 theta - 1` for the viscous theta-scheme (1 under
+    /// backward Euler, 0 under Crank-Nicolson, which gains nothing on the wave).
+    pub viscous: f64,
+    /// The plates `b` apart of the gap-averaged model, m.
+    pub plates: Option<f64>,
+}
+
+impl CapillaryDamping {
+    /// Nothing counted: Brackbill's step.
+    pub const NONE: CapillaryDamping = CapillaryDamping { viscous: 0.0, plates: None };
+}
+
+/// Capillary limit of explicit surface tension on cells of size `h` (docs/method.md, "The
+/// capillary step"). Brackbill's `dt_c = sqrt((rho1 + rho2) h^3 / (2 pi sigma))` is the bound
+/// `2 / omega` of the grid's shortest capillary wave. Implicit damping `C` of a wave of
+/// stiffness `S = sigma k^2` raises it to `dt_f + sqrt(dt_f^2 + dt_c^2)` with `dt_f = C / S`:
+///
+/// * viscosity, on a 2D grid: on its shortest interface wave `k = pi / h`,
+///   `C = 2 (mu1 + mu2) lambda_h / k` with the grid Laplacian's eigenvalue `lambda_h = 4 / h^2`
+///   on that wave, weighted by `2 theta - 1` under the theta-scheme:
+///   `dt_f = (2 theta - 1) 8 (mu1 + mu2) h / (pi^3 sigma)`, `0.258 (mu1 + mu2) h / sigma` under
+///   backward Euler, the form of Galusinski & Vigneaux's viscous-capillary bound (2008). 3D
+///   grids do not count it ([`crate::FlowSolver::capillary_damping`]);
+/// * the plates' friction of the gap-averaged model, `C = 12 (mu1 + mu2) / (b^2 k)` on
+///   Brackbill's wave `k^3 = 8 pi / h^3`: `dt_f = 3 (mu1 + mu2) h^3 / (2 pi b^2 sigma)`.
+pub fn capillary_dt(h: f64, density: [f64; 2], viscosity: [f64; 2], sigma: f64, damping: CapillaryDamping) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let inertial = ((density[0] + density[1]) * h * h * h / (TAU * sigma)).sqrt();
+    let mu = viscosity[0] + viscosity[1];
+    let mut friction = 0.0;
+    if damping.viscous > 0.0 {
+        friction += damping.viscous * 8.0 * mu * h / (PI.powi(3) * sigma);
+    }
+    if let Some(b) = damping.plates {
+        friction += 3.0 * mu * h * h * h / (TAU * b * b * sigma);
+    }
+    if friction > 0.0 {
+        friction + friction.hypot(inertial)
+    } else {
+        inertial
     }
 }
 
@@ -42,14 +70,34 @@ mod tests {
     fn capillary_step_between_plates() {
         let (h, rho, mu, sigma) = (5.0e-4, [1000.0, 960.0], [1.0e-3, 0.34], 0.013);
         let brackbill = (1960.0 * h * h * h / (std::f64::consts::TAU * sigma)).sqrt();
-        assert_eq!(capillary_dt(h, rho, mu, sigma, None), brackbill);
-        let plates = capillary_dt(h, rho, mu, sigma, Some(1.0e-3));
+        let between = CapillaryDamping { plates: Some(1.0e-3), ..CapillaryDamping::NONE };
+        assert_eq!(capillary_dt(h, rho, mu, sigma, CapillaryDamping::NONE), brackbill);
+        let plates = capillary_dt(h, rho, mu, sigma, between);
         let friction = 3.0 * 0.341 * h * h * h / (std::f64::consts::TAU * 1.0e-6 * sigma);
         assert!((plates - (friction + (friction * friction + brackbill * brackbill).sqrt())).abs() < 1e-15);
         assert!(plates > brackbill && plates > 2.0 * friction);
-        let viscous = capillary_dt(h, rho, [1.0, 100.0], sigma, Some(1.0e-3));
+        let viscous = capillary_dt(h, rho, [1.0, 100.0], sigma, between);
         let relaxation = 2.0 * 3.0 * 101.0 * h * h * h / (std::f64::consts::TAU * 1.0e-6 * sigma);
         assert!((viscous / relaxation - 1.0).abs() < 1e-3, "{viscous} against {relaxation}");
+    }
+
+    /// Under backward-Euler viscosity the step is `dt_f + sqrt(dt_f^2 + dt_c^2)` with
+    /// `dt_f = 8 (mu1 + mu2) h / (pi^3 sigma)`, `8 / pi^3 = 0.258012`; it tends to Brackbill's
+    /// as the viscosity vanishes, and Crank-Nicolson keeps Brackbill's.
+    #[test]
+    fn capillary_step_with_viscosity() {
+        let (h, rho, mu, sigma) = (6.25e-5, [1000.0, 960.0], [1.0e-3, 0.34], 0.013);
+        let brackbill = capillary_dt(h, rho, mu, sigma, CapillaryDamping::NONE);
+        let viscous = CapillaryDamping { viscous: 1.0, plates: None };
+        let dt_f = 0.258012 * 0.341 * h / sigma;
+        let expected = dt_f + (dt_f * dt_f + brackbill * brackbill).sqrt();
+        let dt = capillary_dt(h, rho, mu, sigma, viscous);
+        assert!((dt / expected - 1.0).abs() < 1e-5, "{dt} against {expected}");
+        assert!(dt > 11.0 * brackbill, "{dt} against {brackbill}");
+        let thin = capillary_dt(h, rho, [1e-12, 1e-12], sigma, viscous);
+        assert!((thin / brackbill - 1.0).abs() < 1e-6);
+        let crank_nicolson = CapillaryDamping { viscous: 0.0, ..viscous };
+        assert_eq!(capillary_dt(h, rho, mu, sigma, crank_nicolson), brackbill);
     }
 
     #[test]

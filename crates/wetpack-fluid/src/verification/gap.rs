@@ -233,7 +233,8 @@ pub fn plate_capillary_wave(n: usize, zigzag: f64, dt_factor: f64, t_end: f64) -
     let alternating =
         |y: &[f64]| y.iter().enumerate().map(|(i, v)| if i % 2 == 0 { *v } else { -*v }).sum::<f64>() / n as f64;
     let zig0 = alternating(&columns(&s));
-    let bound = crate::timestep::capillary_dt(h, [rho1, rho2], [mu1, mu2], sigma, Some(gap));
+    let plates = crate::timestep::CapillaryDamping { plates: Some(gap), ..crate::timestep::CapillaryDamping::NONE };
+    let bound = crate::timestep::capillary_dt(h, [rho1, rho2], [mu1, mu2], sigma, plates);
     let mut first = None;
     while s.time < t_end {
         let dt = (dt_factor * bound).min(t_end - s.time);

@@ -5,6 +5,7 @@
 pub mod analytic;
 pub mod apparent;
 pub mod bubble;
+pub mod capillary_step;
 pub mod capillary_wave;
 pub mod drops;
 pub mod gap;

@@ -4,7 +4,7 @@ use std::path::Path;
 use std::process::ExitCode;
 use wetpack_case::build::grains::build_grains;
 use wetpack_case::run::block_of;
-use wetpack_fluid::timestep::capillary_dt;
+use wetpack_fluid::timestep::{capillary_dt, CapillaryDamping};
 
 /// Cells per grain diameter below which `check` warns.
 const RESOLUTION_WARNING: f64 = 8.0;
@@ -81,14 +81,30 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
         if f.surface_tension > 0.0 {
             let (density, viscosity) =
                 ([f.invading.density, f.defending.density], [f.invading.viscosity, f.defending.viscosity]);
-            // Coupled grains between plates keep Brackbill's step (CoupledSystem::stable_dt).
+            // Coupled grains keep Brackbill's step (CoupledSystem::stable_dt).
             let coupled = c.grains.is_some() && c.coupling.mode != wetpack_case::schema::CouplingMode::None;
-            let gap = c.domain.averaged_gap().filter(|_| !coupled);
-            let dt_cap = capillary_dt(block.h, density, viscosity, f.surface_tension, gap);
-            let law = if gap.is_some() {
-                "dt_f + sqrt(dt_f^2 + dt_c^2): the plates' friction, dt_f = 3 (mu1 + mu2) h^3 / (2 pi b^2 sigma)"
+            let averaged = c.domain.averaged_gap();
+            let damping = if coupled {
+                CapillaryDamping::NONE
             } else {
-                "sqrt((rho1 + rho2) h^3 / (2 pi sigma))"
+                CapillaryDamping {
+                    viscous: if averaged.is_none() && block.is_2d() {
+                        (2.0 * c.solver.theta(true) - 1.0).max(0.0)
+                    } else {
+                        0.0
+                    },
+                    plates: averaged,
+                }
+            };
+            let dt_cap = capillary_dt(block.h, density, viscosity, f.surface_tension, damping);
+            let law = match damping {
+                CapillaryDamping { plates: Some(_), .. } => {
+                    "dt_f + sqrt(dt_f^2 + dt_c^2): the plates' friction, dt_f = 3 (mu1 + mu2) h^3 / (2 pi b^2 sigma)"
+                }
+                CapillaryDamping { viscous, .. } if viscous > 0.0 => {
+                    "dt_f + sqrt(dt_f^2 + dt_c^2): the viscosity, dt_f = (2 theta - 1) 8 (mu1 + mu2) h / (pi^3 sigma)"
+                }
+                _ => "sqrt((rho1 + rho2) h^3 / (2 pi sigma))",
             };
             println!("capillary dt    {dt_cap:e} s ({law})");
         }

@@ -42,6 +42,7 @@ const FAST: &[Case] = &[
     ("wetting_window", flow::apparent::pinning_window),
     ("capillary_wave", flow::capillary_wave::capillary_wave_checks),
     ("hysing_case2", flow::bubble::hysing_case2_checks),
+    ("capillary_step", flow::capillary_step::capillary_step_checks),
     ("hydrostatic", couple::hydrostatic::hydrostatic_checks),
     ("zick_homsy", couple::arrays::zick_homsy_16),
     ("hele_shaw_disk", couple::hele_shaw::hele_shaw_disk),
