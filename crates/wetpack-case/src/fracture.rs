@@ -1,16 +1,16 @@
-//! The pack's fracture, measured on the top-view void-fraction image as the reference paper
-//! counts pixels: `fracture_percent` is the share of the pack region's pixels that are open
-//! fluid at the end (void fraction above 1/2) but were grain at the start (below 1/2).
+//! The pack's fracture, measured on the void-fraction image of `output.view` as the reference
+//! paper counts pixels: `fracture_percent` is the share of the pack region's pixels that are
+//! open fluid at the end (void fraction above 1/2) but were grain at the start (below 1/2).
 //!
-//! A pixel is a column of cells (one cell on a 2D grid), its void fraction the column mean of
-//! `1 - lambda` over open cells, as in `images/void_fraction_*.png`. The pack region is the
-//! annulus around the cylinder's axis from the innermost to the outermost grain edge at the
-//! start (the box the start pack spans without a cylinder); masked pixels (outside the rim) are
+//! A pixel of the top view is a column of cells (one cell on a 2D grid), its void fraction the
+//! column mean of `1 - lambda` over open cells; of the side view, one cell of the x-z slice at
+//! mid-y; as in `images/void_fraction_*.png`. The pack region is, from the top, the annulus
+//! around the cylinder's axis from the innermost to the outermost grain edge at the start; else
+//! the rectangle the start pack spans in the view's plane. Masked pixels (outside the rim) are
 //! not counted. `displaced_percent` is a different quantity: the share of grains that moved more
 //! than their radius.
 
-use crate::output::image::top_view_mean;
-use crate::schema::Case;
+use crate::schema::{Case, View};
 use wetpack_couple::{solid_fraction, SolidFractionScratch};
 use wetpack_dem::Grains;
 use wetpack_grid::{Block, CellMask};
@@ -39,16 +39,19 @@ pub fn fracture_percent(case: &Case, block: &Block, mask: &CellMask, grains: &Gr
     }
     let mut start = grains.clone();
     start.pos.clone_from(&start.start_pos);
-    let cells = block.n;
-    let before = top_view_mean(cells, &void_fraction(block, mask, &start));
-    let after = top_view_mean(cells, &void_fraction(block, mask, grains));
-    let in_pack = pack_region(case, &start);
+    let (cells, view) = (block.n, case.output.view);
+    let before = view.project(cells, &void_fraction(block, mask, &start));
+    let after = view.project(cells, &void_fraction(block, mask, grains));
+    let in_pack = pack_region(case, view, &start);
+    let [u, v] = view.axes();
+    let [nu, nv] = view.pixels(cells);
     let (mut region, mut opened) = (0usize, 0usize);
-    for j in 0..cells[1] {
-        for i in 0..cells[0] {
-            let p = i + cells[0] * j;
-            let x = block.centre(i as isize, j as isize, 0);
-            if !before[p].is_finite() || !in_pack(x[0], x[1]) {
+    for j in 0..nv {
+        for i in 0..nu {
+            let p = i + nu * j;
+            let (jy, kz) = if view == View::Top { (j, 0) } else { (View::slice_row(cells), j) };
+            let x = block.centre(i as isize, jy as isize, kz as isize);
+            if !before[p].is_finite() || !in_pack(x[u], x[v]) {
                 continue;
             }
             region += 1;
@@ -60,9 +63,9 @@ pub fn fracture_percent(case: &Case, block: &Block, mask: &CellMask, grains: &Gr
     100.0 * opened as f64 / region.max(1) as f64
 }
 
-/// Whether an in-plane point lies in the region the start pack spans.
-fn pack_region(case: &Case, g: &Grains) -> Box<dyn Fn(f64, f64) -> bool> {
-    match &case.domain.cylinder {
+/// Whether a point of the view's plane lies in the region the start pack spans.
+fn pack_region(case: &Case, view: View, g: &Grains) -> Box<dyn Fn(f64, f64) -> bool> {
+    match case.domain.cylinder.as_ref().filter(|_| view == View::Top) {
         Some(c) => {
             let centre = c.centre;
             let dist = |i: usize| ((g.pos[i][0] - centre[0]).powi(2) + (g.pos[i][1] - centre[1]).powi(2)).sqrt();
@@ -74,8 +77,9 @@ fn pack_region(case: &Case, g: &Grains) -> Box<dyn Fn(f64, f64) -> bool> {
             })
         }
         None => {
-            let lo = [0, 1].map(|a| (0..g.len()).map(|i| g.pos[i][a] - g.radius[i]).fold(f64::MAX, f64::min));
-            let hi = [0, 1].map(|a| (0..g.len()).map(|i| g.pos[i][a] + g.radius[i]).fold(f64::MIN, f64::max));
+            let axes = view.axes();
+            let lo = axes.map(|a| (0..g.len()).map(|i| g.pos[i][a] - g.radius[i]).fold(f64::MAX, f64::min));
+            let hi = axes.map(|a| (0..g.len()).map(|i| g.pos[i][a] + g.radius[i]).fold(f64::MIN, f64::max));
             Box::new(move |x, y| x >= lo[0] && x <= hi[0] && y >= lo[1] && y <= hi[1])
         }
     }

@@ -1,5 +1,5 @@
 //! The invasion pattern's metrics of the pore-scale benchmark of Zhao et al. (2019, PNAS 116),
-//! measured on the top view of the invading fluid (docs/method.md, "The invasion pattern"):
+//! measured on the image of the invading fluid in `output.view` (docs/method.md, "The invasion pattern"):
 //!
 //! * `displacement_efficiency`: the share of the pore volume that holds the invading fluid,
 //!   `E = V_1 / V_pore`, with `V_pore` the volume of the fluid cells outside grains and solids;
@@ -11,10 +11,11 @@
 //!   (marching squares between pixel centres, over squares whose four pixels all hold fluid, so
 //!   that the fluid's contact with grains and walls does not count).
 //!
-//! A pixel is a column of cells (one cell on a 2D grid); its colour the mean over the column's
-//! fluid cells, NaN where it has none, as in `images/volume_fraction_*.png`.
+//! A pixel of the top view is a column of cells (one cell on a 2D grid), its colour the mean
+//! over the column's fluid cells; of the side view, one cell of the x-z slice at mid-y; NaN
+//! where it has no fluid, as in `images/volume_fraction_*.png`.
 
-use crate::output::image::top_view_mean;
+use crate::schema::View;
 use wetpack_couple::{solid_fraction, SolidFractionScratch};
 use wetpack_dem::Grains;
 use wetpack_fluid::FlowSolver;
@@ -30,10 +31,10 @@ pub struct Invasion {
     pub finger_width: Option<f64>,
 }
 
-/// The invasion metrics of `flow`'s colour with `grains` where they are now (None for a
-/// single-phase flow). The pore volume is the void volume `sum (1 - lambda) V_cell` of the
-/// fluid cells.
-pub fn invasion(flow: &FlowSolver, grains: Option<&Grains>) -> Option<Invasion> {
+/// The invasion metrics of `flow`'s colour with `grains` where they are now, on the `view`'s
+/// image (None for a single-phase flow). The pore volume is the void volume
+/// `sum (1 - lambda) V_cell` of the fluid cells.
+pub fn invasion(flow: &FlowSolver, grains: Option<&Grains>, view: View) -> Option<Invasion> {
     let tp = flow.two_phase.as_ref()?;
     let dom = &flow.dom;
     let b = &dom.block;
@@ -48,18 +49,18 @@ pub fn invasion(flow: &FlowSolver, grains: Option<&Grains>) -> Option<Invasion> 
         .map(|(i, j, k)| b.idx(i, j, k))
         .map(|c| if flow.colour_counts(c) { tp.c[c] } else { f64::NAN })
         .collect();
-    let view = TopView { n: [b.n[0], b.n[1]], h: b.h, values: top_view_mean(b.n, &colour) };
+    let image = ViewImage { n: view.pixels(b.n), h: b.h, values: view.project(b.n, &colour) };
     Some(Invasion {
         efficiency: flow.phase_volume() / (pore * dom.cell_volume()).max(f64::MIN_POSITIVE),
-        fractal: fractal_dimension(&view),
-        finger_width: finger_width(&view),
+        fractal: fractal_dimension(&image),
+        finger_width: finger_width(&image),
     })
 }
 
-/// A top-view image: `nx` x `ny` pixels (x fastest) of side `h`, NaN where no fluid is.
+/// An image of the view: `nu` x `nv` pixels (width fastest) of side `h`, NaN where no fluid is.
 #[derive(Debug, Clone)]
-pub struct TopView {
-    /// Pixels along x and y.
+pub struct ViewImage {
+    /// Pixels along the image's width and height.
     pub n: [usize; 2],
     /// Pixel side, m.
     pub h: f64,
@@ -67,7 +68,7 @@ pub struct TopView {
     pub values: Vec<f64>,
 }
 
-impl TopView {
+impl ViewImage {
     fn at(&self, i: usize, j: usize) -> f64 {
         self.values[i + self.n[0] * j]
     }
@@ -79,7 +80,7 @@ impl TopView {
 
 /// The box-counting dimension of the invaded pixels, with the box sizes it was fitted over
 /// (pixels), or None when the pattern spans fewer than three of them.
-pub fn fractal_dimension(view: &TopView) -> Option<(f64, Vec<usize>)> {
+pub fn fractal_dimension(view: &ViewImage) -> Option<(f64, Vec<usize>)> {
     let [nx, ny] = view.n;
     let (mut lo, mut hi) = ([usize::MAX; 2], [0usize; 2]);
     for j in 0..ny {
@@ -123,7 +124,7 @@ pub fn fractal_dimension(view: &TopView) -> Option<(f64, Vec<usize>)> {
 
 /// Length of the 1/2 contour of the colour over the squares between four fluid pixel centres,
 /// in pixels (marching squares, the crossing on each edge by linear interpolation).
-pub fn contour_length(view: &TopView) -> f64 {
+pub fn contour_length(view: &ViewImage) -> f64 {
     let [nx, ny] = view.n;
     let mut total = 0.0;
     for j in 0..ny.saturating_sub(1) {
@@ -164,7 +165,7 @@ pub fn contour_length(view: &TopView) -> f64 {
 }
 
 /// `w = 2 A / L` (module doc), m; None without an interface.
-pub fn finger_width(view: &TopView) -> Option<f64> {
+pub fn finger_width(view: &ViewImage) -> Option<f64> {
     let [nx, ny] = view.n;
     let area = (0..ny).flat_map(|j| (0..nx).map(move |i| (i, j))).filter(|&(i, j)| view.invaded(i, j)).count();
     let length = contour_length(view);
@@ -175,8 +176,8 @@ pub fn finger_width(view: &TopView) -> Option<f64> {
 mod tests {
     use super::*;
 
-    fn view(n: usize, on: impl Fn(usize, usize) -> bool) -> TopView {
-        TopView { n: [n, n], h: 1.0, values: (0..n * n).map(|p| if on(p % n, p / n) { 1.0 } else { 0.0 }).collect() }
+    fn view(n: usize, on: impl Fn(usize, usize) -> bool) -> ViewImage {
+        ViewImage { n: [n, n], h: 1.0, values: (0..n * n).map(|p| if on(p % n, p / n) { 1.0 } else { 0.0 }).collect() }
     }
 
     /// Box counting gives 2 for a filled square, 1 for a straight line and log2(3) for the
@@ -186,7 +187,7 @@ mod tests {
         let square = view(256, |i, j| i < 128 && j < 128);
         let line = view(256, |i, _| i == 100);
         let sierpinski = view(256, |i, j| i & j == 0);
-        let d = |v: &TopView| fractal_dimension(v).unwrap().0;
+        let d = |v: &ViewImage| fractal_dimension(v).unwrap().0;
         assert!((d(&square) - 2.0).abs() < 1e-12, "{}", d(&square));
         assert!((d(&line) - 1.0).abs() < 1e-12, "{}", d(&line));
         assert!((d(&sierpinski) - 3f64.log2()).abs() < 1e-12, "{}", d(&sierpinski));

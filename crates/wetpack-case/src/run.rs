@@ -10,7 +10,8 @@ use crate::faults::{self, Fault};
 use crate::fracture::{displaced_percent, fracture_percent};
 use crate::load::{case_to_toml, parse_case, LoadedCase};
 use crate::model::Model;
-use crate::output::image::write_top_view;
+use crate::output::image::write_view;
+use crate::output::paraview::{paraview_state, StateSpec};
 use crate::output::plot::write_series_plot;
 use crate::output::pvd::{write_pvd, PvdEntry};
 use crate::output::series::{SeriesRow, SeriesWriter, COLUMNS};
@@ -171,13 +172,14 @@ impl Writer {
             write_grains_vtp(&p, &g.grains).map_err(io(&p))?;
             self.pvd.push(PvdEntry { time, part: 1, file: name });
         }
+        let view = case.output.view;
         let outlines: Vec<[f64; 3]> = grains
             .map(|g| {
                 let gr = &g.grains;
                 (0..gr.len())
-                    .map(|i| {
-                        let x = gr.pos[i];
-                        [(x[0] - b.origin[0]) / b.h, (x[1] - b.origin[1]) / b.h, gr.radius[i] / b.h]
+                    .filter_map(|i| {
+                        let centre = [0, 1, 2].map(|a| (gr.pos[i][a] - b.origin[a]) / b.h);
+                        view.outline(b.n, centre, gr.radius[i] / b.h)
                     })
                     .collect()
             })
@@ -186,14 +188,15 @@ impl Writer {
             let void: Vec<f64> =
                 lam.iter().zip(&open).map(|(l, o)| if *o < 0.5 { f64::NAN } else { 1.0 - l }).collect();
             let p = self.out.join(format!("images/void_fraction_{k:05}.png"));
-            write_top_view(&p, &format!("void fraction, t = {time:.4e} s"), b.n, &void, Some((0.0, 1.0)), &[])
+            write_view(&p, &format!("void fraction, t = {time:.4e} s"), view, b.n, &void, Some((0.0, 1.0)), &[])
                 .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
         }
         if case.output.images && !colour.is_empty() {
             let p = self.out.join(format!("images/volume_fraction_{k:05}.png"));
-            write_top_view(
+            write_view(
                 &p,
                 &format!("volume fraction of phase 1, t = {time:.4e} s"),
+                view,
                 b.n,
                 &fluid_colour,
                 Some((0.0, 1.0)),
@@ -205,12 +208,40 @@ impl Writer {
             let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
             for (name, unit, values) in [("pressure", "Pa", &pres), ("speed", "m/s", &speed)] {
                 let p = self.out.join(format!("images/{name}_{k:05}.png"));
-                write_top_view(&p, &format!("{name} ({unit}), t = {time:.4e} s"), b.n, values, None, &outlines)
+                write_view(&p, &format!("{name} ({unit}), t = {time:.4e} s"), view, b.n, values, None, &outlines)
                     .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
             }
         }
         let p = self.out.join("run.pvd");
-        write_pvd(&p, &self.pvd).map_err(io(&p))
+        write_pvd(&p, &self.pvd).map_err(io(&p))?;
+        self.write_paraview(&arrays.iter().map(|a| a.name).collect::<Vec<_>>(), grains.is_some())
+    }
+
+    /// The fields and the grains as collections of their own (`fields.pvd`, `particles.pvd`)
+    /// and, on a 3D grid, the ParaView state that reads them (`output/paraview.rs`), written
+    /// with the first output.
+    fn write_paraview(&self, fields: &[&str], grains: bool) -> Result<(), CaseError> {
+        for (part, name) in [(0, "fields.pvd"), (1, "particles.pvd")] {
+            let entries: Vec<PvdEntry> =
+                self.pvd.iter().filter(|e| e.part == part).map(|e| PvdEntry { part: 0, ..e.clone() }).collect();
+            if !entries.is_empty() {
+                let p = self.out.join(name);
+                write_pvd(&p, &entries).map_err(io(&p))?;
+            }
+        }
+        let p = self.out.join("paraview_state.py");
+        let b = &self.block;
+        if fields.is_empty() || b.is_2d() || p.exists() {
+            return Ok(());
+        }
+        let middle = |a: usize| b.origin[a] + (b.n[a] / 2) as f64 * b.h + 0.5 * b.h;
+        let spec = StateSpec {
+            centre: [middle(0), middle(1), b.origin[2] + 0.5 * b.n[2] as f64 * b.h],
+            field: if fields.contains(&"colour") { "colour" } else { fields[0] }.to_string(),
+            interface: fields.contains(&"colour"),
+            grains: grains && self.pvd.iter().any(|e| e.part == 1),
+        };
+        write_atomic(&p, paraview_state(&spec).as_bytes()).map_err(io(&p))
     }
 }
 
@@ -559,7 +590,7 @@ fn drive(
     obs.progress(time, dt, steps);
     obs.finish();
 
-    let invasion = sim.model.flow().and_then(|f| invasion(f, sim.model.grains().map(|g| &g.grains)));
+    let invasion = sim.model.flow().and_then(|f| invasion(f, sim.model.grains().map(|g| &g.grains), case.output.view));
     let mut summary = RunSummary {
         name: case.name.clone(),
         steps,

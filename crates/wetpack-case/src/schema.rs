@@ -695,9 +695,12 @@ pub struct Output {
     /// Write grain .vtp files.
     #[serde(default = "yes")]
     pub particles: bool,
-    /// Write PNG top views.
+    /// Write PNG views.
     #[serde(default = "yes")]
     pub images: bool,
+    /// The plane the images and the pattern and fracture metrics look at.
+    #[serde(default)]
+    pub view: View,
     /// Write PNG series plots at the end.
     #[serde(default = "yes")]
     pub plots: bool,
@@ -707,6 +710,17 @@ pub struct Output {
     /// Wall-clock time between checkpoints, s (none: by simulated time only).
     #[serde(default)]
     pub checkpoint_wall_interval: Option<f64>,
+}
+
+/// The plane of the images and the pattern metrics (`output/view.rs`).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum View {
+    /// From above: each pixel the mean over z of a column of cells.
+    #[default]
+    Top,
+    /// From the side: the x-z slice through the middle row of cells along y.
+    Side,
 }
 
 fn default_interval() -> f64 {
@@ -724,6 +738,7 @@ impl Default for Output {
             precision: Precision::F32,
             particles: true,
             images: true,
+            view: View::Top,
             plots: true,
             checkpoint_interval: None,
             checkpoint_wall_interval: None,

@@ -334,6 +334,13 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
     if let Some(t) = o.checkpoint_wall_interval {
         positive("output.checkpoint_wall_interval", t)?;
     }
+    if o.view == View::Side && case.domain.cells[2] < 2 {
+        return Err(CaseError::invalid(
+            "output.view",
+            "side",
+            "the side view is the x-z slice at mid-y and needs more than one cell along z (use \"top\" on a 2D grid)",
+        ));
+    }
     for f in &o.fields {
         if matches!(f.as_str(), "colour" | "curvature") && !case.is_two_phase() {
             return Err(CaseError::invalid(

@@ -90,6 +90,20 @@ const TABLE: &[Bad] = &[
     ),
     bad("unknown precision", GRAINS, "precision = \"f64\"", "precision = \"f16\"", &["precision", "f16"]),
     bad(
+        "unknown view",
+        GRAINS,
+        "precision = \"f64\"",
+        "precision = \"f64\"\nview = \"front\"",
+        &["output.view", "front"],
+    ),
+    bad(
+        "side view of a 2D grid",
+        FLOW,
+        "interval = 0.001\n",
+        "interval = 0.001\nview = \"side\"\n",
+        &["output.view", "side", "along z"],
+    ),
+    bad(
         "unknown output field",
         GRAINS,
         "interval = 0.0005",

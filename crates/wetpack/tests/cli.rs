@@ -623,3 +623,58 @@ fn the_machine_benchmarks_print_their_figures() {
     // bytes per cell.
     assert!(memory > 0.1 && memory < 4.0, "memory ratio {memory}");
 }
+
+/// Width and height of a PNG, from its IHDR chunk.
+fn png_size(path: &Path) -> (u32, u32) {
+    let b = std::fs::read(path).unwrap();
+    let be = |o: usize| u32::from_be_bytes([b[o], b[o + 1], b[o + 2], b[o + 3]]);
+    (be(16), be(20))
+}
+
+#[test]
+fn the_3d_pack_writes_side_views_and_a_paraview_state() {
+    // cases/pack3d.toml on a grid twice as coarse, for 0.01 s: the spheres settle, the water
+    // comes in from below, the images are x-z slices (nx by nz pixels, not nx by ny), the
+    // pattern and fracture metrics are measured on them, and the ParaView state reads the run.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("pack3d");
+    let st = wetpack()
+        .args(["run", "--quiet", "--set", "domain.cells=[24, 24, 28]", "--set", "time.end=0.01"])
+        .args(["--set", "output.interval=0.005", "--out"])
+        .arg(&out)
+        .arg(repo().join("cases/pack3d.toml"))
+        .status()
+        .unwrap();
+    assert!(st.success());
+    // Side view: 24 x 28 pixels drawn at 600 / 28 per pixel, plus the margins and the bar.
+    let scale = 600.0 / 28.0;
+    let (w, h) = png_size(&out.join("images/volume_fraction_00002.png"));
+    assert_eq!((w, h), ((24.0 * scale) as u32 + 140, (28.0 * scale) as u32 + 60));
+    for f in ["fields.pvd", "particles.pvd", "paraview_state.py", "images/void_fraction_00002.png"] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["particles"], 200);
+    let efficiency = summary["displacement_efficiency"].as_f64().unwrap();
+    assert!(efficiency > 0.0 && efficiency < 0.05, "displacement efficiency {efficiency}");
+    assert!(summary["fracture_percent"].as_f64().unwrap() >= 0.0);
+    // pvpython renders through a display: a virtual one (xvfb-run) where there is none.
+    let have =
+        |tool: &str, arg: &str| Command::new(tool).arg(arg).output().map(|o| o.status.success()).unwrap_or(false);
+    let display = std::env::var_os("DISPLAY").is_some();
+    if !have("pvpython", "--version") || !(display || have("xvfb-run", "--help")) {
+        eprintln!("skipping the ParaView half: no `pvpython` or no display and no `xvfb-run` (Debian: apt-get install paraview xvfb; .ci/run does)");
+        return;
+    }
+    let mut pv = if display { Command::new("pvpython") } else { Command::new("xvfb-run") };
+    if !display {
+        pv.args(["-a", "pvpython"]);
+    }
+    let o = pv.args(["paraview_state.py", "--screenshot"]).current_dir(&out).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["images/paraview_slices.png", "images/paraview_3d.png"] {
+        let (w, h) = png_size(&out.join(f));
+        assert_eq!((w, h), (800, 600), "{f}");
+    }
+}

@@ -1,6 +1,7 @@
-//! PNG top views of a cell field (averaged over z) with a colour bar.
+//! PNG views of a cell field (from the top or the side, `output.view`) with a colour bar.
 
 use super::font::ensure_font;
+use crate::schema::View;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -20,43 +21,22 @@ pub fn colour_map(t: f64) -> RGBColor {
     RGBColor((a.0 + f * (b.0 - a.0)) as u8, (a.1 + f * (b.1 - a.1)) as u8, (a.2 + f * (b.2 - a.2)) as u8)
 }
 
-/// The top view of `values` (x fastest, `cells` cells): the mean over z of each column's
-/// finite values, NaN where a column has none (solid, no fluid).
-pub fn top_view_mean(cells: [usize; 3], values: &[f64]) -> Vec<f64> {
-    let [nx, ny, nz] = cells;
-    let mut top = vec![0.0; nx * ny];
-    let mut count = vec![0u32; nx * ny];
-    for k in 0..nz {
-        for j in 0..ny {
-            for i in 0..nx {
-                let v = values[i + nx * (j + ny * k)];
-                if v.is_finite() {
-                    top[i + nx * j] += v;
-                    count[i + nx * j] += 1;
-                }
-            }
-        }
-    }
-    for (t, &n) in top.iter_mut().zip(&count) {
-        *t = if n > 0 { *t / n as f64 } else { f64::NAN };
-    }
-    top
-}
-
-/// Write a top view (x right, y up) of `values` (x fastest, `cells` cells) averaged over z,
-/// coloured between `range` (or the data's min and max), with a titled colour bar, and the
-/// `outlines` (circles `[x, y, r]` in cell units from the grid's low corner) drawn in white.
-pub fn write_top_view(
+/// Write the `view` (x right; y or z up) of `values` (x fastest, `cells` cells), coloured
+/// between `range` (or the data's min and max), with a titled colour bar, and the `outlines`
+/// (circles `[u, v, r]` in pixels from the image's low corner, [`View::outline`]) drawn in
+/// white.
+pub fn write_view(
     path: &Path,
     title: &str,
+    view: View,
     cells: [usize; 3],
     values: &[f64],
     range: Option<(f64, f64)>,
     outlines: &[[f64; 3]],
 ) -> Result<(), String> {
     ensure_font();
-    let [nx, ny, _] = cells;
-    let top = top_view_mean(cells, values);
+    let [nx, ny] = view.pixels(cells);
+    let top = view.project(cells, values);
     let (lo, hi) = range.unwrap_or_else(|| {
         top.iter().filter(|v| v.is_finite()).fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)))
     });

@@ -2,9 +2,11 @@
 
 pub mod font;
 pub mod image;
+pub mod paraview;
 pub mod plot;
 pub mod pvd;
 pub mod series;
+pub mod view;
 pub mod vti;
 pub mod vtp;
 
