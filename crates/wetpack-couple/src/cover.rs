@@ -14,7 +14,9 @@
 
 use crate::fraction::{covered_fraction, depth_for};
 use rayon::prelude::*;
+use std::cell::RefCell;
 use wetpack_dem::Grains;
+use wetpack_grid::geometry::{ball_box_side, refined_fraction};
 use wetpack_grid::Block;
 
 /// The slot of cells in [`Entry::slot`]; slots 0, 1, 2 are the faces normal to x, y, z.
@@ -219,7 +221,19 @@ impl Cover {
     }
 }
 
+thread_local! {
+    /// Per worker: the half-cell boxes' fractions of the grain [`grain_places`] lists.
+    static HALVES: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+}
+
 /// Fill `list` with the places grain `g` covers.
+///
+/// A cell and the control volumes about its faces are each the union of 2^d boxes of half a
+/// cell's edge, and these boxes tile one lattice, offset by a quarter cell from the cells'
+/// centres: the box of half index `m` along an axis is centred at `(m + 1/2) h / 2`. A cut
+/// place is split into those children by [`covered_fraction`]; here each child of the grain's
+/// box is measured once and shared by the places around it (one cell and up to three face
+/// volumes each side), with the places' values unchanged.
 fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mut Vec<Entry>) {
     list.clear();
     let (x, r, h) = (grains.pos[g], grains.radius[g], block.h);
@@ -239,20 +253,82 @@ fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mu
     if i0 > i1 || j0 > j1 || k0 > k1 {
         return;
     }
+    let side = |p: [f64; 3], w: f64| ball_box_side(p, w, x, r, test_dims);
+    if depth == 0 {
+        // No children to share: every place is measured whole.
+        return list_places(block, dims, [i0, j0, k0], [i1, j1, k1], list, |_, _, p| {
+            covered_fraction(p, 0.5 * h, x, r, test_dims, 0)
+        });
+    }
+    // The half lattice of the places' children: from the low half of the first face volume to
+    // the high half of the last, along the axes the grain is tested in (one layer along z for
+    // a disk, whose fraction does not depend on z).
+    let first = [2 * i0 - 1, 2 * j0 - 1, if test_dims == 3 { 2 * k0 - 1 } else { 0 }];
+    let last = [2 * i1 + 2, 2 * j1 + 2, if test_dims == 3 { 2 * k1 + 2 } else { 0 }];
+    let len = [0, 1, 2].map(|a| (last[a] - first[a] + 1) as usize);
+    let q = 0.5 * (0.5 * h);
+    let half_centre = |a: usize, m: isize| block.origin[a] + h * (block.offset[a] as f64 + (m as f64 + 0.5) * 0.5);
+    HALVES.with_borrow_mut(|halves| {
+        halves.clear();
+        for mz in first[2]..=last[2] {
+            for my in first[1]..=last[1] {
+                for mx in first[0]..=last[0] {
+                    let p = [half_centre(0, mx), half_centre(1, my), half_centre(2, mz)];
+                    let leaf = |p: [f64; 3], w: f64| crate::fraction::tangent_plane_fraction(p, w, x, r, test_dims);
+                    halves.push(refined_fraction(p, q, test_dims, depth - 1, &side, &leaf));
+                }
+            }
+        }
+        let at = |m: [isize; 3]| {
+            ((m[2] - first[2]) as usize * len[1] + (m[1] - first[1]) as usize) * len[0] + (m[0] - first[0]) as usize
+        };
+        let zs: &[isize] = if test_dims == 3 { &[0, 1] } else { &[0] };
+        list_places(block, dims, [i0, j0, k0], [i1, j1, k1], list, |slot, ijk, p| {
+            if let Some(f) = side(p, 0.5 * h) {
+                return f;
+            }
+            // The place's low child along each axis: a cell's is 2 i, a face volume's 2 i - 1.
+            let mut low = [2 * ijk[0], 2 * ijk[1], if test_dims == 3 { 2 * ijk[2] } else { 0 }];
+            if slot < CELL && slot < test_dims {
+                low[slot] -= 1;
+            }
+            let mut sum = 0.0;
+            for &dz in zs {
+                for dy in [0, 1] {
+                    for dx in [0, 1] {
+                        sum += halves[at([low[0] + dx, low[1] + dy, low[2] + dz])];
+                    }
+                }
+            }
+            sum / if test_dims == 3 { 8.0 } else { 4.0 }
+        });
+    });
+}
+
+/// Push every place of the cells `lo..=hi` (and the faces one further along each face's
+/// axis) that `fraction(slot, ijk, centre)` finds covered.
+fn list_places(
+    block: &Block,
+    dims: usize,
+    lo: [isize; 3],
+    hi_cell: [isize; 3],
+    list: &mut Vec<Entry>,
+    fraction: impl Fn(usize, [isize; 3], [f64; 3]) -> f64,
+) {
+    let n = block.n.map(|v| v as isize);
     for slot in 0..=CELL {
         if slot < CELL && slot >= dims {
             continue;
         }
         // Faces normal to `slot` run one further along it (the high face of the last cell).
-        let mut hi = [i1, j1, k1];
+        let mut hi = hi_cell;
         if slot < CELL {
             hi[slot] = (hi[slot] + 1).min(n[slot]);
         }
-        for k in k0..=hi[2] {
-            for j in j0..=hi[1] {
-                for i in i0..=hi[0] {
-                    let p = place_position(block, slot, i, j, k);
-                    let f = covered_fraction(p, 0.5 * h, x, r, test_dims, depth);
+        for k in lo[2]..=hi[2] {
+            for j in lo[1]..=hi[1] {
+                for i in lo[0]..=hi[0] {
+                    let f = fraction(slot, [i, j, k], place_position(block, slot, i, j, k));
                     if f > 0.0 {
                         list.push(Entry { idx: block.idx(i, j, k) as u32, rec: 0, frac: f as f32, slot: slot as u8 });
                     }

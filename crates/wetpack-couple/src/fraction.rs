@@ -39,7 +39,7 @@ pub fn covered_fraction(x: [f64; 3], w: f64, c: [f64; 3], r: f64, dims: usize, d
 
 /// The leaf measure of the module doc: the box's volume below the grain's tangent plane at the
 /// point nearest its centre, moved in by the mean sag of the surface.
-fn tangent_plane_fraction(x: [f64; 3], w: f64, c: [f64; 3], r: f64, dims: usize) -> f64 {
+pub(crate) fn tangent_plane_fraction(x: [f64; 3], w: f64, c: [f64; 3], r: f64, dims: usize) -> f64 {
     let dist = (0..dims).map(|a| (x[a] - c[a]).powi(2)).sum::<f64>().sqrt();
     if dist == 0.0 {
         return 1.0;

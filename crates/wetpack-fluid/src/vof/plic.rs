@@ -25,9 +25,11 @@ pub fn cube_volume(m: [f64; 3], alpha: f64) -> f64 {
     if alpha > 0.5 {
         return 1.0 - cube_volume(m, 1.0 - alpha);
     }
-    let mut s = m;
-    s.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
-    let [mut m1, mut m2, m3] = s;
+    // The components in increasing order (a three-element sorting network).
+    let order = |a: f64, b: f64| if b < a { (b, a) } else { (a, b) };
+    let (lo, hi) = order(m[0], m[1]);
+    let (mid, m3) = order(hi, m[2]);
+    let (mut m1, mut m2) = order(lo, mid);
     // Components below 1e-9 of the largest are dropped (their effect on the volume is below
     // 1e-9; the 1/m1 formulas would lose digits to cancellation).
     if m1 < 1e-9 * m3 {

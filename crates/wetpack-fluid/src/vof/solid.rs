@@ -47,9 +47,13 @@ pub struct SolidWetting {
     ring: Vec<usize>,
     #[serde(skip)]
     ring_start: Vec<usize>,
-    /// Scratch of [`SolidWetting::set_rings`]: (group, open cell) pairs.
+    /// Scratch of [`SolidWetting::set_rings`]: the cells next to the fluid, by group.
     #[serde(skip)]
-    pairs: Vec<(u32, usize)>,
+    by_group: Vec<u32>,
+    /// Scratch of [`SolidWetting::set_rings`]: per padded cell, the last group that listed
+    /// it in its ring (u32::MAX between calls).
+    #[serde(skip)]
+    listed_by: Vec<u32>,
 }
 
 /// A grain's surface as the contact fill needs it: a ball of `radius` about `centre`, or, when
@@ -188,7 +192,8 @@ impl SolidWetting {
             surfaces: Vec::new(),
             ring: Vec::new(),
             ring_start: Vec::new(),
-            pairs: Vec::new(),
+            by_group: Vec::new(),
+            listed_by: Vec::new(),
         }
     }
 
@@ -263,26 +268,53 @@ impl SolidWetting {
     pub fn set_rings(&mut self, dom: &FlowDomain, open: &dyn Fn(usize) -> bool) {
         let st = Stencil::new(&dom.block);
         let groups = self.cells.iter().map(|c| c.group as usize + 1).max().unwrap_or(0);
-        self.pairs.clear();
-        for cell in self.cells.iter().filter(|c| c.parent.is_none() && c.group != u32::MAX) {
-            for off in block(dom.dims, 2) {
-                if let Some(nb) = st.at(cell.ijk, off).filter(|&nb| open(nb)) {
-                    self.pairs.push((cell.group, nb));
+        // The cells next to the fluid, grouped by a counting sort: ring_start[g] counts
+        // group g - 1, then holds group g's start, then (as the cursor of the placement) its
+        // end, until the rings take it over below.
+        let surface = |c: &SolidCell| c.parent.is_none() && c.group != u32::MAX;
+        self.ring_start.clear();
+        self.ring_start.resize(groups + 1, 0);
+        for c in self.cells.iter().filter(|c| surface(c)) {
+            self.ring_start[c.group as usize + 1] += 1;
+        }
+        for g in 0..groups {
+            self.ring_start[g + 1] += self.ring_start[g];
+        }
+        self.by_group.clear();
+        self.by_group.resize(self.ring_start[groups], 0);
+        for (at, c) in self.cells.iter().enumerate().filter(|(_, c)| surface(c)) {
+            let cursor = &mut self.ring_start[c.group as usize];
+            self.by_group[*cursor] = at as u32;
+            *cursor += 1;
+        }
+        // Each group's open cells within two cells, each listed once, in increasing index.
+        if self.listed_by.len() != dom.block.len() {
+            self.listed_by = vec![u32::MAX; dom.block.len()];
+        }
+        self.ring.clear();
+        let mut a = 0;
+        for g in 0..groups {
+            let b = self.ring_start[g];
+            self.ring_start[g] = self.ring.len();
+            let first = self.ring.len();
+            for &at in &self.by_group[a..b] {
+                let cell = &self.cells[at as usize];
+                for off in block(dom.dims, 2) {
+                    if let Some(nb) = st.at(cell.ijk, off).filter(|&nb| open(nb)) {
+                        if self.listed_by[nb] != g as u32 {
+                            self.listed_by[nb] = g as u32;
+                            self.ring.push(nb);
+                        }
+                    }
                 }
             }
+            self.ring[first..].sort_unstable();
+            a = b;
         }
-        self.pairs.sort_unstable();
-        self.pairs.dedup();
-        self.ring.clear();
-        self.ring_start.clear();
-        let mut next = self.pairs.iter().peekable();
-        for g in 0..groups as u32 {
-            self.ring_start.push(self.ring.len());
-            while let Some(&(_, id)) = next.next_if(|p| p.0 == g) {
-                self.ring.push(id);
-            }
+        self.ring_start[groups] = self.ring.len();
+        for &id in &self.ring {
+            self.listed_by[id] = u32::MAX;
         }
-        self.ring_start.push(self.ring.len());
     }
 
     /// Number of grains (groups) the rings are built for.
