@@ -14,13 +14,7 @@ fn the_quickstart_injects_water_into_the_reference_cell() {
     // tolerance) and writes the images the README shows.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("qs");
-    let st = wetpack()
-        .args(["run", "--quiet", "--set", "time.end=0.02", "--out"])
-        .arg(&out)
-        .arg(repo().join("cases/quickstart.toml"))
-        .status()
-        .unwrap();
-    assert!(st.success());
+    run_repo_case("cases/quickstart.toml", &["time.end=0.02"], &out);
     for f in ["images/volume_fraction_00001.png", "images/void_fraction_00001.png", "plots/injection_pressure.png"] {
         assert!(out.join(f).exists(), "{f} missing");
     }
@@ -40,13 +34,7 @@ fn the_quickstart_injects_water_into_the_reference_cell() {
 fn a_grain_run_writes_the_run_folder() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("collapse");
-    let st = wetpack()
-        .args(["run", "--quiet", "--set", "time.end=0.05", "--out"])
-        .arg(&out)
-        .arg(repo().join("cases/collapse.toml"))
-        .status()
-        .unwrap();
-    assert!(st.success());
+    run_repo_case("cases/collapse.toml", &["time.end=0.05"], &out);
     for f in [
         "case.toml",
         "series.csv",
@@ -175,17 +163,22 @@ fn vtk_files_open_in_vtk() {
     assert_eq!(v["point_data"]["velocity"].as_array().unwrap().len(), 2);
 }
 
+/// Run the repository case `case` (a path from the repository's root) with each of `sets` as a
+/// `--set` into `out`, quietly, and require that it succeeds.
+fn run_repo_case(case: &str, sets: &[&str], out: &Path) {
+    let mut c = wetpack();
+    c.args(["run", "--quiet"]);
+    for s in sets {
+        c.args(["--set", s]);
+    }
+    let st = c.arg("--out").arg(out).arg(repo().join(case)).status().unwrap();
+    assert!(st.success(), "{case} failed");
+}
+
 /// Run the repository case `case` to `end` with outputs every `interval` into `out`; the last
 /// series.csv row by column name.
 fn run_to_last_row(case: &str, end: &str, interval: &str, out: &Path) -> std::collections::HashMap<String, String> {
-    let st = wetpack()
-        .args(["run", "--quiet", "--set", &format!("time.end={end}"), "--set", &format!("output.interval={interval}")])
-        .arg("--out")
-        .arg(out)
-        .arg(repo().join(case))
-        .status()
-        .unwrap();
-    assert!(st.success(), "{case} failed");
+    run_repo_case(case, &[&format!("time.end={end}"), &format!("output.interval={interval}")], out);
     let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
     let header = series.lines().next().unwrap().split(',');
     let last = series.lines().last().unwrap().split(',');
@@ -474,15 +467,9 @@ plots = false
 fn mobile_disks_in_the_gap_averaged_reference_cell_run_smoothly() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("mobile");
-    let st = wetpack()
-        .args(["run", "--quiet", "--set", "coupling.mode=mobile", "--set", "time.end=0.1"])
-        .args(["--set", "output.interval=0.01", "--set", "output.images=false", "--set", "output.plots=false"])
-        .arg("--out")
-        .arg(&out)
-        .arg(repo().join("cases/reference/reference.toml"))
-        .status()
-        .unwrap();
-    assert!(st.success());
+    let sets =
+        ["coupling.mode=mobile", "time.end=0.1", "output.interval=0.01", "output.images=false", "output.plots=false"];
+    run_repo_case("cases/reference/reference.toml", &sets, &out);
     let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
     let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
@@ -573,14 +560,8 @@ fn water_meeting_a_fixed_wettable_pack_keeps_its_volume() {
     // first step projected the rest state, it injected nothing.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("wet");
-    let st = wetpack()
-        .args(["run", "--quiet", "--set", "time.end=0.1", "--set", "output.interval=0.025"])
-        .args(["--set", "output.images=false", "--set", "output.plots=false", "--out"])
-        .arg(&out)
-        .arg(repo().join("cases/pack-injection-wet.toml"))
-        .status()
-        .unwrap();
-    assert!(st.success());
+    let sets = ["time.end=0.1", "output.interval=0.025", "output.images=false", "output.plots=false"];
+    run_repo_case("cases/pack-injection-wet.toml", &sets, &out);
     let rows = invading_volumes(&out);
     for w in rows.windows(2) {
         let (added, injected) = (w[1].1 - w[0].1, 6.0e-9 * (w[1].0 - w[0].0));
@@ -638,14 +619,7 @@ fn the_3d_pack_writes_side_views_and_a_paraview_state() {
     // pattern and fracture metrics are measured on them, and the ParaView state reads the run.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("pack3d");
-    let st = wetpack()
-        .args(["run", "--quiet", "--set", "domain.cells=[24, 24, 28]", "--set", "time.end=0.01"])
-        .args(["--set", "output.interval=0.005", "--out"])
-        .arg(&out)
-        .arg(repo().join("cases/pack3d.toml"))
-        .status()
-        .unwrap();
-    assert!(st.success());
+    run_repo_case("cases/pack3d.toml", &["domain.cells=[24, 24, 28]", "time.end=0.01", "output.interval=0.005"], &out);
     // Side view: 24 x 28 pixels drawn at 600 / 28 per pixel, plus the margins and the bar.
     let scale = 600.0 / 28.0;
     let (w, h) = png_size(&out.join("images/volume_fraction_00002.png"));
