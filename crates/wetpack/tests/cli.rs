@@ -641,11 +641,19 @@ fn the_3d_pack_writes_side_views_and_a_paraview_state() {
         eprintln!("skipping the ParaView half: no `pvpython` or no display and no `xvfb-run` (Debian: apt-get install paraview xvfb; .ci/run does)");
         return;
     }
-    let mut pv = if display { Command::new("pvpython") } else { Command::new("xvfb-run") };
-    if !display {
-        pv.args(["-a", "pvpython"]);
+    let render = || {
+        let mut pv = if display { Command::new("pvpython") } else { Command::new("xvfb-run") };
+        if !display {
+            pv.args(["-a", "pvpython"]);
+        }
+        pv.args(["paraview_state.py", "--screenshot"]).current_dir(&out).output().unwrap()
+    };
+    // A virtual display that was not ready on a fresh machine ("bad X server connection")
+    // is the display's failure, not the state's: that one case is tried once more.
+    let mut o = render();
+    if !o.status.success() && String::from_utf8_lossy(&o.stderr).contains("bad X server connection") {
+        o = render();
     }
-    let o = pv.args(["paraview_state.py", "--screenshot"]).current_dir(&out).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for f in ["images/paraview_slices.png", "images/paraview_3d.png"] {
         let (w, h) = png_size(&out.join(f));
