@@ -49,8 +49,8 @@ pub fn fracture_percent(case: &Case, block: &Block, mask: &CellMask, grains: &Gr
     for j in 0..nv {
         for i in 0..nu {
             let p = i + nu * j;
-            let (jy, kz) = if view == View::Top { (j, 0) } else { (View::slice_row(cells), j) };
-            let x = block.centre(i as isize, jy as isize, kz as isize);
+            let [ci, cj, ck] = view.cell(cells, i, j);
+            let x = block.centre(ci as isize, cj as isize, ck as isize);
             if !before[p].is_finite() || !in_pack(x[u], x[v]) {
                 continue;
             }

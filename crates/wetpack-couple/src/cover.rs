@@ -12,7 +12,7 @@
 //! Disks (vertical cylinders spanning the grid's z extent) are tested in the x-y plane, in
 //! every z layer. The lists keep their memory from one step to the next.
 
-use crate::fraction::{covered_fraction, depth_for};
+use crate::fraction::{depth_for, tangent_plane_fraction};
 use rayon::prelude::*;
 use std::cell::RefCell;
 use wetpack_dem::Grains;
@@ -231,7 +231,8 @@ thread_local! {
 /// A cell and the control volumes about its faces are each the union of 2^d boxes of half a
 /// cell's edge, and these boxes tile one lattice, offset by a quarter cell from the cells'
 /// centres: the box of half index `m` along an axis is centred at `(m + 1/2) h / 2`. A cut
-/// place is split into those children by [`covered_fraction`]; here each child of the grain's
+/// place is split into those children by [`crate::fraction::covered_fraction`] (at least one
+/// level, [`depth_for`]); here each child of the grain's
 /// box is measured once and shared by the places around it (one cell and up to three face
 /// volumes each side), with the places' values unchanged.
 fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mut Vec<Entry>) {
@@ -254,12 +255,7 @@ fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mu
         return;
     }
     let side = |p: [f64; 3], w: f64| ball_box_side(p, w, x, r, test_dims);
-    if depth == 0 {
-        // No children to share: every place is measured whole.
-        return list_places(block, dims, [i0, j0, k0], [i1, j1, k1], list, |_, _, p| {
-            covered_fraction(p, 0.5 * h, x, r, test_dims, 0)
-        });
-    }
+    let leaf = |p: [f64; 3], w: f64| tangent_plane_fraction(p, w, x, r, test_dims);
     // The half lattice of the places' children: from the low half of the first face volume to
     // the high half of the last, along the axes the grain is tested in (one layer along z for
     // a disk, whose fraction does not depend on z).
@@ -274,7 +270,6 @@ fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mu
             for my in first[1]..=last[1] {
                 for mx in first[0]..=last[0] {
                     let p = [half_centre(0, mx), half_centre(1, my), half_centre(2, mz)];
-                    let leaf = |p: [f64; 3], w: f64| crate::fraction::tangent_plane_fraction(p, w, x, r, test_dims);
                     halves.push(refined_fraction(p, q, test_dims, depth - 1, &side, &leaf));
                 }
             }
@@ -341,7 +336,47 @@ fn list_places(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fraction::covered_fraction;
     use wetpack_dem::Shape;
+
+    /// The shared half-cell boxes give every cell and face volume the fraction it measures
+    /// on its own ([`covered_fraction`]): a sphere of 2.3 cells' radius (two levels) and one of
+    /// 4.6 (one level) on a 3D grid, a disk spanning a 3D grid's z cells, and a disk on a 2D
+    /// grid; every place of the grains' boxes is compared, covered or not.
+    #[test]
+    fn shared_children_give_each_place_its_own_fraction() {
+        let cases = [
+            (Shape::Sphere, [16, 16, 16], 2.3),
+            (Shape::Sphere, [16, 16, 16], 4.6),
+            (Shape::Disk { length: 4.0 }, [16, 16, 4], 4.6),
+            (Shape::Disk { length: 1.0 }, [16, 16, 1], 2.3),
+        ];
+        for (shape, n, radius) in cases {
+            let planar = shape.is_planar();
+            let block = Block::single(n.map(|v| v as f64), n, [0.0; 3]).unwrap();
+            let dims = if n[2] == 1 { 2 } else { 3 };
+            let mut g = Grains::new(shape);
+            let centre = [7.93, 8.21, if planar { 0.5 * n[2] as f64 } else { 8.37 }];
+            g.push(centre, radius, 1000.0, 0).unwrap();
+            let mut list = Vec::new();
+            grain_places(&block, dims, &g, 0, &mut list);
+            let test_dims = if planar { 2 } else { 3 };
+            let depth = depth_for(radius, 1.0);
+            let mut expected = Vec::new();
+            let lo = [0, 1, 2].map(|a| if planar && a == 2 { 0 } else { (centre[a] - radius).floor() as isize });
+            let hi =
+                [0, 1, 2]
+                    .map(|a| if planar && a == 2 { n[2] as isize - 1 } else { (centre[a] + radius).floor() as isize });
+            list_places(&block, dims, lo, hi, &mut expected, |_, _, p| {
+                covered_fraction(p, 0.5, centre, radius, test_dims, depth)
+            });
+            assert_eq!(list.len(), expected.len(), "{shape:?} r {radius}");
+            for (a, b) in list.iter().zip(&expected) {
+                assert_eq!((a.idx, a.slot), (b.idx, b.slot));
+                assert!((a.frac - b.frac).abs() <= 1e-6, "{shape:?} r {radius}: {a:?} against {b:?}");
+            }
+        }
+    }
 
     #[test]
     fn touching_grains_cap_at_one_and_faces_cover_the_grain() {

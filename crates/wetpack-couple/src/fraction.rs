@@ -18,8 +18,9 @@
 use wetpack_fluid::vof::plic::cube_volume;
 use wetpack_grid::geometry::{ball_box_side, refined_fraction};
 
-/// Levels of refinement of a cut box for a grain of radius `r` on cells of edge `h`: one
-/// from four cells' radius up, two below (the error of the module doc stays below 1e-3 of a
+/// Levels of refinement of a cut box for a grain of radius `r` on cells of edge `h`, never
+/// fewer than one (the tracking shares the first level's children): one from four cells'
+/// radius up, two below (the error of the module doc stays below 1e-3 of a
 /// cell; tested at both).
 pub fn depth_for(r: f64, h: f64) -> u32 {
     if r >= 4.0 * h {

@@ -222,15 +222,10 @@ impl FlowSolver {
         )
     }
 
-    /// What damps the shortest capillary wave implicitly here (docs/method.md, "The capillary
-    /// step"): the plates of a gap-averaged grid; on a resolved 2D grid the viscosity, with the
-    /// weight `2 theta - 1` of the theta-scheme. 3D grids keep Brackbill's step: there the
-    /// explicit cross-component viscous part grows a drop's spurious flow at the 3D analogue of
-    /// the viscous bound. Between plates the in-plane viscosity is not counted.
+    /// What damps the shortest capillary wave implicitly on this grid
+    /// ([`CapillaryDamping::of_grid`]).
     pub fn capillary_damping(&self) -> CapillaryDamping {
-        let resolved_2d = self.dom.gap.is_none() && self.dom.block.is_2d();
-        let viscous = if resolved_2d { (2.0 * self.params.theta - 1.0).max(0.0) } else { 0.0 };
-        CapillaryDamping { viscous, plates: self.dom.gap }
+        CapillaryDamping::of_grid(self.params.theta, self.dom.gap, self.dom.block.is_2d())
     }
 
     /// Advance by `dt`: the three stages in order.

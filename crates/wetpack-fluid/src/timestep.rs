@@ -27,6 +27,16 @@ pub struct CapillaryDamping {
 impl CapillaryDamping {
     /// Nothing counted: Brackbill's step.
     pub const NONE: CapillaryDamping = CapillaryDamping { viscous: 0.0, plates: None };
+
+    /// What damps the wave on a grid (docs/method.md, "The capillary step"): the plates `gap`
+    /// apart of a gap-averaged grid; on a resolved 2D grid the viscosity, with the weight
+    /// `2 theta - 1` of the theta-scheme. 3D grids keep Brackbill's step: there the explicit
+    /// cross-component viscous part grows a drop's spurious flow at the 3D analogue of the
+    /// viscous bound. Between plates the in-plane viscosity is not counted.
+    pub fn of_grid(theta: f64, gap: Option<f64>, is_2d: bool) -> Self {
+        let viscous = if gap.is_none() && is_2d { (2.0 * theta - 1.0).max(0.0) } else { 0.0 };
+        CapillaryDamping { viscous, plates: gap }
+    }
 }
 
 /// Capillary limit of explicit surface tension on cells of size `h` (docs/method.md, "The

@@ -25,6 +25,14 @@ impl View {
         cells[1] / 2
     }
 
+    /// The cell pixel `(u, v)` shows (for the top view, the column's bottom cell).
+    pub fn cell(self, cells: [usize; 3], u: usize, v: usize) -> [usize; 3] {
+        match self {
+            View::Top => [u, v, 0],
+            View::Side => [u, Self::slice_row(cells), v],
+        }
+    }
+
     /// The image of `values` (owned cells, x fastest): per pixel (width fastest) the mean of
     /// the column's finite values from the top, the slice's value from the side; NaN where
     /// there is none (solid, no fluid).
@@ -50,10 +58,10 @@ impl View {
                 }
                 top
             }
-            View::Side => {
-                let j = Self::slice_row(cells);
-                (0..nz).flat_map(|k| (0..nx).map(move |i| values[i + nx * (j + ny * k)])).collect()
-            }
+            View::Side => (0..nz)
+                .flat_map(|k| (0..nx).map(move |i| self.cell(cells, i, k)))
+                .map(|[i, j, k]| values[i + nx * (j + ny * k)])
+                .collect(),
         }
     }
 

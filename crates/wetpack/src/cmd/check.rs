@@ -83,18 +83,10 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
                 ([f.invading.density, f.defending.density], [f.invading.viscosity, f.defending.viscosity]);
             // Coupled grains keep Brackbill's step (CoupledSystem::stable_dt).
             let coupled = c.grains.is_some() && c.coupling.mode != wetpack_case::schema::CouplingMode::None;
-            let averaged = c.domain.averaged_gap();
             let damping = if coupled {
                 CapillaryDamping::NONE
             } else {
-                CapillaryDamping {
-                    viscous: if averaged.is_none() && block.is_2d() {
-                        (2.0 * c.solver.theta(true) - 1.0).max(0.0)
-                    } else {
-                        0.0
-                    },
-                    plates: averaged,
-                }
+                CapillaryDamping::of_grid(c.solver.theta(true), c.domain.averaged_gap(), block.is_2d())
             };
             let dt_cap = capillary_dt(block.h, density, viscosity, f.surface_tension, damping);
             let law = match damping {
