@@ -644,14 +644,19 @@ fn the_3d_pack_writes_side_views_and_a_paraview_state() {
     let render = || {
         let mut pv = if display { Command::new("pvpython") } else { Command::new("xvfb-run") };
         if !display {
-            pv.args(["-a", "pvpython"]);
+            pv.args(["-a", "pvpython", "--force-offscreen-rendering"]);
         }
         pv.args(["paraview_state.py", "--screenshot"]).current_dir(&out).output().unwrap()
     };
-    // A virtual display that was not ready on a fresh machine ("bad X server connection")
-    // is the display's failure, not the state's: that one case is tried once more.
+    // pvpython under xvfb-run sometimes fails to open the virtual display ("bad X server
+    // connection": 1 run in 15 here with offscreen rendering, half without, the same with a
+    // script that draws one sphere). That is the display's failure, not the state's: only
+    // it is tried again, up to three runs in all.
     let mut o = render();
-    if !o.status.success() && String::from_utf8_lossy(&o.stderr).contains("bad X server connection") {
+    for _ in 0..2 {
+        if o.status.success() || !String::from_utf8_lossy(&o.stderr).contains("bad X server connection") {
+            break;
+        }
         o = render();
     }
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
