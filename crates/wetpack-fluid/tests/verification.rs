@@ -168,10 +168,11 @@ fn saffman_taylor_finger_takes_mclean_and_saffmans_width() {
     });
 }
 
-/// No pinning window at 50 degrees: a water drop in oil relaxes to within 0.5 degree of the
-/// imposed angle whether it starts flatter (40) or steeper (60), by its area and axis height.
+/// No pinning window: a water drop in oil relaxes to within 1 % or 0.5 degree of the imposed
+/// angle whether it starts flatter or steeper, at 35, 50 and 155 degrees, by its area and axis
+/// height.
 #[test]
-fn sessile_drop_has_no_pinning_window_at_50_degrees() {
+fn sessile_drops_have_no_pinning_window() {
     wetpack_verify::on_pool(|| {
         assert_all(verification::apparent::pinning_window());
     });
