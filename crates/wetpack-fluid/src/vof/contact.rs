@@ -610,6 +610,58 @@ mod tests {
         assert!(interfacial(cut(10, -2)));
     }
 
+    /// The bend takes the curvature of the next layer in, not the contact-line cells' own: a
+    /// straight 30 degree interface whose layer-1 cells hold zero curvature is continued
+    /// straight even when its wall-row cells hold a wild curvature (as the slivers at a stuck
+    /// receding line did); bent by the wall row's own, the ghosts differ from the cut.
+    #[test]
+    fn the_bend_ignores_the_contact_line_cells_own_curvature() {
+        use wetpack_grid::BoundaryKind::Wall;
+        let theta = 30f64.to_radians();
+        let dom = crate::verification::domain([24.0, 8.0, 1.0], [24, 8, 1], [Wall; 6]);
+        let b = &dom.block;
+        let n = [theta.sin(), theta.cos(), 0.0];
+        let l1 = n[0] + n[1];
+        let line = Plane { n: n.map(|v| v / l1), alpha: n[0] * 8.3 / l1 };
+        let cut = |i: isize, j: isize| {
+            Plane { n: line.n, alpha: line.alpha - line.n[0] * i as f64 - line.n[1] * j as f64 }
+                .volume_in([0.0; 3], [1.0; 3])
+        };
+        let mut c = vec![0.0; b.len()];
+        for (i, j, k) in b.owned() {
+            c[b.idx(i, j, k)] = cut(i, j);
+        }
+        let mut kappa = vec![f64::NAN; b.len()];
+        for (i, j, k) in b.owned() {
+            let id = b.idx(i, j, k);
+            if interfacial(c[id]) {
+                kappa[id] = if j == 0 { -0.5 } else { 0.0 };
+            }
+        }
+        let mut angle = [None; 6];
+        angle[2] = Some(theta);
+        let (mut planes, mut nearest) = (Vec::new(), Vec::new());
+        let mut straight = c.clone();
+        fill_colour_ghosts(&dom, &angle, &mut straight, &kappa, &mut planes, &mut nearest);
+        for i in 4..=10isize {
+            for layer in 1..=3isize {
+                let v = straight[b.idx(i, -layer, 0)];
+                assert!((v - cut(i, -layer)).abs() < 1e-12, "ghost ({i}, {}): {v}", -layer);
+            }
+        }
+        // The wall row's own curvature, bending the continuation, would have changed them.
+        for (i, j, k) in b.owned() {
+            let id = b.idx(i, j, k);
+            if j == 1 && interfacial(c[id]) {
+                kappa[id] = -0.5;
+            }
+        }
+        let mut bent = c.clone();
+        fill_colour_ghosts(&dom, &angle, &mut bent, &kappa, &mut planes, &mut nearest);
+        let moved = (4..=10isize).any(|i| (bent[b.idx(i, -2, 0)] - cut(i, -2)).abs() > 1e-3);
+        assert!(moved, "a bend of kappa h = -0.5 must show in the ghosts");
+    }
+
     /// Where a symmetry plane meets a contact-angle floor, the corner ghosts (behind both) hold
     /// the floor's contact fill mirrored across the symmetry plane, in all three layers, so the
     /// height columns of the contact-line cells next to the plane close.

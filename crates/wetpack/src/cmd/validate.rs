@@ -127,14 +127,23 @@ fn wetting_sweep(fluids: flow::apparent::DropFluids) -> Vec<Check> {
     let (mut rows, runs) = flow::apparent::sweep(2, &sweep_angles(), 16.0, fluids);
     if let Some(dir) = PLOTS.get() {
         let tag = rows.first().map_or_else(String::new, |c| c.case.clone());
-        for (side, what) in [(0, "from_below"), (1, "from_above")] {
-            let series: Vec<Vec<Option<f64>>> =
-                runs.iter().skip(side).step_by(2).map(|&(t, _, a)| vec![Some(t), Some(a - t)]).collect();
-            let path = dir.join(format!("{tag}_{what}.png"));
-            let title = format!("apparent - imposed angle (deg), approached {}", what.replace('_', " "));
-            if let Err(e) = write_series_plot(&path, &title, &series, 1) {
-                rows.push(Check::at_most("wetting_sweep_plots", &e, 1.0, 0.0));
-            }
+        let side = |k: usize| runs.iter().skip(k).step_by(2).map(|&(t, _, a)| (t, a - t)).collect::<Vec<_>>();
+        let band = |sign: f64| {
+            sweep_angles().into_iter().map(|t| (t, sign * flow::apparent::angle_tolerance(t))).collect::<Vec<_>>()
+        };
+        let labels = Labels {
+            title: "Sessile drops at rest, 16 cells per radius: apparent - imposed angle",
+            x: "imposed contact angle (deg)",
+            y: "apparent - imposed angle (deg)",
+        };
+        let curves = [
+            Curve { label: "approached from below (started flatter)", points: side(0) },
+            Curve { label: "approached from above (started steeper)", points: side(1) },
+            Curve { label: "tolerance: 1 % or 0.5 degree", points: band(1.0) },
+            Curve { label: "minus the tolerance", points: band(-1.0) },
+        ];
+        if let Err(e) = write_curves(&dir.join(format!("{tag}.png")), &labels, &curves) {
+            rows.push(Check::at_most("wetting_sweep_plots", &e, 1.0, 0.0));
         }
     }
     rows
