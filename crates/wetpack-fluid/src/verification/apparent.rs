@@ -125,6 +125,11 @@ impl SessileRun {
         self.solver.time
     }
 
+    /// The flow solver of the run.
+    pub fn solver(&self) -> &FlowSolver {
+        &self.solver
+    }
+
     /// The apparent angle now (degrees), from the drop's area or volume and the height of its
     /// axis column ([`cap_angle`]).
     pub fn angle(&self) -> f64 {

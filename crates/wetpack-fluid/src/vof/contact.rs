@@ -3,7 +3,7 @@
 //! Periodic faces wrap. Every other face first mirrors the colour into its ghost layers
 //! (`c[-m] = c[m - 1]`: a symmetry plane, and a 90 degree angle at a wall). At a wall with a
 //! contact angle theta (measured through phase 1), each ghost cell then takes the volume of
-//! phase 1 that the interface of an interfacial boundary cell S (itself, or one within
+//! phase 1 that the interface of the nearest interfacial boundary cell S (itself, or one within
 //! [`REACH`] cells along the wall) cuts from it when that interface is turned to meet the wall at
 //! theta: the plane through S holding S's colour, with the normal (out of phase 1)
 //!
@@ -11,19 +11,14 @@
 //! n = n_w cos(theta) + t_w sin(theta),
 //! ```
 //! n_w the wall normal into the fluid and t_w the unit tangential part of S's own MYC normal.
-//! Where the interface crosses the boundary layer's centre line within reach, the turned planes
-//! of S are made to pass through that crossing (anchored), and a ghost cell takes the mean of
-//! the cuts of every anchored S within [`REACH`]: one S per ghost column stitched the ghosts of
-//! an oblique 3D contact line from different planes, and the noisy heights across the seams held
-//! a 3D drop spreading to 30 degrees about a degree short (+2.9 % in height; the mean: +0.4 %).
-//! Elsewhere the nearest S is continued, and ghost columns with no S continue their (pure)
-//! boundary cell. Below the wall the interface is continued as a curve, not as that plane: a
-//! ghost cell whose centre lies an arc length `s` beyond the contact line (along the interface,
-//! into the wall) takes the plane through S's contact line at the chord angle
-//! `theta + kappa_n s / 2`, with `kappa_n` the curvature of the interface's trace in that plane
-//! ([`normal_curvature`]; positive for a convex phase 1), from the mean curvature of the
-//! previous step in the next layer in from the wall ([`bend_curvature`]), not in S, whose own
-//! height columns hold the ghosts the bend makes. A straight
+//! Ghost columns with no such S continue their (pure) boundary cell. Below the wall the
+//! interface is continued as a curve, not as that plane: a ghost cell whose centre lies an arc
+//! length `s` beyond the contact line (along the interface, into the wall) takes the plane
+//! through S's contact line at the chord angle `theta + kappa_n s / 2`, with `kappa_n` the
+//! curvature of the interface's trace in that plane ([`normal_curvature`]; positive for a
+//! convex phase 1), from the mean curvature of the previous step: on 2D walls that of the next
+//! layer in from the wall ([`bend_curvature`]), not S's own, whose height columns hold the
+//! ghosts the bend makes; on 3D walls still S's own. A straight
 //! continuation would impose the angle half a column or more away from the contact line, which
 //! shifts the line by O(kappa h) and makes the angle first-order (a 2D water drop in oil at 140
 //! degrees and 16 cells per radius ended 2.4 degrees short from both sides).
@@ -340,13 +335,14 @@ impl Wetting {
 }
 
 /// The curvature (1/m) that bends the continuation of the contact at the boundary cell `ijk`
-/// of the wall normal to `a` (`inward` the step along `a` into the fluid, `t` the tangential
-/// axes): the mean curvature of the interfacial cells of the next layer in from the wall
+/// of a 2D wall normal to `a` (`inward` the step along `a` into the fluid, `t` the axis along
+/// the wall): the mean curvature of the interfacial cells of the next layer in from the wall
 /// within [`BEND_REACH`] cells along it, 0 where there are none. Not the contact-line cell's
 /// own: its height columns hold the ghosts the bend makes, and fed back its curvature held
 /// receding lines (a 35 degree water drop in oil started at 25 stopped at 25.6 with
-/// `kappa h = -0.67` in its contact-line cell, the drop's own being 0.012).
-#[allow(clippy::too_many_arguments)]
+/// `kappa h = -0.67` in its contact-line cell, the drop's own being 0.012). 3D walls still bend
+/// by the contact-line cell's own curvature (docs/method.md, "How closely the wall angle is
+/// met").
 fn bend_curvature(
     b: &wetpack_grid::Block,
     c: &[f64],
@@ -354,25 +350,20 @@ fn bend_curvature(
     ijk: [isize; 3],
     a: usize,
     inward: isize,
-    t: [usize; 2],
-    dims: usize,
+    t: usize,
 ) -> f64 {
-    let reach2 = if dims == 3 { BEND_REACH } else { 0 };
     let (mut sum, mut count) = (0.0, 0.0);
-    for d2 in -reach2..=reach2 {
-        for d1 in -BEND_REACH..=BEND_REACH {
-            let mut q = ijk;
-            q[a] += inward;
-            q[t[0]] += d1;
-            q[t[1]] += d2;
-            if (0..3).any(|x| q[x] < 0 || q[x] >= b.n[x] as isize) {
-                continue;
-            }
-            let id = b.idx(q[0], q[1], q[2]);
-            if interfacial(c[id]) && kappa.get(id).is_some_and(|k| k.is_finite()) {
-                sum += kappa[id];
-                count += 1.0;
-            }
+    for d in -BEND_REACH..=BEND_REACH {
+        let mut q = ijk;
+        q[a] += inward;
+        q[t] += d;
+        if (0..3).any(|x| q[x] < 0 || q[x] >= b.n[x] as isize) {
+            continue;
+        }
+        let id = b.idx(q[0], q[1], q[2]);
+        if interfacial(c[id]) && kappa.get(id).is_some_and(|k| k.is_finite()) {
+            sum += kappa[id];
+            count += 1.0;
         }
     }
     if count > 0.0 {
@@ -478,7 +469,11 @@ fn contact_ghosts(
             let ijk = cell(p, q);
             let id = b.idx(ijk[0], ijk[1], ijk[2]);
             if interfacial(c[id]) {
-                let k = bend_curvature(b, c, kappa, ijk, a, -outward, [t1, t2], dims);
+                let k = if dims == 2 {
+                    bend_curvature(b, c, kappa, ijk, a, -outward, t1)
+                } else {
+                    kappa.get(id).copied().filter(|k| k.is_finite()).unwrap_or(0.0)
+                };
                 let m = myc_normal(c, id, s, dims);
                 let w = Wetting::new(m, a, !high, theta, c[id], normal_curvature(k, dims) * b.h);
                 planes[at(p, q)] = w.map(|w| match layer_height(c, &st, ijk, m, a, dims) {
@@ -535,29 +530,8 @@ fn contact_ghosts(
             for layer in 1..=g {
                 let mut gi = own;
                 gi[a] = layer0 + outward * layer;
-                let from = |w: &Wetting, s: [isize; 3]| w.ghost_fraction([0, 1, 2].map(|i| (gi[i] - s[i]) as f64));
-                let v = if w.anchored {
-                    // The mean of every anchored source's continuation within reach: one
-                    // source per column stitched the ghosts of an oblique (3D) contact line
-                    // from different planes, and the heights across them were noisy.
-                    let (mut sum, mut count) = (0.0, 0.0);
-                    for dq in r2.clone() {
-                        for dp in -REACH..=REACH {
-                            let (sp, sq) = (p + dp, q + dq);
-                            if sp < 0 || sp >= n[t1] || sq < 0 || sq >= n[t2] {
-                                continue;
-                            }
-                            if let Some(wn) = planes[at(sp, sq)].filter(|w| w.anchored) {
-                                sum += from(&wn, cell(sp, sq));
-                                count += 1.0;
-                            }
-                        }
-                    }
-                    sum / count
-                } else {
-                    from(&w, src)
-                };
-                c[b.idx(gi[0], gi[1], gi[2])] = v;
+                let off = [0, 1, 2].map(|i| (gi[i] - src[i]) as f64);
+                c[b.idx(gi[0], gi[1], gi[2])] = w.ghost_fraction(off);
             }
         }
     }
