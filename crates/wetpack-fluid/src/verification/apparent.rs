@@ -125,11 +125,6 @@ impl SessileRun {
         self.solver.time
     }
 
-    /// The flow solver of the run.
-    pub fn solver(&self) -> &FlowSolver {
-        &self.solver
-    }
-
     /// The apparent angle now (degrees), from the drop's area or volume and the height of its
     /// axis column ([`cap_angle`]).
     pub fn angle(&self) -> f64 {
@@ -178,7 +173,7 @@ pub const RELAX_LIMIT: f64 = 400.0;
 /// took: run in chunks of [`RELAX_CHUNK`] until the angle changes by less than [`RELAXED`]
 /// over one, or to [`RELAX_LIMIT`]. How fast a contact line moves is set by the slip the grid
 /// allows it (about half a cell) and by the viscous oil: a water drop in oil receding from
-/// 15 to 25 degrees took about 300 capillary times. A line that is stuck stops changing at
+/// 15 to 25 degrees took about 280 capillary times. A line that is stuck stops changing at
 /// once and is reported where it stuck.
 pub fn relaxed_angle(dims: usize, theta_deg: f64, start_deg: f64, per_radius: f64, fluids: DropFluids) -> (f64, f64) {
     let mut run = SessileRun::new(dims, theta_deg, start_deg, per_radius, fluids);

@@ -541,6 +541,23 @@ fn contact_ghosts(
 mod tests {
     use super::*;
 
+    /// Phase 1 below the line through (8.3, 0) meeting the floor at `theta` (n . x <= n . x0):
+    /// the owned colour of `b`, and the cut of that line from cell (i, j), ghosts included.
+    fn straight_line(b: &wetpack_grid::Block, theta: f64) -> (Vec<f64>, impl Fn(isize, isize) -> f64) {
+        let n = [theta.sin(), theta.cos(), 0.0];
+        let l1 = n[0] + n[1];
+        let line = Plane { n: n.map(|v| v / l1), alpha: n[0] * 8.3 / l1 };
+        let cut = move |i: isize, j: isize| {
+            Plane { n: line.n, alpha: line.alpha - line.n[0] * i as f64 - line.n[1] * j as f64 }
+                .volume_in([0.0; 3], [1.0; 3])
+        };
+        let mut c = vec![0.0; b.len()];
+        for (i, j, k) in b.owned() {
+            c[b.idx(i, j, k)] = cut(i, j);
+        }
+        (c, cut)
+    }
+
     /// A straight interface meeting the floor at exactly the wall's angle is its own
     /// continuation: every ghost cell within REACH columns of the contact-line cells, in all
     /// three layers, holds the cut of that line; columns further away continue their pure
@@ -551,20 +568,7 @@ mod tests {
         let theta = 30f64.to_radians();
         let dom = crate::verification::domain([24.0, 8.0, 1.0], [24, 8, 1], [Wall; 6]);
         let b = &dom.block;
-        // Phase 1 below the line through (x0, 0) at 30 degrees: n . x <= n . (x0, 0).
-        let x0 = 8.3;
-        let n = [theta.sin(), theta.cos(), 0.0];
-        let l1 = n[0] + n[1];
-        let line = Plane { n: n.map(|v| v / l1), alpha: n[0] * x0 / l1 };
-        let cut = |i: isize, j: isize| {
-            let off = [i as f64, j as f64, 0.0];
-            Plane { n: line.n, alpha: line.alpha - line.n[0] * off[0] - line.n[1] * off[1] }
-                .volume_in([0.0; 3], [1.0; 3])
-        };
-        let mut c = vec![0.0; b.len()];
-        for (i, j, k) in b.owned() {
-            c[b.idx(i, j, k)] = cut(i, j);
-        }
+        let (mut c, cut) = straight_line(b, theta);
         let mut angle = [None; 6];
         angle[2] = Some(theta);
         let (mut planes, mut nearest) = (Vec::new(), Vec::new());
@@ -594,17 +598,7 @@ mod tests {
         let theta = 30f64.to_radians();
         let dom = crate::verification::domain([24.0, 8.0, 1.0], [24, 8, 1], [Wall; 6]);
         let b = &dom.block;
-        let n = [theta.sin(), theta.cos(), 0.0];
-        let l1 = n[0] + n[1];
-        let line = Plane { n: n.map(|v| v / l1), alpha: n[0] * 8.3 / l1 };
-        let cut = |i: isize, j: isize| {
-            Plane { n: line.n, alpha: line.alpha - line.n[0] * i as f64 - line.n[1] * j as f64 }
-                .volume_in([0.0; 3], [1.0; 3])
-        };
-        let mut c = vec![0.0; b.len()];
-        for (i, j, k) in b.owned() {
-            c[b.idx(i, j, k)] = cut(i, j);
-        }
+        let (c, cut) = straight_line(b, theta);
         let mut kappa = vec![f64::NAN; b.len()];
         for (i, j, k) in b.owned() {
             let id = b.idx(i, j, k);
