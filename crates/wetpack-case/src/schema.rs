@@ -644,6 +644,13 @@ pub struct Coupling {
     /// Largest surface displacement of a mobile grain per fluid step, in cells.
     #[serde(default = "default_grain_cfl")]
     pub grain_cfl: f64,
+    /// Navier slip length of grain surfaces near contact lines, in cells.
+    #[serde(default = "default_contact_slip")]
+    pub contact_slip: f64,
+}
+
+fn default_contact_slip() -> f64 {
+    wetpack_couple::system::CONTACT_SLIP
 }
 
 fn default_grain_cfl() -> f64 {
@@ -663,6 +670,7 @@ impl Default for Coupling {
             forcing_iterations: 1,
             dem_steps: None,
             grain_cfl: default_grain_cfl(),
+            contact_slip: default_contact_slip(),
         }
     }
 }

@@ -294,6 +294,13 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
         if !(cp.grain_cfl > 0.0 && cp.grain_cfl <= 1.0) {
             return Err(CaseError::invalid("coupling.grain_cfl", cp.grain_cfl, "must lie in (0, 1]"));
         }
+        if !(cp.contact_slip >= 0.0 && cp.contact_slip.is_finite()) {
+            return Err(CaseError::invalid(
+                "coupling.contact_slip",
+                cp.contact_slip,
+                "must be finite and >= 0 (cells)",
+            ));
+        }
         if cp.dem_steps == Some(0) {
             return Err(CaseError::invalid("coupling.dem_steps", 0, "must be >= 1"));
         }

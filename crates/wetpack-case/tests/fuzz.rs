@@ -87,6 +87,7 @@ const KEYS: &[&str] = &[
     "grains.settle.steps",
     "coupling.mode",
     "coupling.forcing_iterations",
+    "coupling.contact_slip",
     "output.interval",
     "output.fields",
     "output.checkpoint_interval",

@@ -18,6 +18,15 @@
 //!   192). Deeper faces take `u_p(x_f)`. The no-slip surface then sits where the grain's is,
 //!   to second order, instead of at the first forced face.
 //!
+//!   Near a contact line on a fixed grain ([`ContactSlip`]) the surface slips instead (Navier):
+//!   `u_B = u_p(x_B) + (u(x_I) - u_p(x_B))_t lambda / (l + lambda)`, the tangential part `_t`
+//!   of the velocity relative to the grain at the image point, so that
+//!   `(u - u_p)_t = lambda du_t/dn` at the surface with `du_t/dn` the linear profile's slope;
+//!   the normal velocity still equals the grain's. A contact line moves on a grid only by
+//!   slip; a box wall has the first row's half cell of it, but on a staircase the sharp ghost
+//!   surface passes right by some faces and holds them still, and receding lines stuck there
+//!   (docs/method.md, "Slip at grain contact lines").
+//!
 //! The implicit forcing ([`set_penalty`]) adds `(rho_f/dt) w (target - u*)` with
 //! `w = b / (1 - b)` (capped at [`MAX_WEIGHT`]) to the momentum predictor, solved with the
 //! viscous step: without viscosity it is exactly the blend above, and with it the fluid around
@@ -90,9 +99,63 @@ fn borders_fluid(dom: &FlowDomain, cover: &Cover, a: usize, idx: usize) -> bool 
     })
 }
 
+/// A colour that marks a cell as near a contact line: the cells around a ghost face holding
+/// more than this of each phase.
+const LINE_COLOUR: f64 = 1e-3;
+
+/// The Navier slip of ghost faces near contact lines: the colour (ghost colours inside grains
+/// included) and the slip length, m. A ghost face slips where a cell within one cell of either
+/// cell it bounds holds both phases ([`LINE_COLOUR`]).
+#[derive(Debug, Clone, Copy)]
+pub struct ContactSlip<'a> {
+    /// Colour per padded cell.
+    pub c: &'a [f64],
+    /// Slip length, m.
+    pub length: f64,
+}
+
+impl ContactSlip<'_> {
+    /// Whether the face of axis `a` at `idx` (between cells `idx - s[a]` and `idx`) lies near
+    /// a contact line.
+    fn near_line(&self, dom: &FlowDomain, a: usize, idx: usize) -> bool {
+        let s = dom.block.stride();
+        let dz = if dom.dims == 3 { 1 } else { 0 };
+        let mixed = |id: usize| self.c.get(id).is_some_and(|&v| v > LINE_COLOUR && v < 1.0 - LINE_COLOUR);
+        // The block of Chebyshev radius 1 about both cells: lower corner one below the
+        // lower cell, upper corner one above the upper cell along `a`.
+        let lo = [0, 1, 2].map(|d| {
+            if d == a {
+                -2isize
+            } else if d == 2 && dz == 0 {
+                0
+            } else {
+                -1
+            }
+        });
+        let hi = [0, 1, 2].map(|d| if d == 2 && dz == 0 { 0 } else { 1 });
+        let n = dom.block.len() as isize;
+        (lo[2]..=hi[2]).any(|z| {
+            (lo[1]..=hi[1]).any(|y| {
+                (lo[0]..=hi[0]).any(|x| {
+                    let id = idx as isize + x * s[0] as isize + y * s[1] as isize + z * s[2] as isize;
+                    (0..n).contains(&id) && mixed(id as usize)
+                })
+            })
+        })
+    }
+}
+
 /// Choose every covered face's target and weight for this step, from the grains' motion and,
-/// for ghost faces, the current velocity `u`.
-pub fn set_targets(dom: &FlowDomain, u: &[Vec<f64>; 3], cover: &mut Cover, grains: &Grains, kind: ForcingKind) {
+/// for ghost faces, the current velocity `u`; `slip`: the Navier slip of ghost faces near
+/// contact lines (none: no slip anywhere).
+pub fn set_targets(
+    dom: &FlowDomain,
+    u: &[Vec<f64>; 3],
+    cover: &mut Cover,
+    grains: &Grains,
+    kind: ForcingKind,
+    slip: Option<ContactSlip>,
+) {
     let b = &dom.block;
     let h = b.h;
     for a in 0..dom.dims {
@@ -110,8 +173,20 @@ pub fn set_targets(dom: &FlowDomain, u: &[Vec<f64>; 3], cover: &mut Cover, grain
                         let xb = [x[0] - d * n[0], x[1] - d * n[1], x[2] - d * n[2]];
                         let l = IMAGE_DISTANCE * h;
                         let xi = [xb[0] + l * n[0], xb[1] + l * n[1], xb[2] + l * n[2]];
-                        let ub = rigid_velocity(grains, g, xb)[a];
+                        let up = rigid_velocity(grains, g, xb);
                         let ui = interpolate_face(b, dom.dims, &u[a], a, xi);
+                        let ub = match slip.filter(|sl| sl.length > 0.0 && sl.near_line(dom, a, r.idx)) {
+                            Some(sl) => {
+                                let mut w = [0.0; 3];
+                                for (c, wc) in w.iter_mut().enumerate().take(dom.dims) {
+                                    let uc = if c == a { ui } else { interpolate_face(b, dom.dims, &u[c], c, xi) };
+                                    *wc = uc - up[c];
+                                }
+                                let wn = w[0] * n[0] + w[1] * n[1] + w[2] * n[2];
+                                up[a] + (w[a] - wn * n[a]) * sl.length / (l + sl.length)
+                            }
+                            None => up[a],
+                        };
                         (ub + (ui - ub) * d / l, 1.0, false)
                     } else {
                         (rigid_velocity(grains, g, x)[a], 1.0, true)
@@ -212,4 +287,57 @@ pub fn forcing_momentum(dom: &FlowDomain, rho: &[f64], cover: &Cover) -> [f64; 3
         p[a] = cover.records[a].iter().map(|r| face_density(dom, rho, a, r.idx) * v * r.forced).sum();
     }
     p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::verification::domain;
+    use wetpack_dem::Shape;
+    use wetpack_grid::BoundaryKind::Wall;
+
+    /// A fixed disk in a uniform stream along x, the colour holding both phases only in a
+    /// strip over the disk's top: the ghost faces by the strip slip (their x targets move
+    /// towards the stream, as a positive slip velocity at the surface requires), and every
+    /// other covered face keeps its no-slip target to the bit.
+    #[test]
+    fn ghost_faces_slip_only_near_a_contact_line() {
+        let n = 40;
+        let h = 1.0 / n as f64;
+        let dom = domain([1.0, 1.0, h], [n, n, 1], [Wall; 6]);
+        let b = &dom.block;
+        let mut grains = Grains::new(Shape::Disk { length: h });
+        grains.push([0.5, 0.5, 0.5 * h], 0.2, 1000.0, 0).unwrap();
+        grains.fixed[0] = true;
+        let mut cover = Cover::new(b);
+        cover.update(b, 2, &grains);
+        let u = [vec![1.0; b.len()], vec![0.0; b.len()], vec![0.0; b.len()]];
+        let mut c = vec![0.0; b.len()];
+        for (i, j, k) in b.owned() {
+            let x = b.centre(i, j, k);
+            if (x[0] - 0.5).abs() < 0.06 && (x[1] - 0.72).abs() < 0.03 {
+                c[b.idx(i, j, k)] = 0.5;
+            }
+        }
+        let mut plain = cover.clone();
+        set_targets(&dom, &u, &mut plain, &grains, ForcingKind::Ghost, None);
+        let slip = ContactSlip { c: &c, length: 0.5 * h };
+        set_targets(&dom, &u, &mut cover, &grains, ForcingKind::Ghost, Some(slip));
+        let (mut slipping, mut kept) = (0, 0);
+        for a in 0..2 {
+            for (r, p) in cover.records[a].iter().zip(&plain.records[a]) {
+                let ghost = r.depth < 0.0 && !r.deep;
+                if ghost && slip.near_line(&dom, a, r.idx) {
+                    slipping += 1;
+                    if a == 0 {
+                        assert!(r.target > p.target + 1e-3, "x face {} slips: {} vs {}", r.idx, r.target, p.target);
+                    }
+                } else {
+                    kept += 1;
+                    assert_eq!(r.target.to_bits(), p.target.to_bits(), "face {} of axis {a} far from the line", r.idx);
+                }
+            }
+        }
+        assert!(slipping >= 4 && kept > 10 * slipping, "{slipping} slipping, {kept} kept");
+    }
 }

@@ -22,7 +22,7 @@ use crate::cover::Cover;
 use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
     clear_forced, force_interior, force_velocity, forcing_momentum, record_penalty, set_penalty, set_targets,
-    shift_interior, ForcingKind,
+    shift_interior, ContactSlip, ForcingKind,
 };
 use crate::wetting::grain_cells;
 use std::time::Instant;
@@ -35,6 +35,20 @@ use wetpack_fluid::{FlowDomain, FlowSolver, SolveStats, StepStats};
 /// fluid's force on a moving grain carries an error of first order in this number
 /// (docs/method.md, section 3).
 pub const GRAIN_CFL: f64 = 0.05;
+
+/// Default Navier slip length of grain surfaces near contact lines, in cells: the half cell of
+/// slip the first row of a box wall gives a contact line (docs/method.md, "Slip at grain
+/// contact lines").
+pub const CONTACT_SLIP: f64 = 0.5;
+
+/// The contact-line slip of `flow`'s grain surfaces under `params`: fixed grains only (on
+/// moving grains it held a receding drop, docs/method.md, "Slip at grain contact lines"), and
+/// none in one-phase flow or without the grains' contact angle.
+fn contact_slip<'a>(flow: &'a FlowSolver, params: &CouplingParams) -> Option<ContactSlip<'a>> {
+    let on = params.grain_wetting && params.contact_slip > 0.0 && params.mobility == Mobility::Fixed;
+    let tp = flow.two_phase.as_ref().filter(|_| on)?;
+    Some(ContactSlip { c: &tp.c, length: params.contact_slip * flow.dom.block.h })
+}
 
 /// How grains and fluid interact.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -68,6 +82,9 @@ pub struct CouplingParams {
     /// grains then keep whatever angle the interface had when it reached them); the benchmark
     /// uses it to measure what the contact angle costs.
     pub grain_wetting: bool,
+    /// Navier slip length of grain surfaces near contact lines, in cells
+    /// ([`crate::forcing::ContactSlip`]; fixed grains and ghost forcing only; 0: no slip).
+    pub contact_slip: f64,
 }
 
 impl Default for CouplingParams {
@@ -80,6 +97,7 @@ impl Default for CouplingParams {
             implicit: true,
             grain_cfl: GRAIN_CFL,
             grain_wetting: true,
+            contact_slip: CONTACT_SLIP,
         }
     }
 }
@@ -299,7 +317,14 @@ impl CoupledSystem {
         let kind = self.params.forcing;
         if coupled {
             clear_forced(&mut self.cover);
-            set_targets(&self.flow.dom, &self.flow.u, &mut self.cover, &self.dem.grains, kind);
+            set_targets(
+                &self.flow.dom,
+                &self.flow.u,
+                &mut self.cover,
+                &self.dem.grains,
+                kind,
+                contact_slip(&self.flow, &self.params),
+            );
         }
         let implicit = coupled && self.params.implicit;
         if implicit {
@@ -331,7 +356,8 @@ impl CoupledSystem {
         if coupled {
             for _ in 0..self.params.forcing_iterations.max(1) {
                 if kind == ForcingKind::Ghost {
-                    set_targets(&self.flow.dom, &self.flow.u, &mut self.cover, &self.dem.grains, kind);
+                    let slip = contact_slip(&self.flow, &self.params);
+                    set_targets(&self.flow.dom, &self.flow.u, &mut self.cover, &self.dem.grains, kind, slip);
                 }
                 stats.last_forcing = force_velocity(&self.flow.dom, &mut self.flow.u, &mut self.cover);
                 stats.second_projection = self.flow.project(dt);

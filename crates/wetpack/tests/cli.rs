@@ -289,6 +289,7 @@ fn overlapping_grains_are_refused_by_name() {
         ("shape = \"disk\"", "shape = \"disk\"\nlength = 0.0004", "grains.length"),
         ("mode = \"fixed\"", "mode = \"fixed\"\ngrain_cfl = 0.0", "coupling.grain_cfl"),
         ("mode = \"fixed\"", "mode = \"fixed\"\nforcing_iterations = 0", "coupling.forcing_iterations"),
+        ("mode = \"fixed\"", "mode = \"fixed\"\ncontact_slip = -0.5", "coupling.contact_slip"),
     ] {
         let text = case.replace(from, to);
         assert_ne!(text, case);

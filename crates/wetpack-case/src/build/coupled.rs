@@ -24,6 +24,7 @@ pub fn coupling_params(case: &Case) -> CouplingParams {
         implicit: c.implicit,
         grain_cfl: c.grain_cfl,
         grain_wetting: true,
+        contact_slip: c.contact_slip,
     }
 }
 
