@@ -118,30 +118,20 @@ impl ContactSlip<'_> {
     /// Whether the face of axis `a` at `idx` (between cells `idx - s[a]` and `idx`) lies near
     /// a contact line.
     fn near_line(&self, dom: &FlowDomain, a: usize, idx: usize) -> bool {
-        let s = dom.block.stride();
-        let dz = if dom.dims == 3 { 1 } else { 0 };
-        let mixed = |id: usize| self.c.get(id).is_some_and(|&v| v > LINE_COLOUR && v < 1.0 - LINE_COLOUR);
-        // The block of Chebyshev radius 1 about both cells: lower corner one below the
-        // lower cell, upper corner one above the upper cell along `a`.
-        let lo = [0, 1, 2].map(|d| {
-            if d == a {
-                -2isize
-            } else if d == 2 && dz == 0 {
-                0
-            } else {
-                -1
-            }
-        });
-        let hi = [0, 1, 2].map(|d| if d == 2 && dz == 0 { 0 } else { 1 });
-        let n = dom.block.len() as isize;
-        (lo[2]..=hi[2]).any(|z| {
-            (lo[1]..=hi[1]).any(|y| {
-                (lo[0]..=hi[0]).any(|x| {
-                    let id = idx as isize + x * s[0] as isize + y * s[1] as isize + z * s[2] as isize;
-                    (0..n).contains(&id) && mixed(id as usize)
-                })
-            })
-        })
+        let s = dom.block.stride().map(|v| v as isize);
+        let mixed = |id: isize| {
+            usize::try_from(id)
+                .ok()
+                .and_then(|id| self.c.get(id))
+                .is_some_and(|&v| v > LINE_COLOUR && v < 1.0 - LINE_COLOUR)
+        };
+        // The cells within one cell of both: from two below `idx` to one above along `a`.
+        let range = |d: usize| match d {
+            _ if d >= dom.dims => 0..=0,
+            _ if d == a => -2..=1,
+            _ => -1..=1,
+        };
+        range(2).any(|z| range(1).any(|y| range(0).any(|x| mixed(idx as isize + x * s[0] + y * s[1] + z * s[2]))))
     }
 }
 
