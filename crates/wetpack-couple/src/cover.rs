@@ -46,6 +46,10 @@ pub struct Record {
     pub rigid: f64,
     /// Velocity change the forcing made there in this step, m/s.
     pub forced: f64,
+    /// The momentum per unit of fictitious fluid mass that the projections of this step gave
+    /// the grain directly, beyond what the fictitious fluid took in, booked like a forcing
+    /// change (its sign): `-(inertia / rho_f) du` ([`crate::forcing::record_inertial`]), m/s.
+    pub inertial: f64,
     /// Signed distance of the place's centre from the surface of the covering grain it lies
     /// deepest in (negative inside), m.
     pub depth: f64,

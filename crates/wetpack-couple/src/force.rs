@@ -101,7 +101,9 @@ pub fn grain_loads(
                 }
                 let rec = &cover.records[slot][e.rec as usize];
                 let mut dp = [0.0; 3];
-                dp[slot] = -(e.frac as f64 / rec.lambda) * face_density(dom, rho, slot, idx) * v * rec.forced / dt;
+                dp[slot] =
+                    -(e.frac as f64 / rec.lambda) * face_density(dom, rho, slot, idx) * v * (rec.forced + rec.inertial)
+                        / dt;
                 let x = entry_position(b, e);
                 let l = cross([x[0] - c[0], x[1] - c[1], x[2] - c[2]], dp);
                 for k in 0..3 {

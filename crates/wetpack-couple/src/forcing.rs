@@ -200,7 +200,70 @@ pub fn set_penalty(dom: &FlowDomain, cover: &Cover, penalty: &mut [Vec<PenaltyFa
         }
         for r in cover.records[a].iter().filter(|r| r.blend > 0.0 && dom.is_unknown(a, r.idx)) {
             let weight = if r.blend >= 1.0 { MAX_WEIGHT } else { (r.blend / (1.0 - r.blend)).min(MAX_WEIGHT) };
-            penalty[a].push(PenaltyFace { idx: r.idx, weight, target: r.target });
+            penalty[a].push(PenaltyFace { idx: r.idx, weight, target: r.target, inertia: 0.0 });
+        }
+    }
+}
+
+/// Density added to the projection's on the faces of a held grain, as a multiple of the
+/// face's fluid density: the held grain then takes in a pressure change `1 + HELD_INERTIA`
+/// times less than the fictitious fluid would, and the fluid goes round it.
+pub const HELD_INERTIA: f64 = 1e3;
+
+/// On a gap-averaged grid, the inertia of every forced face in the projection
+/// ([`PenaltyFace::inertia`]; docs/method.md section 4, "Grains in the projection"): the
+/// grain's density in place of the fictitious fluid's, `max(rho_p - rho_f, 0)`, or
+/// `HELD_INERTIA rho_f` for `held` grains. Between plates the open fluid answers a pressure
+/// change with `rho + 12 mu dt / b^2`, many times the fictitious fluid's `rho`; without this
+/// the pressure pushed fluid through the grains and the pack's pressure built up over many
+/// steps, the more slowly the larger the step.
+pub fn set_projection_inertia(
+    dom: &FlowDomain,
+    rho: &[f64],
+    cover: &Cover,
+    grains: &Grains,
+    held: bool,
+    penalty: &mut [Vec<PenaltyFace>; 3],
+) {
+    for (a, faces) in penalty.iter_mut().enumerate().take(dom.dims) {
+        for pf in faces.iter_mut() {
+            let rf = face_density(dom, rho, a, pf.idx);
+            pf.inertia = match cover.record(a, pf.idx) {
+                Some(_) if held => HELD_INERTIA * rf,
+                Some(r) => (grains.density[r.grain as usize] - rf).max(0.0),
+                None => 0.0,
+            };
+        }
+    }
+}
+
+/// Keep the velocity of every face with projection inertia before a projection, in `kept`.
+pub fn keep_inertial(u: &[Vec<f64>; 3], penalty: &[Vec<PenaltyFace>; 3], kept: &mut Vec<f64>) {
+    kept.clear();
+    for (a, faces) in penalty.iter().enumerate() {
+        kept.extend(faces.iter().filter(|pf| pf.inertia > 0.0).map(|pf| u[a][pf.idx]));
+    }
+}
+
+/// After a projection: the momentum its pressure gave a grain's faces beyond what the
+/// fictitious fluid kept, `inertia V du` with `du` the face's change since [`keep_inertial`],
+/// goes to the grain, booked as the forcing change `-(inertia / rho_f) du`.
+pub fn record_inertial(
+    dom: &FlowDomain,
+    rho: &[f64],
+    u: &[Vec<f64>; 3],
+    cover: &mut Cover,
+    penalty: &[Vec<PenaltyFace>; 3],
+    kept: &[f64],
+) {
+    let mut before = kept.iter();
+    for (a, faces) in penalty.iter().enumerate() {
+        for pf in faces.iter().filter(|pf| pf.inertia > 0.0) {
+            let du = u[a][pf.idx] - before.next().expect("kept before the projection");
+            let rf = face_density(dom, rho, a, pf.idx);
+            if let Some(r) = cover.record_mut(a, pf.idx) {
+                r.inertial -= pf.inertia / rf * du;
+            }
         }
     }
 }
@@ -265,7 +328,10 @@ pub fn shift_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &Cover, pr
 /// Clear the per-face changes before the first forcing of a step.
 pub fn clear_forced(cover: &mut Cover) {
     for recs in &mut cover.records[..CELL] {
-        recs.iter_mut().for_each(|r| r.forced = 0.0);
+        recs.iter_mut().for_each(|r| {
+            r.forced = 0.0;
+            r.inertial = 0.0;
+        });
     }
 }
 

@@ -21,8 +21,8 @@
 use crate::cover::Cover;
 use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
-    clear_forced, force_interior, force_velocity, forcing_momentum, record_penalty, set_penalty, set_targets,
-    shift_interior, ContactSlip, ForcingKind,
+    clear_forced, force_interior, force_velocity, forcing_momentum, keep_inertial, record_inertial, record_penalty,
+    set_penalty, set_projection_inertia, set_targets, shift_interior, ContactSlip, ForcingKind,
 };
 use crate::wetting::grain_cells;
 use std::time::Instant;
@@ -48,6 +48,18 @@ fn contact_slip<'a>(flow: &'a FlowSolver, params: &CouplingParams) -> Option<Con
     let on = params.grain_wetting && params.contact_slip > 0.0 && params.mobility == Mobility::Fixed;
     let tp = flow.two_phase.as_ref().filter(|_| on)?;
     Some(ContactSlip { c: &tp.c, length: params.contact_slip * flow.dom.block.h })
+}
+
+/// What damps the grid's shortest capillary wave in a coupled run with `mobility`: between
+/// plates (`gap`, m) and with fixed grains, the plates' friction as for the fluid alone, since
+/// the fixed grains' faces then hold against a pressure change (the implicit forcing,
+/// [`set_projection_inertia`]); nothing elsewhere, Brackbill's step (docs/method.md, "The
+/// capillary step"). Mobile grains answer with their own inertia, which at the larger step
+/// is no longer much above the oil's `rho + 12 mu dt / b^2`: disks held by the plates'
+/// friction let the oil through and their pack's pressure fell 14 % below the fixed pack's.
+pub fn coupled_capillary_damping(gap: Option<f64>, implicit: bool, mobility: Mobility) -> CapillaryDamping {
+    let held = implicit && mobility == Mobility::Fixed;
+    CapillaryDamping { plates: gap.filter(|_| held), ..CapillaryDamping::NONE }
 }
 
 /// How grains and fluid interact.
@@ -204,6 +216,9 @@ pub struct CoupledSystem {
     /// Scratch: the cells inside grains handed to the colour's ghost fill.
     wet: Vec<GrainCell>,
     surfaces: Vec<GrainSurface>,
+    /// Scratch: the velocity of the faces with projection inertia before a projection.
+    #[serde(skip)]
+    kept: Vec<f64>,
 }
 
 impl CoupledSystem {
@@ -223,6 +238,7 @@ impl CoupledSystem {
             tracked: false,
             wet: Vec::new(),
             surfaces: Vec::new(),
+            kept: Vec::new(),
         };
         if s.params.mobility != Mobility::Uncoupled {
             s.track();
@@ -256,17 +272,17 @@ impl CoupledSystem {
     }
 
     /// The time step the flow allows now, capped for mobile grains so that no grain surface
-    /// moves more than `grain_cfl` cells, s. Coupled grains keep Brackbill's capillary step
-    /// rather than the larger one the plates' friction or the viscosity allows the fluid alone
-    /// (docs/method.md, "The capillary step"): between plates the projection sees a grain's
-    /// faces through the fictitious fluid's inertia, without the friction, so the pressure
-    /// around the grains builds up over many steps, the more slowly the larger the step; on a
-    /// resolved grid the floating disk's rest height moves by 5 % at the viscous step.
+    /// moves more than `grain_cfl` cells, s. The capillary step is
+    /// [`coupled_capillary_damping`]'s: between plates fixed grains count the plates' damping
+    /// as the fluid alone does. On a resolved grid coupled grains keep Brackbill's step rather
+    /// than the larger one the viscosity allows the fluid alone: there the floating disk's rest
+    /// height moved by 5 % at the viscous step.
     pub fn stable_dt(&self) -> f64 {
         let mut cap = f64::MAX;
         if let (Some(tp), false) = (&self.flow.two_phase, self.params.mobility == Mobility::Uncoupled) {
             if tp.sigma > 0.0 {
-                cap = capillary_dt(self.flow.dom.block.h, tp.density, tp.viscosity, tp.sigma, CapillaryDamping::NONE);
+                let damping = coupled_capillary_damping(self.flow.dom.gap, self.params.implicit, self.params.mobility);
+                cap = capillary_dt(self.flow.dom.block.h, tp.density, tp.viscosity, tp.sigma, damping);
             }
         }
         if self.params.mobility == Mobility::Mobile {
@@ -342,6 +358,12 @@ impl CoupledSystem {
         if unshift || moving {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, false);
         }
+        let inertial = implicit && self.flow.dom.gap.is_some();
+        if inertial {
+            let f = &mut self.flow;
+            let held = mobility == Mobility::Fixed;
+            set_projection_inertia(&f.dom, &f.rho, &self.cover, &self.dem.grains, held, &mut f.penalty);
+        }
         lap(&mut sec.advection);
         sec.curvature = self.flow.curvature_seconds - before;
         sec.advection -= sec.curvature;
@@ -351,7 +373,7 @@ impl CoupledSystem {
             record_penalty(&self.flow.dom, &self.flow.u, &mut self.cover, &self.flow.penalty);
         }
         lap(&mut sec.forcing);
-        stats.flow.pressure = self.flow.project(dt);
+        stats.flow.pressure = self.project(dt, inertial);
         lap(&mut sec.pressure);
         if coupled {
             for _ in 0..self.params.forcing_iterations.max(1) {
@@ -360,7 +382,7 @@ impl CoupledSystem {
                     set_targets(&self.flow.dom, &self.flow.u, &mut self.cover, &self.dem.grains, kind, slip);
                 }
                 stats.last_forcing = force_velocity(&self.flow.dom, &mut self.flow.u, &mut self.cover);
-                stats.second_projection = self.flow.project(dt);
+                stats.second_projection = self.project(dt, inertial);
             }
             force_interior(&self.flow.dom, &mut self.flow.u, &mut self.cover);
             lap(&mut sec.forcing);
@@ -382,6 +404,21 @@ impl CoupledSystem {
         stats.seconds = sec;
         self.seconds.add(&sec);
         self.last = stats;
+        stats
+    }
+
+    /// A projection of the flow; with `inertial`, the momentum its pressure gives the grains'
+    /// faces through their projection inertia is booked to the grains
+    /// ([`crate::forcing::record_inertial`]).
+    fn project(&mut self, dt: f64, inertial: bool) -> SolveStats {
+        if inertial {
+            keep_inertial(&self.flow.u, &self.flow.penalty, &mut self.kept);
+        }
+        let stats = self.flow.project(dt);
+        if inertial {
+            let f = &self.flow;
+            record_inertial(&f.dom, &f.rho, &f.u, &mut self.cover, &f.penalty, &self.kept);
+        }
         stats
     }
 

@@ -379,11 +379,12 @@ impl FlowSolver {
     /// `rho / (rho + 12 mu dt / b^2)` per step (1 % for the reference oil), and the surface
     /// tension, which the predictor balances against the same operator, would not be balanced.
     /// Each face takes the friction the predictor gave it ([`crate::gap::plate_friction`]): on
-    /// the faces the forcing draws to a grain only the fluid's share, so the fictitious fluid
-    /// inside a grain answers a pressure change through its own inertia, as its momentum
-    /// equation says. With the friction of the open fluid there too, the pressure impulse
-    /// reached the grains damped by `rho / (rho + 12 mu dt / b^2)` and mobile disks in the
-    /// reference cell were unstable above dt of about 5e-4 s.
+    /// the faces the forcing draws to a grain only the fluid's share, plus the grain's
+    /// [`PenaltyFace::inertia`], so that a grain's faces answer a pressure change as the grain
+    /// does (docs/method.md section 4, "Grains in the projection"). With the friction of the
+    /// open fluid there instead, the pressure impulse reached the grains damped by
+    /// `rho / (rho + 12 mu dt / b^2)` and mobile disks in the reference cell were unstable
+    /// above dt of about 5e-4 s.
     pub fn project(&mut self, dt: f64) -> SolveStats {
         fill_velocity_ghosts(&self.dom, &mut self.u, false);
         let (friction, uniform) = match self.dom.gap {
@@ -401,6 +402,11 @@ impl FlowSolver {
                     let props = Props::of(self.uniform, &self.rho, &self.mu);
                     for c in 0..self.dom.dims {
                         crate::gap::plate_friction(&self.dom, props, c, &self.penalty[c], &mut self.friction[c]);
+                        // A grain's faces answer with the grain's inertia: `dt k_f` gains
+                        // `inertia` (the predictor rebuilds the friction before its next use).
+                        for pf in &self.penalty[c] {
+                            self.friction[c][pf.idx] += pf.inertia / dt;
+                        }
                     }
                     self.projection.stale = true;
                     self.projection_dt = dt;

@@ -144,6 +144,11 @@ pub struct PenaltyFace {
     pub weight: f64,
     /// Target velocity, m/s.
     pub target: f64,
+    /// Density the projection adds to the face's on a gap-averaged grid, kg/m3: the grain's
+    /// inertia in place of the fictitious fluid's, so that the pressure moves a grain's faces
+    /// as it moves the grain (docs/method.md section 4, "Grains in the projection"); 0
+    /// elsewhere.
+    pub inertia: f64,
 }
 
 /// Row-scale code of a fixed face (not an unknown of the viscous solve); its scale is 0.

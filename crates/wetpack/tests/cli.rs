@@ -518,7 +518,11 @@ fn reference_row(out: &Path, sets: &[&str]) -> Vec<(String, f64)> {
 fn plates_that_hold_mobile_disks_give_the_fixed_packs_pressure() {
     // Mobile disks on plates of friction 100: the fluid's drag (below 1e-3 N) never reaches
     // mu_p N (0.45 N), so no disk moves and the injection pressure is the fixed pack's. With
-    // the plates' friction off, the same disks are carried with the oil.
+    // the plates' friction off, the same disks are carried with the oil. Measured at 0.05 s:
+    // held 918.1 Pa, fixed 921.6 Pa (0.4 % apart; the fixed pack steps at the plates'
+    // capillary step, the mobile one at Brackbill's, and the fixed grains' contact lines
+    // slip). Before the grains' faces took the grains' inertia in the projection both read
+    // 420 Pa, 55 % below the pressure at a tenth of the step.
     let dir = tempfile::tempdir().unwrap();
     let value = |row: &[(String, f64)], name: &str| row.iter().find(|(h, _)| h == name).unwrap().1;
     let gravity = "physics.gravity=[0, 0, -9.81]";
@@ -529,8 +533,23 @@ fn plates_that_hold_mobile_disks_give_the_fixed_packs_pressure() {
     assert!(value(&free, "mean_dislocation") > 1e-7, "{}", value(&free, "mean_dislocation"));
     let (p_fixed, p_held, p_free) =
         (value(&fixed, "injection_pressure"), value(&held, "injection_pressure"), value(&free, "injection_pressure"));
-    assert!((p_held / p_fixed - 1.0).abs() < 1e-3, "held {p_held} Pa, fixed {p_fixed} Pa");
+    assert!((p_held / p_fixed - 1.0).abs() < 0.02, "held {p_held} Pa, fixed {p_fixed} Pa");
     assert!(p_free < 0.5 * p_fixed, "carried {p_free} Pa, fixed {p_fixed} Pa");
+}
+
+#[test]
+fn a_fixed_packs_pressure_does_not_depend_on_the_step() {
+    // Between plates the open oil answers a pressure change with `rho + 12 mu dt / b^2`. With
+    // the fictitious fluid's `rho` on the disks' faces, the pressure pushed oil through the
+    // disks and the pack's pressure built up over many steps: 420 Pa at 0.05 s at the
+    // adaptive step (Brackbill's, 1.7e-3 s), 924 Pa at 2e-4 s. With the disks' faces held in
+    // the projection, and at the plates' capillary step (3.9e-3 s): 921.6 Pa against 917.8
+    // Pa (0.4 %).
+    let dir = tempfile::tempdir().unwrap();
+    let value = |row: &[(String, f64)], name: &str| row.iter().find(|(h, _)| h == name).unwrap().1;
+    let adaptive = value(&reference_row(&dir.path().join("adaptive"), &[]), "injection_pressure");
+    let small = value(&reference_row(&dir.path().join("small"), &["time.dt_max=2e-4"]), "injection_pressure");
+    assert!((adaptive / small - 1.0).abs() < 0.02, "{adaptive} Pa at the adaptive step, {small} Pa at 2e-4 s");
 }
 
 #[test]

@@ -4,6 +4,8 @@ use std::path::Path;
 use std::process::ExitCode;
 use wetpack_case::build::grains::build_grains;
 use wetpack_case::run::block_of;
+use wetpack_couple::system::coupled_capillary_damping;
+use wetpack_couple::Mobility;
 use wetpack_fluid::timestep::{capillary_dt, CapillaryDamping};
 
 /// Cells per grain diameter below which `check` warns.
@@ -81,10 +83,12 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
         if f.surface_tension > 0.0 {
             let (density, viscosity) =
                 ([f.invading.density, f.defending.density], [f.invading.viscosity, f.defending.viscosity]);
-            // Coupled grains keep Brackbill's step (CoupledSystem::stable_dt).
+            // The coupled step (CoupledSystem::stable_dt).
             let coupled = c.grains.is_some() && c.coupling.mode != wetpack_case::schema::CouplingMode::None;
             let damping = if coupled {
-                CapillaryDamping::NONE
+                let fixed = c.coupling.mode == wetpack_case::schema::CouplingMode::Fixed;
+                let mobility = if fixed { Mobility::Fixed } else { Mobility::Mobile };
+                coupled_capillary_damping(c.domain.averaged_gap(), c.coupling.implicit, mobility)
             } else {
                 CapillaryDamping::of_grid(c.solver.theta(true), c.domain.averaged_gap(), block.is_2d())
             };
