@@ -46,10 +46,10 @@ pub struct GrainSpill {
     /// Phase-1 volume that found no open interfacial cell to be taken from (or given to),
     /// summed over the run, cell volumes: what the scheme failed to conserve.
     pub unsettled: f64,
+    /// Scratch, one flag per padded cell (all false between calls): the cells listed before a
+    /// move, or the cells near a grain while settling.
     #[serde(skip)]
-    before: Vec<usize>,
-    #[serde(skip)]
-    near: Vec<usize>,
+    mark: Vec<bool>,
 }
 
 impl GrainSpill {
@@ -83,15 +83,17 @@ impl GrainSpill {
         if before.is_empty() {
             return;
         }
-        self.before.clear();
-        self.before.extend_from_slice(before);
-        self.before.sort_unstable();
+        self.mark.resize(c.len(), false);
+        for &id in before {
+            self.mark[id] = true;
+        }
         for g in now {
-            if self.before.binary_search(&g.id).is_err() {
+            if !self.mark[g.id] {
                 self.pending -= c[g.id];
             }
         }
         for &id in before {
+            self.mark[id] = false;
             if fluid[id] && !inside[id] {
                 self.pending += c[id];
             }
@@ -112,20 +114,18 @@ impl GrainSpill {
             return;
         }
         self.settled += left;
-        self.near.clear();
+        self.mark.resize(c.len(), false);
         for g in 0..sw.groups() {
-            self.near.extend_from_slice(sw.ring(g));
+            sw.ring(g).iter().for_each(|&id| self.mark[id] = true);
         }
-        self.near.sort_unstable();
-        self.near.dedup();
         for far_only in [true, false] {
             for _ in 0..PASSES {
                 if left == 0.0 {
                     break;
                 }
-                let near = &self.near;
+                let near = &self.mark;
                 let weight = |id: usize, v: f64| {
-                    if v <= 0.0 || v >= 1.0 || !open(id) || (far_only && near.binary_search(&id).is_ok()) {
+                    if v <= 0.0 || v >= 1.0 || !open(id) || (far_only && near[id]) {
                         0.0
                     } else {
                         v * (1.0 - v)
@@ -139,6 +139,9 @@ impl GrainSpill {
             }
         }
         self.unsettled += left;
+        for g in 0..sw.groups() {
+            sw.ring(g).iter().for_each(|&id| self.mark[id] = false);
+        }
     }
 
     /// Take each fixed grain's account back from the open cells within two cells of its
