@@ -361,7 +361,8 @@ impl FlowSolver {
         }
         // The grains' faces rub with their own friction (`plate_friction`), and the grains
         // may have moved: the projection's operator carries that friction, so it is rebuilt.
-        if dom.gap.is_some() && self.penalty.iter().any(|p| !p.is_empty()) {
+        let inertial = self.penalty.iter().any(|p| p.iter().any(|pf| pf.inertia > 0.0));
+        if (dom.gap.is_some() && self.penalty.iter().any(|p| !p.is_empty())) || inertial {
             self.projection.stale = true;
         }
         fill_velocity_ghosts(dom, &mut self.u, false);
@@ -387,7 +388,26 @@ impl FlowSolver {
     /// above dt of about 5e-4 s.
     pub fn project(&mut self, dt: f64) -> SolveStats {
         fill_velocity_ghosts(&self.dom, &mut self.u, false);
+        let inertial = self.penalty.iter().any(|p| p.iter().any(|pf| pf.inertia > 0.0));
         let (friction, uniform) = match self.dom.gap {
+            None if inertial => {
+                // A resolved grid with grains whose faces answer with their inertia: the
+                // projection's density is `rho_f + inertia` there, `rho_f` elsewhere.
+                if dt != self.projection_dt || self.projection.stale {
+                    let len = self.dom.block.len();
+                    for c in 0..self.dom.dims {
+                        let coef = &mut self.friction[c];
+                        coef.clear();
+                        coef.resize(len, 0.0);
+                        for pf in &self.penalty[c] {
+                            coef[pf.idx] = pf.inertia / dt;
+                        }
+                    }
+                    self.projection.stale = true;
+                    self.projection_dt = dt;
+                }
+                (Some(FrictionDensity { coef: &self.friction, dt }), None)
+            }
             None => (None, self.uniform.map(|(r, _)| r)),
             Some(gap) => {
                 // Rebuilt only when the step, the properties or the grains' faces may have

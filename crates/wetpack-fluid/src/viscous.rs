@@ -144,10 +144,9 @@ pub struct PenaltyFace {
     pub weight: f64,
     /// Target velocity, m/s.
     pub target: f64,
-    /// Density the projection adds to the face's on a gap-averaged grid, kg/m3: the grain's
-    /// inertia in place of the fictitious fluid's, so that the pressure moves a grain's faces
-    /// as it moves the grain (docs/method.md section 4, "Grains in the projection"); 0
-    /// elsewhere.
+    /// Density the projection adds to the face's, kg/m3: the grain's inertia in place of the
+    /// fictitious fluid's, so that the pressure moves a grain's faces as it moves the grain
+    /// (docs/method.md section 4, "Grains in the projection"); 0: none.
     pub inertia: f64,
 }
 
