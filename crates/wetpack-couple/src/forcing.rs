@@ -214,9 +214,10 @@ pub const HELD_INERTIA: f64 = 1e3;
 /// docs/method.md section 4, "Grains in the projection"): the grain's density in place of the
 /// fictitious fluid's, `max(rho_p - rho_f, 0)`, or `HELD_INERTIA rho_f` for `held` grains.
 /// Between plates the open fluid answers a pressure change with `rho + 12 mu dt / b^2`, many
-/// times the fictitious fluid's `rho`, and in a resolved gap its viscosity holds it; without
-/// this the pressure pushed fluid through the grains and a pack's pressure built up over many
-/// steps, the more slowly the larger the step.
+/// times the fictitious fluid's `rho`; without this the pressure pushed fluid through the
+/// grains and a pack's pressure built up over many steps, the more slowly the larger the
+/// step. The coupled step uses it between plates only (docs/method.md, "Grains in the
+/// projection").
 pub fn set_projection_inertia(
     dom: &FlowDomain,
     rho: &[f64],

@@ -358,10 +358,10 @@ impl CoupledSystem {
         if unshift || moving {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, false);
         }
-        // The grains' faces take their inertia in the projection: fixed grains on every grid,
-        // mobile ones between plates (on resolved grids the fictitious fluid's own inertia is
-        // what the force on a moving grain is verified with).
-        let inertial = implicit && (self.flow.dom.gap.is_some() || mobility == Mobility::Fixed);
+        // Between plates the grains' faces take their inertia in the projection. On resolved
+        // grids they keep the fictitious fluid's: held there, a fixed disk's surface held a
+        // receding contact line (docs/method.md, "Grains in the projection").
+        let inertial = implicit && self.flow.dom.gap.is_some();
         if inertial {
             let f = &mut self.flow;
             let held = mobility == Mobility::Fixed;
