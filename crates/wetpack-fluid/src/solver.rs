@@ -361,12 +361,16 @@ impl FlowSolver {
         }
         // The grains' faces rub with their own friction (`plate_friction`), and the grains
         // may have moved: the projection's operator carries that friction, so it is rebuilt.
-        let inertial = self.penalty.iter().any(|p| p.iter().any(|pf| pf.inertia > 0.0));
-        if (dom.gap.is_some() && self.penalty.iter().any(|p| !p.is_empty())) || inertial {
+        if (dom.gap.is_some() && self.penalty.iter().any(|p| !p.is_empty())) || self.has_inertial_faces() {
             self.projection.stale = true;
         }
         fill_velocity_ghosts(dom, &mut self.u, false);
         stats
+    }
+
+    /// Whether a forced face carries projection inertia ([`PenaltyFace::inertia`]).
+    fn has_inertial_faces(&self) -> bool {
+        self.penalty.iter().any(|p| p.iter().any(|pf| pf.inertia > 0.0))
     }
 
     /// Project the face velocity onto divergence-free fields with the step `dt` and add the
@@ -388,54 +392,48 @@ impl FlowSolver {
     /// above dt of about 5e-4 s.
     pub fn project(&mut self, dt: f64) -> SolveStats {
         fill_velocity_ghosts(&self.dom, &mut self.u, false);
-        let inertial = self.penalty.iter().any(|p| p.iter().any(|pf| pf.inertia > 0.0));
-        let (friction, uniform) = match self.dom.gap {
-            None if inertial => {
-                // A resolved grid with grains whose faces answer with their inertia: the
-                // projection's density is `rho_f + inertia` there, `rho_f` elsewhere.
-                if dt != self.projection_dt || self.projection.stale {
-                    let len = self.dom.block.len();
-                    for c in 0..self.dom.dims {
-                        let coef = &mut self.friction[c];
+        let inertial = self.has_inertial_faces();
+        let (friction, uniform) = if self.dom.gap.is_none() && !inertial {
+            (None, self.uniform.map(|(r, _)| r))
+        } else {
+            // The density `rho_f + dt k_f + inertia_f`: the plates' friction of a gap-averaged
+            // grid and the grains' inertia. Rebuilt only when the step, the properties or the
+            // grains' faces may have changed (the predictor marks the operator stale when
+            // grains are forced; the coupled step then projects two or more times with the
+            // same faces).
+            if dt != self.projection_dt || self.projection.stale {
+                if self.dom.gap.is_some() && self.uniform.is_none() {
+                    fill_flow_ghosts(&self.dom, &mut self.rho);
+                    fill_flow_ghosts(&self.dom, &mut self.mu);
+                }
+                let props = Props::of(self.uniform, &self.rho, &self.mu);
+                let len = self.dom.block.len();
+                for c in 0..self.dom.dims {
+                    let coef = &mut self.friction[c];
+                    if self.dom.gap.is_some() {
+                        crate::gap::plate_friction(&self.dom, props, c, &self.penalty[c], coef);
+                    } else {
                         coef.clear();
                         coef.resize(len, 0.0);
-                        for pf in &self.penalty[c] {
-                            coef[pf.idx] = pf.inertia / dt;
-                        }
                     }
-                    self.projection.stale = true;
-                    self.projection_dt = dt;
+                    // (The predictor rebuilds the friction before its next use.)
+                    for pf in &self.penalty[c] {
+                        coef[pf.idx] += pf.inertia / dt;
+                    }
                 }
-                (Some(FrictionDensity { coef: &self.friction, dt }), None)
+                self.projection.stale = true;
+                self.projection_dt = dt;
             }
-            None => (None, self.uniform.map(|(r, _)| r)),
-            Some(gap) => {
-                // Rebuilt only when the step, the properties or the grains' faces may have
-                // changed (the predictor marks the operator stale when grains are forced; the
-                // coupled step then projects two or more times with the same faces).
-                let grains = self.penalty.iter().any(|p| !p.is_empty());
-                if dt != self.projection_dt || self.projection.stale {
-                    if self.uniform.is_none() {
-                        fill_flow_ghosts(&self.dom, &mut self.rho);
-                        fill_flow_ghosts(&self.dom, &mut self.mu);
-                    }
-                    let props = Props::of(self.uniform, &self.rho, &self.mu);
-                    for c in 0..self.dom.dims {
-                        crate::gap::plate_friction(&self.dom, props, c, &self.penalty[c], &mut self.friction[c]);
-                        // A grain's faces answer with the grain's inertia: `dt k_f` gains
-                        // `inertia` (the predictor rebuilds the friction before its next use).
-                        for pf in &self.penalty[c] {
-                            self.friction[c][pf.idx] += pf.inertia / dt;
-                        }
-                    }
-                    self.projection.stale = true;
-                    self.projection_dt = dt;
+            // Grain faces rub less than the fluid's: no single density then.
+            let grains = self.penalty.iter().any(|p| !p.is_empty());
+            let uniform = match self.dom.gap {
+                Some(gap) if !grains => {
+                    let k = crate::gap::PLATE_FRICTION * dt / (gap * gap);
+                    self.uniform.map(|(r, m)| r + k * m)
                 }
-                let k = crate::gap::PLATE_FRICTION * dt / (gap * gap);
-                // Grain faces rub less than the fluid's: no single density then.
-                let uniform = if grains { None } else { self.uniform.map(|(r, m)| r + k * m) };
-                (Some(FrictionDensity { coef: &self.friction, dt }), uniform)
-            }
+                _ => None,
+            };
+            (Some(FrictionDensity { coef: &self.friction, dt }), uniform)
         };
         let dom = &self.dom;
         let stats = self.projection.project(dom, &mut self.u, &mut self.p, &self.rho, friction, uniform, dt, true);
