@@ -16,6 +16,7 @@ use super::contact::{normal_curvature, Wetting};
 use super::normal::myc_normal;
 use crate::domain::FlowDomain;
 use crate::tension::heights::{interfacial, Stencil};
+use std::ops::Range;
 
 /// A neighbourhood holding less than this of a phase in every cell carries no resolvable
 /// interface of it: the ghost colour a grain continues from it is bounded by it (see
@@ -28,6 +29,10 @@ const CONTACT_PASSES: usize = 3;
 /// How deep into a masked solid (cells) the colour is continued: as deep as the ghost layers
 /// of a box wall, so height columns that start next to the solid close inside it.
 pub const SOLID_DEPTH: isize = 3;
+
+/// In the scratch of [`SolidWetting::in_grains`], the tag above every listed index that marks a
+/// grain cell not yet layered.
+const UNLISTED: usize = usize::MAX / 2;
 
 /// The solid cells that carry a contact angle, nearest to the fluid first.
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
@@ -129,28 +134,69 @@ fn block(dims: usize, r: isize) -> impl Iterator<Item = [isize; 3]> {
     zr.flat_map(move |dz| (-r..=r).flat_map(move |dy| (-r..=r).map(move |dx| [dx, dy, dz])))
 }
 
-/// The neighbour of `ijk` listed at depth `d - 1` that lies furthest along `n` (None for
-/// depth 1). Cells are listed in order of depth, so it is already there.
+/// The cube of half-width `r` about a cell (a square in 2D) as index offsets in the padded
+/// layout, in the order of [`block`], for lookups that skip the bounds checks away from the
+/// block's edge.
+struct Neighbours {
+    st: Stencil,
+    /// Offset, flat offset, length of the offset (cells); the first `count` are used.
+    offsets: [([isize; 3], isize, f64); 125],
+    count: usize,
+    /// The cells `ijk` with `lo <= ijk <= hi` have every neighbour in the padded block.
+    lo: [isize; 3],
+    hi: [isize; 3],
+}
+
+impl Neighbours {
+    fn new(b: &wetpack_grid::Block, dims: usize, r: isize) -> Self {
+        let st = Stencil::new(b);
+        let s = st.strides().map(|v| v as isize);
+        assert!((0..=2).contains(&r), "a neighbourhood of half-width {r}: at most 2");
+        let mut offsets = [([0; 3], 0, 0.0); 125];
+        let mut count = 0;
+        for o in block(dims, r) {
+            let len = ((o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) as f64).sqrt();
+            offsets[count] = (o, o[0] * s[0] + o[1] * s[1] + o[2] * s[2], len);
+            count += 1;
+        }
+        let reach = [r, r, if dims == 3 { r } else { 0 }];
+        let g = b.ghost.map(|v| v as isize);
+        let lo = [0, 1, 2].map(|a| reach[a] - g[a]);
+        let hi = [0, 1, 2].map(|a| b.n[a] as isize + g[a] - 1 - reach[a]);
+        Neighbours { st, offsets, count, lo, hi }
+    }
+
+    /// The neighbours of cell `id` at `ijk`: index (None outside the padded block), offset,
+    /// length of the offset.
+    fn around(&self, ijk: [isize; 3], id: usize) -> impl Iterator<Item = (Option<usize>, [isize; 3], f64)> + '_ {
+        let inner = (0..3).all(|a| ijk[a] >= self.lo[a] && ijk[a] <= self.hi[a]);
+        self.offsets[..self.count].iter().map(move |&(off, flat, len)| {
+            let nb = if inner { Some((id as isize + flat) as usize) } else { self.st.at(ijk, off) };
+            (nb, off, len)
+        })
+    }
+}
+
+/// The neighbour of `ijk` in the layer one cell shallower, the cells `above` of the list
+/// (empty for depth 1), that lies furthest along `n`. Cells are listed in order of depth, so
+/// that layer is complete; `listed` holds a listed cell's index in the list, and [`UNLISTED`]
+/// or more elsewhere.
 fn parent_of(
-    st: &Stencil,
-    dims: usize,
-    ijk: [isize; 3],
+    nbs: &Neighbours,
+    cell: (usize, [isize; 3]),
     n: [f64; 3],
-    d: isize,
+    above: Range<usize>,
     listed: &[usize],
-    cells: &[SolidCell],
 ) -> Option<usize> {
-    if d == 1 {
+    if above.is_empty() {
         return None;
     }
-    block(dims, 1)
-        .filter_map(|off| {
-            let nb = st.at(ijk, off)?;
-            let at = listed[nb];
-            if at == usize::MAX || cells[at].depth != d - 1 {
+    nbs.around(cell.1, cell.0)
+        .filter_map(|(nb, off, len)| {
+            let at = listed[nb?];
+            if !above.contains(&at) {
                 return None;
             }
-            let len = ((off[0] * off[0] + off[1] * off[1] + off[2] * off[2]) as f64).sqrt();
             let along = (off[0] as f64 * n[0] + off[1] as f64 * n[1] + off[2] as f64 * n[2]) / len;
             Some((at, along))
         })
@@ -165,11 +211,14 @@ impl SolidWetting {
     pub fn on_mask(dom: &FlowDomain, theta: f64, normal: &dyn Fn([f64; 3]) -> [f64; 3]) -> Self {
         let b = &dom.block;
         let st = Stencil::new(b);
+        let nbs = Neighbours::new(b, dom.dims, 1);
         let dims = dom.dims;
         // Index in `cells` of each listed solid cell (usize::MAX: not listed).
         let mut listed = vec![usize::MAX; b.len()];
         let mut cells: Vec<SolidCell> = Vec::new();
+        let mut above = 0..0;
         for d in 1..=SOLID_DEPTH {
+            let start = cells.len();
             for (i, j, k) in b.owned() {
                 let id = b.idx(i, j, k);
                 let ijk = [i, j, k];
@@ -181,10 +230,11 @@ impl SolidWetting {
                     continue;
                 }
                 let n = normal(b.centre(i, j, k));
-                let parent = parent_of(&st, dims, ijk, n, d, &listed, &cells);
+                let parent = parent_of(&nbs, (id, ijk), n, above.clone(), &listed);
                 listed[id] = cells.len();
                 cells.push(SolidCell { id, ijk, normal: n, theta, depth: d, group: u32::MAX, parent });
             }
+            above = start..cells.len();
         }
         SolidWetting {
             cells,
@@ -200,7 +250,9 @@ impl SolidWetting {
     /// The cells inside grains, layered through the whole interior: depth 1 where a neighbour
     /// (Chebyshev distance 1) is `open` (fluid outside every grain), depth d + 1 where a
     /// neighbour is at depth d. `listed` (one entry per padded cell, all usize::MAX) is scratch
-    /// and is left as it was found; `pending` is scratch.
+    /// and is left as it was found; `pending` is scratch. Depth 1 takes one pass over `inside`;
+    /// each deeper layer is found from the neighbours of the layer above it, so the whole
+    /// layering costs a fixed number of neighbour visits per cell.
     pub fn in_grains(
         dom: &FlowDomain,
         inside: &[GrainCell],
@@ -209,54 +261,64 @@ impl SolidWetting {
         pending: &mut Vec<usize>,
         cells: &mut Vec<SolidCell>,
     ) {
-        let st = Stencil::new(&dom.block);
-        let dims = dom.dims;
+        let nbs = Neighbours::new(&dom.block, dom.dims, 1);
+        let push = |g: &GrainCell, depth: isize, parent: Option<usize>, cells: &mut Vec<SolidCell>| {
+            cells.push(SolidCell {
+                id: g.id,
+                ijk: g.ijk,
+                normal: g.normal,
+                theta: g.theta,
+                depth,
+                group: g.group,
+                parent,
+            })
+        };
         cells.clear();
         pending.clear();
         pending.extend(0..inside.len());
-        let mut d = 1;
-        while !pending.is_empty() {
-            let before = cells.len();
-            let mut k = 0;
-            while k < pending.len() {
-                let g = inside[pending[k]];
-                let near = |off: [isize; 3]| {
-                    st.at(g.ijk, off).is_some_and(|nb| {
-                        if d == 1 {
-                            open(nb)
-                        } else {
-                            listed[nb] != usize::MAX && cells[listed[nb]].depth == d - 1
-                        }
-                    })
-                };
-                if block(dims, 1).any(near) {
-                    let parent = parent_of(&st, dims, g.ijk, g.normal, d, listed, cells);
-                    cells.push(SolidCell {
-                        id: g.id,
-                        ijk: g.ijk,
-                        normal: g.normal,
-                        theta: g.theta,
-                        depth: d,
-                        group: g.group,
-                        parent,
-                    });
-                    pending.swap_remove(k);
-                } else {
-                    k += 1;
+        // Depth 1: the cells next to the open fluid.
+        let mut k = 0;
+        while k < pending.len() {
+            let g = &inside[pending[k]];
+            if nbs.around(g.ijk, g.id).any(|(nb, _, _)| nb.is_some_and(open)) {
+                push(g, 1, None, cells);
+                pending.swap_remove(k);
+            } else {
+                k += 1;
+            }
+        }
+        // The cells still to be layered carry their index in `inside`, tagged above every
+        // index of `cells`; a listed cell carries its index in `cells`.
+        for &k in pending.iter() {
+            listed[inside[k].id] = UNLISTED + k;
+        }
+        for (at, cell) in cells.iter().enumerate() {
+            listed[cell.id] = at;
+        }
+        let (mut from, mut d) = (0, 2);
+        while from < cells.len() {
+            let to = cells.len();
+            for at in from..to {
+                let (id, ijk) = (cells[at].id, cells[at].ijk);
+                for (nb, _, _) in nbs.around(ijk, id) {
+                    let Some(nb) = nb else { continue };
+                    if listed[nb] == usize::MAX || listed[nb] < UNLISTED {
+                        continue;
+                    }
+                    // Listed at once: a cell's depth is its distance from the layer above, which
+                    // does not depend on the order, and its parent is read from that layer alone.
+                    let g = &inside[listed[nb] - UNLISTED];
+                    let parent = parent_of(&nbs, (g.id, g.ijk), g.normal, from..to, listed);
+                    listed[nb] = cells.len();
+                    push(g, d, parent, cells);
                 }
             }
-            // Listed only after the pass, so that a cell's depth does not depend on the order.
-            for (at, cell) in cells.iter().enumerate().skip(before) {
-                listed[cell.id] = at;
-            }
-            if cells.len() == before {
-                // Cells with no path to the fluid (a grain wholly inside a masked solid).
-                break;
-            }
+            from = to;
             d += 1;
         }
-        for cell in cells.iter() {
-            listed[cell.id] = usize::MAX;
+        // Cells with no path to the fluid (a grain wholly inside a masked solid) are left out.
+        for g in inside {
+            listed[g.id] = usize::MAX;
         }
     }
 
@@ -266,7 +328,7 @@ impl SolidWetting {
     /// to the fluid takes that colour, the mean of its open neighbours; the fill then skips
     /// their neighbourhoods, with the same result to the bit. Call after the cells change.
     pub fn set_rings(&mut self, dom: &FlowDomain, open: &dyn Fn(usize) -> bool) {
-        let st = Stencil::new(&dom.block);
+        let nbs = Neighbours::new(&dom.block, dom.dims, 2);
         let groups = self.cells.iter().map(|c| c.group as usize + 1).max().unwrap_or(0);
         // The cells next to the fluid, grouped by a counting sort: ring_start[g] counts
         // group g - 1, then holds group g's start, then (as the cursor of the placement) its
@@ -299,8 +361,8 @@ impl SolidWetting {
             let first = self.ring.len();
             for &at in &self.by_group[a..b] {
                 let cell = &self.cells[at as usize];
-                for off in block(dom.dims, 2) {
-                    if let Some(nb) = st.at(cell.ijk, off).filter(|&nb| open(nb)) {
+                for (nb, _, _) in nbs.around(cell.ijk, cell.id) {
+                    if let Some(nb) = nb.filter(|&nb| open(nb)) {
                         if self.listed_by[nb] != g as u32 {
                             self.listed_by[nb] = g as u32;
                             self.ring.push(nb);
@@ -352,8 +414,9 @@ pub struct ContactScratch {
     /// whose interface it continues (its own for a cell next to the fluid).
     bounds: Vec<[f64; 2]>,
     sources: Vec<Option<(Wetting, [isize; 3])>>,
-    /// Per group, the cells (indices in `cells`) one cell from the fluid that found a source.
-    by_group: Vec<Vec<u32>>,
+    /// Per group, the cells one cell from the fluid that found a source: (i, j, k) and index
+    /// in `cells`, in order of i, then of the index ([`nearest_source`]).
+    by_group: Vec<Vec<([isize; 3], u32)>>,
     /// Per group, its pure colour ([`SolidWetting::set_rings`]).
     #[serde(skip)]
     pure: Vec<Option<f64>>,
@@ -526,12 +589,13 @@ pub fn solid_contact(
                 if by_group.len() <= g {
                     by_group.resize_with(g + 1, Vec::new);
                 }
-                by_group[g].push(at as u32);
+                by_group[g].push((cell.ijk, at as u32));
             }
         }
+        by_group.iter_mut().for_each(|list| list.sort_unstable_by_key(|&(ijk, at)| (ijk[0], at)));
     }
     // Deeper cells, one depth at a time, from the shallower ones.
-    let by_group: &[Vec<u32>] = by_group;
+    let by_group: &[Vec<([isize; 3], u32)>] = by_group;
     let mut start = first;
     while start < n {
         let depth = sw.cells[start].depth;
@@ -547,8 +611,7 @@ pub fn solid_contact(
             .for_each(|(i, (v, r, src))| {
                 let cell = &sw.cells[start + i];
                 let p = cell.parent.expect("a cell below depth 1 has a parent");
-                let from =
-                    if sw.nearest { nearest_source(sw, by_group, cell) } else { done_s[p].is_some().then_some(p) };
+                let from = if sw.nearest { nearest_source(by_group, cell) } else { done_s[p].is_some().then_some(p) };
                 let source = from.and_then(|k| done_s[k]);
                 // Across a grain the continuation is straight: bent by the curvature of the
                 // interface at the contact line, it curls over a grain's width.
@@ -571,7 +634,7 @@ pub fn solid_contact(
         values[..first].par_iter_mut().enumerate().with_min_len(CELLS_PER_TASK).for_each(|(at, v)| {
             let cell = &sw.cells[at];
             if sources[at].is_none() {
-                if let Some(k) = nearest_source(sw, by_group, cell) {
+                if let Some(k) = nearest_source(by_group, cell) {
                     if let Some((w, src)) = sources[k] {
                         let range = bounds[k];
                         *v = cut(&(w.unbent(), src), cell.ijk).clamp(range[0], range[1]);
@@ -585,19 +648,36 @@ pub fn solid_contact(
     }
 }
 
-/// The cell of `cell`'s group, one cell from the fluid and with a source, nearest to it.
-fn nearest_source(sw: &SolidWetting, by_group: &[Vec<u32>], cell: &SolidCell) -> Option<usize> {
+/// The cell of `cell`'s group, one cell from the fluid and with a source, nearest to it (the
+/// first listed of those equally near). The group's list is in order of i, so the search walks
+/// out from the cell's i both ways and stops where i alone is further than the nearest found.
+fn nearest_source(by_group: &[Vec<([isize; 3], u32)>], cell: &SolidCell) -> Option<usize> {
     let ijk = cell.ijk;
-    by_group.get(cell.group as usize).and_then(|list| {
-        list.iter()
-            .map(|&k| {
-                let o = sw.cells[k as usize].ijk;
-                let d2: isize = (0..3).map(|a| (o[a] - ijk[a]) * (o[a] - ijk[a])).sum();
-                (k as usize, d2)
-            })
-            .min_by_key(|&(_, d2)| d2)
-            .map(|(k, _)| k)
-    })
+    let list = by_group.get(cell.group as usize)?;
+    let start = list.partition_point(|&(o, _)| o[0] < ijk[0]);
+    let mut best: Option<(isize, u32)> = None;
+    let mut visit = |&(o, at): &([isize; 3], u32)| {
+        let dx = o[0] - ijk[0];
+        if best.is_some_and(|(d2, _)| dx * dx > d2) {
+            return false;
+        }
+        let d2: isize = (0..3).map(|a| (o[a] - ijk[a]) * (o[a] - ijk[a])).sum();
+        if best.is_none_or(|b| (d2, at) < b) {
+            best = Some((d2, at));
+        }
+        true
+    };
+    for entry in &list[start..] {
+        if !visit(entry) {
+            break;
+        }
+    }
+    for entry in list[..start].iter().rev() {
+        if !visit(entry) {
+            break;
+        }
+    }
+    best.map(|(_, at)| at as usize)
 }
 
 #[cfg(test)]

@@ -50,6 +50,10 @@ pub struct GrainSpill {
     /// move, or the cells near a grain while settling.
     #[serde(skip)]
     mark: Vec<bool>,
+    /// Scratch of [`GrainSpill::settle`]: the open interfacial cells, in the order of the
+    /// owned cells. The cells a correction may change; clamping only shrinks the list.
+    #[serde(skip)]
+    interfacial: Vec<usize>,
 }
 
 impl GrainSpill {
@@ -118,6 +122,11 @@ impl GrainSpill {
         for g in 0..sw.groups() {
             sw.ring(g).iter().for_each(|&id| self.mark[id] = true);
         }
+        // Only open interfacial cells carry a weight, and a pass only moves cells towards
+        // 0 or 1, so the cells are listed once.
+        self.interfacial.clear();
+        self.interfacial
+            .extend(b.owned().map(|(i, j, k)| b.idx(i, j, k)).filter(|&id| c[id] > 0.0 && c[id] < 1.0 && open(id)));
         for far_only in [true, false] {
             for _ in 0..PASSES {
                 if left == 0.0 {
@@ -125,14 +134,13 @@ impl GrainSpill {
                 }
                 let near = &self.mark;
                 let weight = |id: usize, v: f64| {
-                    if v <= 0.0 || v >= 1.0 || !open(id) || (far_only && near[id]) {
+                    if v <= 0.0 || v >= 1.0 || (far_only && near[id]) {
                         0.0
                     } else {
                         v * (1.0 - v)
                     }
                 };
-                let cells = || b.owned().map(|(i, j, k)| b.idx(i, j, k));
-                match take_back(cells, weight, left, c) {
+                match take_back(|| self.interfacial.iter().copied(), weight, left, c) {
                     Some(rest) => left = rest,
                     None => break,
                 }
