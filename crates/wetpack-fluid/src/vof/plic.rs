@@ -22,38 +22,85 @@ pub fn cube_volume(m: [f64; 3], alpha: f64) -> f64 {
     if alpha >= 1.0 {
         return 1.0;
     }
-    if alpha > 0.5 {
-        return 1.0 - cube_volume(m, 1.0 - alpha);
+    Pieces::new(m).volume(alpha)
+}
+
+/// A normal's components in increasing order and the constants of the volume's pieces, built
+/// once for the many volumes of one inverse.
+struct Pieces {
+    m1: f64,
+    m2: f64,
+    m3: f64,
+    m12: f64,
+    /// `min(m12, m3)`: where the third piece ends.
+    end3: f64,
+    /// `m_i^2`.
+    sq: [f64; 3],
+    /// `6 m1 m2 m3`, `2 m2 m3`, `m1^2 / (6 m2 m3)`, `2 m3`.
+    d123: f64,
+    d23: f64,
+    v1: f64,
+    d3: f64,
+}
+
+impl Pieces {
+    fn new(m: [f64; 3]) -> Self {
+        // The components in increasing order (a three-element sorting network).
+        let order = |a: f64, b: f64| if b < a { (b, a) } else { (a, b) };
+        let (lo, hi) = order(m[0], m[1]);
+        let (mid, m3) = order(hi, m[2]);
+        let (mut m1, mut m2) = order(lo, mid);
+        // Components below 1e-9 of the largest are dropped (their effect on the volume is
+        // below 1e-9; the 1/m1 formulas would lose digits to cancellation).
+        if m1 < 1e-9 * m3 {
+            m1 = 0.0;
+        }
+        if m2 < 1e-9 * m3 {
+            m2 = 0.0;
+        }
+        let m12 = m1 + m2;
+        Pieces {
+            m1,
+            m2,
+            m3,
+            m12,
+            end3: m12.min(m3),
+            sq: [m1 * m1, m2 * m2, m3 * m3],
+            d123: 6.0 * m1 * m2 * m3,
+            d23: 2.0 * m2 * m3,
+            v1: m1 * m1 / (6.0 * m2 * m3),
+            d3: 2.0 * m3,
+        }
     }
-    // The components in increasing order (a three-element sorting network).
-    let order = |a: f64, b: f64| if b < a { (b, a) } else { (a, b) };
-    let (lo, hi) = order(m[0], m[1]);
-    let (mid, m3) = order(hi, m[2]);
-    let (mut m1, mut m2) = order(lo, mid);
-    // Components below 1e-9 of the largest are dropped (their effect on the volume is below
-    // 1e-9; the 1/m1 formulas would lose digits to cancellation).
-    if m1 < 1e-9 * m3 {
-        m1 = 0.0;
+
+    /// The volume below `alpha` in (0, 1).
+    fn volume(&self, alpha: f64) -> f64 {
+        if alpha > 0.5 {
+            return 1.0 - self.lower(1.0 - alpha);
+        }
+        self.lower(alpha)
     }
-    if m2 < 1e-9 * m3 {
-        m2 = 0.0;
-    }
-    let m12 = m1 + m2;
-    if alpha < m1 {
-        alpha * alpha * alpha / (6.0 * m1 * m2 * m3)
-    } else if alpha < m2 {
-        alpha * (alpha - m1) / (2.0 * m2 * m3) + m1 * m1 / (6.0 * m2 * m3)
-    } else if alpha < m12.min(m3) {
-        (alpha * alpha * (3.0 * m12 - alpha) + m1 * m1 * (m1 - 3.0 * alpha) + m2 * m2 * (m2 - 3.0 * alpha))
-            / (6.0 * m1 * m2 * m3)
-    } else if m3 < m12 {
-        (alpha * alpha * (3.0 - 2.0 * alpha)
-            + m1 * m1 * (m1 - 3.0 * alpha)
-            + m2 * m2 * (m2 - 3.0 * alpha)
-            + m3 * m3 * (m3 - 3.0 * alpha))
-            / (6.0 * m1 * m2 * m3)
-    } else {
-        (2.0 * alpha - m12) / (2.0 * m3)
+
+    /// The volume below `alpha` in (0, 1/2], piece by piece (module doc).
+    fn lower(&self, alpha: f64) -> f64 {
+        let Pieces { m1, m2, m3, m12, sq, .. } = *self;
+        if alpha <= 0.0 {
+            0.0
+        } else if alpha < m1 {
+            alpha * alpha * alpha / self.d123
+        } else if alpha < m2 {
+            alpha * (alpha - m1) / self.d23 + self.v1
+        } else if alpha < self.end3 {
+            (alpha * alpha * (3.0 * m12 - alpha) + sq[0] * (m1 - 3.0 * alpha) + sq[1] * (m2 - 3.0 * alpha)) / self.d123
+        } else if m3 < m12 {
+            (alpha * alpha * (3.0 - 2.0 * alpha)
+                + sq[0] * (m1 - 3.0 * alpha)
+                + sq[1] * (m2 - 3.0 * alpha)
+                + sq[2] * (m3 - 3.0 * alpha))
+                / self.d123
+        } else {
+            (2.0 * alpha - m12) / self.d3
+        }
     }
 }
 
@@ -65,10 +112,11 @@ pub fn cube_alpha(m: [f64; 3], c: f64) -> f64 {
     if c >= 1.0 {
         return 1.0;
     }
+    let pieces = Pieces::new(m);
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        if cube_volume(m, mid) < c {
+        if pieces.volume(mid) < c {
             lo = mid;
         } else {
             hi = mid;
