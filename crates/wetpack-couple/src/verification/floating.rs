@@ -28,7 +28,20 @@ pub struct Floating {
 /// fluids rho 1000 kg/m3, mu 0.1 Pa s, sigma 0.05 N/m, R = 1 mm, the grain as dense as the
 /// fluids; run to `t_end`. `fixed` holds the grain (it then reports the load without moving).
 pub fn floating_disk(theta_deg: f64, per_radius: f64, t_end: f64, start: f64, fixed: bool) -> Floating {
-    floating(false, theta_deg, per_radius, t_end, start, fixed, None)
+    floating(false, theta_deg, per_radius, t_end, [start, 0.0], fixed, None)
+}
+
+/// The disk of [`floating_disk`] with the interface and the disk moved together by `shift`
+/// cells up and across the grid (another placement of the same geometry on the cells).
+pub fn floating_disk_shifted(
+    theta_deg: f64,
+    per_radius: f64,
+    t_end: f64,
+    start: f64,
+    shift: f64,
+    fixed: bool,
+) -> Floating {
+    floating(false, theta_deg, per_radius, t_end, [start, shift], fixed, None)
 }
 
 /// The free disk of [`floating_disk`] in the gap-averaged model: plates `gap` (m) apart at 90
@@ -36,20 +49,22 @@ pub fn floating_disk(theta_deg: f64, per_radius: f64, t_end: f64, start: f64, fi
 /// friction `12 mu u / b^2` on the fluid only. The in-plane angle on the disk alone sets
 /// where it rests.
 pub fn floating_disk_averaged(theta_deg: f64, per_radius: f64, t_end: f64, start: f64, gap: f64) -> Floating {
-    floating(false, theta_deg, per_radius, t_end, start, false, Some(gap))
+    floating(false, theta_deg, per_radius, t_end, [start, 0.0], false, Some(gap))
 }
 
 /// The same with a sphere on a 3D grid 6 R x 6 R (periodic) by 5 R (walls).
 pub fn floating_sphere(theta_deg: f64, per_radius: f64, t_end: f64, start: f64, fixed: bool) -> Floating {
-    floating(true, theta_deg, per_radius, t_end, start, fixed, None)
+    floating(true, theta_deg, per_radius, t_end, [start, 0.0], fixed, None)
 }
 
+/// The runs above; `place`: the grain's centre above the interface (radii), and the shift of
+/// interface and grain together across the cells (cells).
 fn floating(
     sphere: bool,
     theta_deg: f64,
     per_radius: f64,
     t_end: f64,
-    start: f64,
+    place: [f64; 2],
     fixed: bool,
     gap: Option<f64>,
 ) -> Floating {
@@ -69,7 +84,8 @@ fn floating(
     };
     let mut flow = FlowSolver::new(dom, 1000.0, mu, params);
     let b = flow.dom.block.clone();
-    let y0 = 0.5 * size[up] + 0.3 * h;
+    let [start, shift] = place;
+    let y0 = 0.5 * size[up] + (0.3 + shift) * h;
     let mut c = vec![0.0; b.len()];
     for (i, j, k) in b.owned() {
         let y = b.centre(i, j, k)[up];
@@ -77,7 +93,7 @@ fn floating(
     }
     flow.set_two_phase(c, [1000.0, 1000.0], [mu, mu], 0.05);
     let mut grains = Grains::new(if sphere { Shape::Sphere } else { Shape::Disk { length: gap.unwrap_or(h) } });
-    let mut centre = [0.5 * size[0] + 0.13 * h, 0.5 * size[1] - 0.21 * h, 0.5 * size[2]];
+    let mut centre = [0.5 * size[0] + (0.13 + shift) * h, 0.5 * size[1] - 0.21 * h, 0.5 * size[2]];
     centre[up] = y0 + start * r;
     grains.push(centre, r, 1000.0, 0).expect("grain");
     grains.contact_angle[0] = theta_deg.to_radians();
@@ -173,19 +189,40 @@ pub fn equilibrium_drift_checks() -> Vec<Check> {
         .collect()
 }
 
-/// Rows: a disk held at its rest height (theta = 60), the spurious max|u| after 0.02 s at 5, 10
-/// and 20 cells per radius, each finer grid below the coarser one.
+/// Placements of the held disk on the cells (shifts of interface and disk together, cells).
+pub const HELD_SHIFTS: [f64; 4] = [0.0, 0.25, 0.5, 0.75];
+
+/// Rows: a disk held at its rest height (theta = 60), the spurious max|u| after 0.02 s at 5,
+/// 10 and 20 cells per radius, each the largest over the placements [`HELD_SHIFTS`], each
+/// finer grid below the coarser one. One placement alone is a sample of a quantity that
+/// scatters with where the contact line falls in its cell: at the first placement 10 cells
+/// per radius read 9.8e-8 m/s against 1.7e-8 at 5 and 6.1e-11 at 20, while over the four the
+/// largest are 5.7e-6, 9.8e-8 and 2.8e-8 m/s.
 pub fn held_equilibrium_checks() -> Vec<Check> {
     let theta: f64 = 60.0;
     let exact = -theta.to_radians().cos();
-    let speeds: Vec<(f64, f64)> =
-        [5.0, 10.0, 20.0].into_iter().map(|n| (n, floating_disk(theta, n, 0.02, exact, true).max_speed)).collect();
+    let speeds: Vec<(f64, f64)> = [5.0, 10.0, 20.0]
+        .into_iter()
+        .map(|n| {
+            let worst = HELD_SHIFTS
+                .iter()
+                .map(|&shift| floating_disk_shifted(theta, n, 0.02, exact, shift, true).max_speed)
+                .fold(0.0, f64::max);
+            (n, worst)
+        })
+        .collect();
     speeds
         .windows(2)
         .map(|w| {
             Check::at_most(
                 "floating_disk_held",
-                &format!("max |u| at {} cells per radius, below {:.3e} at {} (m/s)", w[1].0, w[0].1, w[0].0),
+                &format!(
+                    "largest max |u| over {} placements at {} cells per radius, below {:.3e} at {} (m/s)",
+                    HELD_SHIFTS.len(),
+                    w[1].0,
+                    w[0].1,
+                    w[0].0
+                ),
                 w[1].1,
                 w[0].1,
             )
