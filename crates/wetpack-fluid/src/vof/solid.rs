@@ -732,4 +732,65 @@ mod tests {
             assert_eq!(fast_c[g.id].to_bits(), full_c[g.id].to_bits(), "cell {:?}", g.ijk);
         }
     }
+
+    /// The breadth-first layering gives every grain cell its Chebyshev distance to the open
+    /// cells (two touching disks, one wholly covering a corner of the other's neighbourhood),
+    /// lists the cells in order of depth, and gives each deeper cell a parent one layer up,
+    /// adjacent to it and furthest along its normal; `listed` is left as it was found.
+    #[test]
+    fn layers_are_the_distance_to_the_fluid() {
+        let n = 40;
+        let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
+        let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
+        let disks = [([14.0, 20.0], 8.0), ([25.5, 21.0], 5.5)];
+        let mut cells = Vec::new();
+        let mut inside = vec![false; block.len()];
+        for (i, j, k) in block.owned() {
+            let x = block.centre(i, j, k);
+            let hit = disks.iter().enumerate().find(|(_, (d, r))| (x[0] - d[0]).hypot(x[1] - d[1]) < *r);
+            if let Some((g, (d, _))) = hit {
+                let (dx, dy) = (x[0] - d[0], x[1] - d[1]);
+                let r = dx.hypot(dy);
+                let normal = if r > 0.0 { [dx / r, dy / r, 0.0] } else { [1.0, 0.0, 0.0] };
+                let id = block.idx(i, j, k);
+                inside[id] = true;
+                cells.push(GrainCell { id, ijk: [i, j, k], normal, theta: 1.0, group: g as u32 });
+            }
+        }
+        let open = |id: usize| dom.fluid[id] && !inside[id];
+        let mut listed = vec![usize::MAX; block.len()];
+        let (mut pending, mut out) = (Vec::new(), Vec::new());
+        SolidWetting::in_grains(&dom, &cells, &open, &mut listed, &mut pending, &mut out);
+        assert_eq!(out.len(), cells.len(), "every grain cell is layered");
+        assert!(listed.iter().all(|&v| v == usize::MAX), "scratch restored");
+        assert!(out.windows(2).all(|w| w[0].depth <= w[1].depth), "listed in order of depth");
+        let opens: Vec<[isize; 3]> =
+            block.owned().filter(|&(i, j, k)| open(block.idx(i, j, k))).map(|(i, j, k)| [i, j, k]).collect();
+        for cell in &out {
+            let distance = opens.iter().map(|o| (o[0] - cell.ijk[0]).abs().max((o[1] - cell.ijk[1]).abs())).min();
+            assert_eq!(Some(cell.depth), distance, "cell {:?}", cell.ijk);
+            match cell.parent {
+                None => assert_eq!(cell.depth, 1),
+                Some(p) => {
+                    let q = &out[p];
+                    let off = [q.ijk[0] - cell.ijk[0], q.ijk[1] - cell.ijk[1]];
+                    assert_eq!(q.depth, cell.depth - 1, "parent one layer up");
+                    assert!(off[0].abs() <= 1 && off[1].abs() <= 1, "parent adjacent");
+                    let along = |o: [isize; 2]| {
+                        (o[0] as f64 * cell.normal[0] + o[1] as f64 * cell.normal[1])
+                            / ((o[0] * o[0] + o[1] * o[1]) as f64).sqrt()
+                    };
+                    let best = out
+                        .iter()
+                        .filter(|r| r.depth == cell.depth - 1)
+                        .map(|r| [r.ijk[0] - cell.ijk[0], r.ijk[1] - cell.ijk[1]])
+                        .filter(|o| o[0].abs() <= 1 && o[1].abs() <= 1)
+                        .map(along)
+                        .fold(f64::MIN, f64::max);
+                    assert_eq!(along(off), best, "parent furthest along the normal");
+                }
+            }
+        }
+        assert!(out.iter().any(|c| c.depth >= 6), "the large disk is layered through its interior");
+    }
 }
