@@ -72,6 +72,8 @@ pub fn fit_curvature(c: &[f64], st: &Stencil, ijk: [isize; 3], dims: usize) -> O
             }
         }
     }
+    // The cell's own interface centre, also one of the neighbours' centres below.
+    let mut own = None;
     if pts.n < 2 * unknowns {
         // Interface centres of the interfacial neighbours.
         pts.n = 0;
@@ -86,7 +88,11 @@ pub fn fit_curvature(c: &[f64], st: &Stencil, ijk: [isize; 3], dims: usize) -> O
                     if m == [0.0; 3] {
                         continue;
                     }
-                    if let Some(q) = Plane::from_fraction(m, c[nb]).interface_centre(dims) {
+                    let centre = Plane::from_fraction(m, c[nb]).interface_centre(dims);
+                    if nb == id {
+                        own = Some(centre);
+                    }
+                    if let Some(q) = centre {
                         let off = [dx, dy, dz];
                         let mut r = [0.0; 3];
                         for a in 0..3 {
@@ -104,7 +110,7 @@ pub fn fit_curvature(c: &[f64], st: &Stencil, ijk: [isize; 3], dims: usize) -> O
     if pts.n < unknowns {
         return None;
     }
-    let own = Plane::from_fraction(n, c[id]).interface_centre(dims)?;
+    let own = own.unwrap_or_else(|| Plane::from_fraction(n, c[id]).interface_centre(dims))?;
     let origin = [own[0] - 0.5, own[1] - 0.5, if dims == 2 { 0.0 } else { own[2] - 0.5 }];
     // Tangents: t1 perpendicular to n in the plane (2D) or any, t2 = n x t1.
     let t1 = if dims == 2 || nn[2].abs() < 0.9 {
