@@ -28,7 +28,7 @@ pub struct Floating {
 /// fluids rho 1000 kg/m3, mu 0.1 Pa s, sigma 0.05 N/m, R = 1 mm, the grain as dense as the
 /// fluids; run to `t_end`. `fixed` holds the grain (it then reports the load without moving).
 pub fn floating_disk(theta_deg: f64, per_radius: f64, t_end: f64, start: f64, fixed: bool) -> Floating {
-    floating(false, theta_deg, per_radius, t_end, [start, 0.0], fixed, None)
+    floating_disk_shifted(theta_deg, per_radius, t_end, start, 0.0, fixed)
 }
 
 /// The disk of [`floating_disk`] with the interface and the disk moved together by `shift`

@@ -2,6 +2,7 @@
 
 use std::path::Path;
 use std::process::ExitCode;
+use wetpack_case::build::coupled::coupling_params;
 use wetpack_case::build::grains::build_grains;
 use wetpack_case::run::block_of;
 use wetpack_couple::system::coupled_capillary_damping;
@@ -84,11 +85,9 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
             let (density, viscosity) =
                 ([f.invading.density, f.defending.density], [f.invading.viscosity, f.defending.viscosity]);
             // The coupled step (CoupledSystem::stable_dt).
-            let coupled = c.grains.is_some() && c.coupling.mode != wetpack_case::schema::CouplingMode::None;
-            let damping = if coupled {
-                let fixed = c.coupling.mode == wetpack_case::schema::CouplingMode::Fixed;
-                let mobility = if fixed { Mobility::Fixed } else { Mobility::Mobile };
-                coupled_capillary_damping(c.domain.averaged_gap(), c.coupling.implicit, mobility)
+            let params = coupling_params(c);
+            let damping = if c.grains.is_some() && params.mobility != Mobility::Uncoupled {
+                coupled_capillary_damping(c.domain.averaged_gap(), params.implicit, params.mobility)
             } else {
                 CapillaryDamping::of_grid(c.solver.theta(true), c.domain.averaged_gap(), block.is_2d())
             };
