@@ -83,9 +83,6 @@ pub struct FlowDomain {
     pub fluid: Vec<bool>,
     /// Kind of every face normal to each axis.
     pub kind: [Vec<FaceKind>; 3],
-    /// For outlet faces: the inverse distance factor to the prescribed pressure (2 at a box
-    /// face, the pressure sitting on the face; 1 at a masked rim, on the solid cell's centre).
-    pub outlet_factor: [Vec<f64>; 3],
     /// Boundary kind of each box face.
     pub bc: FaceBoundaries,
     /// Tangential velocity of each box wall, m/s (a moving lid).
@@ -156,7 +153,6 @@ impl FlowDomain {
             }
         }
         let mut kind = [vec![FaceKind::Wall; len], vec![FaceKind::Wall; len], vec![FaceKind::Wall; len]];
-        let mut outlet_factor = [vec![0.0; len], vec![0.0; len], vec![0.0; len]];
         for a in 0..dims {
             let mut cnt = block.n;
             cnt[a] += 1;
@@ -170,24 +166,22 @@ impl FlowDomain {
                         let left = block.idx(l[0], l[1], l[2]);
                         let at_lo = ijk[a] == 0;
                         let at_hi = ijk[a] == n[a];
-                        let (kd, fac) = if periodic[a] && at_hi {
-                            (FaceKind::Image, 0.0)
+                        kind[a][f] = if periodic[a] && at_hi {
+                            FaceKind::Image
                         } else if (at_lo || at_hi) && !periodic[a] {
                             let face = Face::ALL[2 * a + at_hi as usize];
                             let inner = if at_lo { f } else { left };
                             match bc.get(face) {
-                                BoundaryKind::Outlet { .. } if fluid[inner] => (FaceKind::Outlet, 2.0),
-                                _ => (FaceKind::Wall, 0.0),
+                                BoundaryKind::Outlet { .. } if fluid[inner] => FaceKind::Outlet,
+                                _ => FaceKind::Wall,
                             }
                         } else {
                             match (fluid[left], fluid[f]) {
-                                (true, true) => (FaceKind::Interior, 0.0),
-                                (true, false) | (false, true) if rim_outlet => (FaceKind::Outlet, 1.0),
-                                _ => (FaceKind::Wall, 0.0),
+                                (true, true) => FaceKind::Interior,
+                                (true, false) | (false, true) if rim_outlet => FaceKind::Outlet,
+                                _ => FaceKind::Wall,
                             }
                         };
-                        kind[a][f] = kd;
-                        outlet_factor[a][f] = fac;
                     }
                 }
             }
@@ -196,7 +190,6 @@ impl FlowDomain {
             block,
             fluid,
             kind,
-            outlet_factor,
             bc,
             wall_velocity,
             periodic,
@@ -335,6 +328,19 @@ impl FlowDomain {
             .enumerate()
             .filter(|(_, p)| p.source != 0.0)
             .flat_map(|(k, p)| p.cells.iter().map(move |&c| (k, c, p.source)))
+    }
+
+    /// For an outlet face normal to `axis` at `idx`: the inverse distance factor to the
+    /// prescribed pressure, 2 at a box face (the pressure sits on the face) and 1 at a masked
+    /// rim (the pressure sits on the solid cell's centre).
+    #[inline]
+    pub fn outlet_factor(&self, axis: usize, idx: usize) -> f64 {
+        let at = self.block.ijk_of(idx)[axis];
+        if at == 0 || at == self.block.n[axis] as isize {
+            2.0
+        } else {
+            1.0
+        }
     }
 
     /// True when the face normal to `axis` at `idx` carries an unknown velocity.

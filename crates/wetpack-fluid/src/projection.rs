@@ -57,7 +57,7 @@ pub fn face_gradient(dom: &FlowDomain, field: &[f64], outside: f64, a: usize, f:
     match dom.kind[a][f] {
         FaceKind::Interior => (field[f] - field[l]) / h,
         FaceKind::Outlet => {
-            let k = dom.outlet_factor[a][f];
+            let k = dom.outlet_factor(a, f);
             if dom.fluid[l] && !dom.fluid[f] {
                 k * (outside - field[l]) / h
             } else {
@@ -123,7 +123,7 @@ impl Projection {
                             FaceKind::Outlet => {
                                 let cell = if dom.fluid[f] { f } else { f - s };
                                 let r = projection_density(dom, rho, friction, a, f);
-                                lv.d[a][cell] += dom.outlet_factor[a][f] / r / h2;
+                                lv.d[a][cell] += dom.outlet_factor(a, f) / r / h2;
                             }
                             FaceKind::Image => {
                                 let mut ijk = [i, j, k];

@@ -110,6 +110,12 @@ pub struct TwoPhase {
     source_full: Vec<f64>,
 }
 
+/// The body acceleration `body[f]`, zero where none was set (`body` empty).
+#[inline(always)]
+fn body_at(body: &[f64], f: usize) -> f64 {
+    body.get(f).copied().unwrap_or(0.0)
+}
+
 /// State and work arrays of the flow.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FlowSolver {
@@ -123,9 +129,10 @@ pub struct FlowSolver {
     pub rho: Vec<f64>,
     /// Cell dynamic viscosity, Pa s.
     pub mu: Vec<f64>,
-    /// Body acceleration on the faces added in the predictor, m/s2 (zero unless set; gravity
-    /// is [`FlowParams::gravity`], surface tension [`TwoPhase::tension`]).
-    pub body: [Vec<f64>; 3],
+    /// Body acceleration on the faces added in the predictor, m/s2 ([`FlowSolver::body_mut`];
+    /// empty, meaning zero, until set: gravity is [`FlowParams::gravity`], surface tension
+    /// [`TwoPhase::tension`]).
+    body: [Vec<f64>; 3],
     /// Parameters.
     pub params: FlowParams,
     /// Simulated time, s.
@@ -137,10 +144,12 @@ pub struct FlowSolver {
     /// Density and viscosity when they are the same everywhere (fast kernels; the transpose
     /// stress term vanishes); None once the fields vary.
     pub uniform: Option<(f64, f64)>,
-    adv: [Vec<f64>; 3],
+    /// The previous step's advection term per face, for Adams-Bashforth (this step's is
+    /// formed in `delta` and swapped in once the right-hand side of its component is built).
     adv_prev: [Vec<f64>; 3],
     have_prev: bool,
-    rhs: Vec<f64>,
+    /// Per component: this step's advection term until the right-hand side is built, then the
+    /// viscous solve's increment.
     delta: [Vec<f64>; 3],
     viscous: Viscous,
     projection: Projection,
@@ -180,16 +189,14 @@ impl FlowSolver {
             p,
             rho: vec![density; len],
             mu: vec![viscosity; len],
-            body: z(),
+            body: Default::default(),
             params,
             time: 0.0,
             steps: 0,
             last_dt: None,
             uniform: Some((density, viscosity)),
-            adv: z(),
             adv_prev: z(),
             have_prev: false,
-            rhs: vec![0.0; len],
             delta: z(),
             viscous,
             projection,
@@ -273,7 +280,9 @@ impl FlowSolver {
         }
         fill_flow_ghosts(dom, &mut self.p);
         fill_velocity_ghosts(dom, &mut self.u, false);
-        advection(dom, &self.u, &mut self.adv);
+        // This step's advection is formed in `delta`, which each component needs only once its
+        // right-hand side is built (one array of three per component less).
+        advection(dom, &self.u, &mut self.delta);
         let (w1, w0) = match (self.have_prev, self.last_dt) {
             (true, Some(prev)) => {
                 let w = dt / prev;
@@ -288,7 +297,7 @@ impl FlowSolver {
         let u_ref = max_speed(dom, &self.u);
         for c in 0..dims {
             let (u, mu, p) = (&self.u, &self.mu, &self.p);
-            let (adv, adv_prev, body) = (&self.adv[c], &self.adv_prev[c], &self.body[c]);
+            let (adv, adv_prev, body) = (&self.delta[c], &self.adv_prev[c], &self.body[c]);
             let tension = self.two_phase.as_ref().map(|tp| &tp.tension[c]);
             let g = self.params.gravity[c];
             let props = Props::of(self.uniform, &self.rho, &self.mu);
@@ -306,7 +315,7 @@ impl FlowSolver {
                     }
                 }
                 let f_sigma = tension.map_or(0.0, |t| t[f]);
-                v += rf * (-(w1 * adv[f] + w0 * adv_prev[f]) + g + body[f] + f_sigma);
+                v += rf * (-(w1 * adv[f] + w0 * adv_prev[f]) + g + body_at(body, f) + f_sigma);
                 v - face_gradient(dom, p, dom.outlet_pressure, c, f)
             };
             match props {
@@ -314,44 +323,55 @@ impl FlowSolver {
                     // Interior faces on whole rows, then the outlet faces one by one.
                     let (m, inv_h, sc, three) = (mu / h2, 1.0 / b.h, s[c], dims == 3);
                     let (uc, kind) = (&u[c], &dom.kind[c]);
-                    par_rows_sum(b, face_counts(b, c), &mut self.rhs, |st, out| {
+                    par_rows_sum(b, face_counts(b, c), self.viscous.rhs_mut(), |st, out| {
                         let n = out.len();
                         let [x, xw, xe, xs, xn, xb, xt] = stencil_rows(uc, st, n, s, three);
-                        let (a, ap, ex) = (&adv[st..st + n], &adv_prev[st..st + n], &body[st..st + n]);
+                        let (a, ap) = (&adv[st..st + n], &adv_prev[st..st + n]);
                         let (pc, pl, kd) = (&p[st..st + n], &p[st - sc..st - sc + n], &kind[st..st + n]);
-                        for i in 0..n {
-                            let lap = (xw[i] + xe[i]) + (xs[i] + xn[i]) + (xb[i] + xt[i]) - 6.0 * x[i];
-                            let v = m * lap + rho * (g + ex[i] - (w1 * a[i] + w0 * ap[i])) - (pc[i] - pl[i]) * inv_h;
-                            out[i] = if kd[i] == FaceKind::Interior { v } else { 0.0 };
+                        let lap = |i: usize| (xw[i] + xe[i]) + (xs[i] + xn[i]) + (xb[i] + xt[i]) - 6.0 * x[i];
+                        if body.is_empty() {
+                            // No body acceleration: `g + 0` is `g`.
+                            for i in 0..n {
+                                let v = m * lap(i) + rho * (g - (w1 * a[i] + w0 * ap[i])) - (pc[i] - pl[i]) * inv_h;
+                                out[i] = if kd[i] == FaceKind::Interior { v } else { 0.0 };
+                            }
+                        } else {
+                            let ex = &body[st..st + n];
+                            for i in 0..n {
+                                let v =
+                                    m * lap(i) + rho * (g + ex[i] - (w1 * a[i] + w0 * ap[i])) - (pc[i] - pl[i]) * inv_h;
+                                out[i] = if kd[i] == FaceKind::Interior { v } else { 0.0 };
+                            }
                         }
                         0.0
                     });
                     for &f in &dom.outlets[c] {
-                        self.rhs[f] = face_rhs(f);
+                        self.viscous.rhs_mut()[f] = face_rhs(f);
                     }
                 }
                 Props::Field { .. } => {
-                    par_for_each(b, face_counts(b, c), &mut self.rhs, |_, _, _, f, out| {
+                    par_for_each(b, face_counts(b, c), self.viscous.rhs_mut(), |_, _, _, f, out| {
                         *out = if dom.is_unknown(c, f) { face_rhs(f) } else { 0.0 };
                     });
                 }
             }
             for pf in &self.penalty[c] {
                 let rf = props.rho_face(dom, c, pf.idx);
-                self.rhs[pf.idx] += rf / dt * pf.weight * (pf.target - u[c][pf.idx]);
+                self.viscous.rhs_mut()[pf.idx] += rf / dt * pf.weight * (pf.target - u[c][pf.idx]);
             }
             // The plates' friction, implicit (backward Euler): -k u* = -k u^n - k delta.
             if dom.gap.is_some() {
                 let fr = &mut self.friction[c];
                 crate::gap::plate_friction(dom, props, c, &self.penalty[c], fr);
                 let (fr, uc) = (&*fr, &u[c]);
-                par_for_each(b, face_counts(b, c), &mut self.rhs, |_, _, _, f, out| *out -= fr[f] * uc[f]);
+                par_for_each(b, face_counts(b, c), self.viscous.rhs_mut(), |_, _, _, f, out| *out -= fr[f] * uc[f]);
             }
+            // This step's advection becomes the next step's history; `delta` starts at zero.
+            std::mem::swap(&mut self.delta[c], &mut self.adv_prev[c]);
             self.delta[c].iter_mut().for_each(|x| *x = 0.0);
             let pen = &self.penalty[c];
             let fr = if dom.gap.is_some() { &self.friction[c][..] } else { &[] };
-            stats.viscous[c] =
-                self.viscous.solve(dom, props, c, dt, theta, &self.rhs, &mut self.delta[c], u_ref, pen, fr);
+            stats.viscous[c] = self.viscous.solve(dom, props, c, dt, theta, &mut self.delta[c], u_ref, pen, fr);
             let d = &self.delta[c];
             par_for_each(b, face_counts(b, c), &mut self.u[c], |_, _, _, f, out| {
                 if dom.is_unknown(c, f) {
@@ -441,9 +461,9 @@ impl FlowSolver {
         stats
     }
 
-    /// Stage 3: keep this step's advection for Adams-Bashforth and move the clock on by `dt`.
+    /// Stage 3: the predictor's advection is now the Adams-Bashforth history; move the clock on
+    /// by `dt`.
     pub fn end_step(&mut self, dt: f64) {
-        std::mem::swap(&mut self.adv, &mut self.adv_prev);
         self.have_prev = true;
         self.last_dt = Some(dt);
         self.time += dt;
@@ -609,9 +629,12 @@ impl FlowSolver {
     /// what the inlet brought in (a deficit of Q dt in `cases/pack-injection-wet.toml`). The
     /// pressure is left as it was.
     fn start_sources(&mut self, dt: f64) {
-        self.rhs.copy_from_slice(&self.p);
+        // `delta` is free before the first predictor: it keeps the pressure.
+        let mut kept = std::mem::take(&mut self.delta[0]);
+        kept.copy_from_slice(&self.p);
         self.project(dt);
-        self.p.copy_from_slice(&self.rhs);
+        self.p.copy_from_slice(&kept);
+        self.delta[0] = kept;
     }
 
     fn balance_initial_pressure(&mut self) {
@@ -623,7 +646,7 @@ impl FlowSolver {
             let tension = self.two_phase.as_ref().map(|tp| &tp.tension[a]);
             par_for_each(b, face_counts(b, a), &mut self.delta[a], |_, _, _, f, out| {
                 let f_sigma = tension.map_or(0.0, |t| t[f]);
-                *out = if dom.is_unknown(a, f) { g + body[f] + f_sigma } else { 0.0 };
+                *out = if dom.is_unknown(a, f) { g + body_at(body, f) + f_sigma } else { 0.0 };
             });
         }
         self.projection.project(dom, &mut self.delta, &mut self.p, &self.rho, None, None, 1.0, false);
@@ -635,6 +658,24 @@ impl FlowSolver {
     /// max |div u - s| over fluid cells, 1/s (`s` the sources of a gap-averaged grid).
     pub fn max_divergence(&self) -> f64 {
         Projection::max_divergence(&self.dom, &self.u)
+    }
+
+    /// The body acceleration on the faces, m/s2, to set by hand (allocated, zero, on the first
+    /// call).
+    pub fn body_mut(&mut self) -> &mut [Vec<f64>; 3] {
+        let len = self.dom.block.len();
+        for a in &mut self.body {
+            if a.is_empty() {
+                a.resize(len, 0.0);
+            }
+        }
+        &mut self.body
+    }
+
+    /// The body acceleration set by [`FlowSolver::body_mut`] (empty arrays, meaning zero,
+    /// when none was).
+    pub fn body(&self) -> &[Vec<f64>; 3] {
+        &self.body
     }
 
     /// Tell the solver that `rho` or `mu` were changed by hand (general kernels from now on,

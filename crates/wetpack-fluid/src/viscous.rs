@@ -156,6 +156,119 @@ const FIXED: u8 = 5;
 /// that `code & 7` indexes it).
 const SCALE: [f64; 8] = [1.0, 0.75, 0.5625, 0.421875, 0.31640625, 0.0, 0.0, 0.0];
 
+/// One row of the viscous operator's input: the seven stencil rows of `x`
+/// (`[centre, -x, +x, -y, +y, -z, +z]`), the stored diagonal and the row-scale codes.
+#[derive(Clone, Copy)]
+struct Stencil<'a> {
+    x: [&'a [f64]; 7],
+    diag: &'a [f64],
+    code: &'a [u8],
+}
+
+/// `out = S [d x_C - sum of k+-_b x_+-b]` on one row of component `C`'s faces starting at
+/// `st`, the off-diagonal entries formed from the viscosity rows as [`off_diagonal`] forms
+/// them (the same products in the same order, so the same values), in one pass without
+/// bounds checks or branches.
+#[inline(always)]
+fn field_row<const C: usize, const THREE: bool>(
+    sten: Stencil,
+    mu: &[f64],
+    st: usize,
+    s: [usize; 3],
+    k: OperatorScales,
+    out: &mut [f64],
+) {
+    let n = out.len();
+    let row = |o: isize| {
+        let a = (st as isize + o) as usize;
+        &mu[a..a + n]
+    };
+    let ec = s[C] as isize;
+    let (m0, m1) = (row(0), row(-ec));
+    // The viscosity rows of the edges above (f + e_b, f - e_c + e_b) and below (f - e_b,
+    // f - e_c - e_b) along axis `b`; unused along the component's own axis and along z in 2D.
+    let edges = |b: usize| {
+        if b == C || (b == 2 && !THREE) {
+            [m0; 4]
+        } else {
+            let eb = s[b] as isize;
+            [row(eb), row(eb - ec), row(-eb), row(-ec - eb)]
+        }
+    };
+    let e = [edges(0), edges(1), edges(2)];
+    let [xc, xw, xe, xs, xn, xb, xt] = sten.x;
+    let (dg, cd) = (&sten.diag[..n], &sten.code[..n]);
+    let (xc, xw, xe, xs, xn, xb, xt) = (&xc[..n], &xw[..n], &xe[..n], &xs[..n], &xn[..n], &xb[..n], &xt[..n]);
+    let [e0, e1, e2] = e.map(|r| r.map(|v| &v[..n]));
+    let e = [e0, e1, e2];
+    for i in 0..n {
+        let sc = SCALE[(cd[i] & 7) as usize];
+        let mut q = [0.0; 6];
+        for b in 0..3 {
+            if b == 2 && !THREE {
+                continue;
+            }
+            let (kb, mp, mm) = if b == C {
+                (sc * k.k_own, 2.0 * m0[i], 2.0 * m1[i])
+            } else {
+                let [pa, pb, ma, mb] = e[b];
+                (sc * k.k_mu, 0.25 * (m0[i] + m1[i] + pa[i] + pb[i]), 0.25 * (m0[i] + m1[i] + ma[i] + mb[i]))
+            };
+            q[2 * b] = kb * mp;
+            q[2 * b + 1] = kb * mm;
+        }
+        out[i] = dg[i] * xc[i]
+            - (q[0] * xe[i] + q[1] * xw[i])
+            - (q[2] * xn[i] + q[3] * xs[i])
+            - (q[4] * xt[i] + q[5] * xb[i]);
+    }
+}
+
+/// The factors of the viscous operator's off-diagonal entries: `theta / h^2`, and for the
+/// transpose part of a component's own direction `(1 + theta) / (2 h^2)`, implicit with weight
+/// 1 whatever theta (see [`cv_viscosity`]).
+#[derive(Debug, Clone, Copy)]
+struct OperatorScales {
+    k_mu: f64,
+    k_own: f64,
+}
+
+impl OperatorScales {
+    fn new(theta: f64, h: f64) -> Self {
+        OperatorScales { k_mu: theta / (h * h), k_own: 0.5 * (1.0 + theta) / (h * h) }
+    }
+
+    /// `(mu_b+, mu_b-, k)` of face `f` of component `c` along axis `bb`: the entries are
+    /// `k mu_b+-`.
+    #[inline(always)]
+    fn viscosities(self, props: Props, s: [usize; 3], c: usize, bb: usize, f: usize) -> (f64, f64, f64) {
+        match props {
+            Props::Uniform { mu, .. } => (mu, mu, self.k_mu),
+            Props::Field { mu, .. } => {
+                let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
+                (mp, mm, if bb == c { self.k_own } else { self.k_mu })
+            }
+        }
+    }
+}
+
+/// The row-scaled off-diagonal entries `S k+-_b` of face `f` of component `c`, in the order
+/// `[+x, -x, +y, -y, +z, -z]` (zero along z in 2D, and all zero on a face of scale `S = 0`,
+/// whose viscosities are not read).
+#[inline(always)]
+fn off_diagonal(props: Props, s: [usize; 3], dims: usize, c: usize, f: usize, sc: f64, k: OperatorScales) -> [f64; 6] {
+    let mut q = [0.0; 6];
+    if sc == 0.0 {
+        return q;
+    }
+    for bb in 0..dims {
+        let (mp, mm, kb) = k.viscosities(props, s, c, bb, f);
+        q[2 * bb] = sc * kb * mp;
+        q[2 * bb + 1] = sc * kb * mm;
+    }
+    q
+}
+
 /// Solver state for the implicit viscous step (work vectors owned here).
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Viscous {
@@ -169,11 +282,13 @@ pub struct Viscous {
     p: Vec<f64>,
     q: Vec<f64>,
     inv_diag: Vec<f64>,
-    /// Variable properties: per face, the row-scaled operator `S [d, k+_x, k-_x, k+_y, k-_y,
-    /// k+_z, k-_z]` with `k+-_b = theta mu_b+- / h^2` and `d = rho_f/dt + sum of the k`, set
-    /// once per solve (sized on the first variable-property or penalised solve).
-    coef: Vec<[f64; 7]>,
-    /// True while `coef` holds the operator of the current solve.
+    /// Variable properties (or forced faces): per face, the row-scaled diagonal `S d` with
+    /// `d = rho_f/dt + sum of the k` (plus the forcing's and the friction's parts), set once
+    /// per solve (sized on the first such solve). The off-diagonal entries `S k+-_b`,
+    /// `k+-_b = theta mu_b+- / h^2`, are formed from the viscosity where they are used
+    /// ([`off_diagonal`]): storing them took 48 bytes per face more.
+    diag: Vec<f64>,
+    /// True while `diag` holds the diagonal of the current solve.
     use_coef: bool,
     /// Scratch: the residuals of the penalised faces while the tolerance scale is measured.
     held: Vec<f64>,
@@ -207,7 +322,7 @@ impl Viscous {
             p: vec![0.0; len],
             q: vec![0.0; len],
             inv_diag: vec![0.0; len],
-            coef: Vec::new(),
+            diag: Vec::new(),
             use_coef: false,
             held: Vec::new(),
         }
@@ -237,24 +352,48 @@ impl Viscous {
                 dot(xc, out)
             });
         }
-        // Variable properties: the seven stored coefficients of each face.
-        let (coef, s, three) = (&self.coef, b.stride(), dom.dims == 3);
+        // Variable properties: the stored diagonal and the six off-diagonal entries of each
+        // face formed from the viscosity (on rows of the viscosity, so that the loop has no
+        // bounds checks; the same products as [`off_diagonal`]).
+        let (diag, s, three, dims) = (&self.diag, b.stride(), dom.dims == 3, dom.dims);
+        let k = OperatorScales::new(theta, b.h);
         par_rows_sum(b, face_counts(b, c), y, |st, out| {
             let n = out.len();
             let [xc, xw, xe, xs, xn, xb, xt] = stencil_rows(x, st, n, s, three);
-            let k = &coef[st..st + n];
-            for i in 0..n {
-                let q = &k[i];
-                out[i] = q[0] * xc[i]
-                    - (q[1] * xe[i] + q[2] * xw[i])
-                    - (q[3] * xn[i] + q[4] * xs[i])
-                    - (q[5] * xt[i] + q[6] * xb[i]);
+            let (dg, cd) = (&diag[st..st + n], &code[st..st + n]);
+            let mu = match props {
+                Props::Field { mu, .. } => mu,
+                Props::Uniform { .. } => {
+                    for i in 0..n {
+                        let q = off_diagonal(props, s, dims, c, st + i, SCALE[(cd[i] & 7) as usize], k);
+                        out[i] = dg[i] * xc[i]
+                            - (q[0] * xe[i] + q[1] * xw[i])
+                            - (q[2] * xn[i] + q[3] * xs[i])
+                            - (q[4] * xt[i] + q[5] * xb[i]);
+                    }
+                    return dot(xc, out);
+                }
+            };
+            let sten = Stencil { x: [xc, xw, xe, xs, xn, xb, xt], diag: dg, code: cd };
+            match (c, three) {
+                (0, true) => field_row::<0, true>(sten, mu, st, s, k, out),
+                (1, true) => field_row::<1, true>(sten, mu, st, s, k, out),
+                (2, true) => field_row::<2, true>(sten, mu, st, s, k, out),
+                (0, false) => field_row::<0, false>(sten, mu, st, s, k, out),
+                _ => field_row::<1, false>(sten, mu, st, s, k, out),
             }
             dot(xc, out)
         })
     }
 
-    /// Solve for `delta` (zero on entry) with right-hand side `rhs` (unscaled), component `c`.
+    /// The right-hand side of the next [`Viscous::solve`] (unscaled), to be filled on every
+    /// face of the component's rows; the solve scales it in place into its residual.
+    pub fn rhs_mut(&mut self) -> &mut [f64] {
+        &mut self.r
+    }
+
+    /// Solve for `delta` (zero on entry) with the right-hand side set in
+    /// [`Viscous::rhs_mut`] (unscaled), component `c`.
     /// Stops when the residual is below `tol` times the larger of the initial residual and
     /// `(rho/dt) u_ref`: the correction is then accurate to `tol` of the velocity scale `u_ref`
     /// (max|u|), however small this step's change is. `penalty` adds `(rho_f/dt) w` to the
@@ -268,7 +407,6 @@ impl Viscous {
         c: usize,
         dt: f64,
         theta: f64,
-        rhs: &[f64],
         delta: &mut [f64],
         u_ref: f64,
         penalty: &[PenaltyFace],
@@ -281,7 +419,7 @@ impl Viscous {
         // properties and an array otherwise.
         par_for_each(b, counts, &mut self.r, |_, _, _, f, out| {
             let k = code[f];
-            *out = if k == FIXED { 0.0 } else { SCALE[k as usize] * rhs[f] };
+            *out = if k == FIXED { 0.0 } else { SCALE[k as usize] * *out };
         });
         // Inverse Jacobi diagonal (0 on fixed faces).
         self.use_coef = matches!(props, Props::Field { .. }) || !penalty.is_empty() || !friction.is_empty();
@@ -292,42 +430,31 @@ impl Viscous {
                 par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| *out = table[(code[f] & 7) as usize]);
             }
             _ => {
-                if self.coef.len() != b.len() {
-                    self.coef = vec![[0.0; 7]; b.len()];
+                if self.diag.len() != b.len() {
+                    self.diag = vec![0.0; b.len()];
                 }
-                // The own-component transpose part (half of the 2 mu on the faces normal to
-                // the component) is implicit with weight 1 whatever theta: see cv_viscosity.
-                let (s, k_mu) = (b.stride(), theta / (b.h * b.h));
-                let k_own = 0.5 * (1.0 + theta) / (b.h * b.h);
-                par_for_each(b, counts, &mut self.coef, |_, _, _, f, q| {
+                let k = OperatorScales::new(theta, b.h);
+                let s = b.stride();
+                par_for_each(b, counts, &mut self.diag, |_, _, _, f, q| {
                     let sc = SCALE[(code[f] & 7) as usize];
                     if sc == 0.0 {
-                        *q = [0.0; 7];
+                        *q = 0.0;
                         return;
                     }
                     let mut d = props.rho_face(dom, c, f) / dt + friction.get(f).copied().unwrap_or(0.0);
-                    *q = [0.0; 7];
                     for bb in 0..dom.dims {
-                        let (mp, mm, k) = match props {
-                            Props::Uniform { mu, .. } => (mu, mu, k_mu),
-                            Props::Field { mu, .. } => {
-                                let (mp, mm) = cv_viscosity(s, mu, c, bb, f);
-                                (mp, mm, if bb == c { k_own } else { k_mu })
-                            }
-                        };
-                        q[1 + 2 * bb] = sc * k * mp;
-                        q[2 + 2 * bb] = sc * k * mm;
-                        d += k * (mp + mm);
+                        let (mp, mm, kb) = k.viscosities(props, s, c, bb, f);
+                        d += kb * (mp + mm);
                     }
-                    q[0] = sc * d;
+                    *q = sc * d;
                 });
                 for pf in penalty {
                     let sc = SCALE[(code[pf.idx] & 7) as usize];
-                    self.coef[pf.idx][0] += sc * props.rho_face(dom, c, pf.idx) / dt * pf.weight;
+                    self.diag[pf.idx] += sc * props.rho_face(dom, c, pf.idx) / dt * pf.weight;
                 }
-                let coef = &self.coef;
+                let diag = &self.diag;
                 par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| {
-                    let d = coef[f][0];
+                    let d = diag[f];
                     *out = if d > 0.0 { 1.0 / d } else { 0.0 };
                 });
             }
