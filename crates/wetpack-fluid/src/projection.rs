@@ -109,7 +109,7 @@ impl Projection {
         let lv = &mut self.poisson.levels[0];
         for a in 0..3 {
             lv.c[a].iter_mut().for_each(|v| *v = 0.0);
-            lv.d[a].iter_mut().for_each(|v| *v = 0.0);
+            lv.d[a].clear();
         }
         for a in 0..dom.dims {
             let s = b.stride()[a];
@@ -123,7 +123,7 @@ impl Projection {
                             FaceKind::Outlet => {
                                 let cell = if dom.fluid[f] { f } else { f - s };
                                 let r = projection_density(dom, rho, friction, a, f);
-                                lv.d[a][cell] += dom.outlet_factor(a, f) / r / h2;
+                                lv.dirichlet_mut(a)[cell] += dom.outlet_factor(a, f) / r / h2;
                             }
                             FaceKind::Image => {
                                 let mut ijk = [i, j, k];

@@ -28,7 +28,8 @@ pub struct Level {
     pub active: Vec<bool>,
     /// Coefficient of the low face of each cell along each axis.
     pub c: [Vec<f64>; 3],
-    /// Dirichlet coefficient of each cell along each axis.
+    /// Dirichlet coefficient of each cell along each axis; empty along an axis without one
+    /// (all zero there: most axes of most grids carry no outlet), see [`Level::dirichlet_mut`].
     pub d: [Vec<f64>; 3],
     /// Diagonal.
     pub diag: Vec<f64>,
@@ -54,7 +55,7 @@ impl Level {
             periodic,
             active: vec![false; len],
             c: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
-            d: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
+            d: Default::default(),
             diag: vec![0.0; len],
             inv_diag: vec![0.0; len],
             axes,
@@ -65,6 +66,14 @@ impl Level {
         }
     }
 
+    /// The Dirichlet coefficients along axis `a`, allocated (zero) on the first call.
+    pub fn dirichlet_mut(&mut self, a: usize) -> &mut [f64] {
+        if self.d[a].is_empty() {
+            self.d[a].resize(self.block.len(), 0.0);
+        }
+        &mut self.d[a]
+    }
+
     /// Recompute the diagonal from `c` and `d`, and 1/diag, in one pass over whole rows.
     pub fn update_diag(&mut self) {
         let b = &self.block;
@@ -73,8 +82,13 @@ impl Level {
         let inv = &mut self.inv_diag;
         par_rows2(b, b.n, &mut self.diag, inv, |st, dg, iv| {
             let n = dg.len();
-            for i in 0..n {
-                dg[i] = d[0][st + i] + d[1][st + i] + d[2][st + i];
+            // d_x + d_y + d_z, the axes without a Dirichlet part adding nothing (0 + d is d).
+            dg.iter_mut().for_each(|v| *v = 0.0);
+            for da in d.iter().filter(|da| !da.is_empty()) {
+                let da = &da[st..st + n];
+                for i in 0..n {
+                    dg[i] += da[i];
+                }
             }
             for &a in axes {
                 let (lo, hi) = (&c[a][st..st + n], &c[a][st + s[a]..st + s[a] + n]);
@@ -370,7 +384,7 @@ mod tests {
                 }
             }
             if i == 0 {
-                lv.d[0][id] = 2.0 * wave(i, j, k, 0.4);
+                lv.dirichlet_mut(0)[id] = 2.0 * wave(i, j, k, 0.4);
             }
         }
         for (i, j, k) in block.owned() {

@@ -136,6 +136,12 @@ pub fn restrict_operator(fine: &Level, coarse: &mut Level) {
             }
             0.0
         });
+        // An axis without a Dirichlet part on the fine level has none on the coarse one.
+        if fine_d.is_empty() {
+            coarse.d[a].clear();
+            continue;
+        }
+        coarse.dirichlet_mut(a);
         let active = &coarse.active;
         par_rows_sum(&cb, cb.n, &mut coarse.d[a], |st, out| {
             let (j, k) = cb.row_of(st);

@@ -38,9 +38,11 @@ impl Poisson {
             }
         }
         // The V-cycle's work vectors live on the coarse levels; the finest level's x and b
-        // are the solve's own, and only its r is borrowed as work (16 bytes per cell saved).
+        // are the solve's own, and its residual is the conjugate gradients' q, which is free
+        // while the preconditioner runs (24 bytes per cell saved).
         levels[0].x = Vec::new();
         levels[0].b = Vec::new();
+        levels[0].r = Vec::new();
         Poisson {
             levels,
             tol,
@@ -66,9 +68,8 @@ impl Poisson {
     fn precondition(&mut self) {
         let z = &mut self.z;
         z.iter_mut().for_each(|v| *v = 0.0);
-        let mut work = std::mem::take(&mut self.levels[0].r);
-        v_cycle(&mut self.levels, 0, z, &self.r, &mut work);
-        self.levels[0].r = work;
+        // q = M p is used up once x and r are updated: it is the finest level's residual.
+        v_cycle(&mut self.levels, 0, z, &self.r, &mut self.q);
         if self.pure_neumann {
             self.levels[0].remove_mean(z);
         }
@@ -155,7 +156,7 @@ mod tests {
             if i > 0 {
                 ps.levels[0].c[0][id] = 2.0 / (1.0 / beta(c[0] - block.h) + 1.0 / beta(c[0])) / h2;
             } else {
-                ps.levels[0].d[0][id] = 2.0 * beta(c[0]) / h2;
+                ps.levels[0].dirichlet_mut(0)[id] = 2.0 * beta(c[0]) / h2;
             }
             if j > 0 {
                 ps.levels[0].c[1][id] = beta(c[0]) / h2;

@@ -87,7 +87,7 @@ pub(super) fn density_jump_poisson(n: usize) -> (Poisson, Vec<f64>) {
             let below = if block.centre(i, j, k - 1)[2] < 0.5 { 1.0 } else { 1e-3 };
             ps.levels[0].c[2][id] = 2.0 / (1.0 / beta + 1.0 / below) / h2;
         } else {
-            ps.levels[0].d[2][id] = 2.0 * beta / h2;
+            ps.levels[0].dirichlet_mut(2)[id] = 2.0 * beta / h2;
         }
     }
     ps.update();
