@@ -91,7 +91,6 @@ pub struct TwoPhase {
     pub sigma: f64,
     /// Curvature of interfacial cells, 1/m (NaN in cells without one).
     pub kappa: Vec<f64>,
-    work: Vec<f64>,
     advection: VofAdvection,
     /// Ghost colour fill with the walls' contact angles.
     pub ghosts: ColourGhosts,
@@ -482,7 +481,6 @@ impl FlowSolver {
             viscosity,
             sigma,
             kappa: vec![0.0; len],
-            work: vec![0.0; len],
             advection: VofAdvection::new(&self.dom.block),
             ghosts: ColourGhosts::default(),
             covered: Vec::new(),
@@ -533,7 +531,8 @@ impl FlowSolver {
         let advected = std::time::Instant::now();
         if let Some(tp) = &mut self.two_phase {
             let contact = tp.ghosts.angle.map(|a| a.is_some());
-            curvature(&dom.block, dom.dims, &tp.c, contact, &mut tp.kappa, &mut tp.work);
+            // The advection's flux array is free once the colour is advected.
+            curvature(&dom.block, dom.dims, &tp.c, contact, &mut tp.kappa, tp.advection.scratch_mut());
             let extra = tp.plate_curvature;
             surface_tension_acceleration(dom, &tp.c, &tp.kappa, extra, tp.sigma, &self.rho, &mut tp.tension);
         }

@@ -60,6 +60,12 @@ impl VofAdvection {
         }
     }
 
+    /// A padded-cell array that is scratch between advections (its face fluxes), for other
+    /// stages' work.
+    pub fn scratch_mut(&mut self) -> &mut [f64] {
+        &mut self.flux
+    }
+
     /// Advance `c` by `dt` with face velocities `u`; `fill` fills c's ghost cells.
     /// `grains` marks the cells inside grains (None: none), whose colour `c` is a ghost that
     /// carries the grain's contact angle. Every face, those between a fluid cell and a grain
