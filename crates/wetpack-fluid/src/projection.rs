@@ -30,11 +30,32 @@ pub fn face_density(dom: &FlowDomain, rho: &[f64], a: usize, f: usize) -> f64 {
 /// `(rho_f / dt + k_f) du = -grad phi` (docs/method.md section 4, "Projection").
 #[derive(Debug, Clone, Copy)]
 pub struct FrictionDensity<'a> {
-    /// The friction coefficient of every face, per component (0 on faces that are not
+    /// The friction coefficient of the faces, per component (0 on faces that are not
     /// unknowns).
-    pub coef: &'a [Vec<f64>; 3],
+    pub coef: FaceCoefficients<'a>,
     /// The step, s.
     pub dt: f64,
+}
+
+/// A coefficient per face of each component.
+#[derive(Debug, Clone, Copy)]
+pub enum FaceCoefficients<'a> {
+    /// Every face's, in the padded layout.
+    Dense(&'a [Vec<f64>; 3]),
+    /// The faces that have one, as (face, coefficient) sorted by face, each face once; 0 on
+    /// the others (the grains' faces of a grid without plates: a few per cent of the faces).
+    Sparse(&'a [Vec<(usize, f64)>; 3]),
+}
+
+impl FaceCoefficients<'_> {
+    /// The coefficient of face `f` normal to `a`.
+    #[inline(always)]
+    pub fn get(&self, a: usize, f: usize) -> f64 {
+        match self {
+            FaceCoefficients::Dense(c) => c[a][f],
+            FaceCoefficients::Sparse(c) => c[a].binary_search_by_key(&f, |&(g, _)| g).map_or(0.0, |i| c[a][i].1),
+        }
+    }
 }
 
 /// The projection's density of face `f` normal to `a`: [`face_density`] plus the implicit
@@ -43,8 +64,23 @@ pub struct FrictionDensity<'a> {
 pub fn projection_density(dom: &FlowDomain, rho: &[f64], friction: Option<FrictionDensity>, a: usize, f: usize) -> f64 {
     let r = face_density(dom, rho, a, f);
     match friction {
-        Some(fr) => r + fr.dt * fr.coef[a][f],
+        Some(fr) => r + fr.dt * fr.coef.get(a, f),
         None => r,
+    }
+}
+
+/// The friction of `friction` when it is given on every face; None when it is given on a few
+/// faces only (the whole-grid loops then take none, and those faces are set after them).
+fn dense_part(friction: Option<FrictionDensity>) -> Option<FrictionDensity> {
+    friction.filter(|fr| matches!(fr.coef, FaceCoefficients::Dense(_)))
+}
+
+/// The faces of a sparse `friction` with their coefficients, per component (none for a dense
+/// one or none).
+fn sparse_faces<'a>(friction: &Option<FrictionDensity<'a>>) -> Option<(&'a [Vec<(usize, f64)>; 3], f64)> {
+    match friction {
+        Some(FrictionDensity { coef: FaceCoefficients::Sparse(c), dt }) => Some((c, *dt)),
+        _ => None,
     }
 }
 
@@ -80,6 +116,9 @@ pub struct Projection {
     phi_dt: f64,
     /// True when the coefficients must be rebuilt before the next projection.
     pub stale: bool,
+    /// Scratch: the velocities of a sparse friction's faces before the bulk update.
+    #[serde(skip)]
+    held: Vec<f64>,
 }
 
 impl Projection {
@@ -97,6 +136,7 @@ impl Projection {
             phi: vec![0.0; b.len()],
             phi_dt: 0.0,
             stale: true,
+            held: Vec::new(),
         }
     }
 
@@ -111,26 +151,51 @@ impl Projection {
             lv.c[a].iter_mut().for_each(|v| *v = 0.0);
             lv.d[a].clear();
         }
+        // Interior faces take the friction here only when every face has one; the few faces
+        // of a sparse one are set after the loop (outlets, few, take theirs in it).
+        let bulk = dense_part(friction);
         for a in 0..dom.dims {
             let s = b.stride()[a];
             let counts = face_counts(b, a);
+            let image = |ijk: [isize; 3]| {
+                let mut low = ijk;
+                low[a] = 0;
+                b.idx(low[0], low[1], low[2])
+            };
             for k in 0..counts[2] as isize {
                 for j in 0..counts[1] as isize {
                     for i in 0..counts[0] as isize {
                         let f = b.idx(i, j, k);
                         match dom.kind[a][f] {
-                            FaceKind::Interior => lv.c[a][f] = 1.0 / projection_density(dom, rho, friction, a, f) / h2,
+                            FaceKind::Interior => lv.c[a][f] = 1.0 / projection_density(dom, rho, bulk, a, f) / h2,
                             FaceKind::Outlet => {
                                 let cell = if dom.fluid[f] { f } else { f - s };
                                 let r = projection_density(dom, rho, friction, a, f);
                                 lv.dirichlet_mut(a)[cell] += dom.outlet_factor(a, f) / r / h2;
                             }
-                            FaceKind::Image => {
-                                let mut ijk = [i, j, k];
-                                ijk[a] = 0;
-                                lv.c[a][f] = lv.c[a][b.idx(ijk[0], ijk[1], ijk[2])];
-                            }
+                            FaceKind::Image => lv.c[a][f] = lv.c[a][image([i, j, k])],
                             _ => {}
+                        }
+                    }
+                }
+            }
+            if let Some((faces, dt)) = sparse_faces(&friction) {
+                for &(f, kf) in &faces[a] {
+                    if dom.kind[a][f] == FaceKind::Interior {
+                        lv.c[a][f] = 1.0 / (face_density(dom, rho, a, f) + dt * kf) / h2;
+                    }
+                }
+                // The periodic images copy their low faces again.
+                if dom.periodic[a] {
+                    for &(f, _) in &faces[a] {
+                        let ijk = b.ijk_of(f);
+                        if ijk[a] == 0 {
+                            let mut high = ijk;
+                            high[a] = b.n[a] as isize;
+                            let g = b.idx(high[0], high[1], high[2]);
+                            if dom.kind[a][g] == FaceKind::Image {
+                                lv.c[a][g] = lv.c[a][f];
+                            }
                         }
                     }
                 }
@@ -219,11 +284,29 @@ impl Projection {
                         u[a][f] -= dt / r * face_gradient(dom, phi, 0.0, a, f);
                     }
                 }
-                None => par_for_each(b, face_counts(b, a), &mut u[a], |_, _, _, f, out| {
-                    if dom.is_unknown(a, f) {
-                        *out -= dt / projection_density(dom, rho, friction, a, f) * face_gradient(dom, phi, 0.0, a, f);
+                None => {
+                    // A sparse friction's faces keep their velocity through the bulk loop and
+                    // are updated with their own density after it.
+                    let sparse = sparse_faces(&friction);
+                    if let Some((faces, _)) = sparse {
+                        self.held.clear();
+                        self.held.extend(faces[a].iter().map(|&(f, _)| u[a][f]));
                     }
-                }),
+                    let bulk = dense_part(friction);
+                    par_for_each(b, face_counts(b, a), &mut u[a], |_, _, _, f, out| {
+                        if dom.is_unknown(a, f) {
+                            *out -= dt / projection_density(dom, rho, bulk, a, f) * face_gradient(dom, phi, 0.0, a, f);
+                        }
+                    });
+                    if let Some((faces, fdt)) = sparse {
+                        for (&(f, kf), &before) in faces[a].iter().zip(&self.held) {
+                            if dom.is_unknown(a, f) {
+                                let r = face_density(dom, rho, a, f) + fdt * kf;
+                                u[a][f] = before - dt / r * face_gradient(dom, phi, 0.0, a, f);
+                            }
+                        }
+                    }
+                }
             }
         }
         let fluid = &dom.fluid;

@@ -25,7 +25,7 @@ use crate::diagnostics::max_speed;
 use crate::domain::{FaceKind, FlowDomain};
 use crate::loops::{face_counts, par_for_each, par_rows_sum, stencil_rows};
 use crate::poisson::SolveStats;
-use crate::projection::{face_gradient, FrictionDensity, Projection};
+use crate::projection::{face_gradient, FaceCoefficients, FrictionDensity, Projection};
 use crate::tension::curvature::curvature;
 use crate::tension::force::surface_tension_acceleration;
 use crate::timestep::{capillary_dt, next_dt, CapillaryDamping};
@@ -160,6 +160,12 @@ pub struct FlowSolver {
     /// The plates' friction coefficient of each face of a gap-averaged grid, Pa s / m2
     /// ([`crate::gap::plate_friction`]; empty otherwise).
     friction: [Vec<f64>; 3],
+    /// On a grid without plates: the grains' faces that carry an inertia in the projection,
+    /// with `inertia / dt`, per component, sorted by face ([`FaceCoefficients::Sparse`]).
+    inertia_coef: [Vec<(usize, f64)>; 3],
+    /// Scratch of [`FlowSolver::project`]: (face, index in the penalty list), sorted.
+    #[serde(skip)]
+    inertia_faces: [Vec<(usize, usize)>; 3],
     /// The step the projection's operator was built for on a gap-averaged grid (its density
     /// carries the plates' friction, `rho_f + dt k_f`; see [`FlowSolver::project`]).
     projection_dt: f64,
@@ -202,6 +208,8 @@ impl FlowSolver {
             two_phase: None,
             penalty: Default::default(),
             friction: if dom.gap.is_some() { z() } else { Default::default() },
+            inertia_coef: Default::default(),
+            inertia_faces: Default::default(),
             projection_dt: 0.0,
             curvature_seconds: 0.0,
             dom,
@@ -426,18 +434,37 @@ impl FlowSolver {
                     fill_flow_ghosts(&self.dom, &mut self.mu);
                 }
                 let props = Props::of(self.uniform, &self.rho, &self.mu);
-                let len = self.dom.block.len();
                 for c in 0..self.dom.dims {
-                    let coef = &mut self.friction[c];
                     if self.dom.gap.is_some() {
+                        let coef = &mut self.friction[c];
                         crate::gap::plate_friction(&self.dom, props, c, &self.penalty[c], coef);
+                        // (The predictor rebuilds the friction before its next use.)
+                        for pf in &self.penalty[c] {
+                            coef[pf.idx] += pf.inertia / dt;
+                        }
                     } else {
-                        coef.clear();
-                        coef.resize(len, 0.0);
-                    }
-                    // (The predictor rebuilds the friction before its next use.)
-                    for pf in &self.penalty[c] {
-                        coef[pf.idx] += pf.inertia / dt;
+                        // Without plates only the grains' faces carry a density of their own:
+                        // (face, inertia / dt), sorted, a face met twice summed in order.
+                        let faces = &mut self.inertia_faces[c];
+                        faces.clear();
+                        faces.extend(self.penalty[c].iter().enumerate().map(|(k, pf)| (pf.idx, k)));
+                        faces.sort_unstable();
+                        let penalty = &self.penalty[c];
+                        let mut merged = 0;
+                        for k in 0..faces.len() {
+                            let (f, from) = faces[k];
+                            let add = penalty[from].inertia / dt;
+                            if merged > 0 && self.inertia_coef[c][merged - 1].0 == f {
+                                self.inertia_coef[c][merged - 1].1 += add;
+                            } else {
+                                if merged == self.inertia_coef[c].len() {
+                                    self.inertia_coef[c].push((f, 0.0));
+                                }
+                                self.inertia_coef[c][merged] = (f, 0.0 + add);
+                                merged += 1;
+                            }
+                        }
+                        self.inertia_coef[c].truncate(merged);
                     }
                 }
                 self.projection.stale = true;
@@ -452,7 +479,12 @@ impl FlowSolver {
                 }
                 _ => None,
             };
-            (Some(FrictionDensity { coef: &self.friction, dt }), uniform)
+            let coef = if self.dom.gap.is_some() {
+                FaceCoefficients::Dense(&self.friction)
+            } else {
+                FaceCoefficients::Sparse(&self.inertia_coef)
+            };
+            (Some(FrictionDensity { coef, dt }), uniform)
         };
         let dom = &self.dom;
         let stats = self.projection.project(dom, &mut self.u, &mut self.p, &self.rho, friction, uniform, dt, true);
