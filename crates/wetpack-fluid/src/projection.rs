@@ -44,8 +44,11 @@ pub enum FaceCoefficients<'a> {
     Dense(&'a [Vec<f64>; 3]),
     /// The faces that have one, as (face, coefficient) sorted by face, each face once; 0 on
     /// the others (the grains' faces of a grid without plates: a few per cent of the faces).
-    Sparse(&'a [Vec<(usize, f64)>; 3]),
+    Sparse(&'a SparseFaces),
 }
+
+/// Per component, (face, coefficient) sorted by face.
+pub type SparseFaces = [Vec<(usize, f64)>; 3];
 
 impl FaceCoefficients<'_> {
     /// The coefficient of face `f` normal to `a`.
@@ -77,7 +80,7 @@ fn dense_part(friction: Option<FrictionDensity>) -> Option<FrictionDensity> {
 
 /// The faces of a sparse `friction` with their coefficients, per component (none for a dense
 /// one or none).
-fn sparse_faces<'a>(friction: &Option<FrictionDensity<'a>>) -> Option<(&'a [Vec<(usize, f64)>; 3], f64)> {
+fn sparse_faces<'a>(friction: &Option<FrictionDensity<'a>>) -> Option<(&'a SparseFaces, f64)> {
     match friction {
         Some(FrictionDensity { coef: FaceCoefficients::Sparse(c), dt }) => Some((c, *dt)),
         _ => None,
