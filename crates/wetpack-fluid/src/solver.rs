@@ -691,16 +691,13 @@ impl FlowSolver {
         Projection::max_divergence(&self.dom, &self.u)
     }
 
-    /// The body acceleration on the faces, m/s2, to set by hand (allocated, zero, on the first
-    /// call).
-    pub fn body_mut(&mut self) -> &mut [Vec<f64>; 3] {
-        let len = self.dom.block.len();
-        for a in &mut self.body {
-            if a.is_empty() {
-                a.resize(len, 0.0);
-            }
+    /// The body acceleration on the faces normal to axis `a`, m/s2, to set by hand
+    /// (allocated, zero, on the first call for that axis).
+    pub fn body_mut(&mut self, a: usize) -> &mut [f64] {
+        if self.body[a].is_empty() {
+            self.body[a] = vec![0.0; self.dom.block.len()];
         }
-        &mut self.body
+        &mut self.body[a]
     }
 
     /// The body acceleration set by [`FlowSolver::body_mut`] (empty arrays, meaning zero,

@@ -425,8 +425,12 @@ pub fn laplace_pressure_2d() -> Vec<Check> {
     curvature(&b, 2, &c, [false; 6], &mut kappa, &mut work);
     let params = FlowParams { dt_max: 1e-3, theta: 1.0, ..Default::default() };
     let mut s = FlowSolver::new(dom, 1.0, 0.1, params);
-    let (rho, dom) = (s.rho.clone(), s.dom.clone());
-    surface_tension_acceleration(&dom, &c, &kappa, 0.0, 1.0, &rho, s.body_mut());
+    let len = b.len();
+    let mut body = [vec![0.0; len], vec![0.0; len], vec![0.0; len]];
+    surface_tension_acceleration(&s.dom, &c, &kappa, 0.0, 1.0, &s.rho, &mut body);
+    for (a, v) in body.into_iter().enumerate() {
+        s.body_mut(a).copy_from_slice(&v);
+    }
     for _ in 0..20 {
         s.step(1e-3);
     }

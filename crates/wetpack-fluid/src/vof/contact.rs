@@ -65,7 +65,8 @@ pub struct ColourGhosts {
     inside: Vec<bool>,
     /// The cells `inside` marks, in the order they were handed over.
     marked: Vec<usize>,
-    listed: Vec<usize>,
+    /// Scratch of [`SolidWetting::in_grains`], per padded cell.
+    listed: Vec<u32>,
     pending: Vec<usize>,
     work: GhostScratch,
 }
@@ -154,7 +155,7 @@ impl ColourGhosts {
         }
         self.marked.clear();
         self.inside.resize(len, false);
-        self.listed.resize(len, usize::MAX);
+        self.listed.resize(len, u32::MAX);
         for g in cells {
             self.inside[g.id] = true;
             self.marked.push(g.id);

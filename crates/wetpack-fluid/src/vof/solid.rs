@@ -32,7 +32,11 @@ pub const SOLID_DEPTH: isize = 3;
 
 /// In the scratch of [`SolidWetting::in_grains`], the tag above every listed index that marks a
 /// grain cell not yet layered.
-const UNLISTED: usize = usize::MAX / 2;
+const UNLISTED: u32 = u32::MAX / 2;
+
+/// In that scratch, a cell that is not a grain cell (and in [`SolidWetting::on_mask`]'s, a
+/// cell not listed).
+const NOT_LISTED: u32 = u32::MAX;
 
 /// The solid cells that carry a contact angle, nearest to the fluid first.
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
@@ -186,14 +190,14 @@ fn parent_of(
     cell: (usize, [isize; 3]),
     n: [f64; 3],
     above: Range<usize>,
-    listed: &[usize],
+    listed: &[u32],
 ) -> Option<usize> {
     if above.is_empty() {
         return None;
     }
     nbs.around(cell.1, cell.0)
         .filter_map(|(nb, off, len)| {
-            let at = listed[nb?];
+            let at = listed[nb?] as usize;
             if !above.contains(&at) {
                 return None;
             }
@@ -213,8 +217,8 @@ impl SolidWetting {
         let st = Stencil::new(b);
         let nbs = Neighbours::new(b, dom.dims, 1);
         let dims = dom.dims;
-        // Index in `cells` of each listed solid cell (usize::MAX: not listed).
-        let mut listed = vec![usize::MAX; b.len()];
+        // Index in `cells` of each listed solid cell (NOT_LISTED: not listed).
+        let mut listed = vec![NOT_LISTED; b.len()];
         let mut cells: Vec<SolidCell> = Vec::new();
         let mut above = 0..0;
         for d in 1..=SOLID_DEPTH {
@@ -222,7 +226,7 @@ impl SolidWetting {
             for (i, j, k) in b.owned() {
                 let id = b.idx(i, j, k);
                 let ijk = [i, j, k];
-                if dom.fluid[id] || listed[id] != usize::MAX {
+                if dom.fluid[id] || listed[id] != NOT_LISTED {
                     continue;
                 }
                 let near = |off: [isize; 3]| st.at(ijk, off).is_some_and(|nb| dom.fluid[nb]);
@@ -231,7 +235,7 @@ impl SolidWetting {
                 }
                 let n = normal(b.centre(i, j, k));
                 let parent = parent_of(&nbs, (id, ijk), n, above.clone(), &listed);
-                listed[id] = cells.len();
+                listed[id] = cells.len() as u32;
                 cells.push(SolidCell { id, ijk, normal: n, theta, depth: d, group: u32::MAX, parent });
             }
             above = start..cells.len();
@@ -249,7 +253,7 @@ impl SolidWetting {
 
     /// The cells inside grains, layered through the whole interior: depth 1 where a neighbour
     /// (Chebyshev distance 1) is `open` (fluid outside every grain), depth d + 1 where a
-    /// neighbour is at depth d. `listed` (one entry per padded cell, all usize::MAX) is scratch
+    /// neighbour is at depth d. `listed` (one entry per padded cell, all `u32::MAX`) is scratch
     /// and is left as it was found; `pending` is scratch. Depth 1 takes one pass over `inside`;
     /// each deeper layer is found from the neighbours of the layer above it, so the whole
     /// layering costs a fixed number of neighbour visits per cell.
@@ -257,10 +261,11 @@ impl SolidWetting {
         dom: &FlowDomain,
         inside: &[GrainCell],
         open: &dyn Fn(usize) -> bool,
-        listed: &mut [usize],
+        listed: &mut [u32],
         pending: &mut Vec<usize>,
         cells: &mut Vec<SolidCell>,
     ) {
+        assert!(inside.len() < UNLISTED as usize, "too many grain cells for 32-bit layering tags");
         let nbs = Neighbours::new(&dom.block, dom.dims, 1);
         let push = |g: &GrainCell, depth: isize, parent: Option<usize>, cells: &mut Vec<SolidCell>| {
             cells.push(SolidCell {
@@ -290,10 +295,10 @@ impl SolidWetting {
         // The cells still to be layered carry their index in `inside`, tagged above every
         // index of `cells`; a listed cell carries its index in `cells`.
         for &k in pending.iter() {
-            listed[inside[k].id] = UNLISTED + k;
+            listed[inside[k].id] = UNLISTED + k as u32;
         }
         for (at, cell) in cells.iter().enumerate() {
-            listed[cell.id] = at;
+            listed[cell.id] = at as u32;
         }
         let (mut from, mut d) = (0, 2);
         while from < cells.len() {
@@ -302,14 +307,14 @@ impl SolidWetting {
                 let (id, ijk) = (cells[at].id, cells[at].ijk);
                 for (nb, _, _) in nbs.around(ijk, id) {
                     let Some(nb) = nb else { continue };
-                    if listed[nb] == usize::MAX || listed[nb] < UNLISTED {
+                    if listed[nb] == NOT_LISTED || listed[nb] < UNLISTED {
                         continue;
                     }
                     // Listed at once: a cell's depth is its distance from the layer above, which
                     // does not depend on the order, and its parent is read from that layer alone.
-                    let g = &inside[listed[nb] - UNLISTED];
+                    let g = &inside[(listed[nb] - UNLISTED) as usize];
                     let parent = parent_of(&nbs, (g.id, g.ijk), g.normal, from..to, listed);
-                    listed[nb] = cells.len();
+                    listed[nb] = cells.len() as u32;
                     push(g, d, parent, cells);
                 }
             }
@@ -318,7 +323,7 @@ impl SolidWetting {
         }
         // Cells with no path to the fluid (a grain wholly inside a masked solid) are left out.
         for g in inside {
-            listed[g.id] = usize::MAX;
+            listed[g.id] = NOT_LISTED;
         }
     }
 
@@ -758,11 +763,11 @@ mod tests {
             }
         }
         let open = |id: usize| dom.fluid[id] && !inside[id];
-        let mut listed = vec![usize::MAX; block.len()];
+        let mut listed = vec![u32::MAX; block.len()];
         let (mut pending, mut out) = (Vec::new(), Vec::new());
         SolidWetting::in_grains(&dom, &cells, &open, &mut listed, &mut pending, &mut out);
         assert_eq!(out.len(), cells.len(), "every grain cell is layered");
-        assert!(listed.iter().all(|&v| v == usize::MAX), "scratch restored");
+        assert!(listed.iter().all(|&v| v == u32::MAX), "scratch restored");
         assert!(out.windows(2).all(|w| w[0].depth <= w[1].depth), "listed in order of depth");
         let opens: Vec<[isize; 3]> =
             block.owned().filter(|&(i, j, k)| open(block.idx(i, j, k))).map(|(i, j, k)| [i, j, k]).collect();
