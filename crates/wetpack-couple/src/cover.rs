@@ -35,7 +35,28 @@ pub struct Entry {
     pub slot: u8,
 }
 
-/// A place covered by at least one grain.
+/// A cell covered by at least one grain.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct CellRecord {
+    /// Flat index of the cell.
+    pub idx: usize,
+    /// Summed fraction of every grain that covers it (may exceed 1 where grains touch).
+    pub lambda: f64,
+    /// Signed distance of the cell's centre from the surface of the covering grain it lies
+    /// deepest in (negative inside), m.
+    pub depth: f64,
+    /// That grain.
+    pub grain: u32,
+}
+
+impl CellRecord {
+    /// lambda capped at 1.
+    pub fn capped(&self) -> f64 {
+        self.lambda.min(1.0)
+    }
+}
+
+/// A face control volume covered by at least one grain: what the forcing of its face needs.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Record {
     /// Flat index of the cell or face.
@@ -138,8 +159,10 @@ pub fn entry_position(block: &Block, e: &Entry) -> [f64; 3] {
 pub struct Cover {
     /// Per grain (in the grains' current order), the places it covers.
     pub per_grain: Vec<Vec<Entry>>,
-    /// Per slot, the places covered by any grain.
-    pub records: [Vec<Record>; 4],
+    /// Per face axis, the face control volumes covered by any grain.
+    pub records: [Vec<Record>; 3],
+    /// The cells covered by any grain.
+    pub cells: Vec<CellRecord>,
     /// Per slot and flat index, the record's index (u32::MAX where none).
     record_of: [Vec<u32>; 4],
 }
@@ -149,7 +172,12 @@ impl Cover {
     pub fn new(block: &Block) -> Self {
         assert!(block.len() < u32::MAX as usize, "grid too large for 32-bit place indices");
         let none = || vec![u32::MAX; block.len()];
-        Cover { per_grain: Vec::new(), records: Default::default(), record_of: [none(), none(), none(), none()] }
+        Cover {
+            per_grain: Vec::new(),
+            records: Default::default(),
+            cells: Vec::new(),
+            record_of: [none(), none(), none(), none()],
+        }
     }
 
     /// Recompute the places every grain covers and the records, for grains at their current
@@ -160,13 +188,34 @@ impl Cover {
                 self.record_of[slot][r.idx] = u32::MAX;
             }
         }
+        for r in self.cells.drain(..) {
+            self.record_of[CELL][r.idx] = u32::MAX;
+        }
         self.per_grain.resize_with(grains.len(), Vec::new);
         self.per_grain.truncate(grains.len());
         self.per_grain.par_iter_mut().enumerate().for_each(|(g, list)| grain_places(block, dims, grains, g, list));
         for (g, list) in self.per_grain.iter_mut().enumerate() {
             for e in list.iter_mut() {
                 let (slot, idx) = (e.slot as usize, e.idx as usize);
+                let x = entry_position(block, e);
+                let depth = surface_distance(grains, g, x);
+                let frac = e.frac as f64;
                 let mut r = self.record_of[slot][idx];
+                if slot == CELL {
+                    if r == u32::MAX {
+                        r = self.cells.len() as u32;
+                        self.record_of[slot][idx] = r;
+                        self.cells.push(CellRecord { idx, depth: f64::MAX, ..Default::default() });
+                    }
+                    e.rec = r;
+                    let rec = &mut self.cells[r as usize];
+                    rec.lambda += frac;
+                    if depth < rec.depth {
+                        rec.depth = depth;
+                        rec.grain = g as u32;
+                    }
+                    continue;
+                }
                 if r == u32::MAX {
                     r = self.records[slot].len() as u32;
                     self.record_of[slot][idx] = r;
@@ -174,17 +223,12 @@ impl Cover {
                 }
                 e.rec = r;
                 let rec = &mut self.records[slot][r as usize];
-                let frac = e.frac as f64;
                 rec.lambda += frac;
-                let x = entry_position(block, e);
-                let depth = surface_distance(grains, g, x);
                 if depth < rec.depth {
                     rec.depth = depth;
                     rec.grain = g as u32;
                 }
-                if slot < CELL {
-                    rec.rigid += frac * rigid_velocity(grains, g, x)[slot];
-                }
+                rec.rigid += frac * rigid_velocity(grains, g, x)[slot];
             }
         }
     }
@@ -204,22 +248,29 @@ impl Cover {
         }
     }
 
-    /// The record of place `slot` at flat index `idx`, if a grain covers it.
-    pub fn record(&self, slot: usize, idx: usize) -> Option<&Record> {
-        let r = *self.record_of[slot].get(idx)?;
-        (r != u32::MAX).then(|| &self.records[slot][r as usize])
+    /// The record of the face normal to `axis` (0, 1, 2) at flat index `idx`, if a grain
+    /// covers its control volume.
+    pub fn record(&self, axis: usize, idx: usize) -> Option<&Record> {
+        let r = *self.record_of[axis].get(idx)?;
+        (r != u32::MAX).then(|| &self.records[axis][r as usize])
     }
 
     /// As [`Cover::record`], mutably.
-    pub fn record_mut(&mut self, slot: usize, idx: usize) -> Option<&mut Record> {
-        let r = *self.record_of[slot].get(idx)?;
-        (r != u32::MAX).then(|| &mut self.records[slot][r as usize])
+    pub fn record_mut(&mut self, axis: usize, idx: usize) -> Option<&mut Record> {
+        let r = *self.record_of[axis].get(idx)?;
+        (r != u32::MAX).then(|| &mut self.records[axis][r as usize])
+    }
+
+    /// The record of the cell at flat index `idx`, if a grain covers it.
+    pub fn cell_record(&self, idx: usize) -> Option<&CellRecord> {
+        let r = *self.record_of[CELL].get(idx)?;
+        (r != u32::MAX).then(|| &self.cells[r as usize])
     }
 
     /// The capped solid fraction of every cell into `lambda` (padded layout; zero elsewhere).
     pub fn cell_fraction(&self, lambda: &mut [f64]) {
         lambda.iter_mut().for_each(|v| *v = 0.0);
-        for r in &self.records[CELL] {
+        for r in &self.cells {
             lambda[r.idx] = r.capped();
         }
     }
@@ -391,12 +442,20 @@ mod tests {
         g.vel[1] = [0.1, 0.0, 0.0];
         let mut cover = Cover::new(&block);
         cover.update(&block, 2, &g);
-        let area = |slot: usize| cover.records[slot].iter().map(|r| r.lambda).sum::<f64>() * block.h * block.h;
+        let area = |slot: usize| {
+            let sum = if slot == CELL {
+                cover.cells.iter().map(|r| r.lambda).sum::<f64>()
+            } else {
+                cover.records[slot].iter().map(|r| r.lambda).sum::<f64>()
+            };
+            sum * block.h * block.h
+        };
         let exact = 2.0 * std::f64::consts::PI * 0.004f64.powi(2);
         for slot in [0, 1, CELL] {
             assert!((area(slot) / exact - 1.0).abs() < 2e-3, "slot {slot}: {} vs {exact}", area(slot));
         }
         assert!(cover.records.iter().flatten().all(|r| r.capped() <= 1.0));
+        assert!(cover.cells.iter().all(|r| r.capped() <= 1.0));
         // The x faces of the moving grain carry its velocity, weighted by its share.
         let moving: f64 = cover.records[0].iter().map(|r| r.rigid).sum::<f64>() * block.h * block.h;
         assert!((moving / (0.1 * 0.5 * exact) - 1.0).abs() < 2e-3);

@@ -436,7 +436,7 @@ impl CoupledSystem {
         let mut worst: f64 = 0.0;
         for (i, j, k) in b.owned() {
             let c = b.idx(i, j, k);
-            if !dom.fluid[c] || self.cover.record(crate::cover::CELL, c).is_some_and(|r| r.depth < 0.0) {
+            if !dom.fluid[c] || self.cover.cell_record(c).is_some_and(|r| r.depth < 0.0) {
                 continue;
             }
             let d: f64 = (0..dom.dims).map(|a| u[a][c + s[a]] - u[a][c]).sum::<f64>() / b.h;

@@ -3,7 +3,7 @@
 //! grain's outward surface normal and contact angle, so that the colour inside every grain is
 //! the interface of the fluid around it turned to meet the surface at the grain's angle.
 
-use crate::cover::{surface_normal, Cover, CELL};
+use crate::cover::{surface_normal, Cover};
 use wetpack_dem::Grains;
 use wetpack_fluid::vof::solid::{GrainCell, GrainSurface};
 use wetpack_fluid::FlowDomain;
@@ -27,7 +27,7 @@ pub fn grain_cells(
         radius: grains.radius[g],
         planar,
     }));
-    for r in cover.records[CELL].iter().filter(|r| r.depth < 0.0 && dom.fluid[r.idx]) {
+    for r in cover.cells.iter().filter(|r| r.depth < 0.0 && dom.fluid[r.idx]) {
         let g = r.grain as usize;
         let ijk = b.ijk_of(r.idx);
         let normal = surface_normal(grains, g, b.centre(ijk[0], ijk[1], ijk[2]));
