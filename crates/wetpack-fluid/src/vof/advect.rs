@@ -42,7 +42,9 @@ impl GrainColour<'_> {
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct VofAdvection {
     flux: Vec<f64>,
-    cc: Vec<f64>,
+    /// Per cell, whether it held more than half phase 1 at the step's start (the `c_c` of the
+    /// split's divergence term, 1 or 0).
+    cc: Vec<bool>,
     /// What the ghost of the grains puts into the fluid, taken back away from them.
     pub spill: GrainSpill,
     /// Steps advected (selects the sweep order).
@@ -54,7 +56,7 @@ impl VofAdvection {
     pub fn new(block: &Block) -> Self {
         VofAdvection {
             flux: vec![0.0; block.len()],
-            cc: vec![0.0; block.len()],
+            cc: vec![false; block.len()],
             spill: GrainSpill::default(),
             steps: 0,
         }
@@ -89,7 +91,7 @@ impl VofAdvection {
         let h = block.h;
         let s = block.stride();
         par_for_each(block, block.n, &mut self.cc, |_, _, _, id, out| {
-            *out = if c[id] > 0.5 { 1.0 } else { 0.0 };
+            *out = c[id] > 0.5;
         });
         let k = self.steps as usize;
         for sweep in 0..dims {
@@ -134,7 +136,8 @@ impl VofAdvection {
             let (flux, cc, ud) = (&self.flux, &self.cc, &u[d]);
             par_for_each(block, block.n, c, |_, _, _, id, out| {
                 let div = (ud[id + s[d]] - ud[id]) * dt / h;
-                *out = (*out - (flux[id + s[d]] - flux[id]) + cc[id] * div).clamp(0.0, 1.0);
+                let cc = if cc[id] { 1.0 } else { 0.0 };
+                *out = (*out - (flux[id + s[d]] - flux[id]) + cc * div).clamp(0.0, 1.0);
             });
         }
         if let Some(g) = grains {
