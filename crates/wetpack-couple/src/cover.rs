@@ -291,6 +291,17 @@ thread_local! {
 /// box is measured once and shared by the places around it (one cell and up to three face
 /// volumes each side), with the places' values unchanged.
 fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mut Vec<Entry>) {
+    places_of(block, dims, grains, g, list, false);
+}
+
+/// The cells grain `g` covers, with their fractions, into `list` (the entries [`Cover::update`]
+/// lists for the cells, the same values; no face volumes).
+pub fn covered_cells(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mut Vec<Entry>) {
+    places_of(block, dims, grains, g, list, true);
+}
+
+/// [`grain_places`], or with `cells_only` the cells alone.
+fn places_of(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mut Vec<Entry>, cells_only: bool) {
     list.clear();
     let (x, r, h) = (grains.pos[g], grains.radius[g], block.h);
     let planar = grains.shape.is_planar();
@@ -333,7 +344,7 @@ fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mu
             ((m[2] - first[2]) as usize * len[1] + (m[1] - first[1]) as usize) * len[0] + (m[0] - first[0]) as usize
         };
         let zs: &[isize] = if test_dims == 3 { &[0, 1] } else { &[0] };
-        list_places(block, dims, [i0, j0, k0], [i1, j1, k1], list, |slot, ijk, p| {
+        list_places(block, dims, [i0, j0, k0], [i1, j1, k1], cells_only, list, |slot, ijk, p| {
             if let Some(f) = side(p, 0.5 * h) {
                 return f;
             }
@@ -356,18 +367,19 @@ fn grain_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mu
 }
 
 /// Push every place of the cells `lo..=hi` (and the faces one further along each face's
-/// axis) that `fraction(slot, ijk, centre)` finds covered.
+/// axis; none with `cells_only`) that `fraction(slot, ijk, centre)` finds covered.
 fn list_places(
     block: &Block,
     dims: usize,
     lo: [isize; 3],
     hi_cell: [isize; 3],
+    cells_only: bool,
     list: &mut Vec<Entry>,
     fraction: impl Fn(usize, [isize; 3], [f64; 3]) -> f64,
 ) {
     let n = block.n.map(|v| v as isize);
     for slot in 0..=CELL {
-        if slot < CELL && slot >= dims {
+        if slot < CELL && (slot >= dims || cells_only) {
             continue;
         }
         // Faces normal to `slot` run one further along it (the high face of the last cell).
@@ -422,7 +434,7 @@ mod tests {
             let hi =
                 [0, 1, 2]
                     .map(|a| if planar && a == 2 { n[2] as isize - 1 } else { (centre[a] + radius).floor() as isize });
-            list_places(&block, dims, lo, hi, &mut expected, |_, _, p| {
+            list_places(&block, dims, lo, hi, false, &mut expected, |_, _, p| {
                 covered_fraction(p, 0.5, centre, radius, test_dims, depth)
             });
             assert_eq!(list.len(), expected.len(), "{shape:?} r {radius}");

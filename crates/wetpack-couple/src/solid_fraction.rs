@@ -6,21 +6,39 @@
 //! over overlapping grains and capped at 1. A coupled run keeps its own cover; this is for runs
 //! that draw grains without a fluid.
 
-use crate::cover::Cover;
+use crate::cover::{covered_cells, Entry};
+use rayon::prelude::*;
 use wetpack_dem::Grains;
 use wetpack_grid::Block;
 
-/// Reusable scratch: the cover of the grains, built on first use for the block.
+/// Grains measured together by [`solid_fraction`]: their cell lists are the only memory it
+/// holds.
+const BATCH: usize = 256;
+
+/// Reusable scratch: one batch of grains' cell lists.
 #[derive(Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct SolidFractionScratch {
-    cover: Option<Cover>,
+    lists: Vec<Vec<Entry>>,
 }
 
-/// Fill `lambda` (the block's padded layout, owned cells) with the grains' solid fraction.
+/// Fill `lambda` (the block's padded layout, owned cells) with the grains' solid fraction:
+/// each cell's fractions summed over the grains in their order and capped at 1, the values of
+/// a [`crate::cover::Cover`]'s cell records, without the cover's face volumes and indices.
 pub fn solid_fraction(block: &Block, grains: &Grains, lambda: &mut [f64], scratch: &mut SolidFractionScratch) {
-    let cover = scratch.cover.get_or_insert_with(|| Cover::new(block));
-    cover.update(block, if block.is_2d() { 2 } else { 3 }, grains);
-    cover.cell_fraction(lambda);
+    let dims = if block.is_2d() { 2 } else { 3 };
+    lambda.iter_mut().for_each(|v| *v = 0.0);
+    let lists = &mut scratch.lists;
+    lists.resize_with(BATCH.min(grains.len()), Vec::new);
+    for start in (0..grains.len()).step_by(BATCH) {
+        let n = BATCH.min(grains.len() - start);
+        lists[..n].par_iter_mut().enumerate().for_each(|(k, list)| covered_cells(block, dims, grains, start + k, list));
+        for list in &lists[..n] {
+            for e in list {
+                lambda[e.idx as usize] += e.frac as f64;
+            }
+        }
+    }
+    lambda.iter_mut().for_each(|v| *v = v.min(1.0));
 }
 
 #[cfg(test)]
