@@ -418,7 +418,13 @@ pub struct ContactScratch {
     /// Per cell, the least and largest colour of the open cells within two cells of the cell
     /// whose interface it continues (its own for a cell next to the fluid).
     bounds: Vec<[f64; 2]>,
+    /// Per cell one cell from the fluid, the contact its interface makes (None: no interface
+    /// near).
     sources: Vec<Option<(Wetting, [isize; 3])>>,
+    /// Per cell, the index (among the cells one cell from the fluid) of the source whose
+    /// interface it continues, [`NO_SOURCE`] where none: a deeper cell refers to its source
+    /// instead of holding a copy of it.
+    origin: Vec<u32>,
     /// Per group, the cells one cell from the fluid that found a source: (i, j, k) and index
     /// in `cells`, in order of i, then of the index ([`nearest_source`]).
     by_group: Vec<Vec<([isize; 3], u32)>>,
@@ -547,6 +553,9 @@ impl SurfaceContext<'_> {
 /// The turned interface a solid cell's ghost continues, with the open cell it was turned at.
 type Source = Option<(Wetting, [isize; 3])>;
 
+/// In [`ContactScratch`]'s origins, a cell that continues no interface.
+const NO_SOURCE: u32 = u32::MAX;
+
 /// Colour of the solid cells of `sw` (see the module doc); `open(id)` tells a fluid cell whose
 /// colour counts. A cell one cell from the fluid takes the interface of the nearest interfacial
 /// open cell within two cells, turned to the contact angle about the solid's normal and cut
@@ -568,25 +577,34 @@ pub fn solid_contact(
     scratch: &mut ContactScratch,
 ) {
     use rayon::prelude::*;
-    let ContactScratch { values, bounds, sources, by_group, pure } = scratch;
+    let ContactScratch { values, bounds, sources, origin, by_group, pure } = scratch;
     let n = sw.cells.len();
+    assert!(n < NO_SOURCE as usize, "too many solid cells for 32-bit source indices");
+    // Depth 1 (the cells without a parent) comes first.
+    let first = sw.cells.iter().take_while(|cell| cell.parent.is_none()).count();
     values.clear();
     bounds.clear();
     sources.clear();
+    origin.clear();
     values.resize(n, 0.0);
     bounds.resize(n, [0.0; 2]);
-    sources.resize(n, None);
+    sources.resize(first, None);
+    origin.resize(n, NO_SOURCE);
     by_group.iter_mut().for_each(Vec::clear);
     sw.pure_groups(c, pure);
     let cr: &[f64] = &*c;
     // Depth 1: each cell from the open cells around it.
-    let first = sw.cells.iter().take_while(|cell| cell.parent.is_none()).count();
     let ctx = SurfaceContext { dom, st: Stencil::new(&dom.block), sw, open, c: cr, kappa, pure };
     (&mut values[..first], &mut bounds[..first], &mut sources[..first])
         .into_par_iter()
         .enumerate()
         .with_min_len(CELLS_PER_TASK)
         .for_each(|(at, (v, r, src))| (*v, *r, *src) = ctx.surface_cell(&sw.cells[at]));
+    for (at, src) in sources.iter().enumerate() {
+        if src.is_some() {
+            origin[at] = at as u32;
+        }
+    }
     if sw.nearest {
         for (at, cell) in sw.cells[..first].iter().enumerate() {
             if sources[at].is_some() {
@@ -607,17 +625,19 @@ pub fn solid_contact(
         let len = sw.cells[start..].iter().take_while(|cell| cell.depth == depth).count();
         let (done_v, rest_v) = values.split_at_mut(start);
         let (done_b, rest_b) = bounds.split_at_mut(start);
-        let (done_s, rest_s) = sources.split_at_mut(start);
-        let (done_v, done_b, done_s) = (&*done_v, &*done_b, &*done_s);
-        (&mut rest_v[..len], &mut rest_b[..len], &mut rest_s[..len])
+        let (done_o, rest_o) = origin.split_at_mut(start);
+        let (done_v, done_b, done_o, sources) = (&*done_v, &*done_b, &*done_o, &*sources);
+        (&mut rest_v[..len], &mut rest_b[..len], &mut rest_o[..len])
             .into_par_iter()
             .enumerate()
             .with_min_len(CELLS_PER_TASK)
-            .for_each(|(i, (v, r, src))| {
+            .for_each(|(i, (v, r, o))| {
                 let cell = &sw.cells[start + i];
                 let p = cell.parent.expect("a cell below depth 1 has a parent");
-                let from = if sw.nearest { nearest_source(by_group, cell) } else { done_s[p].is_some().then_some(p) };
-                let source = from.and_then(|k| done_s[k]);
+                let from =
+                    if sw.nearest { nearest_source(by_group, cell) } else { (done_o[p] != NO_SOURCE).then_some(p) };
+                let root = from.map_or(NO_SOURCE, |k| done_o[k]);
+                let source = if root == NO_SOURCE { None } else { sources[root as usize] };
                 // Across a grain the continuation is straight: bent by the curvature of the
                 // interface at the contact line, it curls over a grain's width.
                 let value = match &source {
@@ -626,7 +646,7 @@ pub fn solid_contact(
                     None => done_v[p],
                 };
                 let range = from.map_or(done_b[p], |k| done_b[k]);
-                (*v, *r, *src) = (value.clamp(range[0], range[1]), range, source);
+                (*v, *r, *o) = (value.clamp(range[0], range[1]), range, root);
             });
         start += len;
     }
