@@ -110,31 +110,58 @@ impl Writer {
         self.count += 1;
         self.series.push(row).map_err(io(&self.out.join("series.csv")))?;
         let b = &self.block;
-        sim.model.solid_fraction(b, &mut self.lambda, &mut self.scratch);
-        let lam = b.owned().map(|(i, j, k)| self.lambda[b.idx(i, j, k)]).collect::<Vec<_>>();
-        let open = b.owned().map(|(i, j, k)| self.mask.open[b.idx(i, j, k)]).collect::<Vec<_>>();
+        // Only the arrays the fields and images of this output use are gathered.
+        let wants = |name: &str| case.output.fields.iter().any(|f| f == name);
+        let images = case.output.images;
+        let (mut lam, mut open) = (Vec::new(), Vec::new());
+        if wants("solid_fraction") || (images && grains.is_some()) {
+            sim.model.solid_fraction(b, &mut self.lambda, &mut self.scratch);
+            lam = b.owned().map(|(i, j, k)| self.lambda[b.idx(i, j, k)]).collect::<Vec<_>>();
+        }
+        if wants("open") || (images && grains.is_some()) {
+            open = b.owned().map(|(i, j, k)| self.mask.open[b.idx(i, j, k)]).collect::<Vec<_>>();
+        }
         let (mut vel, mut pres, mut div) = (Vec::new(), Vec::new(), Vec::new());
         let (mut colour, mut kappa, mut fluid_colour) = (Vec::new(), Vec::new(), Vec::new());
+        let two_phase = flow.is_some_and(|f| f.two_phase.is_some());
         if let Some((f, tp)) = flow.and_then(|f| f.two_phase.as_ref().map(|tp| (f, tp))) {
+            let (want_c, want_k) = (wants("colour"), wants("curvature"));
             for (i, j, k) in b.owned() {
                 let c = b.idx(i, j, k);
-                colour.push(tp.c[c]);
-                kappa.push(if tp.kappa[c].is_finite() { tp.kappa[c] } else { 0.0 });
+                if want_c {
+                    colour.push(tp.c[c]);
+                }
+                if want_k {
+                    kappa.push(if tp.kappa[c].is_finite() { tp.kappa[c] } else { 0.0 });
+                }
                 // Images show the fluids only: inside grains the colour is a ghost.
-                fluid_colour.push(if f.colour_counts(c) { tp.c[c] } else { f64::NAN });
+                if images {
+                    fluid_colour.push(if f.colour_counts(c) { tp.c[c] } else { f64::NAN });
+                }
             }
         }
         if let Some(f) = flow {
             let s = b.stride();
+            let (want_v, want_p, want_d) =
+                (wants("velocity") || images, wants("pressure") || images, wants("divergence"));
             for (i, j, k) in b.owned() {
                 let c = b.idx(i, j, k);
                 let fluid = f.dom.fluid[c];
-                let v = if fluid { centred_velocity(&f.dom, &f.u, c) } else { [0.0; 3] };
-                vel.extend_from_slice(&v);
-                pres.push(if fluid { f.p[c] } else { f64::NAN });
-                let d: f64 =
-                    if fluid { (0..f.dom.dims).map(|a| f.u[a][c + s[a]] - f.u[a][c]).sum::<f64>() / b.h } else { 0.0 };
-                div.push(d);
+                if want_v {
+                    let v = if fluid { centred_velocity(&f.dom, &f.u, c) } else { [0.0; 3] };
+                    vel.extend_from_slice(&v);
+                }
+                if want_p {
+                    pres.push(if fluid { f.p[c] } else { f64::NAN });
+                }
+                if want_d {
+                    let d: f64 = if fluid {
+                        (0..f.dom.dims).map(|a| f.u[a][c + s[a]] - f.u[a][c]).sum::<f64>() / b.h
+                    } else {
+                        0.0
+                    };
+                    div.push(d);
+                }
             }
         }
         let mut arrays = Vec::new();
@@ -151,12 +178,8 @@ impl Writer {
                 "divergence" if flow.is_some() => {
                     arrays.push(CellArray { name: "divergence", components: 1, values: &div })
                 }
-                "colour" if !colour.is_empty() => {
-                    arrays.push(CellArray { name: "colour", components: 1, values: &colour })
-                }
-                "curvature" if !kappa.is_empty() => {
-                    arrays.push(CellArray { name: "curvature", components: 1, values: &kappa })
-                }
+                "colour" if two_phase => arrays.push(CellArray { name: "colour", components: 1, values: &colour }),
+                "curvature" if two_phase => arrays.push(CellArray { name: "curvature", components: 1, values: &kappa }),
                 _ => {}
             }
         }
@@ -184,14 +207,14 @@ impl Writer {
                     .collect()
             })
             .unwrap_or_default();
-        if case.output.images && grains.is_some() {
+        if images && grains.is_some() {
             let void: Vec<f64> =
                 lam.iter().zip(&open).map(|(l, o)| if *o < 0.5 { f64::NAN } else { 1.0 - l }).collect();
             let p = self.out.join(format!("images/void_fraction_{k:05}.png"));
             write_view(&p, &format!("void fraction, t = {time:.4e} s"), view, b.n, &void, Some((0.0, 1.0)), &[])
                 .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
         }
-        if case.output.images && !colour.is_empty() {
+        if images && two_phase {
             let p = self.out.join(format!("images/volume_fraction_{k:05}.png"));
             write_view(
                 &p,
@@ -204,7 +227,7 @@ impl Writer {
             )
             .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
         }
-        if case.output.images && flow.is_some() {
+        if images && flow.is_some() {
             let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
             for (name, unit, values) in [("pressure", "Pa", &pres), ("speed", "m/s", &speed)] {
                 let p = self.out.join(format!("images/{name}_{k:05}.png"));

@@ -210,7 +210,7 @@ const TABLE: &[Bad] = &[
         "grid too large for this machine",
         GRAINS,
         "size = [0.02, 0.01, 0.001]\ncells = [40, 20, 2]",
-        "size = [0.02, 0.01, 1e-6]\ncells = [20000, 10000, 1]",
+        "size = [0.02, 0.01, 5e-7]\ncells = [40000, 20000, 1]",
         &["domain.cells", "memory", "bytes per cell"],
     ),
     // The grains CSV.
