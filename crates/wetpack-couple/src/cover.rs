@@ -165,6 +165,10 @@ pub struct Cover {
     pub cells: Vec<CellRecord>,
     /// Per slot and flat index, the record's index (u32::MAX where none).
     record_of: [Vec<u32>; 4],
+    /// Scratch of [`crate::forcing::set_targets`]: each face record's target, weight and
+    /// depth flag.
+    #[serde(skip)]
+    pub chosen: Vec<(f64, f64, bool)>,
 }
 
 impl Cover {
@@ -177,6 +181,7 @@ impl Cover {
             records: Default::default(),
             cells: Vec::new(),
             record_of: [none(), none(), none(), none()],
+            chosen: Vec::new(),
         }
     }
 
@@ -194,43 +199,65 @@ impl Cover {
         self.per_grain.resize_with(grains.len(), Vec::new);
         self.per_grain.truncate(grains.len());
         self.per_grain.par_iter_mut().enumerate().for_each(|(g, list)| grain_places(block, dims, grains, g, list));
-        for (g, list) in self.per_grain.iter_mut().enumerate() {
-            for e in list.iter_mut() {
-                let (slot, idx) = (e.slot as usize, e.idx as usize);
-                let x = entry_position(block, e);
-                let depth = surface_distance(grains, g, x);
-                let frac = e.frac as f64;
-                let mut r = self.record_of[slot][idx];
-                if slot == CELL {
+        // The places of each slot are gathered by a task of their own, in the grains' order
+        // (the same records and sums as one pass over all), then each entry learns its record.
+        let per_grain = &self.per_grain;
+        let [of_x, of_y, of_z, of_cell] = &mut self.record_of;
+        let [rec_x, rec_y, rec_z] = &mut self.records;
+        let cells = &mut self.cells;
+        let faces = |slot: usize, of: &mut Vec<u32>, recs: &mut Vec<Record>| {
+            for (g, list) in per_grain.iter().enumerate() {
+                for e in list.iter().filter(|e| e.slot as usize == slot) {
+                    let idx = e.idx as usize;
+                    let x = entry_position(block, e);
+                    let depth = surface_distance(grains, g, x);
+                    let frac = e.frac as f64;
+                    let mut r = of[idx];
                     if r == u32::MAX {
-                        r = self.cells.len() as u32;
-                        self.record_of[slot][idx] = r;
-                        self.cells.push(CellRecord { idx, depth: f64::MAX, ..Default::default() });
+                        r = recs.len() as u32;
+                        of[idx] = r;
+                        recs.push(Record { idx, depth: f64::MAX, ..Default::default() });
                     }
-                    e.rec = r;
-                    let rec = &mut self.cells[r as usize];
+                    let rec = &mut recs[r as usize];
                     rec.lambda += frac;
                     if depth < rec.depth {
                         rec.depth = depth;
                         rec.grain = g as u32;
                     }
-                    continue;
+                    rec.rigid += frac * rigid_velocity(grains, g, x)[slot];
                 }
-                if r == u32::MAX {
-                    r = self.records[slot].len() as u32;
-                    self.record_of[slot][idx] = r;
-                    self.records[slot].push(Record { idx, depth: f64::MAX, ..Default::default() });
-                }
-                e.rec = r;
-                let rec = &mut self.records[slot][r as usize];
-                rec.lambda += frac;
-                if depth < rec.depth {
-                    rec.depth = depth;
-                    rec.grain = g as u32;
-                }
-                rec.rigid += frac * rigid_velocity(grains, g, x)[slot];
             }
-        }
+        };
+        let cell_task = || {
+            for (g, list) in per_grain.iter().enumerate() {
+                for e in list.iter().filter(|e| e.slot as usize == CELL) {
+                    let idx = e.idx as usize;
+                    let depth = surface_distance(grains, g, entry_position(block, e));
+                    let mut r = of_cell[idx];
+                    if r == u32::MAX {
+                        r = cells.len() as u32;
+                        of_cell[idx] = r;
+                        cells.push(CellRecord { idx, depth: f64::MAX, ..Default::default() });
+                    }
+                    let rec = &mut cells[r as usize];
+                    rec.lambda += e.frac as f64;
+                    if depth < rec.depth {
+                        rec.depth = depth;
+                        rec.grain = g as u32;
+                    }
+                }
+            }
+        };
+        rayon::join(
+            || rayon::join(|| faces(0, of_x, rec_x), || faces(1, of_y, rec_y)),
+            || rayon::join(|| faces(2, of_z, rec_z), cell_task),
+        );
+        let record_of = &self.record_of;
+        self.per_grain.par_iter_mut().for_each(|list| {
+            for e in list.iter_mut() {
+                e.rec = record_of[e.slot as usize][e.idx as usize];
+            }
+        });
     }
 
     /// Refresh the rigid velocities of the records for grains that kept their positions (fixed

@@ -36,6 +36,7 @@
 //! ([`crate::cover::Record::forced`]) for the force on the grains.
 
 use crate::cover::{indexed_position, rigid_velocity, surface_normal, Cover, CELL};
+use rayon::prelude::*;
 use wetpack_dem::Grains;
 use wetpack_fluid::projection::face_density;
 use wetpack_fluid::viscous::PenaltyFace;
@@ -148,48 +149,61 @@ pub fn set_targets(
 ) {
     let b = &dom.block;
     let h = b.h;
+    // Each record's choice reads the cover (its neighbours' depths) and writes only its own
+    // target, weight and depth flag: chosen in parallel into a scratch, then set.
+    let mut chosen = std::mem::take(&mut cover.chosen);
     for a in 0..dom.dims {
-        for k in 0..cover.records[a].len() {
-            let r = cover.records[a][k];
-            let (target, blend, deep) = match kind {
-                ForcingKind::Fraction => (r.mean_rigid(), r.capped(), r.lambda >= 1.0),
-                ForcingKind::Ghost if r.depth >= 0.0 => (0.0, 0.0, false),
-                ForcingKind::Ghost => {
-                    let x = indexed_position(b, a, r.idx);
-                    let g = r.grain as usize;
-                    if borders_fluid(dom, cover, a, r.idx) {
-                        let n = surface_normal(grains, g, x);
-                        let d = r.depth;
-                        let xb = [x[0] - d * n[0], x[1] - d * n[1], x[2] - d * n[2]];
-                        let l = IMAGE_DISTANCE * h;
-                        let xi = [xb[0] + l * n[0], xb[1] + l * n[1], xb[2] + l * n[2]];
-                        let up = rigid_velocity(grains, g, xb);
-                        let ui = interpolate_face(b, dom.dims, &u[a], a, xi);
-                        let ub = match slip.filter(|sl| sl.length > 0.0 && sl.near_line(dom, a, r.idx)) {
-                            Some(sl) => {
-                                let mut w = [0.0; 3];
-                                for (c, wc) in w.iter_mut().enumerate().take(dom.dims) {
-                                    let uc = if c == a { ui } else { interpolate_face(b, dom.dims, &u[c], c, xi) };
-                                    *wc = uc - up[c];
+        let view = &*cover;
+        view.records[a]
+            .par_iter()
+            .with_min_len(RECORDS_PER_TASK)
+            .map(|r| {
+                let r = *r;
+                match kind {
+                    ForcingKind::Fraction => (r.mean_rigid(), r.capped(), r.lambda >= 1.0),
+                    ForcingKind::Ghost if r.depth >= 0.0 => (0.0, 0.0, false),
+                    ForcingKind::Ghost => {
+                        let x = indexed_position(b, a, r.idx);
+                        let g = r.grain as usize;
+                        if borders_fluid(dom, view, a, r.idx) {
+                            let n = surface_normal(grains, g, x);
+                            let d = r.depth;
+                            let xb = [x[0] - d * n[0], x[1] - d * n[1], x[2] - d * n[2]];
+                            let l = IMAGE_DISTANCE * h;
+                            let xi = [xb[0] + l * n[0], xb[1] + l * n[1], xb[2] + l * n[2]];
+                            let up = rigid_velocity(grains, g, xb);
+                            let ui = interpolate_face(b, dom.dims, &u[a], a, xi);
+                            let ub = match slip.filter(|sl| sl.length > 0.0 && sl.near_line(dom, a, r.idx)) {
+                                Some(sl) => {
+                                    let mut w = [0.0; 3];
+                                    for (c, wc) in w.iter_mut().enumerate().take(dom.dims) {
+                                        let uc = if c == a { ui } else { interpolate_face(b, dom.dims, &u[c], c, xi) };
+                                        *wc = uc - up[c];
+                                    }
+                                    let wn = w[0] * n[0] + w[1] * n[1] + w[2] * n[2];
+                                    up[a] + (w[a] - wn * n[a]) * sl.length / (l + sl.length)
                                 }
-                                let wn = w[0] * n[0] + w[1] * n[1] + w[2] * n[2];
-                                up[a] + (w[a] - wn * n[a]) * sl.length / (l + sl.length)
-                            }
-                            None => up[a],
-                        };
-                        (ub + (ui - ub) * d / l, 1.0, false)
-                    } else {
-                        (rigid_velocity(grains, g, x)[a], 1.0, true)
+                                None => up[a],
+                            };
+                            (ub + (ui - ub) * d / l, 1.0, false)
+                        } else {
+                            (rigid_velocity(grains, g, x)[a], 1.0, true)
+                        }
                     }
                 }
-            };
-            let r = &mut cover.records[a][k];
+            })
+            .collect_into_vec(&mut chosen);
+        for (r, &(target, blend, deep)) in cover.records[a].iter_mut().zip(&chosen) {
             r.target = target;
             r.blend = blend;
             r.deep = deep;
         }
     }
+    cover.chosen = chosen;
 }
+
+/// Records per parallel task of [`set_targets`].
+const RECORDS_PER_TASK: usize = 512;
 
 /// The implicit forcing of every forced unknown face into `penalty`.
 pub fn set_penalty(dom: &FlowDomain, cover: &Cover, penalty: &mut [Vec<PenaltyFace>; 3]) {
