@@ -152,9 +152,11 @@ pub fn set_targets(
     // Each record's choice reads the cover (its neighbours' depths) and writes only its own
     // target, weight and depth flag: chosen in parallel into a scratch, then set.
     let mut chosen = std::mem::take(&mut cover.chosen);
-    for a in 0..dom.dims {
+    let lens = [0, 1, 2].map(|a| cover.records[a].len());
+    for (a, start) in (0..dom.dims).flat_map(|a| (0..lens[a]).step_by(CHOSEN_AT_ONCE).map(move |s| (a, s))) {
         let view = &*cover;
-        view.records[a]
+        let end = (start + CHOSEN_AT_ONCE).min(view.records[a].len());
+        view.records[a][start..end]
             .par_iter()
             .with_min_len(RECORDS_PER_TASK)
             .map(|r| {
@@ -193,7 +195,7 @@ pub fn set_targets(
                 }
             })
             .collect_into_vec(&mut chosen);
-        for (r, &(target, blend, deep)) in cover.records[a].iter_mut().zip(&chosen) {
+        for (r, &(target, blend, deep)) in cover.records[a][start..end].iter_mut().zip(&chosen) {
             r.target = target;
             r.blend = blend;
             r.deep = deep;
@@ -204,6 +206,9 @@ pub fn set_targets(
 
 /// Records per parallel task of [`set_targets`].
 const RECORDS_PER_TASK: usize = 512;
+
+/// Records [`set_targets`] chooses before it sets them (its scratch holds this many).
+const CHOSEN_AT_ONCE: usize = 1 << 16;
 
 /// The implicit forcing of every forced unknown face into `penalty`.
 pub fn set_penalty(dom: &FlowDomain, cover: &Cover, penalty: &mut [Vec<PenaltyFace>; 3]) {
