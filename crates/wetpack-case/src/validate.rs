@@ -385,6 +385,18 @@ fn validate_material(key: &str, m: &MaterialSpec) -> Result<(), CaseError> {
 
 fn validate_grains(g: &GrainsSpec, case: &Case, base_dir: &Path) -> Result<(), CaseError> {
     positive("grains.density", g.density)?;
+    // The grain engine has no periodic images: a settling pack, which fills the box, would
+    // leave through a periodic face (no wall holds it) and miss its contacts across it.
+    let names = ["x_min", "x_max", "y_min", "y_max", "z_min", "z_max"];
+    let disk = g.shape == GrainShape::Disk;
+    let periodic = (0..3).find(|&a| case.boundary.faces()[2 * a] == BoundaryName::Periodic && !(disk && a == 2));
+    if let (Some(a), Some(_)) = (periodic, &g.settle) {
+        return Err(CaseError::invalid(
+            format!("boundary.{}", names[2 * a]),
+            "periodic",
+            "grains.settle needs walls, not periodic faces, across the grains' plane: the grain engine has no periodic images (grains that do not reach a periodic face may move; a settling pack fills the box)",
+        ));
+    }
     if let Some(l) = g.length {
         positive("grains.length", l)?;
     }

@@ -207,6 +207,13 @@ const TABLE: &[Bad] = &[
     ),
     bad("plate inlet on a 2D grid", FLOW, "face = \"x_min\"", "face = \"z_min\"", &["inlet[0].face"]),
     bad(
+        "a settling pack across a periodic axis",
+        GRAINS,
+        "[time]",
+        "[boundary]\nx_min = \"periodic\"\nx_max = \"periodic\"\n[grains.settle]\nmax_steps = 10\n[time]",
+        &["boundary.x_min", "periodic", "periodic images", "grains.settle"],
+    ),
+    bad(
         "grid too large for this machine",
         GRAINS,
         "size = [0.02, 0.01, 0.001]\ncells = [40, 20, 2]",
