@@ -27,8 +27,6 @@ pub const CELL: usize = 3;
 pub struct Entry {
     /// Flat index of the cell or face.
     pub idx: u32,
-    /// Index of the place's record in [`Cover::records`].
-    pub rec: u32,
     /// The grain's fraction of the place.
     pub frac: f32,
     /// 0, 1, 2: the face normal to that axis; [`CELL`]: the cell.
@@ -200,7 +198,8 @@ impl Cover {
         self.per_grain.truncate(grains.len());
         self.per_grain.par_iter_mut().enumerate().for_each(|(g, list)| grain_places(block, dims, grains, g, list));
         // The places of each slot are gathered by a task of their own, in the grains' order
-        // (the same records and sums as one pass over all), then each entry learns its record.
+        // (the same records and sums as one pass over all); an entry finds its record through
+        // `record_of`.
         let per_grain = &self.per_grain;
         let [of_x, of_y, of_z, of_cell] = &mut self.record_of;
         let [rec_x, rec_y, rec_z] = &mut self.records;
@@ -252,12 +251,6 @@ impl Cover {
             || rayon::join(|| faces(0, of_x, rec_x), || faces(1, of_y, rec_y)),
             || rayon::join(|| faces(2, of_z, rec_z), cell_task),
         );
-        let record_of = &self.record_of;
-        self.per_grain.par_iter_mut().for_each(|list| {
-            for e in list.iter_mut() {
-                e.rec = record_of[e.slot as usize][e.idx as usize];
-            }
-        });
     }
 
     /// Refresh the rigid velocities of the records for grains that kept their positions (fixed
@@ -269,7 +262,8 @@ impl Cover {
         for (g, list) in self.per_grain.iter().enumerate() {
             for e in list.iter().filter(|e| (e.slot as usize) < CELL) {
                 let slot = e.slot as usize;
-                self.records[slot][e.rec as usize].rigid +=
+                let r = self.record_of[slot][e.idx as usize] as usize;
+                self.records[slot][r].rigid +=
                     e.frac as f64 * rigid_velocity(grains, g, entry_position(block, e))[slot];
             }
         }
@@ -419,7 +413,7 @@ fn list_places(
                 for i in lo[0]..=hi[0] {
                     let f = fraction(slot, [i, j, k], place_position(block, slot, i, j, k));
                     if f > 0.0 {
-                        list.push(Entry { idx: block.idx(i, j, k) as u32, rec: 0, frac: f as f32, slot: slot as u8 });
+                        list.push(Entry { idx: block.idx(i, j, k) as u32, frac: f as f32, slot: slot as u8 });
                     }
                 }
             }

@@ -99,7 +99,7 @@ pub fn grain_loads(
                     mass += e.frac as f64 * rho[idx] * v;
                     continue;
                 }
-                let rec = &cover.records[slot][e.rec as usize];
+                let rec = cover.record(slot, idx).expect("a listed place has a record");
                 let mut dp = [0.0; 3];
                 dp[slot] =
                     -(e.frac as f64 / rec.lambda) * face_density(dom, rho, slot, idx) * v * (rec.forced + rec.inertial)
