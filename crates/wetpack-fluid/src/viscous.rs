@@ -278,8 +278,13 @@ pub struct Viscous {
     pub max_iter: usize,
     /// Per face: number of adjacent no-slip walls (the row scale is (3/4)^code), or FIXED.
     code: [Vec<u8>; 3],
+    /// Work vectors (residual, search direction, product): lent by the pressure solve for
+    /// the predictor ([`Viscous::lend`]), sized on first use otherwise.
+    #[serde(skip)]
     r: Vec<f64>,
+    #[serde(skip)]
     p: Vec<f64>,
+    #[serde(skip)]
     q: Vec<f64>,
     inv_diag: Vec<f64>,
     /// Variable properties (or forced faces): per face, the row-scaled diagonal `S d` with
@@ -318,9 +323,9 @@ impl Viscous {
             tol,
             max_iter: 1000,
             code,
-            r: vec![0.0; len],
-            p: vec![0.0; len],
-            q: vec![0.0; len],
+            r: Vec::new(),
+            p: Vec::new(),
+            q: Vec::new(),
             inv_diag: vec![0.0; len],
             diag: Vec::new(),
             use_coef: false,
@@ -390,6 +395,23 @@ impl Viscous {
     /// face of the component's rows; the solve scales it in place into its residual.
     pub fn rhs_mut(&mut self) -> &mut [f64] {
         &mut self.r
+    }
+
+    /// Take three work vectors of the grid's length for the solves to come (the pressure
+    /// solve's, free while the predictor runs: the two solves never overlap), or size them
+    /// when `work` is empty.
+    pub fn lend(&mut self, work: [Vec<f64>; 3], len: usize) {
+        [self.r, self.p, self.q] = work;
+        for v in [&mut self.r, &mut self.p, &mut self.q] {
+            if v.len() != len {
+                v.resize(len, 0.0);
+            }
+        }
+    }
+
+    /// Give the work vectors back (empty ones if none were lent).
+    pub fn give_back(&mut self) -> [Vec<f64>; 3] {
+        [std::mem::take(&mut self.r), std::mem::take(&mut self.p), std::mem::take(&mut self.q)]
     }
 
     /// Solve for `delta` (zero on entry) with the right-hand side set in

@@ -55,6 +55,23 @@ impl Poisson {
         }
     }
 
+    /// Lend three of the conjugate gradients' work vectors (r, p, q: scratch between solves;
+    /// every solve writes them before it reads them) to another solver.
+    pub fn lend_work(&mut self) -> [Vec<f64>; 3] {
+        [std::mem::take(&mut self.r), std::mem::take(&mut self.p), std::mem::take(&mut self.q)]
+    }
+
+    /// Take back what [`Poisson::lend_work`] lent.
+    pub fn take_back_work(&mut self, work: [Vec<f64>; 3]) {
+        let len = self.levels[0].block.len();
+        [self.r, self.p, self.q] = work;
+        for v in [&mut self.r, &mut self.p, &mut self.q] {
+            if v.len() != len {
+                v.resize(len, 0.0);
+            }
+        }
+    }
+
     /// Rebuild diagonals and coarse operators after the fine coefficients changed.
     pub fn update(&mut self) {
         self.levels[0].update_diag();
