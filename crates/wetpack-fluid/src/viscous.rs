@@ -291,7 +291,9 @@ pub struct Viscous {
     /// `d = rho_f/dt + sum of the k` (plus the forcing's and the friction's parts), set once
     /// per solve (sized on the first such solve). The off-diagonal entries `S k+-_b`,
     /// `k+-_b = theta mu_b+- / h^2`, are formed from the viscosity where they are used
-    /// ([`off_diagonal`]): storing them took 48 bytes per face more.
+    /// ([`off_diagonal`]): storing them took 48 bytes per face more. Lent with the other work
+    /// vectors ([`Viscous::lend`]).
+    #[serde(skip)]
     diag: Vec<f64>,
     /// True while `diag` holds the diagonal of the current solve.
     use_coef: bool,
@@ -397,12 +399,12 @@ impl Viscous {
         &mut self.r
     }
 
-    /// Take three work vectors of the grid's length for the solves to come (the pressure
-    /// solve's, free while the predictor runs: the two solves never overlap), or size them
-    /// when `work` is empty.
-    pub fn lend(&mut self, work: [Vec<f64>; 3], len: usize) {
-        [self.r, self.p, self.q] = work;
-        for v in [&mut self.r, &mut self.p, &mut self.q] {
+    /// Take four work vectors of the grid's length for the solves to come (the pressure
+    /// solve's, free while the predictor runs: the two solves never overlap): residual,
+    /// search direction, product and diagonal. Sized here when `work` is empty.
+    pub fn lend(&mut self, work: [Vec<f64>; 4], len: usize) {
+        [self.r, self.p, self.q, self.diag] = work;
+        for v in [&mut self.r, &mut self.p, &mut self.q, &mut self.diag] {
             if v.len() != len {
                 v.resize(len, 0.0);
             }
@@ -410,8 +412,13 @@ impl Viscous {
     }
 
     /// Give the work vectors back (empty ones if none were lent).
-    pub fn give_back(&mut self) -> [Vec<f64>; 3] {
-        [std::mem::take(&mut self.r), std::mem::take(&mut self.p), std::mem::take(&mut self.q)]
+    pub fn give_back(&mut self) -> [Vec<f64>; 4] {
+        [
+            std::mem::take(&mut self.r),
+            std::mem::take(&mut self.p),
+            std::mem::take(&mut self.q),
+            std::mem::take(&mut self.diag),
+        ]
     }
 
     /// Solve for `delta` (zero on entry) with the right-hand side set in

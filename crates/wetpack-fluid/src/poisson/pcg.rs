@@ -55,17 +55,22 @@ impl Poisson {
         }
     }
 
-    /// Lend three of the conjugate gradients' work vectors (r, p, q: scratch between solves;
-    /// every solve writes them before it reads them) to another solver.
-    pub fn lend_work(&mut self) -> [Vec<f64>; 3] {
-        [std::mem::take(&mut self.r), std::mem::take(&mut self.p), std::mem::take(&mut self.q)]
+    /// Lend the conjugate gradients' work vectors (r, p, q, z: scratch between solves; every
+    /// solve writes them before it reads them) to another solver.
+    pub fn lend_work(&mut self) -> [Vec<f64>; 4] {
+        [
+            std::mem::take(&mut self.r),
+            std::mem::take(&mut self.p),
+            std::mem::take(&mut self.q),
+            std::mem::take(&mut self.z),
+        ]
     }
 
     /// Take back what [`Poisson::lend_work`] lent.
-    pub fn take_back_work(&mut self, work: [Vec<f64>; 3]) {
+    pub fn take_back_work(&mut self, work: [Vec<f64>; 4]) {
         let len = self.levels[0].block.len();
-        [self.r, self.p, self.q] = work;
-        for v in [&mut self.r, &mut self.p, &mut self.q] {
+        [self.r, self.p, self.q, self.z] = work;
+        for v in [&mut self.r, &mut self.p, &mut self.q, &mut self.z] {
             if v.len() != len {
                 v.resize(len, 0.0);
             }
