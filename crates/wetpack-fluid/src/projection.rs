@@ -143,6 +143,24 @@ impl Projection {
         }
     }
 
+    /// Lend the solve's work vectors between projections: the conjugate gradients' four and
+    /// the right-hand side, each written by a projection before it is read.
+    pub fn lend_work(&mut self) -> [Vec<f64>; 5] {
+        let [r, p, q, z] = self.poisson.lend_work();
+        [r, p, q, z, std::mem::take(&mut self.rhs)]
+    }
+
+    /// Take back what [`Projection::lend_work`] lent.
+    pub fn take_back_work(&mut self, work: [Vec<f64>; 5]) {
+        let [r, p, q, z, rhs] = work;
+        self.poisson.take_back_work([r, p, q, z]);
+        self.rhs = rhs;
+        let len = self.phi.len();
+        if self.rhs.len() != len {
+            self.rhs.resize(len, 0.0);
+        }
+    }
+
     /// Set the Poisson coefficients 1/(rho_f h^2) from the cell densities `rho` (plus the
     /// face density of an implicit `friction`, [`projection_density`]).
     pub fn set_coefficients(&mut self, dom: &FlowDomain, rho: &[f64], friction: Option<FrictionDensity>) {

@@ -303,7 +303,7 @@ impl FlowSolver {
         let mut stats = StepStats { dt, ..Default::default() };
         let u_ref = max_speed(dom, &self.u);
         // The viscous solves work in the pressure solve's vectors (the two never overlap).
-        self.viscous.lend(self.projection.poisson.lend_work(), b.len());
+        self.viscous.lend(self.projection.lend_work(), b.len());
         for c in 0..dims {
             let (u, mu, p) = (&self.u, &self.mu, &self.p);
             let (adv, adv_prev, body) = (&self.delta[c], &self.adv_prev[c], &self.body[c]);
@@ -390,7 +390,7 @@ impl FlowSolver {
         }
         // The grains' faces rub with their own friction (`plate_friction`), and the grains
         // may have moved: the projection's operator carries that friction, so it is rebuilt.
-        self.projection.poisson.take_back_work(self.viscous.give_back());
+        self.projection.take_back_work(self.viscous.give_back());
         if (dom.gap.is_some() && self.penalty.iter().any(|p| !p.is_empty())) || self.has_inertial_faces() {
             self.projection.stale = true;
         }

@@ -286,6 +286,8 @@ pub struct Viscous {
     p: Vec<f64>,
     #[serde(skip)]
     q: Vec<f64>,
+    /// The inverse Jacobi diagonal (0 on fixed faces); lent like `r`.
+    #[serde(skip)]
     inv_diag: Vec<f64>,
     /// Variable properties (or forced faces): per face, the row-scaled diagonal `S d` with
     /// `d = rho_f/dt + sum of the k` (plus the forcing's and the friction's parts), set once
@@ -328,7 +330,7 @@ impl Viscous {
             r: Vec::new(),
             p: Vec::new(),
             q: Vec::new(),
-            inv_diag: vec![0.0; len],
+            inv_diag: Vec::new(),
             diag: Vec::new(),
             use_coef: false,
             held: Vec::new(),
@@ -399,12 +401,13 @@ impl Viscous {
         &mut self.r
     }
 
-    /// Take four work vectors of the grid's length for the solves to come (the pressure
+    /// Take five work vectors of the grid's length for the solves to come (the pressure
     /// solve's, free while the predictor runs: the two solves never overlap): residual,
-    /// search direction, product and diagonal. Sized here when `work` is empty.
-    pub fn lend(&mut self, work: [Vec<f64>; 4], len: usize) {
-        [self.r, self.p, self.q, self.diag] = work;
-        for v in [&mut self.r, &mut self.p, &mut self.q, &mut self.diag] {
+    /// search direction, product, diagonal and inverse diagonal. Sized here when `work` is
+    /// empty.
+    pub fn lend(&mut self, work: [Vec<f64>; 5], len: usize) {
+        [self.r, self.p, self.q, self.diag, self.inv_diag] = work;
+        for v in [&mut self.r, &mut self.p, &mut self.q, &mut self.diag, &mut self.inv_diag] {
             if v.len() != len {
                 v.resize(len, 0.0);
             }
@@ -412,12 +415,13 @@ impl Viscous {
     }
 
     /// Give the work vectors back (empty ones if none were lent).
-    pub fn give_back(&mut self) -> [Vec<f64>; 4] {
+    pub fn give_back(&mut self) -> [Vec<f64>; 5] {
         [
             std::mem::take(&mut self.r),
             std::mem::take(&mut self.p),
             std::mem::take(&mut self.q),
             std::mem::take(&mut self.diag),
+            std::mem::take(&mut self.inv_diag),
         ]
     }
 
