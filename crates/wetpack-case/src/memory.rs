@@ -13,18 +13,18 @@ use crate::schema::Case;
 /// Resident memory of the program before it builds anything (binary, thread pool, allocator), bytes.
 pub const BASE_BYTES: f64 = 10.0 * 1024.0 * 1024.0;
 
-/// Bytes per padded cell of a single-phase flow (measured 287 in 2D, 284 in 3D).
-pub const FLOW_BYTES_PER_CELL: f64 = 285.0;
+/// Bytes per padded cell of a single-phase flow (measured 255 in 2D, 254 in 3D).
+pub const FLOW_BYTES_PER_CELL: f64 = 255.0;
 /// Extra bytes per padded cell of a two-phase flow: colour, curvature, tension, VOF work
-/// (measured in all 344 in 2D, 383 in 3D).
-pub const TWO_PHASE_BYTES_PER_CELL: f64 = 80.0;
+/// (measured in all 314 in 2D, 344 in 3D).
+pub const TWO_PHASE_BYTES_PER_CELL: f64 = 75.0;
 /// Extra bytes per padded cell of a coupled run: the grains' cover and solid fractions
 /// (measured 143 above the same flow without grains in a sparse gap-averaged pack, whose
-/// estimate is then 10 % high, and 245 in a settled 3D pack half solid, 15 % low).
+/// estimate is then 9 % high, and 240 in a settled 3D pack half solid, 14 % low).
 pub const COUPLED_BYTES_PER_CELL: f64 = 170.0;
 /// Bytes per padded cell of a grains-only run: the output's solid fraction, mask and images
-/// (measured 46).
-pub const GRAINS_ONLY_BYTES_PER_CELL: f64 = 46.0;
+/// (measured 44).
+pub const GRAINS_ONLY_BYTES_PER_CELL: f64 = 44.0;
 /// Bytes per grain: state, neighbour list, contact histories, per-chunk accumulators.
 pub const BYTES_PER_GRAIN: f64 = 2000.0;
 
