@@ -211,13 +211,7 @@ impl Cover {
                     let x = entry_position(block, e);
                     let depth = surface_distance(grains, g, x);
                     let frac = e.frac as f64;
-                    let mut r = of[idx];
-                    if r == u32::MAX {
-                        r = recs.len() as u32;
-                        of[idx] = r;
-                        recs.push(Record { idx, depth: f64::MAX, ..Default::default() });
-                    }
-                    let rec = &mut recs[r as usize];
+                    let rec = find_or_push(of, recs, idx, || Record { idx, depth: f64::MAX, ..Default::default() });
                     rec.lambda += frac;
                     if depth < rec.depth {
                         rec.depth = depth;
@@ -232,13 +226,8 @@ impl Cover {
                 for e in list.iter().filter(|e| e.slot as usize == CELL) {
                     let idx = e.idx as usize;
                     let depth = surface_distance(grains, g, entry_position(block, e));
-                    let mut r = of_cell[idx];
-                    if r == u32::MAX {
-                        r = cells.len() as u32;
-                        of_cell[idx] = r;
-                        cells.push(CellRecord { idx, depth: f64::MAX, ..Default::default() });
-                    }
-                    let rec = &mut cells[r as usize];
+                    let rec =
+                        find_or_push(of_cell, cells, idx, || CellRecord { idx, depth: f64::MAX, ..Default::default() });
                     rec.lambda += e.frac as f64;
                     if depth < rec.depth {
                         rec.depth = depth;
@@ -295,6 +284,18 @@ impl Cover {
             lambda[r.idx] = r.capped();
         }
     }
+}
+
+/// The record of place `idx` in `recs` (indexed by `of`, u32::MAX where none), pushed as
+/// `new()` when the place has none yet.
+fn find_or_push<'a, R>(of: &mut [u32], recs: &'a mut Vec<R>, idx: usize, new: impl FnOnce() -> R) -> &'a mut R {
+    let mut r = of[idx];
+    if r == u32::MAX {
+        r = recs.len() as u32;
+        of[idx] = r;
+        recs.push(new());
+    }
+    &mut recs[r as usize]
 }
 
 thread_local! {
