@@ -111,8 +111,25 @@ pub struct SolidCell {
     /// The grain the cell lies in (u32::MAX for a masked solid).
     pub group: u32,
     /// For depth > 1: the index (in `cells`) of the neighbour one cell shallower that lies
-    /// furthest along the normal; the deeper cell continues its interface.
-    pub parent: Option<usize>,
+    /// furthest along the normal, [`NO_PARENT`] for depth 1 ([`SolidCell::parent`]).
+    parent: u32,
+}
+
+/// The parent index of a [`SolidCell`] at depth 1.
+const NO_PARENT: u32 = u32::MAX;
+
+impl SolidCell {
+    /// For depth > 1: the index (in the list of cells) of the neighbour one cell shallower
+    /// that lies furthest along the normal; the deeper cell continues its interface. None at
+    /// depth 1.
+    pub fn parent(&self) -> Option<usize> {
+        (self.parent != NO_PARENT).then_some(self.parent as usize)
+    }
+}
+
+/// The stored form of a parent index.
+fn parent_tag(parent: Option<usize>) -> u32 {
+    parent.map_or(NO_PARENT, |p| u32::try_from(p).expect("fewer than 2^32 solid cells"))
 }
 
 /// A cell inside a grain, as the coupling hands it over: index in the padded layout, local
@@ -236,7 +253,15 @@ impl SolidWetting {
                 let n = normal(b.centre(i, j, k));
                 let parent = parent_of(&nbs, (id, ijk), n, above.clone(), &listed);
                 listed[id] = cells.len() as u32;
-                cells.push(SolidCell { id, ijk, normal: n, theta, depth: d, group: u32::MAX, parent });
+                cells.push(SolidCell {
+                    id,
+                    ijk,
+                    normal: n,
+                    theta,
+                    depth: d,
+                    group: u32::MAX,
+                    parent: parent_tag(parent),
+                });
             }
             above = start..cells.len();
         }
@@ -275,7 +300,7 @@ impl SolidWetting {
                 theta: g.theta,
                 depth,
                 group: g.group,
-                parent,
+                parent: parent_tag(parent),
             })
         };
         cells.clear();
@@ -338,7 +363,7 @@ impl SolidWetting {
         // The cells next to the fluid, grouped by a counting sort: ring_start[g] counts
         // group g - 1, then holds group g's start, then (as the cursor of the placement) its
         // end, until the rings take it over below.
-        let surface = |c: &SolidCell| c.parent.is_none() && c.group != u32::MAX;
+        let surface = |c: &SolidCell| c.parent().is_none() && c.group != u32::MAX;
         self.ring_start.clear();
         self.ring_start.resize(groups + 1, 0);
         for c in self.cells.iter().filter(|c| surface(c)) {
@@ -581,7 +606,7 @@ pub fn solid_contact(
     let n = sw.cells.len();
     assert!(n < NO_SOURCE as usize, "too many solid cells for 32-bit source indices");
     // Depth 1 (the cells without a parent) comes first.
-    let first = sw.cells.iter().take_while(|cell| cell.parent.is_none()).count();
+    let first = sw.cells.iter().take_while(|cell| cell.parent().is_none()).count();
     values.clear();
     bounds.clear();
     sources.clear();
@@ -633,7 +658,7 @@ pub fn solid_contact(
             .with_min_len(CELLS_PER_TASK)
             .for_each(|(i, (v, r, o))| {
                 let cell = &sw.cells[start + i];
-                let p = cell.parent.expect("a cell below depth 1 has a parent");
+                let p = cell.parent().expect("a cell below depth 1 has a parent");
                 let from =
                     if sw.nearest { nearest_source(by_group, cell) } else { (done_o[p] != NO_SOURCE).then_some(p) };
                 let root = from.map_or(NO_SOURCE, |k| done_o[k]);
@@ -794,7 +819,7 @@ mod tests {
         for cell in &out {
             let distance = opens.iter().map(|o| (o[0] - cell.ijk[0]).abs().max((o[1] - cell.ijk[1]).abs())).min();
             assert_eq!(Some(cell.depth), distance, "cell {:?}", cell.ijk);
-            match cell.parent {
+            match cell.parent() {
                 None => assert_eq!(cell.depth, 1),
                 Some(p) => {
                     let q = &out[p];
