@@ -113,12 +113,14 @@ impl Writer {
         // Only the arrays the fields and images of this output use are gathered.
         let wants = |name: &str| case.output.fields.iter().any(|f| f == name);
         let images = case.output.images;
+        // The void-fraction image reads the solid fraction and the mask.
+        let void_image = images && grains.is_some();
         let (mut lam, mut open) = (Vec::new(), Vec::new());
-        if wants("solid_fraction") || (images && grains.is_some()) {
+        if wants("solid_fraction") || void_image {
             sim.model.solid_fraction(b, &mut self.lambda, &mut self.scratch);
             lam = b.owned().map(|(i, j, k)| self.lambda[b.idx(i, j, k)]).collect::<Vec<_>>();
         }
-        if wants("open") || (images && grains.is_some()) {
+        if wants("open") || void_image {
             open = b.owned().map(|(i, j, k)| self.mask.open[b.idx(i, j, k)]).collect::<Vec<_>>();
         }
         let (mut vel, mut pres, mut div) = (Vec::new(), Vec::new(), Vec::new());
@@ -207,7 +209,7 @@ impl Writer {
                     .collect()
             })
             .unwrap_or_default();
-        if images && grains.is_some() {
+        if void_image {
             let void: Vec<f64> =
                 lam.iter().zip(&open).map(|(l, o)| if *o < 0.5 { f64::NAN } else { 1.0 - l }).collect();
             let p = self.out.join(format!("images/void_fraction_{k:05}.png"));

@@ -166,7 +166,7 @@ pub struct Cover {
     /// Scratch of [`crate::forcing::set_targets`]: each face record's target, weight and
     /// depth flag.
     #[serde(skip)]
-    pub chosen: Vec<(f64, f64, bool)>,
+    pub(crate) chosen: Vec<(f64, f64, bool)>,
 }
 
 impl Cover {

@@ -35,7 +35,7 @@
 //! ([`force_velocity`]) then corrects what the projection moved. Each change is kept per face
 //! ([`crate::cover::Record::forced`]) for the force on the grains.
 
-use crate::cover::{indexed_position, rigid_velocity, surface_normal, Cover, CELL};
+use crate::cover::{indexed_position, rigid_velocity, surface_normal, Cover, Record, CELL};
 use rayon::prelude::*;
 use wetpack_dem::Grains;
 use wetpack_fluid::projection::face_density;
@@ -147,61 +147,75 @@ pub fn set_targets(
     kind: ForcingKind,
     slip: Option<ContactSlip>,
 ) {
-    let b = &dom.block;
-    let h = b.h;
     // Each record's choice reads the cover (its neighbours' depths) and writes only its own
     // target, weight and depth flag: chosen in parallel into a scratch, then set.
     let mut chosen = std::mem::take(&mut cover.chosen);
-    let lens = [0, 1, 2].map(|a| cover.records[a].len());
-    for (a, start) in (0..dom.dims).flat_map(|a| (0..lens[a]).step_by(CHOSEN_AT_ONCE).map(move |s| (a, s))) {
-        let view = &*cover;
-        let end = (start + CHOSEN_AT_ONCE).min(view.records[a].len());
-        view.records[a][start..end]
-            .par_iter()
-            .with_min_len(RECORDS_PER_TASK)
-            .map(|r| {
-                let r = *r;
-                match kind {
-                    ForcingKind::Fraction => (r.mean_rigid(), r.capped(), r.lambda >= 1.0),
-                    ForcingKind::Ghost if r.depth >= 0.0 => (0.0, 0.0, false),
-                    ForcingKind::Ghost => {
-                        let x = indexed_position(b, a, r.idx);
-                        let g = r.grain as usize;
-                        if borders_fluid(dom, view, a, r.idx) {
-                            let n = surface_normal(grains, g, x);
-                            let d = r.depth;
-                            let xb = [x[0] - d * n[0], x[1] - d * n[1], x[2] - d * n[2]];
-                            let l = IMAGE_DISTANCE * h;
-                            let xi = [xb[0] + l * n[0], xb[1] + l * n[1], xb[2] + l * n[2]];
-                            let up = rigid_velocity(grains, g, xb);
-                            let ui = interpolate_face(b, dom.dims, &u[a], a, xi);
-                            let ub = match slip.filter(|sl| sl.length > 0.0 && sl.near_line(dom, a, r.idx)) {
-                                Some(sl) => {
-                                    let mut w = [0.0; 3];
-                                    for (c, wc) in w.iter_mut().enumerate().take(dom.dims) {
-                                        let uc = if c == a { ui } else { interpolate_face(b, dom.dims, &u[c], c, xi) };
-                                        *wc = uc - up[c];
-                                    }
-                                    let wn = w[0] * n[0] + w[1] * n[1] + w[2] * n[2];
-                                    up[a] + (w[a] - wn * n[a]) * sl.length / (l + sl.length)
-                                }
-                                None => up[a],
-                            };
-                            (ub + (ui - ub) * d / l, 1.0, false)
-                        } else {
-                            (rigid_velocity(grains, g, x)[a], 1.0, true)
-                        }
-                    }
-                }
-            })
-            .collect_into_vec(&mut chosen);
-        for (r, &(target, blend, deep)) in cover.records[a][start..end].iter_mut().zip(&chosen) {
-            r.target = target;
-            r.blend = blend;
-            r.deep = deep;
+    for a in 0..dom.dims {
+        let len = cover.records[a].len();
+        for start in (0..len).step_by(CHOSEN_AT_ONCE) {
+            let end = (start + CHOSEN_AT_ONCE).min(len);
+            let view = &*cover;
+            view.records[a][start..end]
+                .par_iter()
+                .with_min_len(RECORDS_PER_TASK)
+                .map(|r| choose_target(dom, u, view, grains, kind, slip, a, r))
+                .collect_into_vec(&mut chosen);
+            for (r, &(target, blend, deep)) in cover.records[a][start..end].iter_mut().zip(&chosen) {
+                r.target = target;
+                r.blend = blend;
+                r.deep = deep;
+            }
         }
     }
     cover.chosen = chosen;
+}
+
+/// The target, weight and depth flag [`set_targets`] chooses for the face record `r` of axis
+/// `a`.
+#[allow(clippy::too_many_arguments)]
+fn choose_target(
+    dom: &FlowDomain,
+    u: &[Vec<f64>; 3],
+    cover: &Cover,
+    grains: &Grains,
+    kind: ForcingKind,
+    slip: Option<ContactSlip>,
+    a: usize,
+    r: &Record,
+) -> (f64, f64, bool) {
+    let b = &dom.block;
+    let h = b.h;
+    match kind {
+        ForcingKind::Fraction => (r.mean_rigid(), r.capped(), r.lambda >= 1.0),
+        ForcingKind::Ghost if r.depth >= 0.0 => (0.0, 0.0, false),
+        ForcingKind::Ghost => {
+            let x = indexed_position(b, a, r.idx);
+            let g = r.grain as usize;
+            if !borders_fluid(dom, cover, a, r.idx) {
+                return (rigid_velocity(grains, g, x)[a], 1.0, true);
+            }
+            let n = surface_normal(grains, g, x);
+            let d = r.depth;
+            let xb = [x[0] - d * n[0], x[1] - d * n[1], x[2] - d * n[2]];
+            let l = IMAGE_DISTANCE * h;
+            let xi = [xb[0] + l * n[0], xb[1] + l * n[1], xb[2] + l * n[2]];
+            let up = rigid_velocity(grains, g, xb);
+            let ui = interpolate_face(b, dom.dims, &u[a], a, xi);
+            let ub = match slip.filter(|sl| sl.length > 0.0 && sl.near_line(dom, a, r.idx)) {
+                Some(sl) => {
+                    let mut w = [0.0; 3];
+                    for (c, wc) in w.iter_mut().enumerate().take(dom.dims) {
+                        let uc = if c == a { ui } else { interpolate_face(b, dom.dims, &u[c], c, xi) };
+                        *wc = uc - up[c];
+                    }
+                    let wn = w[0] * n[0] + w[1] * n[1] + w[2] * n[2];
+                    up[a] + (w[a] - wn * n[a]) * sl.length / (l + sl.length)
+                }
+                None => up[a],
+            };
+            (ub + (ui - ub) * d / l, 1.0, false)
+        }
+    }
 }
 
 /// Records per parallel task of [`set_targets`].

@@ -67,9 +67,15 @@ impl FaceCoefficients<'_> {
 pub fn projection_density(dom: &FlowDomain, rho: &[f64], friction: Option<FrictionDensity>, a: usize, f: usize) -> f64 {
     let r = face_density(dom, rho, a, f);
     match friction {
-        Some(fr) => r + fr.dt * fr.coef.get(a, f),
+        Some(fr) => with_friction(r, fr.dt, fr.coef.get(a, f)),
         None => r,
     }
+}
+
+/// The face density `r` with a friction `k` treated implicitly over `dt`: `r + dt k`.
+#[inline(always)]
+fn with_friction(r: f64, dt: f64, k: f64) -> f64 {
+    r + dt * k
 }
 
 /// The friction of `friction` when it is given on every face; None when it is given on a few
@@ -203,7 +209,7 @@ impl Projection {
             if let Some((faces, dt)) = sparse_faces(&friction) {
                 for &(f, kf) in &faces[a] {
                     if dom.kind[a][f] == FaceKind::Interior {
-                        lv.c[a][f] = 1.0 / (face_density(dom, rho, a, f) + dt * kf) / h2;
+                        lv.c[a][f] = 1.0 / with_friction(face_density(dom, rho, a, f), dt, kf) / h2;
                     }
                 }
                 // The periodic images copy their low faces again.
@@ -322,7 +328,7 @@ impl Projection {
                     if let Some((faces, fdt)) = sparse {
                         for (&(f, kf), &before) in faces[a].iter().zip(&self.held) {
                             if dom.is_unknown(a, f) {
-                                let r = face_density(dom, rho, a, f) + fdt * kf;
+                                let r = with_friction(face_density(dom, rho, a, f), fdt, kf);
                                 u[a][f] = before - dt / r * face_gradient(dom, phi, 0.0, a, f);
                             }
                         }

@@ -448,26 +448,19 @@ impl FlowSolver {
                     } else {
                         // Without plates only the grains' faces carry a density of their own:
                         // (face, inertia / dt), sorted, a face met twice summed in order.
-                        let faces = &mut self.inertia_faces[c];
+                        let (faces, penalty) = (&mut self.inertia_faces[c], &self.penalty[c]);
                         faces.clear();
-                        faces.extend(self.penalty[c].iter().enumerate().map(|(k, pf)| (pf.idx, k)));
+                        faces.extend(penalty.iter().enumerate().map(|(k, pf)| (pf.idx, k)));
                         faces.sort_unstable();
-                        let penalty = &self.penalty[c];
-                        let mut merged = 0;
-                        for k in 0..faces.len() {
-                            let (f, from) = faces[k];
-                            let add = penalty[from].inertia / dt;
-                            if merged > 0 && self.inertia_coef[c][merged - 1].0 == f {
-                                self.inertia_coef[c][merged - 1].1 += add;
-                            } else {
-                                if merged == self.inertia_coef[c].len() {
-                                    self.inertia_coef[c].push((f, 0.0));
-                                }
-                                self.inertia_coef[c][merged] = (f, 0.0 + add);
-                                merged += 1;
+                        let coef = &mut self.inertia_coef[c];
+                        coef.clear();
+                        for &(f, k) in faces.iter() {
+                            let add = penalty[k].inertia / dt;
+                            match coef.last_mut() {
+                                Some((g, v)) if *g == f => *v += add,
+                                _ => coef.push((f, 0.0 + add)),
                             }
                         }
-                        self.inertia_coef[c].truncate(merged);
                     }
                 }
                 self.projection.stale = true;
@@ -701,12 +694,6 @@ impl FlowSolver {
             self.body[a] = vec![0.0; self.dom.block.len()];
         }
         &mut self.body[a]
-    }
-
-    /// The body acceleration set by [`FlowSolver::body_mut`] (empty arrays, meaning zero,
-    /// when none was).
-    pub fn body(&self) -> &[Vec<f64>; 3] {
-        &self.body
     }
 
     /// Tell the solver that `rho` or `mu` were changed by hand (general kernels from now on,

@@ -196,11 +196,8 @@ fn field_row<const C: usize, const THREE: bool>(
         }
     };
     let e = [edges(0), edges(1), edges(2)];
-    let [xc, xw, xe, xs, xn, xb, xt] = sten.x;
+    let [xc, xw, xe, xs, xn, xb, xt] = sten.x.map(|v| &v[..n]);
     let (dg, cd) = (&sten.diag[..n], &sten.code[..n]);
-    let (xc, xw, xe, xs, xn, xb, xt) = (&xc[..n], &xw[..n], &xe[..n], &xs[..n], &xn[..n], &xb[..n], &xt[..n]);
-    let [e0, e1, e2] = e.map(|r| r.map(|v| &v[..n]));
-    let e = [e0, e1, e2];
     for i in 0..n {
         let sc = SCALE[(cd[i] & 7) as usize];
         let mut q = [0.0; 6];
@@ -269,7 +266,8 @@ fn off_diagonal(props: Props, s: [usize; 3], dims: usize, c: usize, f: usize, sc
     q
 }
 
-/// Solver state for the implicit viscous step (work vectors owned here).
+/// Solver state for the implicit viscous step (its work vectors are lent to it for each
+/// predictor, [`Viscous::lend`]).
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Viscous {
     /// Relative tolerance on the residual max-norm.
