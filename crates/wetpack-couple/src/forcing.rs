@@ -359,6 +359,19 @@ pub fn shift_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &Cover, pr
     }
 }
 
+/// The deep faces of `cover` with their rigid velocity, `(axis, face, target)`, into `out`:
+/// what [`shift_interior`] with `projected = false` would set, kept so that the faces a
+/// moving grain leaves when it is tracked again get their rigid velocity back after the
+/// colour has been advected (docs/method.md, section 3, "The colour at grain surfaces").
+pub fn rigid_interior(dom: &FlowDomain, cover: &Cover, out: &mut Vec<(usize, usize, f64)>) {
+    out.clear();
+    for a in 0..dom.dims {
+        out.extend(
+            cover.records[a].iter().filter(|r| r.deep && dom.is_unknown(a, r.idx)).map(|r| (a, r.idx, r.target)),
+        );
+    }
+}
+
 /// Clear the per-face changes before the first forcing of a step.
 pub fn clear_forced(cover: &mut Cover) {
     for recs in &mut cover.records[..CELL] {

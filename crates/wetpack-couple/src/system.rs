@@ -22,7 +22,7 @@ use crate::cover::Cover;
 use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
     clear_forced, force_interior, force_velocity, forcing_momentum, keep_inertial, record_inertial, record_penalty,
-    set_penalty, set_projection_inertia, set_targets, shift_interior, ContactSlip, ForcingKind,
+    rigid_interior, set_penalty, set_projection_inertia, set_targets, shift_interior, ContactSlip, ForcingKind,
 };
 use crate::wetting::grain_cells;
 use std::time::Instant;
@@ -216,6 +216,9 @@ pub struct CoupledSystem {
     /// Scratch: the cells inside grains handed to the colour's ghost fill.
     wet: Vec<GrainCell>,
     surfaces: Vec<GrainSurface>,
+    /// Scratch: the deep faces of the moving grains' last cover and their rigid velocity.
+    #[serde(skip)]
+    rigid: Vec<(usize, usize, f64)>,
     /// Scratch: the velocity of the faces with projection inertia before a projection.
     #[serde(skip)]
     kept: Vec<f64>,
@@ -238,6 +241,7 @@ impl CoupledSystem {
             tracked: false,
             wet: Vec::new(),
             surfaces: Vec::new(),
+            rigid: Vec::new(),
             kept: Vec::new(),
         };
         if s.params.mobility != Mobility::Uncoupled {
@@ -322,9 +326,11 @@ impl CoupledSystem {
         // The colour is carried with the last projection's field, divergence free in every cell,
         // the grains' included, while the momentum keeps the rigid interior (docs/method.md
         // section 3, "The colour at grain surfaces"): moving grains undo the interior shift with
-        // the cover that made it, before it is rebuilt; fixed grains keep their cover.
+        // the cover that made it, before it is rebuilt, and keep that cover's rigid faces to put
+        // back after the colour's sweep; fixed grains keep their cover.
         let moving = mobility == Mobility::Mobile && self.tracked && self.flow.steps > 0;
         if moving {
+            rigid_interior(&self.flow.dom, &self.cover, &mut self.rigid);
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, true);
         }
         if coupled && (mobility == Mobility::Mobile || !self.tracked) {
@@ -355,7 +361,15 @@ impl CoupledSystem {
         }
         let before = self.flow.curvature_seconds;
         self.flow.begin_step(dt);
-        if unshift || moving {
+        if moving {
+            // The momentum starts from the field the last step left: the last cover's faces
+            // rigid, those the grains have since left included; the new cover's faces are
+            // forced by this step's forcing, not set beforehand.
+            for &(a, i, target) in &self.rigid {
+                self.flow.u[a][i] = target;
+            }
+        }
+        if unshift {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, false);
         }
         // Between plates the grains' faces take their inertia in the projection. On resolved
