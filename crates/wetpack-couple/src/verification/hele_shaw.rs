@@ -105,8 +105,8 @@ pub fn carried_disk(r_over_b: f64, per_radius: usize, t_end: f64) -> Vec<(f64, f
 
 /// Rows: [`carried_disk`] at R = 20 b, 10 cells per radius, its mean speed over 0.15 to 0.3 s
 /// within 5 % of 2 U. The in-plane viscous stress (Brinkman) of the averaged model slows it by
-/// O(b/R) and the periodic images by O(area fraction, 1.2 %). Measured: 1.951 U (-2.4 %); at
-/// R = 10 b, 1.924 U (-3.8 %).
+/// O(b/R) and the periodic images by O(area fraction, 1.2 %). Measured: 1.945 U (-2.7 %); at
+/// R = 10 b, 1.909 U (-4.6 %).
 pub fn carried_disk_checks() -> Vec<Check> {
     let track = carried_disk(20.0, 10, 0.3);
     let late: Vec<f64> = track.iter().filter(|t| t.0 > 0.15).map(|t| t.1).collect();
