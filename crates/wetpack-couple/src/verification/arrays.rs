@@ -66,7 +66,8 @@ pub fn zick_homsy_16() -> Vec<Check> {
 }
 
 /// Rows of `--full`: K within 5 % for all three solid fractions at about 32 cells per
-/// diameter.
+/// diameter. Measured: 2.797 (-0.47 %), 4.265 (-0.62 %) and 27.61 (-1.7 %) for phi = 0.064,
+/// 0.125 and 0.45, against -1.2 %, -1.8 % and -6.7 % at 16 (observed orders 1.4, 1.5, 1.9).
 pub fn zick_homsy_32() -> Vec<Check> {
     ZICK_HOMSY
         .iter()
