@@ -372,6 +372,13 @@ pub fn rigid_interior(dom: &FlowDomain, cover: &Cover, out: &mut Vec<(usize, usi
     }
 }
 
+/// Put back the rigid velocities [`rigid_interior`] kept, whatever cover the grains have now.
+pub fn restore_rigid(u: &mut [Vec<f64>; 3], rigid: &[(usize, usize, f64)]) {
+    for &(a, i, target) in rigid {
+        u[a][i] = target;
+    }
+}
+
 /// Clear the per-face changes before the first forcing of a step.
 pub fn clear_forced(cover: &mut Cover) {
     for recs in &mut cover.records[..CELL] {
@@ -398,6 +405,49 @@ mod tests {
     use crate::verification::domain;
     use wetpack_dem::Shape;
     use wetpack_grid::BoundaryKind::Wall;
+
+    /// The colour's round trip through the projected interior leaves the momentum where the
+    /// last step left it: the deep faces shifted back to their projected velocity, the grain
+    /// moved two cells and tracked again, the kept rigid velocities put back give the field
+    /// before the shift to round-off (the forced faces were `u + (target - u)`, now `target`),
+    /// also on the faces the grain has left, and every other face to the bit.
+    #[test]
+    fn rigid_interior_round_trip_survives_a_new_cover() {
+        let n = 40;
+        let h = 1.0 / n as f64;
+        let dom = domain([1.0, 1.0, h], [n, n, 1], [Wall; 6]);
+        let b = &dom.block;
+        let mut grains = Grains::new(Shape::Disk { length: h });
+        grains.push([0.5, 0.5, 0.5 * h], 0.2, 1000.0, 0).unwrap();
+        grains.vel[0] = [0.3, -0.1, 0.0];
+        grains.omega[0] = [0.0, 0.0, 2.0];
+        let mut cover = Cover::new(b);
+        cover.update(b, 2, &grains);
+        let wave = |a: usize, i: usize| ((i * 7 + a * 3) as f64 * 0.37).sin();
+        let mut u = [0, 1, 2].map(|a| (0..b.len()).map(|i| wave(a, i)).collect::<Vec<f64>>());
+        set_targets(&dom, &u, &mut cover, &grains, ForcingKind::Ghost, None);
+        force_interior(&dom, &mut u, &mut cover);
+        let before = u.clone();
+        let mut rigid = Vec::new();
+        rigid_interior(&dom, &cover, &mut rigid);
+        shift_interior(&dom, &mut u, &cover, true);
+        let shifted = (0..2).map(|a| u[a].iter().zip(&before[a]).filter(|(x, y)| x != y).count()).sum::<usize>();
+        assert!(shifted > 100, "{shifted} deep faces shifted");
+        grains.pos[0][0] += 2.0 * h;
+        cover.update(b, 2, &grains);
+        set_targets(&dom, &u, &mut cover, &grains, ForcingKind::Ghost, None);
+        restore_rigid(&mut u, &rigid);
+        let kept: std::collections::HashSet<(usize, usize)> = rigid.iter().map(|&(a, i, _)| (a, i)).collect();
+        for a in 0..2 {
+            for (i, (x, y)) in u[a].iter().zip(&before[a]).enumerate() {
+                if kept.contains(&(a, i)) {
+                    assert!((x - y).abs() <= 4.0 * f64::EPSILON * y.abs().max(1.0), "face {i} of axis {a}: {x} vs {y}");
+                } else {
+                    assert_eq!(x.to_bits(), y.to_bits(), "face {i} of axis {a}");
+                }
+            }
+        }
+    }
 
     /// A fixed disk in a uniform stream along x, the colour holding both phases only in a
     /// strip over the disk's top: the ghost faces by the strip slip (their x targets move

@@ -22,7 +22,8 @@ use crate::cover::Cover;
 use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
     clear_forced, force_interior, force_velocity, forcing_momentum, keep_inertial, record_inertial, record_penalty,
-    rigid_interior, set_penalty, set_projection_inertia, set_targets, shift_interior, ContactSlip, ForcingKind,
+    restore_rigid, rigid_interior, set_penalty, set_projection_inertia, set_targets, shift_interior, ContactSlip,
+    ForcingKind,
 };
 use crate::wetting::grain_cells;
 use std::time::Instant;
@@ -365,9 +366,7 @@ impl CoupledSystem {
             // The momentum starts from the field the last step left: the last cover's faces
             // rigid, those the grains have since left included; the new cover's faces are
             // forced by this step's forcing, not set beforehand.
-            for &(a, i, target) in &self.rigid {
-                self.flow.u[a][i] = target;
-            }
+            restore_rigid(&mut self.flow.u, &self.rigid);
         }
         if unshift {
             shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, false);
