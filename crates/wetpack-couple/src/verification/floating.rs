@@ -144,6 +144,31 @@ pub fn floating_disk_checks() -> Vec<Check> {
         .collect()
 }
 
+/// Rows: a free sphere of [`floating_sphere`] (6 cells per radius) at theta = 30, 60, 120, 150,
+/// released with its centre 0.2 R from its rest height on the interface's side, rests at
+/// `-R cos(theta)` within 0.05 R after 0.3 s. Measured: -0.8633, -0.4998, 0.4999 and 0.8648 R
+/// (exact -0.8660, -0.5, 0.5, 0.8660). Released with its centre on the interface (0.5 R and
+/// more from rest) it does not come to rest at 6 cells per radius: at 60 degrees it sinks to
+/// -1.27 R by 0.3 s (docs/method.md, section 3).
+pub fn floating_sphere_checks() -> Vec<Check> {
+    [30.0, 60.0, 120.0, 150.0]
+        .into_iter()
+        .map(|theta: f64| {
+            let exact = -theta.to_radians().cos();
+            let f = floating_sphere(theta, 6.0, 0.3, exact - 0.2 * exact.signum(), false);
+            let end = f.track.last().map_or(f64::NAN, |t| t.1);
+            Check::scaled(
+                "floating_sphere",
+                &format!("theta {theta}: rest height of a sphere's centre above the interface, released 0.2 R off (R)"),
+                end,
+                f.exact,
+                1.0,
+                0.05,
+            )
+        })
+        .collect()
+}
+
 /// Rows: the free disk of [`floating_disk_averaged`] (plates 1 mm apart, as far apart as the
 /// disk's radius) at each of `angles` (degrees), released with its centre on the interface,
 /// rests at `-R cos(theta)` within 0.05 R after 2.4 s. The disk overshoots by about 0.04 R

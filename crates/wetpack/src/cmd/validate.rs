@@ -53,6 +53,7 @@ const FAST: &[Case] = &[
     ("floating_disk_averaged", floating_disk_averaged),
     ("floating_disk_drift", couple::floating::equilibrium_drift_checks),
     ("floating_disk_held", couple::floating::held_equilibrium_checks),
+    ("floating_sphere", couple::floating::floating_sphere_checks),
 ];
 
 /// Fine or long cases, run with `--full`.
