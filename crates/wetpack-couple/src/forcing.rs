@@ -406,6 +406,19 @@ mod tests {
     use wetpack_dem::Shape;
     use wetpack_grid::BoundaryKind::Wall;
 
+    /// A disk of radius 0.2 at the centre of a closed unit box of 40 x 40 cells, tracked.
+    fn disk_in_box(fixed: bool) -> (FlowDomain, Grains, Cover) {
+        let n = 40;
+        let h = 1.0 / n as f64;
+        let dom = domain([1.0, 1.0, h], [n, n, 1], [Wall; 6]);
+        let mut grains = Grains::new(Shape::Disk { length: h });
+        grains.push([0.5, 0.5, 0.5 * h], 0.2, 1000.0, 0).unwrap();
+        grains.fixed[0] = fixed;
+        let mut cover = Cover::new(&dom.block);
+        cover.update(&dom.block, 2, &grains);
+        (dom, grains, cover)
+    }
+
     /// The colour's round trip through the projected interior leaves the momentum where the
     /// last step left it: the deep faces shifted back to their projected velocity, the grain
     /// moved two cells and tracked again, the kept rigid velocities put back give the field
@@ -413,15 +426,10 @@ mod tests {
     /// also on the faces the grain has left, and every other face to the bit.
     #[test]
     fn rigid_interior_round_trip_survives_a_new_cover() {
-        let n = 40;
-        let h = 1.0 / n as f64;
-        let dom = domain([1.0, 1.0, h], [n, n, 1], [Wall; 6]);
-        let b = &dom.block;
-        let mut grains = Grains::new(Shape::Disk { length: h });
-        grains.push([0.5, 0.5, 0.5 * h], 0.2, 1000.0, 0).unwrap();
+        let (dom, mut grains, mut cover) = disk_in_box(false);
+        let (b, h) = (&dom.block, dom.block.h);
         grains.vel[0] = [0.3, -0.1, 0.0];
         grains.omega[0] = [0.0, 0.0, 2.0];
-        let mut cover = Cover::new(b);
         cover.update(b, 2, &grains);
         let wave = |a: usize, i: usize| ((i * 7 + a * 3) as f64 * 0.37).sin();
         let mut u = [0, 1, 2].map(|a| (0..b.len()).map(|i| wave(a, i)).collect::<Vec<f64>>());
@@ -455,15 +463,8 @@ mod tests {
     /// other covered face keeps its no-slip target to the bit.
     #[test]
     fn ghost_faces_slip_only_near_a_contact_line() {
-        let n = 40;
-        let h = 1.0 / n as f64;
-        let dom = domain([1.0, 1.0, h], [n, n, 1], [Wall; 6]);
-        let b = &dom.block;
-        let mut grains = Grains::new(Shape::Disk { length: h });
-        grains.push([0.5, 0.5, 0.5 * h], 0.2, 1000.0, 0).unwrap();
-        grains.fixed[0] = true;
-        let mut cover = Cover::new(b);
-        cover.update(b, 2, &grains);
+        let (dom, grains, mut cover) = disk_in_box(true);
+        let (b, h) = (&dom.block, dom.block.h);
         let u = [vec![1.0; b.len()], vec![0.0; b.len()], vec![0.0; b.len()]];
         let mut c = vec![0.0; b.len()];
         for (i, j, k) in b.owned() {

@@ -139,6 +139,21 @@ pub fn assert_all(checks: &[Check]) {
     assert!(failed.is_empty(), "failed: {failed:?}");
 }
 
+/// The `x` in `[lo, hi]` where an increasing `f` reaches `target`, by `iterations` halvings of
+/// the bracket (its midpoint at the end).
+pub fn bisect_increasing(f: impl Fn(f64) -> f64, target: f64, lo: f64, hi: f64, iterations: usize) -> f64 {
+    let (mut lo, mut hi) = (lo, hi);
+    for _ in 0..iterations {
+        let mid = 0.5 * (lo + hi);
+        if f(mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
 /// Run `f` on a worker thread of rayon's global pool and return what it gives. The parallel
 /// loops inside then run on the pool directly; called from a thread outside it (the main
 /// thread of `wetpack run`, a test's own thread), every loop would wake a worker and sleep
@@ -160,6 +175,7 @@ mod tests {
         assert!(!Check::new("c", "q", f64::NAN, 1.0, 0.01).passed());
         assert!(Check::scaled("c", "q", 0.01, 0.0, 1.0, 0.02).passed());
         assert!(Check::at_most("c", "q", 0.5, 1.0).passed());
+        assert!((bisect_increasing(|x| x * x, 2.0, 0.0, 2.0, 60) - 2f64.sqrt()).abs() < 1e-15);
         assert!(!Check::at_most("c", "q", 1.5, 1.0).passed());
         assert!(!Check::at_most("c", "q", f64::NAN, 1.0).passed());
         assert!(Check::at_least("c", "q", 2.5, 1.8).passed());

@@ -35,16 +35,7 @@ pub fn unbounded_speed(rho_f: f64, mu: f64) -> f64 {
         let re = rho_f * u * d / mu;
         24.0 / (9.06 * 9.06) * (1.0 + 9.06 / re.sqrt()).powi(2) * rho_f * u * u * std::f64::consts::PI * d * d / 8.0
     };
-    let (mut lo, mut hi) = (1e-9, 10.0);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if drag(mid) < weight {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    0.5 * (lo + hi)
+    wetpack_verify::bisect_increasing(drag, weight, 1e-9, 10.0, 200)
 }
 
 /// Time, height of the centre (m) and settling speed (m/s) of the sphere, every step, on a

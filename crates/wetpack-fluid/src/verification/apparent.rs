@@ -50,16 +50,7 @@ pub fn cap_angle(dims: usize, size: f64, x: f64, y: f64) -> f64 {
         let r = radius(t);
         (r * r - x * x).max(0.0).sqrt() - r * t.cos()
     };
-    let (mut lo, mut hi) = (1e-3, std::f64::consts::PI - 1e-3);
-    for _ in 0..100 {
-        let mid = 0.5 * (lo + hi);
-        if height(mid) < y {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    0.5 * (lo + hi)
+    wetpack_verify::bisect_increasing(height, y, 1e-3, std::f64::consts::PI - 1e-3, 100)
 }
 
 /// A sessile drop of unit area (2D: the half-disk of radius 1, area pi/2; 3D: the
