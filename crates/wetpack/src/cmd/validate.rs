@@ -153,25 +153,33 @@ fn wetting_sweep(fluids: flow::apparent::DropFluids) -> Vec<Check> {
 /// Where `--plots` writes the figures of the cases that draw them.
 static PLOTS: OnceLock<PathBuf> = OnceLock::new();
 
-/// ten Cate's sphere at 7.5 cells per diameter; with `--plots`, its height and settling speed
-/// against time (ten Cate's Fig. 6) as `ten_cate_E1_height.png` and so on.
+/// ten Cate's sphere at 7.5 cells per diameter; with `--plots`, its height against time and
+/// its settling speed against time with the largest speed measured in the box and the
+/// unbounded terminal speed (like ten Cate's Fig. 6), as `ten_cate_E1_height.png`,
+/// `ten_cate_E1_speed.png` and so on.
 fn ten_cate_fine() -> Vec<Check> {
     let (h, tol) = couple::settling::TEN_CATE_FINE;
     let (mut rows, tracks) = couple::settling::ten_cate_runs(h, tol);
     if let Some(dir) = PLOTS.get() {
-        for (name, track) in tracks {
-            let series: Vec<Vec<Option<f64>>> =
-                track.iter().map(|&(t, z, u)| vec![Some(t), Some(z), Some(u)]).collect();
-            for (col, what) in [(1, "height"), (2, "speed")] {
-                let path = dir.join(format!("ten_cate_{name}_{what}.png"));
-                let title = format!(
-                    "ten Cate {name}: {} (m{})",
-                    if col == 1 { "centre height" } else { "settling speed" },
-                    if col == 1 { "" } else { "/s" }
-                );
-                if let Err(e) = write_series_plot(&path, &title, &series, col) {
-                    rows.push(Check::at_most("ten_cate_plots", &e, 1.0, 0.0));
-                }
+        for ((name, track), &(_, rho, mu, measured)) in tracks.into_iter().zip(&couple::settling::TEN_CATE) {
+            let series: Vec<Vec<Option<f64>>> = track.iter().map(|&(t, z, _)| vec![Some(t), Some(z)]).collect();
+            let path = dir.join(format!("ten_cate_{name}_height.png"));
+            let height = write_series_plot(&path, &format!("ten Cate {name}: centre height (m)"), &series, 1);
+            let span = [0.0, track.last().map_or(0.0, |t| t.0)];
+            let level = |u: f64| span.iter().map(|&t| (t, u)).collect();
+            let title = format!("ten Cate {name}: settling speed");
+            let labels = Labels { title: &title, x: "time (s)", y: "settling speed (m/s)" };
+            let curves = [
+                Curve { label: "this run, 7.5 cells per diameter", points: track.iter().map(|t| (t.0, t.2)).collect() },
+                Curve { label: "largest speed measured in the box", points: level(measured) },
+                Curve {
+                    label: "unbounded terminal speed (Abraham)",
+                    points: level(couple::settling::unbounded_speed(rho, mu)),
+                },
+            ];
+            let speed = write_curves(&dir.join(format!("ten_cate_{name}_speed.png")), &labels, &curves);
+            for e in [height, speed].into_iter().filter_map(Result::err) {
+                rows.push(Check::at_most("ten_cate_plots", &e, 1.0, 0.0));
             }
         }
     }
