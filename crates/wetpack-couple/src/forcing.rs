@@ -346,23 +346,22 @@ pub fn force_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &mut Cover
     }
 }
 
-/// Set the deep faces to the velocity the last projection gave them (`projected`), or to their
-/// rigid target again as [`force_interior`] left them: the colour is advected with the
-/// projected field, which is divergence free in every cell, the grains' included, while the
-/// momentum keeps the rigid interior (docs/method.md, section 3, "The colour at grain
-/// surfaces").
-pub fn shift_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &Cover, projected: bool) {
+/// Set the deep faces to the velocity the last projection gave them, `target - interior_shift`:
+/// the colour is advected with the projected field, which is divergence free in every cell,
+/// the grains' included, while the momentum keeps the rigid interior, put back afterwards by
+/// [`restore_rigid`] (docs/method.md, section 3, "The colour at grain surfaces").
+pub fn projected_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &Cover) {
     for a in 0..dom.dims {
         for r in cover.records[a].iter().filter(|r| r.deep && dom.is_unknown(a, r.idx)) {
-            u[a][r.idx] = if projected { r.target - r.interior_shift } else { r.target };
+            u[a][r.idx] = r.target - r.interior_shift;
         }
     }
 }
 
-/// The deep faces of `cover` with their rigid velocity, `(axis, face, target)`, into `out`:
-/// what [`shift_interior`] with `projected = false` would set, kept so that the faces a
-/// moving grain leaves when it is tracked again get their rigid velocity back after the
-/// colour has been advected (docs/method.md, section 3, "The colour at grain surfaces").
+/// The deep faces of `cover` with their rigid velocity, `(axis, face, target)`, into `out`,
+/// as [`force_interior`] left them, kept so that they get it back after the colour has been
+/// advected, also the faces a moving grain leaves when it is tracked again (docs/method.md,
+/// section 3, "The colour at grain surfaces").
 pub fn rigid_interior(dom: &FlowDomain, cover: &Cover, out: &mut Vec<(usize, usize, f64)>) {
     out.clear();
     for a in 0..dom.dims {
@@ -438,7 +437,7 @@ mod tests {
         let before = u.clone();
         let mut rigid = Vec::new();
         rigid_interior(&dom, &cover, &mut rigid);
-        shift_interior(&dom, &mut u, &cover, true);
+        projected_interior(&dom, &mut u, &cover);
         let shifted = (0..2).map(|a| u[a].iter().zip(&before[a]).filter(|(x, y)| x != y).count()).sum::<usize>();
         assert!(shifted > 100, "{shifted} deep faces shifted");
         grains.pos[0][0] += 2.0 * h;

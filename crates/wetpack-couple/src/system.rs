@@ -12,7 +12,7 @@
 //!    then the faces wholly inside grains take their rigid velocity once more, so that the
 //!    interior moves rigidly to round-off while the fluid keeps its projected field (the
 //!    next step's colour is advected with the projected field, which is divergence free in
-//!    the grains' cells too: [`crate::forcing::shift_interior`]);
+//!    the grains' cells too: [`crate::forcing::projected_interior`]);
 //! 5. the fluid's force and torque on every grain ([`crate::force`]), held over the next
 //!    step's DEM sub-steps.
 //!
@@ -21,8 +21,8 @@
 use crate::cover::Cover;
 use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
-    clear_forced, force_interior, force_velocity, forcing_momentum, keep_inertial, record_inertial, record_penalty,
-    restore_rigid, rigid_interior, set_penalty, set_projection_inertia, set_targets, shift_interior, ContactSlip,
+    clear_forced, force_interior, force_velocity, forcing_momentum, keep_inertial, projected_interior, record_inertial,
+    record_penalty, restore_rigid, rigid_interior, set_penalty, set_projection_inertia, set_targets, ContactSlip,
     ForcingKind,
 };
 use crate::wetting::grain_cells;
@@ -276,6 +276,13 @@ impl CoupledSystem {
         }
     }
 
+    /// The deep faces take back the velocity the last projection gave them, for the colour's
+    /// sweep; their rigid velocity is kept in `rigid` to be put back after it.
+    fn unshift_interior(&mut self) {
+        rigid_interior(&self.flow.dom, &self.cover, &mut self.rigid);
+        projected_interior(&self.flow.dom, &mut self.flow.u, &self.cover);
+    }
+
     /// The time step the flow allows now, capped for mobile grains so that no grain surface
     /// moves more than `grain_cfl` cells, s. The capillary step is
     /// [`coupled_capillary_damping`]'s: between plates fixed grains count the plates' damping
@@ -326,13 +333,12 @@ impl CoupledSystem {
         let coupled = mobility != Mobility::Uncoupled;
         // The colour is carried with the last projection's field, divergence free in every cell,
         // the grains' included, while the momentum keeps the rigid interior (docs/method.md
-        // section 3, "The colour at grain surfaces"): moving grains undo the interior shift with
-        // the cover that made it, before it is rebuilt, and keep that cover's rigid faces to put
-        // back after the colour's sweep; fixed grains keep their cover.
+        // section 3, "The colour at grain surfaces"): the interior shift is undone with the cover
+        // that made it, whose rigid faces are kept and put back after the colour's sweep. Moving
+        // grains do so before their cover is rebuilt; fixed grains keep their cover.
         let moving = mobility == Mobility::Mobile && self.tracked && self.flow.steps > 0;
         if moving {
-            rigid_interior(&self.flow.dom, &self.cover, &mut self.rigid);
-            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, true);
+            self.unshift_interior();
         }
         if coupled && (mobility == Mobility::Mobile || !self.tracked) {
             self.track();
@@ -356,20 +362,17 @@ impl CoupledSystem {
             self.flow.penalty.iter_mut().for_each(Vec::clear);
         }
         lap(&mut sec.tracking);
-        let unshift = mobility == Mobility::Fixed && self.flow.steps > 0;
-        if unshift {
-            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, true);
+        let fixed = mobility == Mobility::Fixed && self.flow.steps > 0;
+        if fixed {
+            self.unshift_interior();
         }
         let before = self.flow.curvature_seconds;
         self.flow.begin_step(dt);
-        if moving {
+        if moving || fixed {
             // The momentum starts from the field the last step left: the last cover's faces
-            // rigid, those the grains have since left included; the new cover's faces are
-            // forced by this step's forcing, not set beforehand.
+            // rigid, those moving grains have since left included; the faces they newly cover
+            // are forced by this step's forcing, not set beforehand.
             restore_rigid(&mut self.flow.u, &self.rigid);
-        }
-        if unshift {
-            shift_interior(&self.flow.dom, &mut self.flow.u, &self.cover, false);
         }
         // Between plates the grains' faces take their inertia in the projection. On resolved
         // grids they keep the fictitious fluid's: held there, a fixed disk's surface held a
