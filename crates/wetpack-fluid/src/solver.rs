@@ -96,7 +96,7 @@ pub struct TwoPhase {
     pub ghosts: ColourGhosts,
     /// Scratch: the cells the grains covered before the last [`FlowSolver::set_grain_cells`].
     #[serde(skip)]
-    covered: Vec<usize>,
+    covered: Vec<(usize, u32)>,
     /// Surface-tension acceleration on the faces, m/s2 (paper eq. 8-10), updated by
     /// [`FlowSolver::begin_step`].
     pub tension: [Vec<f64>; 3],
@@ -611,9 +611,9 @@ impl FlowSolver {
         open * dom.cell_volume()
     }
 
-    /// Phase-1 volume that the surfaces of moving grains put into the fluid (negative: took
-    /// out) and that the correction took back along the interface away from every grain,
-    /// summed with its sign over the run, m3 ([`crate::vof::spill::GrainSpill`]).
+    /// Phase-1 volume that the surfaces of grains put into the fluid (negative: took out),
+    /// found no room beside its grain and was taken back along the interface away from every
+    /// grain, summed with its sign over the run, m3 ([`crate::vof::spill::GrainSpill`]).
     pub fn relocated_volume(&self) -> f64 {
         self.two_phase.as_ref().map_or(0.0, |tp| tp.advection.spill.settled * self.dom.cell_volume())
     }
@@ -638,7 +638,7 @@ impl FlowSolver {
             before.extend_from_slice(tp.ghosts.grain_cell_ids());
             tp.ghosts.set_grain_cells(&self.dom, cells, surfaces);
             if let Some(g) = tp.ghosts.grain_colour(&self.dom) {
-                tp.advection.exchange(&self.dom.block, &mut tp.c, &before, cells, g, held);
+                tp.advection.exchange(&tp.c, &before, cells, g, held);
             }
             tp.covered = before;
         }

@@ -47,7 +47,7 @@ pub fn column_label(name: &str) -> String {
         "max_dislocation" => "largest grain displacement (m)",
         "invading_volume" => "invading volume (m3)",
         "volume_error" => "relative volume error",
-        "volume_relocated" => "water relocated at moving grains (relative)",
+        "volume_relocated" => "water taken back away from the grains (relative)",
         "kinetic_energy" => "grain kinetic energy (J)",
         "contacts" => "grain contacts",
         "max_speed" => "largest fluid speed (m/s)",

@@ -146,7 +146,7 @@ pub fn floating_disk_checks() -> Vec<Check> {
 
 /// Rows: a free sphere of [`floating_sphere`] (6 cells per radius) at theta = 30, 60, 120, 150,
 /// released with its centre 0.2 R from its rest height on the interface's side, rests at
-/// `-R cos(theta)` within 0.05 R after 0.3 s. Measured: -0.8633, -0.4998, 0.4999 and 0.8648 R
+/// `-R cos(theta)` within 0.05 R after 0.3 s. Measured: -0.8628, -0.4998, 0.4999 and 0.8651 R
 /// (exact -0.8660, -0.5, 0.5, 0.8660). Released with its centre on the interface (0.5 R and
 /// more from rest) it does not come to rest at 6 cells per radius: at 60 degrees it sinks to
 /// -1.27 R by 0.3 s (docs/method.md, section 3).
@@ -250,6 +250,35 @@ pub fn held_equilibrium_checks() -> Vec<Check> {
                 ),
                 w[1].1,
                 w[0].1,
+            )
+        })
+        .collect()
+}
+
+/// Placements of the free disk of [`placement_checks`] (shifts of interface and disk
+/// together, cells), besides the default one of [`floating_disk_checks`].
+pub const PLACEMENT_SHIFTS: [f64; 2] = [0.3, 0.6];
+
+/// Rows: the free disk of [`floating_disk_checks`] (10 cells per radius, released on the
+/// interface, 0.3 s) at each of `angles` (degrees), placed on the cells by each of
+/// [`PLACEMENT_SHIFTS`], rests at `-R cos(theta)` within 0.05 R. One placement is one sample
+/// of a run whose path depends on where the contact lines fall in their cells: taking a
+/// moving disk's colour account back at its contact line let it rest at the default
+/// placement (-0.5105 R at 60 degrees) but not from these (-0.556 and -0.187 R).
+pub fn placement_checks(angles: &[f64]) -> Vec<Check> {
+    let runs: Vec<(f64, f64)> =
+        angles.iter().flat_map(|&theta| PLACEMENT_SHIFTS.iter().map(move |&shift| (theta, shift))).collect();
+    runs.into_iter()
+        .map(|(theta, shift)| {
+            let f = floating_disk_shifted(theta, 10.0, 0.3, 0.0, shift, false);
+            let end = f.track.last().map_or(f64::NAN, |t| t.1);
+            Check::scaled(
+                "floating_disk_placed",
+                &format!("theta {theta}, placed {shift} cells over: rest height of the centre above the interface (R)"),
+                end,
+                f.exact,
+                1.0,
+                0.05,
             )
         })
         .collect()

@@ -74,8 +74,8 @@ impl VofAdvection {
     /// cell included, carries the volume cut from its upwind cell's PLIC plane, the ghost's
     /// continued interface on the grain's side: that keeps the menisci at the grains' angles.
     /// What those fluxes put into the open cells, and what a moving grain uncovers and covers
-    /// ([`VofAdvection::exchange`]), is booked and taken back: beside each fixed grain, along
-    /// the interface away from moving ones ([`GrainSpill`]; docs/method.md, section 3, "The
+    /// ([`VofAdvection::exchange`]), is booked to each grain and taken back near it
+    /// ([`GrainSpill`]; docs/method.md, section 3, "The
     /// colour at grain surfaces").
     #[allow(clippy::too_many_arguments)]
     pub fn advect(
@@ -148,21 +148,20 @@ impl VofAdvection {
     }
 
     /// The grains now cover the cells `now` (`grains` marks them); before, they covered
-    /// `before`. A cell uncovered keeps its ghost colour, a cell newly covered leaves the fluid
-    /// with the colour it holds; both are booked and taken back ([`GrainSpill::exchange`];
-    /// `fixed`: the grains do not move, and each one's account is settled beside it).
+    /// `before` (cell, grain). A cell uncovered keeps its ghost colour, a cell newly covered
+    /// leaves the fluid with the colour it holds; both are booked to the grain
+    /// ([`GrainSpill::exchange`]) and taken back near it after the next advection (`fixed`:
+    /// the grains do not move, and each one's account is taken back within two cells of it).
     pub fn exchange(
         &mut self,
-        block: &Block,
-        c: &mut [f64],
-        before: &[usize],
+        c: &[f64],
+        before: &[(usize, u32)],
         now: &[GrainCell],
         grains: GrainColour,
         fixed: bool,
     ) {
-        self.spill.local = fixed;
+        self.spill.fixed = fixed;
         self.spill.exchange(grains.fluid, grains.inside, c, before, now);
-        self.spill.settle(block, grains.wetting, &|id| grains.open(id), c);
     }
 }
 

@@ -64,7 +64,7 @@ pub struct ColourGhosts {
     /// empty when no grain is set.
     inside: Vec<bool>,
     /// The cells `inside` marks, in the order they were handed over.
-    marked: Vec<usize>,
+    marked: Vec<(usize, u32)>,
     /// Scratch of [`SolidWetting::in_grains`], per padded cell.
     listed: Vec<u32>,
     pending: Vec<usize>,
@@ -135,7 +135,7 @@ impl ColourGhosts {
     }
 
     /// The cells inside grains, as handed over by [`ColourGhosts::set_grain_cells`].
-    pub fn grain_cell_ids(&self) -> &[usize] {
+    pub fn grain_cell_ids(&self) -> &[(usize, u32)] {
         &self.marked
     }
 
@@ -150,7 +150,7 @@ impl ColourGhosts {
     /// ([`ColourGhosts::is_open`]).
     pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface]) {
         let len = dom.block.len();
-        for &id in &self.marked {
+        for &(id, _) in &self.marked {
             self.inside[id] = false;
         }
         self.marked.clear();
@@ -158,7 +158,7 @@ impl ColourGhosts {
         self.listed.resize(len, u32::MAX);
         for g in cells {
             self.inside[g.id] = true;
-            self.marked.push(g.id);
+            self.marked.push((g.id, g.group));
         }
         let inside = &self.inside;
         let open = |id: usize| dom.fluid[id] && !inside[id];

@@ -1,47 +1,52 @@
-//! Phase 1 that the ghost colour of grains puts into the fluid, and taking it back: beside
-//! each fixed grain, along the interface away from moving ones (docs/method.md, section 3,
-//! "The colour at grain surfaces").
+//! Phase 1 that the ghost colour of grains puts into the fluid, and taking it back near the
+//! grain that put it there (docs/method.md, section 3, "The colour at grain surfaces").
 //!
-//! Around a moving grain the colour is carried upwind from the ghost: the flux out of a grain
-//! cell into an open cell is cut from the ghost's continued interface, which is what keeps a
-//! grain at its contact angle, but the ghost is refilled before every sweep, so what leaves it
-//! is new phase 1 and what enters it is lost. A cell the grain uncovers keeps its ghost
+//! Around a grain the colour is carried upwind from the ghost: the flux out of a grain cell
+//! into an open cell is cut from the ghost's continued interface, which is what keeps a grain
+//! at its contact angle, but the ghost is refilled before every sweep, so what leaves it is
+//! new phase 1 and what enters it is lost. A cell a moving grain uncovers keeps its ghost
 //! colour; a cell it covers leaves the fluid with the colour it holds. The phase-1 volume
-//! these add to the open cells in a step is
+//! these add to the open cells in a step is booked to the grain that made it:
 //!
 //! ```text
-//! S = sum over faces (grain cell, open cell) of the flux into the open cell
-//!   + sum over uncovered cells of c - sum over covered cells of c.
+//! S_g = sum over faces (g's cell, open cell) of the flux into the open cell
+//!     + sum over cells g uncovers of c - sum over cells g covers of c,
 //! ```
 //!
-//! `S` is taken back in the same step. Around fixed grains each grain's share is taken back
-//! from the open cells within two cells of its surface, in proportion to `c (1 - c)`: the water
-//! is conserved where it was made. Around moving grains, whose cover events come in whole
-//! cells and would jolt the menisci beside them, `S` is taken back from the open interfacial
-//! cells more than two cells from every grain, in proportion to `c (1 - c)`: a global
-//! correction that keeps the total and leaves the menisci at the grains as the ghost shaped
-//! them, but not the local distribution ([`GrainSpill::settled`] is its size).
+//! and taken back in the same step, in proportion to `c (1 - c)`, each cell kept in [0, 1]:
+//!
+//! - a fixed grain's from the open cells within two cells of its surface;
+//! - a moving grain's from the open interfacial cells between 2.5 cells and 2.5 cells plus
+//!   one radius from its surface ([`band_cells`]), then from those within two cells. Its
+//!   cover events come in whole cells, and taken back at its contact line they jolt the
+//!   menisci, whose capillary force moves the grain and makes more events (a free disk at a
+//!   60-degree interface then wandered between -0.19 and -0.57 R); one band further out the
+//!   contact line keeps the shape the ghost gives it.
+//!
+//! What finds no room near its grain is taken back from the open interfacial cells more than
+//! two cells from every grain ([`GrainSpill::settled`] is its size).
 
-use super::solid::{GrainCell, SolidWetting};
+use super::solid::{GrainCell, GrainSurface, SolidWetting};
 use wetpack_grid::Block;
 
 /// Passes that hand on what clamping to [0, 1] left over.
 const PASSES: usize = 3;
 
-/// The account of the phase 1 the ghost of moving grains puts into the fluid.
+/// The account of the phase 1 the ghost of grains puts into the fluid.
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct GrainSpill {
-    /// Phase-1 volume put into the open cells since the last settling, cell volumes.
+    /// Phase-1 volume to be taken back away from the grains, cell volumes.
     #[serde(skip)]
     pending: f64,
-    /// Fixed grains: each grain's account is taken back beside it ([`GrainSpill::settle`]).
-    pub local: bool,
-    /// Per grain, its account when `local`, cell volumes.
+    /// Whether the grains are fixed (each account taken back in full at once).
     #[serde(skip)]
+    pub fixed: bool,
+    /// Per grain, the phase-1 volume its surface put into the open cells and not yet taken
+    /// back, cell volumes (between a move's booking and the next settling).
     per_grain: Vec<f64>,
-    /// Phase-1 volume the grains' surfaces put into the open cells (negative: took out) and
-    /// that was taken back away from them, summed with its sign over the run, cell volumes:
-    /// what the volume would be off by without the global correction.
+    /// Phase-1 volume the grains' surfaces put into the open cells (negative: took out) that
+    /// found no room beside its grain and was taken back away from every grain, summed with
+    /// its sign over the run, cell volumes.
     pub settled: f64,
     /// Phase-1 volume that found no open interfacial cell to be taken from (or given to),
     /// summed over the run, cell volumes: what the scheme failed to conserve.
@@ -54,6 +59,9 @@ pub struct GrainSpill {
     /// owned cells. The cells a correction may change; clamping only shrinks the list.
     #[serde(skip)]
     interfacial: Vec<usize>,
+    /// Scratch of [`GrainSpill::settle`]: the open interfacial cells of one grain's band.
+    #[serde(skip)]
+    band: Vec<usize>,
 }
 
 impl GrainSpill {
@@ -61,9 +69,7 @@ impl GrainSpill {
     /// volume in cell volumes through the low face of cell `f`, positive along the axis)
     /// through the faces between the grains' cells next to the fluid and `open` cells.
     pub fn add_fluxes(&mut self, sw: &SolidWetting, open: &dyn Fn(usize) -> bool, flux: &[f64], stride: usize) {
-        if self.local {
-            self.per_grain.resize(sw.groups(), 0.0);
-        }
+        self.per_grain.resize(sw.groups(), 0.0);
         for cell in sw.cells.iter().take_while(|c| c.depth == 1) {
             let id = cell.id;
             let mut add = 0.0;
@@ -73,46 +79,50 @@ impl GrainSpill {
             if open(id - stride) {
                 add -= flux[id];
             }
-            match self.per_grain.get_mut(cell.group as usize).filter(|_| self.local) {
-                Some(account) => *account += add,
-                None => self.pending += add,
-            }
+            self.book(cell.group, add);
         }
     }
 
-    /// The grains moved from the cells `before` to `now`: a cell uncovered keeps its ghost
-    /// colour and now counts, a cell newly covered no longer counts. The first grains set
-    /// (`before` empty) only define the fluid: nothing is booked.
-    pub fn exchange(&mut self, fluid: &[bool], inside: &[bool], c: &[f64], before: &[usize], now: &[GrainCell]) {
+    /// The grains moved from the cells `before` (id, grain) to `now`: a cell uncovered keeps
+    /// its ghost colour and now counts, a cell newly covered no longer counts; each is booked
+    /// to the grain that uncovered or covered it. The first grains set (`before` empty) only
+    /// define the fluid: nothing is booked.
+    pub fn exchange(&mut self, fluid: &[bool], inside: &[bool], c: &[f64], before: &[(usize, u32)], now: &[GrainCell]) {
         if before.is_empty() {
             return;
         }
         self.mark.resize(c.len(), false);
-        for &id in before {
+        for &(id, _) in before {
             self.mark[id] = true;
         }
         for g in now {
             if !self.mark[g.id] {
-                self.pending -= c[g.id];
+                self.book(g.group, -c[g.id]);
             }
         }
-        for &id in before {
+        for &(id, group) in before {
             self.mark[id] = false;
             if fluid[id] && !inside[id] {
-                self.pending += c[id];
+                self.book(group, c[id]);
             }
         }
     }
 
-    /// Take the accounts back: fixed grains' beside each grain first; then the rest, and the account of moving grains, from
-    /// the open interfacial cells more than two cells from every grain of `sw` (`open(id)`:
-    /// the colour of `id` counts), in proportion to `c (1 - c)`, each cell kept in [0, 1];
-    /// where there are none, from those beside the grains. Ordered passes over the cells, so
-    /// the result does not depend on threads.
-    pub fn settle(&mut self, b: &Block, sw: &SolidWetting, open: &dyn Fn(usize) -> bool, c: &mut [f64]) {
-        if self.local {
-            self.settle_beside(sw, c);
+    /// Add `v` to grain `group`'s account (to the global one where the grain has none).
+    fn book(&mut self, group: u32, v: f64) {
+        match self.per_grain.get_mut(group as usize) {
+            Some(account) => *account += v,
+            None => self.pending += v,
         }
+    }
+
+    /// Take the accounts back: each grain's near it; then what found no room there from the
+    /// open interfacial cells more than two cells from every grain of `sw` (`open(id)`: the
+    /// colour of `id` counts), in proportion to `c (1 - c)`, each cell kept in [0, 1]; where
+    /// there are none, from those beside the grains. Ordered passes over the cells, so the
+    /// result does not depend on threads.
+    pub fn settle(&mut self, b: &Block, sw: &SolidWetting, open: &dyn Fn(usize) -> bool, c: &mut [f64]) {
+        self.settle_near(b, sw, open, c);
         let mut left = std::mem::take(&mut self.pending);
         if left == 0.0 {
             return;
@@ -152,12 +162,28 @@ impl GrainSpill {
         }
     }
 
-    /// Take each fixed grain's account back from the open cells within two cells of its
-    /// surface, in proportion to `c (1 - c)` (else to the colour of the phase in excess), each
-    /// kept in [0, 1]; what finds no room joins the global account.
-    fn settle_beside(&mut self, sw: &SolidWetting, c: &mut [f64]) {
+    /// Take each grain's account back: a moving grain's from the open interfacial cells of its
+    /// band ([`band_cells`]) first; then from the open cells within two cells of its surface,
+    /// in proportion to `c (1 - c)` (else to the colour of the phase in excess), each kept in
+    /// [0, 1]; what finds no room joins the global account.
+    fn settle_near(&mut self, b: &Block, sw: &SolidWetting, open: &dyn Fn(usize) -> bool, c: &mut [f64]) {
         for (g, account) in self.per_grain.iter_mut().enumerate() {
             let mut left = std::mem::take(account);
+            if left == 0.0 {
+                continue;
+            }
+            if let Some(surface) = sw.surfaces.get(g).filter(|_| !self.fixed) {
+                band_cells(b, surface, open, c, &mut self.band);
+                for _ in 0..PASSES {
+                    if left == 0.0 {
+                        break;
+                    }
+                    match take_back(|| self.band.iter().copied(), |_, v| v * (1.0 - v), left, c) {
+                        Some(rest) => left = rest,
+                        None => break,
+                    }
+                }
+            }
             let ring = sw.ring(g);
             for pass in 0..2 * PASSES {
                 if left == 0.0 {
@@ -207,4 +233,45 @@ fn take_back<I: Iterator<Item = usize>>(
         }
     }
     Some(rest)
+}
+
+/// The open interfacial cells (0 < c < 1) of `b`'s owned cells whose centres lie between 2.5
+/// cells and 2.5 cells plus one radius from `surface` (in the plane for a disk), listed into
+/// `out` in index order.
+fn band_cells(b: &Block, surface: &GrainSurface, open: &dyn Fn(usize) -> bool, c: &[f64], out: &mut Vec<usize>) {
+    out.clear();
+    let h = b.h;
+    let (inner, outer) = (surface.radius + 2.5 * h, 2.0 * surface.radius + 2.5 * h);
+    let lo_hi = |a: usize| {
+        let flat = surface.planar && a == 2 || b.n[a] == 1;
+        if flat {
+            return (0, b.n[a] as isize - 1);
+        }
+        let x = surface.centre[a] - b.origin[a] - h * b.offset[a] as f64;
+        let lo = ((x - outer) / h).floor().max(0.0) as isize;
+        let hi = (((x + outer) / h).ceil() as isize).min(b.n[a] as isize - 1);
+        (lo, hi)
+    };
+    let [(i0, i1), (j0, j1), (k0, k1)] = [lo_hi(0), lo_hi(1), lo_hi(2)];
+    for k in k0..=k1 {
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                let id = b.idx(i, j, k);
+                if !(c[id] > 0.0 && c[id] < 1.0 && open(id)) {
+                    continue;
+                }
+                let x = b.centre(i, j, k);
+                let mut d2 = 0.0;
+                for a in 0..3 {
+                    if !(surface.planar && a == 2) {
+                        d2 += (x[a] - surface.centre[a]).powi(2);
+                    }
+                }
+                let d = d2.sqrt();
+                if d >= inner && d <= outer {
+                    out.push(id);
+                }
+            }
+        }
+    }
 }

@@ -53,6 +53,7 @@ const FAST: &[Case] = &[
     ("floating_disk_averaged", floating_disk_averaged),
     ("floating_disk_drift", couple::floating::equilibrium_drift_checks),
     ("floating_disk_held", couple::floating::held_equilibrium_checks),
+    ("floating_disk_placed", floating_disk_placed),
     ("floating_sphere", couple::floating::floating_sphere_checks),
 ];
 
@@ -68,6 +69,7 @@ const FULL: &[Case] = &[
     ("wetting_sweep_2d_water_oil", wetting_sweep_water_oil),
     ("wetting_sweep_2d_equal", wetting_sweep_equal),
     ("saffman_taylor_curve", saffman_taylor_curve),
+    ("floating_disk_placed_extreme", floating_disk_placed_extreme),
 ];
 
 /// The Saffman-Taylor finger at one 1/B (a minute).
@@ -101,6 +103,17 @@ fn saffman_taylor_curve() -> Vec<Check> {
         }
     }
     rows
+}
+
+/// The free disk from two more placements on the cells, at 60 and 120 degrees.
+fn floating_disk_placed() -> Vec<Check> {
+    couple::floating::placement_checks(&[60.0, 120.0])
+}
+
+/// The same at 30 and 150 degrees, where the disk does not come to rest (docs/method.md,
+/// section 3, "Contact angle on grains and capillary forces").
+fn floating_disk_placed_extreme() -> Vec<Check> {
+    couple::floating::placement_checks(&[30.0, 150.0])
 }
 
 /// The floating disk in the gap-averaged model at the two extreme angles.
