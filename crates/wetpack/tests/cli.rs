@@ -10,8 +10,8 @@ use common::{repo, wetpack, write_case, BOTTOM_INLET, GRAINS as GOOD};
 #[test]
 fn the_quickstart_injects_water_into_the_reference_cell() {
     // The README's main command, cut to 0.02 s: the reference cell at 120 degrees with its
-    // pack fixed. It injects Q t of water (the fixed pack conserves it to the solver's
-    // tolerance) and writes the images the README shows.
+    // disks free to move. It injects Q t of water (conserved near every grain, to the
+    // solver's tolerance this early) and writes the images the README shows.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("qs");
     run_repo_case("cases/quickstart.toml", &["time.end=0.02"], &out);
