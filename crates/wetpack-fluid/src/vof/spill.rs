@@ -20,7 +20,7 @@
 //!   one radius from its surface ([`band_cells`]), then from those within two cells. Its
 //!   cover events come in whole cells, and taken back at its contact line they jolt the
 //!   menisci, whose capillary force moves the grain and makes more events (a free disk at a
-//!   60-degree interface then wandered between -0.19 and -0.57 R); one band further out the
+//!   60-degree interface then wandered between -0.36 and -0.95 R); one band further out the
 //!   contact line keeps the shape the ghost gives it.
 //!
 //! What finds no room near its grain is taken back from the open interfacial cells more than
