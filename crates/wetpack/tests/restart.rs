@@ -130,6 +130,20 @@ fn coupled_mobile_grains_in_two_phase_flow_restart_bitwise() {
 }
 
 #[test]
+fn coupled_fixed_wettable_grains_in_two_phase_flow_restart_bitwise() {
+    // The reference cell with its pack held, the water meeting the first ring of oil-wet
+    // disks: each fixed grain's colour account is taken back beside it after the restart too.
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(repo().join("cases/quickstart.toml"))
+        .unwrap()
+        .replace("mode = \"mobile\"", "mode = \"fixed\"");
+    assert!(text.contains("mode = \"fixed\""));
+    let case = dir.path().join("fixed.toml");
+    std::fs::write(&case, text).unwrap();
+    restart_reproduces(case.to_str().unwrap(), 0.2, 0.05);
+}
+
+#[test]
 fn a_signal_stops_the_run_with_a_checkpoint_and_the_restart_finishes_it() {
     let dir = tempfile::tempdir().unwrap();
     let (full, part) = (dir.path().join("full"), dir.path().join("part"));

@@ -129,19 +129,16 @@ fn floating(
 pub fn floating_disk_checks() -> Vec<Check> {
     [30.0, 60.0, 120.0, 150.0]
         .into_iter()
-        .map(|theta| {
-            let f = floating_disk(theta, 10.0, 0.3, 0.0, false);
-            let end = f.track.last().map_or(f64::NAN, |t| t.1);
-            Check::scaled(
-                "floating_disk",
-                &format!("theta {theta}: rest height of the centre above the interface (R)"),
-                end,
-                f.exact,
-                1.0,
-                0.05,
-            )
-        })
+        .map(|theta| free_disk_row("floating_disk", &format!("theta {theta}"), theta, 0.0))
         .collect()
+}
+
+/// The row of a free disk at `theta` released on the interface, placed `shift` cells over
+/// (10 cells per radius, 0.3 s): its rest height within 0.05 R of `-R cos(theta)`.
+fn free_disk_row(case: &str, label: &str, theta: f64, shift: f64) -> Check {
+    let f = floating_disk_shifted(theta, 10.0, 0.3, 0.0, shift, false);
+    let end = f.track.last().map_or(f64::NAN, |t| t.1);
+    Check::scaled(case, &format!("{label}: rest height of the centre above the interface (R)"), end, f.exact, 1.0, 0.05)
 }
 
 /// Rows: a free sphere of [`floating_sphere`] (6 cells per radius) at theta = 30, 60, 120, 150,
@@ -266,20 +263,11 @@ pub const PLACEMENT_SHIFTS: [f64; 2] = [0.3, 0.6];
 /// moving disk's colour account back at its contact line let it rest at the default
 /// placement (-0.5105 R at 60 degrees) but not from these (-0.556 and -0.187 R).
 pub fn placement_checks(angles: &[f64]) -> Vec<Check> {
-    let runs: Vec<(f64, f64)> =
-        angles.iter().flat_map(|&theta| PLACEMENT_SHIFTS.iter().map(move |&shift| (theta, shift))).collect();
-    runs.into_iter()
+    angles
+        .iter()
+        .flat_map(|&theta| PLACEMENT_SHIFTS.iter().map(move |&shift| (theta, shift)))
         .map(|(theta, shift)| {
-            let f = floating_disk_shifted(theta, 10.0, 0.3, 0.0, shift, false);
-            let end = f.track.last().map_or(f64::NAN, |t| t.1);
-            Check::scaled(
-                "floating_disk_placed",
-                &format!("theta {theta}, placed {shift} cells over: rest height of the centre above the interface (R)"),
-                end,
-                f.exact,
-                1.0,
-                0.05,
-            )
+            free_disk_row("floating_disk_placed", &format!("theta {theta}, placed {shift} cells over"), theta, shift)
         })
         .collect()
 }

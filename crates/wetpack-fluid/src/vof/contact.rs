@@ -134,7 +134,8 @@ impl ColourGhosts {
         })
     }
 
-    /// The cells inside grains, as handed over by [`ColourGhosts::set_grain_cells`].
+    /// The cells inside grains, (cell, grain), as handed over by
+    /// [`ColourGhosts::set_grain_cells`].
     pub fn grain_cell_ids(&self) -> &[(usize, u32)] {
         &self.marked
     }

@@ -51,10 +51,10 @@ pub struct SolidWetting {
     /// The open cells the fill reads for each group's cells next to the fluid (those within
     /// two cells of them), group `g`'s in `ring[ring_start[g]..ring_start[g + 1]]`: where they
     /// all hold one pure phase, so do the group's cells ([`SolidWetting::set_rings`]). Empty:
-    /// not built (the fill then reads every neighbourhood).
-    #[serde(skip)]
+    /// not built (the fill then reads every neighbourhood). Checkpointed: the colour's
+    /// accounts of grains are taken back from the rings, and a restarted run tracks fixed
+    /// grains no more.
     ring: Vec<usize>,
-    #[serde(skip)]
     ring_start: Vec<usize>,
     /// Scratch of [`SolidWetting::set_rings`]: the cells next to the fluid, by group.
     #[serde(skip)]

@@ -38,8 +38,8 @@ pub struct GrainSpill {
     /// Phase-1 volume to be taken back away from the grains, cell volumes.
     #[serde(skip)]
     pending: f64,
-    /// Whether the grains are fixed (each account taken back in full at once).
-    #[serde(skip)]
+    /// Whether the grains are fixed: each account is taken back within two cells of its
+    /// grain, not in the band (checkpointed: a restarted run tracks fixed grains no more).
     pub fixed: bool,
     /// Per grain, the phase-1 volume its surface put into the open cells and not yet taken
     /// back, cell volumes (between a move's booking and the next settling).
