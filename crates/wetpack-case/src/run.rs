@@ -28,7 +28,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 use wetpack_couple::SolidFractionScratch;
 use wetpack_dem::diagnostics::pack_means;
-use wetpack_fluid::diagnostics::{centred_velocity, injection_pressure, max_speed, phase1_at_outlet};
+use wetpack_fluid::diagnostics::{centred_velocity, injection_pressure, max_speed, phase1_path_to_outlet, PathScratch};
 use wetpack_fluid::StepStats;
 use wetpack_grid::{Block, CellMask};
 
@@ -282,6 +282,8 @@ struct Sim {
     breakthrough: Option<f64>,
     /// Phase-1 volume at the start, m3, and the rate its inlets inject, m3/s.
     phase1: (f64, f64),
+    /// Scratch of the breakthrough test.
+    paths: PathScratch,
 }
 
 /// Series row of the current state.
@@ -387,7 +389,15 @@ pub fn run_case_until(
         }
         _ => (0.0, 0.0),
     };
-    let mut sim = Sim { model, last: None, monitors: Monitors::default(), row_cfl: 0.0, breakthrough: None, phase1 };
+    let mut sim = Sim {
+        model,
+        last: None,
+        monitors: Monitors::default(),
+        row_cfl: 0.0,
+        breakthrough: None,
+        phase1,
+        paths: PathScratch::default(),
+    };
     if let Some(g) = sim.model.grains_mut() {
         g.refresh_forces();
     }
@@ -448,6 +458,7 @@ pub fn restart_case(
         row_cfl: d.row_cfl,
         breakthrough: d.breakthrough,
         phase1: d.phase1,
+        paths: PathScratch::default(),
     };
     let driver = Drive { next_output: d.next_output, next_checkpoint: d.next_checkpoint, wall_before: d.wall };
     drive(&loaded, dir, sim, w, driver, obs, stop)
@@ -486,9 +497,11 @@ fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall:
 }
 
 /// True when phase 1 has reached an outlet of a two-phase flow.
-fn reached_outlet(model: &Model) -> bool {
+fn reached_outlet(model: &Model, scratch: &mut PathScratch) -> bool {
     match model.flow() {
-        Some(f) => f.two_phase.as_ref().is_some_and(|tp| phase1_at_outlet(&f.dom, &tp.c, |c| f.colour_counts(c))),
+        Some(f) => {
+            f.two_phase.as_ref().is_some_and(|tp| phase1_path_to_outlet(&f.dom, &tp.c, |c| f.colour_counts(c), scratch))
+        }
         None => false,
     }
 }
@@ -561,7 +574,7 @@ fn drive(
             m.max_viscous_iterations = m.max_viscous_iterations.max(st.viscous.iter().map(|v| v.iterations).sum());
         }
         let (time, steps) = (sim.model.time(), sim.model.steps());
-        if sim.breakthrough.is_none() && reached_outlet(&sim.model) {
+        if sim.breakthrough.is_none() && reached_outlet(&sim.model, &mut sim.paths) {
             sim.breakthrough = Some(time);
         }
         let stop_here = case.time.stop_at_breakthrough && sim.breakthrough.is_some();

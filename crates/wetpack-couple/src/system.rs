@@ -14,7 +14,9 @@
 //!    next step's colour is advected with the projected field, which is divergence free in
 //!    the grains' cells too: [`crate::forcing::projected_interior`]);
 //! 5. the fluid's force and torque on every grain ([`crate::force`]), held over the next
-//!    step's DEM sub-steps.
+//!    step's DEM sub-steps;
+//! 6. the pressure of the cells the forcing holds on every face, which moves no fluid, is set
+//!    to the harmonic extension of the pressure around them ([`crate::held_pressure`]).
 //!
 //! The flow's clock is the clock of the coupled system; the grains' follows it.
 
@@ -25,6 +27,7 @@ use crate::forcing::{
     record_penalty, restore_rigid, rigid_interior, set_penalty, set_projection_inertia, set_targets, ContactSlip,
     ForcingKind,
 };
+use crate::held_pressure::HeldPressure;
 use crate::wetting::grain_cells;
 use std::time::Instant;
 use wetpack_dem::DemSystem;
@@ -128,6 +131,8 @@ pub struct CoupledStats {
     pub last_forcing: f64,
     /// Momentum the forcing gave the fluid in this step, kg m/s.
     pub forcing_momentum: [f64; 3],
+    /// Sweeps of the held cells' pressure extension ([`crate::held_pressure`]).
+    pub pressure_extension_sweeps: usize,
     /// Wall time of each stage of the step.
     pub seconds: StageSeconds,
 }
@@ -223,6 +228,9 @@ pub struct CoupledSystem {
     /// Scratch: the velocity of the faces with projection inertia before a projection.
     #[serde(skip)]
     kept: Vec<f64>,
+    /// Scratch: the held cells whose pressure is extended after each step.
+    #[serde(skip)]
+    held_pressure: HeldPressure,
 }
 
 impl CoupledSystem {
@@ -244,6 +252,7 @@ impl CoupledSystem {
             surfaces: Vec::new(),
             rigid: Vec::new(),
             kept: Vec::new(),
+            held_pressure: HeldPressure::default(),
         };
         if s.params.mobility != Mobility::Uncoupled {
             s.track();
@@ -416,6 +425,14 @@ impl CoupledSystem {
                 g.ext_force.clone_from(&self.loads.force);
                 g.ext_torque.clone_from(&self.loads.torque);
             }
+        }
+        if implicit {
+            // The held cells' pressure moves no fluid but enters the loads of grains that
+            // share faces: keep it the fluid's (docs/method.md, "The pressure inside grains").
+            let f = &mut self.flow;
+            let n = self.dem.grains.len();
+            stats.pressure_extension_sweeps =
+                self.held_pressure.extend_shared(&f.dom, &self.cover, n, &f.penalty, &mut f.p);
         }
         lap(&mut sec.forces);
         self.flow.end_step(dt);

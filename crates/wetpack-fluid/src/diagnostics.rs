@@ -1,4 +1,4 @@
-//! Flow diagnostics: injection pressure, extreme speeds, centred velocities.
+//! Flow diagnostics: injection pressure, extreme speeds, centred velocities, breakthrough.
 
 use crate::domain::FlowDomain;
 use crate::loops::{face_counts, max_abs, par_rows_max};
@@ -30,8 +30,7 @@ pub fn centred_velocity(dom: &FlowDomain, u: &[Vec<f64>; 3], c: usize) -> [f64; 
 }
 
 /// True when phase 1 has reached an outlet: some cell next to an outlet face (box face or
-/// cylinder rim) whose colour is the fluid's (`counts`, false inside grains) holds `c > 1/2`
-/// (breakthrough).
+/// cylinder rim) whose colour is the fluid's (`counts`, false inside grains) holds `c > 1/2`.
 pub fn phase1_at_outlet(dom: &FlowDomain, c: &[f64], counts: impl Fn(usize) -> bool) -> bool {
     let s = dom.block.stride();
     (0..dom.dims).any(|a| {
@@ -42,4 +41,128 @@ pub fn phase1_at_outlet(dom: &FlowDomain, c: &[f64], counts: impl Fn(usize) -> b
                 .any(|&cell| cell < c.len() && dom.fluid[cell] && counts(cell) && c[cell] > 0.5)
         })
     })
+}
+
+/// Scratch of [`phase1_path_to_outlet`], kept between calls.
+#[derive(Debug, Clone, Default)]
+pub struct PathScratch {
+    /// Per padded cell: [`SEEN`], [`AT_OUTLET`].
+    marks: Vec<u8>,
+    queue: Vec<usize>,
+}
+
+/// A cell the search has reached.
+const SEEN: u8 = 1;
+/// A fluid cell next to an outlet face.
+const AT_OUTLET: u8 = 2;
+
+/// Breakthrough: true when the injected phase 1 reaches an outlet, that is, when a path of
+/// face neighbours, every one an owned fluid cell whose colour counts (`counts`) and holds
+/// `c > 1/2`, joins the cells behind an inlet to a cell next to an outlet face. Phase 1 that
+/// is not joined to an inlet (a speck the grains' ghost colour left in a pore) does not count.
+/// Without inlets, any cell next to an outlet with `c > 1/2` counts ([`phase1_at_outlet`]).
+pub fn phase1_path_to_outlet(
+    dom: &FlowDomain,
+    c: &[f64],
+    counts: impl Fn(usize) -> bool,
+    scratch: &mut PathScratch,
+) -> bool {
+    if !phase1_at_outlet(dom, c, &counts) {
+        return false;
+    }
+    if dom.inlets.is_empty() {
+        return true;
+    }
+    let b = &dom.block;
+    let s = b.stride();
+    let n = b.n.map(|v| v as isize);
+    let wet = |cell: usize| {
+        let ijk = b.ijk_of(cell);
+        (0..3).all(|a| ijk[a] >= 0 && ijk[a] < n[a]) && dom.fluid[cell] && counts(cell) && c[cell] > 0.5
+    };
+    let PathScratch { marks, queue } = scratch;
+    marks.clear();
+    marks.resize(c.len(), 0);
+    for a in 0..dom.dims {
+        for &f in &dom.outlets[a] {
+            for cell in [f, f.wrapping_sub(s[a])] {
+                if cell < c.len() && dom.fluid[cell] {
+                    marks[cell] |= AT_OUTLET;
+                }
+            }
+        }
+    }
+    queue.clear();
+    for &cell in dom.inlets.iter().flat_map(|i| i.cells.iter()) {
+        if marks[cell] & SEEN == 0 && wet(cell) {
+            marks[cell] |= SEEN;
+            queue.push(cell);
+        }
+    }
+    let mut next = 0;
+    while next < queue.len() {
+        let cell = queue[next];
+        next += 1;
+        if marks[cell] & AT_OUTLET != 0 {
+            return true;
+        }
+        for a in 0..dom.dims {
+            for nb in [cell - s[a], cell + s[a]] {
+                if marks[nb] & SEEN == 0 && wet(nb) {
+                    marks[nb] |= SEEN;
+                    queue.push(nb);
+                }
+            }
+        }
+    }
+    false
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::{InletShape, InletSpec};
+    use wetpack_grid::{Block, BoundaryKind, CellMask, Face, FaceBoundaries};
+
+    /// A channel of 20 x 5 cells, an inlet on its left face (rows 1-3), an outlet on its right.
+    fn channel() -> FlowDomain {
+        use BoundaryKind::*;
+        let h = 1e-3;
+        let block = Block::single([20.0 * h, 5.0 * h, h], [20, 5, 1], [0.0; 3]).unwrap();
+        let mask = CellMask::all_open(&block);
+        let bc = [Wall, Outlet { pressure: 0.0 }, Wall, Wall, Wall, Wall];
+        let shape = InletShape::Rectangle { centre: [2.5 * h, 0.5 * h], size: [3.0 * h, h] };
+        let inlet = InletSpec { face: Face::XMin, shape, flow_rate: 1e-9 };
+        FlowDomain::new(block, FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[inlet], 0.0).unwrap()
+    }
+
+    /// A speck of phase 1 at the outlet is not breakthrough; the same cells joined to the inlet
+    /// by a finger are, and a finger with one cell at c = 0.4 across its width is not.
+    #[test]
+    fn breakthrough_needs_a_path_from_the_inlet() {
+        let dom = channel();
+        let b = &dom.block;
+        let mut scratch = PathScratch::default();
+        let mut c = vec![0.0; b.len()];
+        let at = |i: isize, j: isize| b.idx(i, j, 0);
+        // The injected body at the inlet, and a speck at the outlet.
+        for i in 0..4 {
+            c[at(i, 2)] = 1.0;
+        }
+        c[at(19, 2)] = 0.9;
+        c[at(18, 2)] = 0.7;
+        assert!(phase1_at_outlet(&dom, &c, |_| true));
+        assert!(!phase1_path_to_outlet(&dom, &c, |_| true, &mut scratch), "a speck counted");
+        // A finger along row 2 joins them.
+        for i in 4..18 {
+            c[at(i, 2)] = 0.8;
+        }
+        assert!(phase1_path_to_outlet(&dom, &c, |_| true, &mut scratch), "the finger did not count");
+        // One cell of the finger at 0.4: the path breaks.
+        c[at(10, 2)] = 0.4;
+        assert!(!phase1_path_to_outlet(&dom, &c, |_| true, &mut scratch), "a broken finger counted");
+        // A cell whose colour does not count (inside a grain) breaks it the same way.
+        c[at(10, 2)] = 1.0;
+        assert!(!phase1_path_to_outlet(&dom, &c, |id| id != at(10, 2), &mut scratch), "a grain cell counted");
+    }
 }
