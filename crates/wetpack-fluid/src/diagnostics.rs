@@ -59,7 +59,7 @@ const AT_OUTLET: u8 = 2;
 /// Breakthrough: true when the injected phase 1 reaches an outlet, that is, when a path of
 /// face neighbours, every one an owned fluid cell whose colour counts (`counts`) and holds
 /// `c > 1/2`, joins the cells behind an inlet to a cell next to an outlet face. Phase 1 that
-/// is not joined to an inlet (a speck the grains' ghost colour left in a pore) does not count.
+/// is not joined to an inlet (a detached drop, a speck left in a pore) does not count.
 /// Without inlets, any cell next to an outlet with `c > 1/2` counts ([`phase1_at_outlet`]).
 pub fn phase1_path_to_outlet(
     dom: &FlowDomain,

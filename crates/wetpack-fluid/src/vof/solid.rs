@@ -23,6 +23,10 @@ use std::ops::Range;
 /// [`solid_contact`]).
 const FAINT: f64 = 0.01;
 
+/// Cells of a grain's surface further than this (in cells) from the contact whose interface
+/// they continue are also bounded by their own neighbourhood (see [`solid_contact`]).
+const REACH: isize = 3;
+
 /// Passes that find a grain's normal at the contact line (see [`solid_contact`]).
 const CONTACT_PASSES: usize = 3;
 
@@ -686,8 +690,18 @@ pub fn solid_contact(
             if sources[at].is_none() {
                 if let Some(k) = nearest_source(by_group, cell) {
                     if let Some((w, src)) = sources[k] {
-                        let range = bounds[k];
-                        *v = cut(&(w.unbent(), src), cell.ijk).clamp(range[0], range[1]);
+                        // Bounded by the source's range; further than REACH cells from the
+                        // source also by the cell's own, so that the plane continued across
+                        // a grain puts no phase into a pure neighbourhood of the other.
+                        let (own, range) = (bounds[at], bounds[k]);
+                        let o = sw.cells[k].ijk;
+                        let d2: isize = (0..3).map(|a| (o[a] - cell.ijk[a]) * (o[a] - cell.ijk[a])).sum();
+                        let (lo, hi) = if d2 <= REACH * REACH {
+                            (range[0], range[1])
+                        } else {
+                            (range[0].max(own[0]), range[1].min(own[1]))
+                        };
+                        *v = cut(&(w.unbent(), src), cell.ijk).clamp(lo.min(hi), hi);
                     }
                 }
             }

@@ -32,6 +32,9 @@ use wetpack_grid::Block;
 /// Passes that hand on what clamping to [0, 1] left over.
 const PASSES: usize = 3;
 
+/// Least colour of a cell that phase 1 is given back to.
+const RECEIVES: f64 = 0.01;
+
 /// The account of the phase 1 the ghost of grains puts into the fluid.
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct GrainSpill {
@@ -217,6 +220,9 @@ fn take_back<I: Iterator<Item = usize>>(
     left: f64,
     c: &mut [f64],
 ) -> Option<f64> {
+    // Phase 1 given back goes to cells that hold some (RECEIVES): given to the faint traces
+    // and pure cells of the other phase it made specks of phase 1 in far pores.
+    let weight = |id: usize, v: f64| if left < 0.0 && v < RECEIVES { 0.0 } else { weight(id, v) };
     let total: f64 = cells().map(|id| weight(id, c[id])).sum();
     if total <= 0.0 {
         return None;
