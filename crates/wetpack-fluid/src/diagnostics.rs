@@ -56,11 +56,16 @@ const SEEN: u8 = 1;
 /// A fluid cell next to an outlet face.
 const AT_OUTLET: u8 = 2;
 
-/// Breakthrough: true when the injected phase 1 reaches an outlet, that is, when a path of
-/// face neighbours, every one an owned fluid cell whose colour counts (`counts`) and holds
-/// `c > 1/2`, joins the cells behind an inlet to a cell next to an outlet face. Phase 1 that
-/// is not joined to an inlet (a detached drop, a speck left in a pore) does not count.
-/// Without inlets, any cell next to an outlet with `c > 1/2` counts ([`phase1_at_outlet`]).
+/// Least colour of the cells of a breakthrough path ([`phase1_path_to_outlet`]).
+pub const PATH_COLOUR: f64 = 0.1;
+
+/// Breakthrough: true when the injected phase 1 reaches an outlet, that is, when a cell next
+/// to an outlet face holds `c > 1/2` ([`phase1_at_outlet`]) and a path of face neighbours,
+/// every one an owned fluid cell whose colour counts (`counts`) and holds
+/// `c > PATH_COLOUR`, joins it to the cells behind an inlet. (A finger's cell in a throat
+/// narrower than a cell may hold less than half.) Phase 1 that is not joined to an inlet (a
+/// detached drop, a speck left in a pore) does not count. Without inlets, any cell next to
+/// an outlet with `c > 1/2` counts.
 pub fn phase1_path_to_outlet(
     dom: &FlowDomain,
     c: &[f64],
@@ -78,7 +83,7 @@ pub fn phase1_path_to_outlet(
     let n = b.n.map(|v| v as isize);
     let wet = |cell: usize| {
         let ijk = b.ijk_of(cell);
-        (0..3).all(|a| ijk[a] >= 0 && ijk[a] < n[a]) && dom.fluid[cell] && counts(cell) && c[cell] > 0.5
+        (0..3).all(|a| ijk[a] >= 0 && ijk[a] < n[a]) && dom.fluid[cell] && counts(cell) && c[cell] > PATH_COLOUR
     };
     let PathScratch { marks, queue } = scratch;
     marks.clear();
@@ -86,7 +91,7 @@ pub fn phase1_path_to_outlet(
     for a in 0..dom.dims {
         for &f in &dom.outlets[a] {
             for cell in [f, f.wrapping_sub(s[a])] {
-                if cell < c.len() && dom.fluid[cell] {
+                if cell < c.len() && dom.fluid[cell] && counts(cell) && c[cell] > 0.5 {
                     marks[cell] |= AT_OUTLET;
                 }
             }
@@ -137,7 +142,8 @@ mod tests {
     }
 
     /// A speck of phase 1 at the outlet is not breakthrough; the same cells joined to the inlet
-    /// by a finger are, and a finger with one cell at c = 0.4 across its width is not.
+    /// by a finger are, also through a cell at c = 0.4 (a throat), but not through one at
+    /// c = 0.05; a finger that reaches the outlet with c = 0.4 is not breakthrough either.
     #[test]
     fn breakthrough_needs_a_path_from_the_inlet() {
         let dom = channel();
@@ -158,11 +164,16 @@ mod tests {
             c[at(i, 2)] = 0.8;
         }
         assert!(phase1_path_to_outlet(&dom, &c, |_| true, &mut scratch), "the finger did not count");
-        // One cell of the finger at 0.4: the path breaks.
+        // One cell of the finger at 0.4 holds it; at 0.05 the path breaks.
         c[at(10, 2)] = 0.4;
+        assert!(phase1_path_to_outlet(&dom, &c, |_| true, &mut scratch), "a throat at 0.4 broke the finger");
+        c[at(10, 2)] = 0.05;
         assert!(!phase1_path_to_outlet(&dom, &c, |_| true, &mut scratch), "a broken finger counted");
         // A cell whose colour does not count (inside a grain) breaks it the same way.
         c[at(10, 2)] = 1.0;
         assert!(!phase1_path_to_outlet(&dom, &c, |id| id != at(10, 2), &mut scratch), "a grain cell counted");
+        // The finger whole, its end at the outlet at 0.4: not yet.
+        c[at(19, 2)] = 0.4;
+        assert!(!phase1_path_to_outlet(&dom, &c, |_| true, &mut scratch), "c = 0.4 at the outlet counted");
     }
 }
