@@ -128,9 +128,9 @@ pub fn drop_on_disk(theta_deg: f64, per_radius: f64, t_end: f64, held: bool) -> 
 /// on the immovable mobile disk at 30 and 150, 16 cells per drop radius, after 40 capillary
 /// times (0.18 s), within 1 % of the angle or 0.5 degree. Measured on the fixed disk, with the
 /// ghost fluxes and the local correction of docs/method.md section 3 ("The colour at grain
-/// surfaces") and the slip at its contact lines ("Slip at grain contact lines"): 40.5, 60.1,
+/// surfaces") and the slip at its contact lines ("Slip at grain contact lines"): 39.3, 60.1,
 /// 90.3, 120.1 and 151.4 (all but 30 pass, the 150 degree drop still receding: 151.6 at
-/// 0.36 s; 33.6, 60.1, 90.3, 104.3 and 144.4 without the slip), the area kept to 1e-10; on the mobile disk (no slip): 33.6 and 148.45 (both fail; 33.7 and 148.6, 150 passing, with the global correction of moving grains' colour before the band). With the banks the fixed disk's drops had
+/// 0.36 s; 33.6, 60.1, 90.3, 104.3 and 144.4 without the slip), the area kept to 1e-10; on the mobile disk (no slip): 33.8 and 147.8 (both fail; 33.6 and 148.45 before the surface cells far from their contact were bounded; 33.7 and 148.6, 150 passing, with the global correction of moving grains' colour before the band). With the banks the fixed disk's drops had
 /// stopped at 57.0 for 30 and 77.9 for 150.
 pub fn drop_on_disk_checks() -> Vec<Check> {
     let mut rows = Vec::new();
