@@ -135,13 +135,9 @@ impl HeldPressure {
         // The range of the pressure the held cells are extended from.
         let (mut lo, mut hi) = (f64::MAX, f64::MIN);
         for &c in &self.cells {
-            for q in 0..dims {
-                for (face, nb) in [(c, c - s[q]), (c + s[q], c + s[q])] {
-                    if dom.is_unknown(q, face) && self.marks[nb] & HELD_CELL == 0 {
-                        lo = lo.min(p[nb]);
-                        hi = hi.max(p[nb]);
-                    }
-                }
+            for nb in neighbours(dom, c).filter(|&nb| self.marks[nb] & HELD_CELL == 0) {
+                lo = lo.min(p[nb]);
+                hi = hi.max(p[nb]);
             }
         }
         let tol = TOLERANCE * (hi - lo).max(0.0);
@@ -149,15 +145,9 @@ impl HeldPressure {
             let mut change: f64 = 0.0;
             for &c in &self.cells {
                 let (mut sum, mut count) = (0.0, 0.0);
-                for q in 0..dims {
-                    if dom.is_unknown(q, c) {
-                        sum += p[c - s[q]];
-                        count += 1.0;
-                    }
-                    if dom.is_unknown(q, c + s[q]) {
-                        sum += p[c + s[q]];
-                        count += 1.0;
-                    }
+                for nb in neighbours(dom, c) {
+                    sum += p[nb];
+                    count += 1.0;
                 }
                 if count > 0.0 {
                     let d = OMEGA * (sum / count - p[c]);
@@ -179,6 +169,15 @@ impl HeldPressure {
     pub fn cells(&self) -> &[usize] {
         &self.cells
     }
+}
+
+/// The neighbours of cell `c` across the faces that are not walls.
+fn neighbours(dom: &FlowDomain, c: usize) -> impl Iterator<Item = usize> + '_ {
+    let s = dom.block.stride();
+    (0..dom.dims)
+        .flat_map(move |q| [(c, c - s[q]), (c + s[q], c + s[q])].map(|(face, nb)| (q, face, nb)))
+        .filter(move |&(q, face, _)| dom.is_unknown(q, face))
+        .map(|(_, _, nb)| nb)
 }
 
 #[cfg(test)]

@@ -29,18 +29,26 @@ pub fn centred_velocity(dom: &FlowDomain, u: &[Vec<f64>; 3], c: usize) -> [f64; 
     v
 }
 
+/// The cells next to an outlet face (box face or cylinder rim) whose colour is the fluid's
+/// (`counts`, false inside grains) and holds `c > 1/2`.
+fn phase1_outlet_cells<'a>(
+    dom: &'a FlowDomain,
+    c: &'a [f64],
+    counts: &'a impl Fn(usize) -> bool,
+) -> impl Iterator<Item = usize> + 'a {
+    let s = dom.block.stride();
+    (0..dom.dims)
+        .flat_map(move |a| {
+            // The face's fluid side: the cell above it (index f) or below it (f - s[a]).
+            dom.outlets[a].iter().flat_map(move |&f| [f, f.wrapping_sub(s[a])])
+        })
+        .filter(move |&cell| cell < c.len() && dom.fluid[cell] && counts(cell) && c[cell] > 0.5)
+}
+
 /// True when phase 1 has reached an outlet: some cell next to an outlet face (box face or
 /// cylinder rim) whose colour is the fluid's (`counts`, false inside grains) holds `c > 1/2`.
 pub fn phase1_at_outlet(dom: &FlowDomain, c: &[f64], counts: impl Fn(usize) -> bool) -> bool {
-    let s = dom.block.stride();
-    (0..dom.dims).any(|a| {
-        dom.outlets[a].iter().any(|&f| {
-            // The face's fluid side: the cell above it (index f) or below it (f - s[a]).
-            [f, f.wrapping_sub(s[a])]
-                .iter()
-                .any(|&cell| cell < c.len() && dom.fluid[cell] && counts(cell) && c[cell] > 0.5)
-        })
-    })
+    phase1_outlet_cells(dom, c, &counts).next().is_some()
 }
 
 /// Scratch of [`phase1_path_to_outlet`], kept between calls.
@@ -72,7 +80,7 @@ pub fn phase1_path_to_outlet(
     counts: impl Fn(usize) -> bool,
     scratch: &mut PathScratch,
 ) -> bool {
-    if !phase1_at_outlet(dom, c, &counts) {
+    if phase1_outlet_cells(dom, c, &counts).next().is_none() {
         return false;
     }
     if dom.inlets.is_empty() {
@@ -88,14 +96,8 @@ pub fn phase1_path_to_outlet(
     let PathScratch { marks, queue } = scratch;
     marks.clear();
     marks.resize(c.len(), 0);
-    for a in 0..dom.dims {
-        for &f in &dom.outlets[a] {
-            for cell in [f, f.wrapping_sub(s[a])] {
-                if cell < c.len() && dom.fluid[cell] && counts(cell) && c[cell] > 0.5 {
-                    marks[cell] |= AT_OUTLET;
-                }
-            }
-        }
+    for cell in phase1_outlet_cells(dom, c, &counts) {
+        marks[cell] |= AT_OUTLET;
     }
     queue.clear();
     for &cell in dom.inlets.iter().flat_map(|i| i.cells.iter()) {
