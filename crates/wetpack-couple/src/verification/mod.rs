@@ -3,6 +3,8 @@
 //! a Hele-Shaw gap, a sphere at a neutral interface, and the momentum the forcing exchanges.
 
 pub mod arrays;
+pub mod bridge;
+pub mod bridge_profile;
 pub mod floating;
 pub mod grain_drop;
 pub mod hele_shaw;

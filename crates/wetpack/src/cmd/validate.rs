@@ -70,6 +70,7 @@ const FULL: &[Case] = &[
     ("wetting_sweep_2d_equal", wetting_sweep_equal),
     ("saffman_taylor_curve", saffman_taylor_curve),
     ("floating_disk_placed_extreme", floating_disk_placed_extreme),
+    ("capillary_bridge", couple::bridge::bridge_checks),
 ];
 
 /// The Saffman-Taylor finger at one 1/B (a minute).
