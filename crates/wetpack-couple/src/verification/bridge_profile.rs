@@ -202,23 +202,3 @@ mod tests {
         }
     }
 }
-#[cfg(test)]
-mod tmp_table {
-    #[test]
-    fn table() {
-        let r = 1e-3;
-        for th in [0.0f64, 30.0, 60.0, 120.0] {
-            for gap in [0.0, 0.05e-3] {
-                for beta in [2.0f64, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0] {
-                    if let Some(b) = super::bridge_at(r, gap, th.to_radians(), beta.to_radians()) {
-                        println!("th {th} gap {gap:.0e} beta {beta} V/R3 {:.5} neck/R {:.4} kappa R {:.2} F/2piR {:.4} F/FD {:.4}",
-                            b.volume / r.powi(3), b.neck / r, b.kappa * r, b.force_per_sigma / (2.0 * std::f64::consts::PI * r),
-                            b.force_per_sigma / (2.0 * std::f64::consts::PI * r * th.to_radians().cos()));
-                    } else {
-                        println!("th {th} gap {gap} beta {beta} none");
-                    }
-                }
-            }
-        }
-    }
-}
