@@ -9,7 +9,6 @@
 //! the DEM sub-steps, the flow step and these together. In two-phase flow the colour inside
 //! the grains carries each grain's contact angle ([`wetting`]).
 
-pub mod capillary;
 pub mod cover;
 pub mod force;
 pub mod forcing;

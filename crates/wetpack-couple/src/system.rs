@@ -20,7 +20,6 @@
 //!
 //! The flow's clock is the clock of the coupled system; the grains' follows it.
 
-use crate::capillary::{capillary_loads, Capillarity};
 use crate::cover::Cover;
 use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
@@ -419,12 +418,6 @@ impl CoupledSystem {
             stats.forcing_momentum = forcing_momentum(&f.dom, &f.rho, &self.cover);
             let g = &mut self.dem.grains;
             grain_loads(&f.dom, &f.rho, &f.u, f.params.gravity, &self.cover, g, dt, &mut self.loads);
-            if let Some(tp) = f.two_phase.as_ref().filter(|tp| tp.sigma > 0.0) {
-                let cap = Capillarity { c: &tp.c, kappa: &tp.kappa, sigma: tp.sigma };
-                let open = |id: usize| f.colour_counts(id);
-                let GrainLoads { force, torque, .. } = &mut self.loads;
-                capillary_loads(&f.dom, cap, &open, &self.cover, g, force, torque);
-            }
             if mobility == Mobility::Mobile {
                 self.dem.set_external_loads(&self.loads.force, &self.loads.torque);
             } else {

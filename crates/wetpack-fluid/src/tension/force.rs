@@ -34,20 +34,13 @@ pub fn surface_tension_acceleration(
                 *o = 0.0;
                 return;
             }
-            let k = face_curvature(kappa, l, f);
+            let k = match (kappa[l].is_finite(), kappa[f].is_finite()) {
+                (true, true) => 0.5 * (kappa[l] + kappa[f]),
+                (true, false) => kappa[l],
+                (false, true) => kappa[f],
+                (false, false) => 0.0,
+            };
             *o = sigma * (k + extra) * dc / (h * face_density(dom, rho, a, f));
         });
-    }
-}
-
-/// kappa_f of the face between cells `l` and `f`: the mean of the two cells' curvatures where
-/// both have one, the one where only one has, 0 where neither has (NaN marks none), 1/m.
-#[inline]
-pub fn face_curvature(kappa: &[f64], l: usize, f: usize) -> f64 {
-    match (kappa[l].is_finite(), kappa[f].is_finite()) {
-        (true, true) => 0.5 * (kappa[l] + kappa[f]),
-        (true, false) => kappa[l],
-        (false, true) => kappa[f],
-        (false, false) => 0.0,
     }
 }
