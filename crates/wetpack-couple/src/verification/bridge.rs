@@ -35,8 +35,8 @@ pub struct BridgeRun {
     /// through the contact point, m.
     pub neck: f64,
     /// The share of phase 1 at the end in open cells more than two cells further from the
-    /// line of centres than the exact bridge's contact line (R sin beta): what left the
-    /// bridge (along the spheres' surfaces).
+    /// line of centres than the exact bridge reaches (its contact line R sin beta, or its neck
+    /// where it bulges): what left the bridge (along the spheres' surfaces).
     pub outside: f64,
     /// The bridge's pressure over the outer fluid's at the end, Pa: the mean over the open
     /// cells holding more than 0.99 of phase 1 less the mean over those holding less than
@@ -148,7 +148,7 @@ pub fn bridge_inspect(
         sum / count
     };
     let jump = mean_p(true) - mean_p(false);
-    let reach = exact.map_or(f64::NAN, |e| r * e.beta.sin() + 2.0 * h);
+    let reach = exact.map_or(f64::NAN, |e| (r * e.beta.sin()).max(e.neck) + 2.0 * h);
     let outside = b
         .owned()
         .map(|(i, j, k)| (b.centre(i, j, k), b.idx(i, j, k)))
@@ -176,7 +176,8 @@ pub const ROWS: [f64; 3] = [30.0, 60.0, 120.0];
 /// - its attractive force (the mean over the last tenth of the run) within 10 % of the exact
 ///   Young-Laplace bridge of the same volume; repulsive above 90 degrees;
 /// - its neck radius within 0.05 R of that bridge's;
-/// - at most 1 % of phase 1 more than two cells outside that bridge's contact line.
+/// - at most 1 % of phase 1 more than two cells outside that bridge (its contact line, or its
+///   neck where it bulges).
 ///
 /// The Derjaguin force 2 pi R sigma cos(theta) is the limit of the exact bridge as it
 /// shrinks (unit tests of [`super::bridge_profile`]); a bridge small enough to be within 10 %
@@ -210,7 +211,7 @@ pub fn bridge_checks() -> Vec<Check> {
         ));
         rows.push(Check::at_most(
             "capillary_bridge",
-            &format!("theta {theta}: share of phase 1 more than two cells outside the exact contact line"),
+            &format!("theta {theta}: share of phase 1 more than two cells outside the exact bridge"),
             run.outside,
             0.01,
         ));
