@@ -12,6 +12,7 @@ use crate::system::Mobility;
 use std::f64::consts::PI;
 use wetpack_dem::{Grains, Shape};
 use wetpack_fluid::{FlowParams, FlowSolver};
+use wetpack_grid::geometry::refined_fraction;
 use wetpack_grid::BoundaryKind::Wall;
 
 /// Sphere radius, m.
@@ -22,13 +23,11 @@ pub const SIGMA: f64 = 0.05;
 /// What a bridge run gives.
 #[derive(Debug, Clone)]
 pub struct BridgeRun {
-    /// (time s, attractive force N: the mean of the two spheres' pulls towards each other),
-    /// every step.
-    pub track: Vec<(f64, f64)>,
-    /// The attractive force averaged over the last tenth of the run, N.
+    /// (time s, each sphere's pull towards the other, N), every step.
+    pub track: Vec<(f64, f64, f64)>,
+    /// The attractive force (the mean of the two pulls) averaged over the last tenth of the
+    /// run, N.
     pub force: f64,
-    /// Half the difference of the two spheres' pulls over the same steps, N (zero by symmetry).
-    pub asymmetry: f64,
     /// Phase-1 volume at the end, m3.
     pub volume: f64,
     /// Neck radius from the colour: sqrt(A / pi), A the phase-1 area of the cells' layer
@@ -38,10 +37,6 @@ pub struct BridgeRun {
     /// line of centres than the exact bridge reaches (its contact line R sin beta, or its neck
     /// where it bulges): what left the bridge (along the spheres' surfaces).
     pub outside: f64,
-    /// The bridge's pressure over the outer fluid's at the end, Pa: the mean over the open
-    /// cells holding more than 0.99 of phase 1 less the mean over those holding less than
-    /// 0.01.
-    pub jump: f64,
     /// The exact bridge of the end volume, when one exists.
     pub exact: Option<Bridge>,
 }
@@ -51,16 +46,6 @@ pub struct BridgeRun {
 /// line of centres between them; both fluids rho 1000 kg/m3, mu 0.1 Pa s, sigma 0.05 N/m
 /// (viscous-capillary time mu R / sigma = 2 ms); run to `t_end` s.
 pub fn bridge(theta_deg: f64, per_radius: f64, t_end: f64) -> BridgeRun {
-    bridge_inspect(theta_deg, per_radius, t_end, |_| {})
-}
-
-/// [`bridge`], handing the system at the end to `inspect` (to take apart the loads).
-pub fn bridge_inspect(
-    theta_deg: f64,
-    per_radius: f64,
-    t_end: f64,
-    inspect: impl FnOnce(&crate::system::CoupledSystem),
-) -> BridgeRun {
     let r = RADIUS;
     let h = r / per_radius;
     let n = |k: f64| (k * per_radius).round() as usize;
@@ -74,25 +59,35 @@ pub fn bridge_inspect(
     let touch = [0.5 * size[0] + 0.13 * h, 0.5 * size[1] - 0.21 * h, 0.5 * size[2] + 0.07 * h];
     let centres = [[touch[0] - r, touch[1], touch[2]], [touch[0] + r, touch[1], touch[2]]];
     let a0 = 0.45 * r;
+    // The cylinder |x| < R, y^2 + z^2 < a0^2 about the line of centres (a box wholly in or
+    // out from its nearest and farthest points, cut boxes by 4 x 4 x 4 sub-cells).
+    let side = |x: [f64; 3], w: f64| {
+        let along = (x[0] - touch[0]).abs();
+        let (mut near, mut far) = (0.0, 0.0);
+        for a in 1..3 {
+            let d = (x[a] - touch[a]).abs();
+            near += (d - w).max(0.0).powi(2);
+            far += (d + w).powi(2);
+        }
+        if near >= a0 * a0 || along - w >= r {
+            Some(0.0)
+        } else if far <= a0 * a0 && along + w <= r {
+            Some(1.0)
+        } else {
+            None
+        }
+    };
+    let leaf = |x: [f64; 3], _: f64| {
+        let radial = (x[1] - touch[1]).powi(2) + (x[2] - touch[2]).powi(2);
+        if radial < a0 * a0 && (x[0] - touch[0]).abs() < r {
+            1.0
+        } else {
+            0.0
+        }
+    };
     let mut c = vec![0.0; b.len()];
     for (i, j, k) in b.owned() {
-        let x = b.centre(i, j, k);
-        // The cylinder |x| < R, y^2 + z^2 < a0^2 about the line of centres, by sub-cells.
-        let sub = 4;
-        let mut inside = 0;
-        for s in 0..sub * sub * sub {
-            let p = [s % sub, (s / sub) % sub, s / (sub * sub)]
-                .map(|q| (q as f64 + 0.5) / sub as f64 - 0.5)
-                .iter()
-                .zip(x)
-                .map(|(f, xa)| xa + f * h)
-                .collect::<Vec<_>>();
-            let radial = (p[1] - touch[1]).powi(2) + (p[2] - touch[2]).powi(2);
-            if radial < a0 * a0 && (p[0] - touch[0]).abs() < r {
-                inside += 1;
-            }
-        }
-        c[b.idx(i, j, k)] = inside as f64 / (sub * sub * sub) as f64;
+        c[b.idx(i, j, k)] = refined_fraction(b.centre(i, j, k), 0.5 * h, 3, 2, &side, &leaf);
     }
     flow.set_two_phase(c, [1000.0, 1000.0], [mu, mu], SIGMA);
     let mut grains = Grains::new(Shape::Sphere);
@@ -102,19 +97,14 @@ pub fn bridge_inspect(
     grains.contact_angle.iter_mut().for_each(|t| *t = theta_deg.to_radians());
     let mut sys = couple(flow, grains, vec![], Mobility::Fixed, ForcingKind::Ghost, true);
     let mut track = Vec::new();
-    let mut pulls = Vec::new();
     while sys.flow.time < t_end {
         let dt = sys.stable_dt();
         sys.step(dt);
         let f = &sys.dem.grains.ext_force;
-        let (left, right) = (f[0][0], -f[1][0]);
-        track.push((sys.flow.time, 0.5 * (left + right)));
-        pulls.push((sys.flow.time, left, right));
+        track.push((sys.flow.time, f[0][0], -f[1][0]));
     }
-    let tail: Vec<_> = pulls.iter().filter(|p| p.0 >= 0.9 * t_end).collect();
-    let m = tail.len().max(1) as f64;
-    let force = tail.iter().map(|p| 0.5 * (p.1 + p.2)).sum::<f64>() / m;
-    let asymmetry = tail.iter().map(|p| 0.5 * (p.1 - p.2)).sum::<f64>() / m;
+    let tail: Vec<_> = track.iter().filter(|p| p.0 >= 0.9 * t_end).collect();
+    let force = tail.iter().map(|p| 0.5 * (p.1 + p.2)).sum::<f64>() / tail.len().max(1) as f64;
     let volume = sys.flow.phase_volume();
     // The neck: phase 1 in the layer of cells through the contact point (every cell there
     // is open but the few at the contact itself).
@@ -135,19 +125,6 @@ pub fn bridge_inspect(
         * h
         * h;
     let exact = bridge_of_volume(r, 0.0, theta_deg.to_radians(), volume);
-    let mean_p = |phase1: bool| {
-        let (mut sum, mut count) = (0.0, 0.0);
-        for (i, j, k) in b.owned() {
-            let id = b.idx(i, j, k);
-            let v = tp.c[id];
-            if sys.flow.colour_counts(id) && (if phase1 { v > 0.99 } else { v < 0.01 }) {
-                sum += sys.flow.p[id];
-                count += 1.0;
-            }
-        }
-        sum / count
-    };
-    let jump = mean_p(true) - mean_p(false);
     let reach = exact.map_or(f64::NAN, |e| (r * e.beta.sin()).max(e.neck) + 2.0 * h);
     let outside = b
         .owned()
@@ -159,8 +136,7 @@ pub fn bridge_inspect(
         .sum::<f64>()
         * b.cell_volume()
         / volume;
-    inspect(&sys);
-    BridgeRun { track, force, asymmetry, volume, neck: (area / PI).sqrt(), outside, jump, exact }
+    BridgeRun { track, force, volume, neck: (area / PI).sqrt(), outside, exact }
 }
 
 /// The Derjaguin force 2 pi R sigma cos(theta), N.

@@ -31,6 +31,8 @@
 //! In the limit of a small bridge between touching spheres F -> 2 pi R sigma cos(theta), the
 //! Derjaguin limit.
 
+use std::f64::consts::PI;
+
 /// One static bridge.
 #[derive(Debug, Clone, Copy)]
 pub struct Bridge {
@@ -83,10 +85,10 @@ fn shoot(r: f64, gap: f64, theta: f64, beta: f64, kappa: f64) -> Option<(f64, f6
             // The mid-plane within this step: interpolate linearly in x.
             let f = s[0] / (s[0] - n[0]);
             let y0 = s[1] + f * (n[1] - s[1]);
-            area += std::f64::consts::PI * 0.5 * (s[1] * s[1] + y0 * y0) * s[0];
+            area += PI * 0.5 * (s[1] * s[1] + y0 * y0) * s[0];
             return Some((s[2] + f * (n[2] - s[2]), y0, area));
         }
-        area += std::f64::consts::PI * 0.5 * (s[1] * s[1] + n[1] * n[1]) * (s[0] - n[0]);
+        area += PI * 0.5 * (s[1] * s[1] + n[1] * n[1]) * (s[0] - n[0]);
         s = n;
     }
     None
@@ -105,19 +107,22 @@ pub fn bridge_at(r: f64, gap: f64, theta: f64, beta: f64) -> Option<Bridge> {
     let guess = if c > 0.0 { 1.0 / neck.max(1e-3 * r) - 1.0 / r1 } else { 1.0 / (r * beta.sin()) + 1.0 / r1 };
     let width = guess.abs() + 10.0 / r;
     let phi0 = |k: f64| shoot(r, gap, theta, beta, k).map(|s| s.0);
-    // Scan outwards from the guess for a sign change of phi at the mid-plane.
+    // Scan outwards from the guess, both ways, for a sign change of phi at the mid-plane;
+    // each side keeps its last sample, so every curvature is shot once.
     let samples = 400;
+    let mut last = [(guess, phi0(guess)); 2];
     let mut bracket = None;
-    'scan: for m in 0..samples {
-        for side in [-1.0, 1.0] {
-            let a = guess + side * width * m as f64 / samples as f64;
-            let b = guess + side * width * (m + 1) as f64 / samples as f64;
-            if let (Some(fa), Some(fb)) = (phi0(a), phi0(b)) {
+    'scan: for m in 1..=samples {
+        for (side, prev) in [-1.0, 1.0].into_iter().zip(last.iter_mut()) {
+            let b = guess + side * width * m as f64 / samples as f64;
+            let fb = phi0(b);
+            if let (Some(fa), Some(fb)) = (prev.1, fb) {
                 if fa * fb <= 0.0 {
-                    bracket = Some((a, b, fa));
+                    bracket = Some((prev.0, b, fa));
                     break 'scan;
                 }
             }
+            *prev = (b, fb);
         }
     }
     let (mut a, mut b, mut fa) = bracket?;
@@ -133,8 +138,8 @@ pub fn bridge_at(r: f64, gap: f64, theta: f64, beta: f64) -> Option<Bridge> {
     let kappa = 0.5 * (a + b);
     let (_, y0, area) = shoot(r, gap, theta, beta, kappa)?;
     let hc = r * (1.0 - beta.cos());
-    let cap = std::f64::consts::PI * hc * hc * (3.0 * r - hc) / 3.0;
-    let force_per_sigma = 2.0 * std::f64::consts::PI * y0 - std::f64::consts::PI * y0 * y0 * kappa;
+    let cap = PI * hc * hc * (3.0 * r - hc) / 3.0;
+    let force_per_sigma = 2.0 * PI * y0 - PI * y0 * y0 * kappa;
     Some(Bridge { beta, kappa, neck: y0, volume: 2.0 * (area - cap), force_per_sigma })
 }
 
@@ -160,7 +165,6 @@ pub fn bridge_of_volume(r: f64, gap: f64, theta: f64, volume: f64) -> Option<Bri
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::f64::consts::PI;
 
     /// Where theta + beta = 90 degrees the bridge between touching spheres is a cylinder of the
     /// contact's radius: kappa = 1 / y, F = pi sigma y, V = 2 (pi y^2 x1 - cap).
