@@ -113,120 +113,9 @@ pub struct ContactSlip<'a> {
     pub c: &'a [f64],
     /// Slip length, m.
     pub length: f64,
-    /// TEMP: the unbalanced Young force on the slip.
-    pub young: Option<YoungSlip<'a>>,
-}
-
-/// TEMP: what the unbalanced Young force at a contact line reads.
-#[derive(Clone, Copy)]
-pub struct YoungSlip<'a> {
-    /// Which cells' colour counts.
-    pub ghosts: &'a wetpack_fluid::vof::contact::ColourGhosts,
-    /// Viscosity per cell, Pa s.
-    pub mu: &'a [f64],
-    /// Interfacial tension, N/m.
-    pub sigma: f64,
-    /// Tension acceleration per face, m/s2.
-    pub tension: &'a [Vec<f64>; 3],
-    /// Density per cell, kg/m3.
-    pub rho: &'a [f64],
-}
-
-impl std::fmt::Debug for YoungSlip<'_> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "YoungSlip")
-    }
 }
 
 impl ContactSlip<'_> {
-    /// TEMP: the slip velocity along each axis that the unbalanced Young force
-    /// `sigma (cos theta - cos theta_d)` at the contact line nearest the face drives through
-    /// the slip length: `lambda / (mu h)` times it, along the line's outward tangent.
-    fn young_slip(&self, dom: &FlowDomain, a: usize, idx: usize, n_w: [f64; 3], theta: f64) -> [f64; 3] {
-        let Some(y) = self.young else { return [0.0; 3] };
-        let b = &dom.block;
-        if std::env::var("YT").is_ok() {
-            // TEMP: the tension's own pull on the fluid at the face, tangential part, through
-            // the slip: u = lambda h f_t / mu, f = rho a_sigma.
-            let x = indexed_position(b, a, idx);
-            let mut f = [0.0; 3];
-            for (c, fc) in f.iter_mut().enumerate().take(dom.dims) {
-                *fc = interpolate_face(b, dom.dims, &y.tension[c], c, x);
-            }
-            let fnn = f[0] * n_w[0] + f[1] * n_w[1] + f[2] * n_w[2];
-            let s = b.stride();
-            let (lo, hi) = (idx - s[a], idx);
-            let rho = 0.5 * (y.rho[lo] + y.rho[hi]);
-            let mu = 0.5 * (y.mu[lo] + y.mu[hi]);
-            let k = self.length * b.h * rho / mu;
-            let _ = theta;
-            return [0, 1, 2].map(|i| k * (f[i] - fnn * n_w[i]));
-        }
-        let s = b.stride().map(|v| v as isize);
-        let open =
-            |id: isize| usize::try_from(id).ok().is_some_and(|id| id < self.c.len() && y.ghosts.is_open(dom, id));
-        let range = |d: usize| match d {
-            _ if d >= dom.dims => 0..=0,
-            _ if d == a => -2..=1,
-            _ => -1..=1,
-        };
-        // The open cell of the stencil holding the most of both phases.
-        let mut best: Option<(f64, usize)> = None;
-        for z in range(2) {
-            for yy in range(1) {
-                for x in range(0) {
-                    let id = idx as isize + x * s[0] + yy * s[1] + z * s[2];
-                    if open(id) {
-                        let v = self.c[id as usize];
-                        let w = v * (1.0 - v);
-                        if w > 1e-3 && best.is_none_or(|(bw, _)| w > bw) {
-                            best = Some((w, id as usize));
-                        }
-                    }
-                }
-            }
-        }
-        let Some((_, line)) = best else { return [0.0; 3] };
-        // Its normal from the open cells (the ghosts read as its own colour).
-        let yext = std::env::var("YEXT").is_ok();
-        let mut loc = [0.0; 27];
-        let zr = if dom.dims == 3 { -1..=1isize } else { 0..=0 };
-        for dz in zr {
-            for dy in -1..=1isize {
-                for dx in -1..=1isize {
-                    let q = line as isize + dx * s[0] + dy * s[1] + dz * s[2];
-                    let mirror = line as isize - (dx * s[0] + dy * s[1] + dz * s[2]);
-                    loc[((dx + 1) + 3 * (dy + 1) + 9 * (dz + 1)) as usize] = if open(q) {
-                        self.c[q as usize]
-                    } else if yext && open(mirror) {
-                        2.0 * self.c[line] - self.c[mirror as usize]
-                    } else {
-                        self.c[line]
-                    };
-                }
-            }
-        }
-        let m = if std::env::var("YMYC").is_ok() {
-            wetpack_fluid::vof::normal::myc_normal(self.c, line, b.stride(), dom.dims)
-        } else {
-            wetpack_fluid::vof::normal::myc_normal(&loc, 13, [1, 3, 9], dom.dims)
-        };
-        let ml = (m[0] * m[0] + m[1] * m[1] + m[2] * m[2]).sqrt();
-        if ml == 0.0 {
-            return [0.0; 3];
-        }
-        let m = m.map(|v| v / ml);
-        let cos_d = m[0] * n_w[0] + m[1] * n_w[1] + m[2] * n_w[2];
-        let t = [0, 1, 2].map(|i| m[i] - cos_d * n_w[i]);
-        let tl = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
-        if tl < 1e-9 {
-            return [0.0; 3];
-        }
-        let mu = y.mu[line];
-        let k = self.length / (mu * b.h) * y.sigma * (theta.cos() - cos_d);
-        t.map(|v| k * v / tl)
-    }
-
     /// Whether the face of axis `a` at `idx` (between cells `idx - s[a]` and `idx`) lies near
     /// a contact line.
     fn near_line(&self, dom: &FlowDomain, a: usize, idx: usize) -> bool {
@@ -320,8 +209,7 @@ fn choose_target(
                         *wc = uc - up[c];
                     }
                     let wn = w[0] * n[0] + w[1] * n[1] + w[2] * n[2];
-                    let young = sl.young_slip(dom, a, r.idx, n, grains.contact_angle[g]);
-                    up[a] + (w[a] - wn * n[a]) * sl.length / (l + sl.length) + young[a]
+                    up[a] + (w[a] - wn * n[a]) * sl.length / (l + sl.length)
                 }
                 None => up[a],
             };
@@ -586,7 +474,7 @@ mod tests {
         }
         let mut plain = cover.clone();
         set_targets(&dom, &u, &mut plain, &grains, ForcingKind::Ghost, None);
-        let slip = ContactSlip { c: &c, length: 0.5 * h, young: None };
+        let slip = ContactSlip { c: &c, length: 0.5 * h };
         set_targets(&dom, &u, &mut cover, &grains, ForcingKind::Ghost, Some(slip));
         let (mut slipping, mut kept) = (0, 0);
         for a in 0..2 {

@@ -25,7 +25,7 @@ use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
     clear_forced, force_interior, force_velocity, forcing_momentum, keep_inertial, projected_interior, record_inertial,
     record_penalty, restore_rigid, rigid_interior, set_penalty, set_projection_inertia, set_targets, ContactSlip,
-    ForcingKind, YoungSlip,
+    ForcingKind,
 };
 use crate::held_pressure::HeldPressure;
 use crate::wetting::grain_cells;
@@ -51,17 +51,7 @@ pub const CONTACT_SLIP: f64 = 0.5;
 fn contact_slip<'a>(flow: &'a FlowSolver, params: &CouplingParams) -> Option<ContactSlip<'a>> {
     let on = params.grain_wetting && params.contact_slip > 0.0 && params.mobility == Mobility::Fixed;
     let tp = flow.two_phase.as_ref().filter(|_| on)?;
-    Some(ContactSlip {
-        c: &tp.c,
-        length: params.contact_slip * flow.dom.block.h,
-        young: std::env::var("YOUNG").is_ok().then_some(YoungSlip {
-            ghosts: &tp.ghosts,
-            mu: &flow.mu,
-            sigma: tp.sigma,
-            tension: &tp.tension,
-            rho: &flow.rho,
-        }),
-    })
+    Some(ContactSlip { c: &tp.c, length: params.contact_slip * flow.dom.block.h })
 }
 
 /// What damps the grid's shortest capillary wave in a coupled run with `mobility`: between

@@ -94,7 +94,6 @@ impl VofAdvection {
             *out = c[id] > 0.5;
         });
         let k = self.steps as usize;
-        let lmp = std::env::var("LMP").is_ok();
         for sweep in 0..dims {
             let d = (k + sweep) % dims;
             fill(c);
@@ -128,33 +127,6 @@ impl VofAdvection {
                             p.volume_in(lo, wid)
                         }
                     };
-                    let mut vol = vol;
-                    if lmp {
-                        if let Some(g) = grains {
-                            let dn = if vel > 0.0 { f } else { f - s[d] };
-                            if g.inside[up] && g.open(dn) {
-                                // TEMP: the ghost's flux brings no more (less) phase 1 than the
-                                // open cells around the receiving cell hold.
-                                let (mut lo, mut hi) = (cr[dn], cr[dn]);
-                                for dz in if dims == 3 { -1..=1isize } else { 0..=0 } {
-                                    for dy in -1..=1isize {
-                                        for dx in -1..=1isize {
-                                            let q = (dn as isize
-                                                + dx * s[0] as isize
-                                                + dy * s[1] as isize
-                                                + dz * s[2] as isize)
-                                                as usize;
-                                            if g.open(q) {
-                                                lo = lo.min(cr[q]);
-                                                hi = hi.max(cr[q]);
-                                            }
-                                        }
-                                    }
-                                }
-                                vol = vol.clamp(lo * w, hi * w);
-                            }
-                        }
-                    }
                     *out = vel.signum() * vol;
                 });
             }
