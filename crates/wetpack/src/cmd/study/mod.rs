@@ -78,6 +78,25 @@ fn reached(dir: &Path) -> f64 {
         .unwrap_or(0.0)
 }
 
+/// A running case's progress line: simulated time `t` of `end` s, and the wall time left at
+/// the rate since it started (from `from` s, a restart's checkpoint) `wall` s ago. The end is
+/// the latest it stops: a case that breaks through stops earlier.
+fn progress(t: f64, from: f64, end: f64, wall: f64) -> String {
+    let frac = (t / end).clamp(0.0, 1.0);
+    let left = if t > from {
+        format!("at most {:.0} s left", wall * (end - t).max(0.0) / (t - from))
+    } else {
+        "time left not known yet".into()
+    };
+    format!("t = {} of {} s ({:.0} %), {left}", short(t), short(end), 100.0 * frac)
+}
+
+/// A time in seconds as a person writes it: 0.25, 12.5, 60.
+fn short(v: f64) -> String {
+    let s = format!("{v:.3}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
 /// The last line a failed case printed.
 fn last_words(dir: &Path) -> String {
     std::fs::read_to_string(dir.join("log.txt"))
@@ -122,14 +141,17 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
             out.display()
         );
     }
-    let mut running: Vec<(usize, Child, Instant)> = Vec::new();
+    // (case, process, start, simulated time it started from: a restart's checkpoint).
+    let mut running: Vec<(usize, Child, Instant, f64)> = Vec::new();
     let mut next = 0;
     let mut last_report = Instant::now();
     loop {
         while stop.load(Ordering::Relaxed) == 0 && running.len() < jobs && next < study.cases.len() {
             if state[next] == CaseState::Pending {
                 let c = &study.cases[next];
-                running.push((next, launch(&study, c, &folder(&out, c), threads)?, Instant::now()));
+                let dir = folder(&out, c);
+                let from = if dir.join("checkpoint/state.bin").exists() { reached(&dir) } else { 0.0 };
+                running.push((next, launch(&study, c, &dir, threads)?, Instant::now(), from));
             }
             next += 1;
         }
@@ -139,7 +161,7 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
         std::thread::sleep(Duration::from_millis(200));
         let mut k = 0;
         while k < running.len() {
-            let (i, child, _) = &mut running[k];
+            let (i, child, _, _) = &mut running[k];
             match child.try_wait()? {
                 Some(status) => {
                     let dir = folder(&out, &study.cases[*i]);
@@ -157,12 +179,10 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
             }
         }
         if !opts.quiet && last_report.elapsed() > Duration::from_secs(10) {
-            for (i, _, started) in &running {
+            for (i, _, started, from) in &running {
                 let c = &study.cases[*i];
                 let t = reached(&folder(&out, c));
-                let frac = (t / c.end).clamp(0.0, 1.0);
-                let eta = if frac > 0.0 { started.elapsed().as_secs_f64() * (1.0 - frac) / frac } else { f64::NAN };
-                eprintln!("  {}: t = {t:.3e} of {:.3e} s ({:.0} %), ETA {eta:.0} s", c.name, c.end, 100.0 * frac);
+                eprintln!("  {}: {}", c.name, progress(t, *from, c.end, started.elapsed().as_secs_f64()));
             }
             last_report = Instant::now();
         }
@@ -182,4 +202,19 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
         );
     }
     Ok(if failed > 0 { ExitCode::from(1) } else { ExitCode::SUCCESS })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::progress;
+
+    /// The time left comes from the rate since the case started, not from the time a
+    /// restart's checkpoint had already reached.
+    #[test]
+    fn progress_counts_the_rate_since_the_start() {
+        // Restarted at 10 s, at 12 s after 60 s of wall: 2 simulated s a minute, 48 s to go.
+        assert_eq!(progress(12.0, 10.0, 60.0, 60.0), "t = 12 of 60 s (20 %), at most 1440 s left");
+        assert_eq!(progress(0.25, 0.0, 60.0, 5.0), "t = 0.25 of 60 s (0 %), at most 1195 s left");
+        assert_eq!(progress(10.0, 10.0, 60.0, 30.0), "t = 10 of 60 s (17 %), time left not known yet");
+    }
 }
