@@ -319,11 +319,14 @@ fn row_of(case: &Case, block: &Block, dt: f64, sim: &Sim, wall: f64) -> SeriesRo
         }
         set(&mut row, "max_speed", max_speed(&f.dom, &f.u));
         if f.two_phase.is_some() {
-            // Expected: the start volume plus what the inlets injected (until phase 1 leaves).
+            // Expected: the start volume plus what the inlets injected, less what left through
+            // the outlets.
             let v = f.phase_volume();
+            let out = f.phase1_outflow();
             let expected = sim.phase1.0 + sim.phase1.1 * time;
             set(&mut row, "invading_volume", v);
-            set(&mut row, "volume_error", (v - expected) / expected.max(f64::MIN_POSITIVE));
+            set(&mut row, "volume_error", (v + out - expected) / expected.max(f64::MIN_POSITIVE));
+            set(&mut row, "phase1_outflow", out);
             set(&mut row, "volume_relocated", f.relocated_volume() / expected.max(f64::MIN_POSITIVE));
         }
         if let Some(d) = sim.model.max_divergence() {

@@ -542,6 +542,7 @@ impl FlowSolver {
             let mut work = tp.ghosts.take_work();
             let (ghosts, kappa) = (&tp.ghosts, &tp.kappa);
             let mut fill = |f: &mut [f64]| ghosts.fill_with(dom, f, kappa, &mut work);
+            tp.advection.set_outlets(&dom.block, &dom.outlets, &dom.fluid);
             tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.grain_colour(dom));
             // A source cell gains its inlet's colour at the rate s; the sweeps credited it the
             // start-of-step indicator instead (the c_c div u terms), so the difference is
@@ -609,6 +610,11 @@ impl FlowSolver {
         let dom = &self.dom;
         let open = crate::loops::par_sum(b, b.n, |_, _, _, id| if tp.ghosts.is_open(dom, id) { tp.c[id] } else { 0.0 });
         open * dom.cell_volume()
+    }
+
+    /// Phase-1 volume carried out through the outlets since the start, m3.
+    pub fn phase1_outflow(&self) -> f64 {
+        self.two_phase.as_ref().map_or(0.0, |tp| tp.advection.outflow * self.dom.cell_volume())
     }
 
     /// Phase-1 volume that the surfaces of grains put into the fluid (negative: took out),

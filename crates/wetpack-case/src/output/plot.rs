@@ -48,6 +48,7 @@ pub fn column_label(name: &str) -> String {
         "invading_volume" => "invading volume (m3)",
         "volume_error" => "relative volume error",
         "volume_relocated" => "water taken back away from the grains (relative)",
+        "phase1_outflow" => "water out through the outlets (m3)",
         "kinetic_energy" => "grain kinetic energy (J)",
         "contacts" => "grain contacts",
         "max_speed" => "largest fluid speed (m/s)",

@@ -28,6 +28,7 @@ pub const COLUMNS: &[&str] = &[
     "max_cfl",
     "grains_lost",
     "volume_relocated",
+    "phase1_outflow",
 ];
 
 /// One row; `None` writes an empty cell.

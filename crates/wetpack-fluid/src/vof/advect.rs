@@ -49,6 +49,13 @@ pub struct VofAdvection {
     pub spill: GrainSpill,
     /// Steps advected (selects the sweep order).
     pub steps: u64,
+    /// Phase-1 volume carried out through the outlet faces, summed over the run, cell volumes.
+    #[serde(default)]
+    pub outflow: f64,
+    /// Per axis, the outlet faces with the sign of the outward direction along the axis
+    /// ([`VofAdvection::set_outlets`]).
+    #[serde(skip)]
+    outlets: [Vec<(usize, f64)>; 3],
 }
 
 impl VofAdvection {
@@ -59,6 +66,25 @@ impl VofAdvection {
             cc: vec![false; block.len()],
             spill: GrainSpill::default(),
             steps: 0,
+            outflow: 0.0,
+            outlets: Default::default(),
+        }
+    }
+
+    /// The outlet faces whose phase-1 fluxes [`VofAdvection::outflow`] sums: per axis `a`, the
+    /// face indices `faces[a]` (the low face of the cell of that index) and `fluid`, which
+    /// tells on which side of each the fluid lies. Kept once set (a domain's outlets do not
+    /// change; a restart sets them again).
+    pub fn set_outlets(&mut self, block: &Block, faces: &[Vec<usize>; 3], fluid: &[bool]) {
+        if (0..3).all(|a| self.outlets[a].len() == faces[a].len()) {
+            return;
+        }
+        let s = block.stride();
+        for a in 0..3 {
+            self.outlets[a] = faces[a]
+                .iter()
+                .map(|&f| (f, if f >= s[a] && fluid.get(f - s[a]).copied().unwrap_or(false) { 1.0 } else { -1.0 }))
+                .collect();
         }
     }
 
@@ -130,6 +156,7 @@ impl VofAdvection {
                     *out = vel.signum() * vol;
                 });
             }
+            self.outflow += self.outlets[d].iter().map(|&(f, out)| out * self.flux[f]).sum::<f64>();
             if let Some(g) = grains {
                 self.spill.add_fluxes(g.wetting, &|id| g.open(id), &self.flux, s[d]);
             }
@@ -220,5 +247,41 @@ mod tests {
         assert!(((v1 - v0) / v0).abs() < 1e-12, "volume error {}", (v1 - v0) / v0);
         assert!(lo >= 0.0 && hi <= 1.0);
         assert!(e / v0 < 0.15, "shape error E1 = {}", e / v0);
+    }
+
+    /// Phase 1 carried out through an outlet is counted: what the owned cells hold plus the
+    /// outflow stays the start volume, and a blob swept wholly through the outlet is counted
+    /// whole.
+    #[test]
+    fn outflow_through_an_outlet_is_counted() {
+        use wetpack_grid::{CellMask, FaceBoundaries};
+        let h = 1e-3;
+        let block = Block::single([20.0 * h, 5.0 * h, h], [20, 5, 1], [0.0; 3]).unwrap();
+        let mask = CellMask::all_open(&block);
+        let bc =
+            [BoundaryKind::Wall, BoundaryKind::Outlet { pressure: 0.0 }].into_iter().chain([BoundaryKind::Wall; 4]);
+        let bc: [BoundaryKind; 6] = bc.collect::<Vec<_>>().try_into().unwrap();
+        let dom = FlowDomain::new(block.clone(), FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[], 0.0).unwrap();
+        let mut c = vec![0.0; block.len()];
+        for j in 1..4 {
+            c[block.idx(13, j, 0)] = 0.5;
+            for i in 14..18 {
+                c[block.idx(i, j, 0)] = 1.0;
+            }
+        }
+        let owned = |c: &[f64]| block.owned().map(|(i, j, k)| c[block.idx(i, j, k)]).sum::<f64>();
+        let v0 = owned(&c);
+        let speed = 1e-3;
+        let u = [vec![speed; block.len()], vec![0.0; block.len()], vec![0.0; block.len()]];
+        let dt = 0.4 * h / speed;
+        let mut adv = VofAdvection::new(&block);
+        adv.set_outlets(&block, &dom.outlets, &dom.fluid);
+        let mut fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
+        for step in 0..25 {
+            adv.advect(&block, 2, &mut c, &u, dt, &mut fill, None);
+            let left = owned(&c) + adv.outflow;
+            assert!((left - v0).abs() < 1e-12 * v0, "step {step}: {left} against {v0}");
+        }
+        assert!((adv.outflow - v0).abs() < 1e-12 * v0, "outflow {} of {v0}", adv.outflow);
     }
 }
