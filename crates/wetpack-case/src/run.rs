@@ -28,7 +28,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 use wetpack_couple::SolidFractionScratch;
 use wetpack_dem::diagnostics::pack_means;
-use wetpack_fluid::diagnostics::{centred_velocity, injection_pressure, max_speed, phase1_path_to_outlet, PathScratch};
+use wetpack_fluid::diagnostics::{
+    centred_velocity, injection_pressure, max_speed, phase1_left, phase1_path_to_outlet, PathScratch,
+};
 use wetpack_fluid::StepStats;
 use wetpack_grid::{Block, CellMask};
 
@@ -499,12 +501,14 @@ fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall:
     checkpoint::write(&path, &case_to_toml(&loaded.case), &loaded.base_dir, &sim.model, &state)
 }
 
-/// True when phase 1 has reached an outlet of a two-phase flow.
+/// True when phase 1 has reached an outlet of a two-phase flow: joined to an inlet by a path,
+/// or a cell's volume of it gone out through the outlets.
 fn reached_outlet(model: &Model, scratch: &mut PathScratch) -> bool {
     match model.flow() {
-        Some(f) => {
-            f.two_phase.as_ref().is_some_and(|tp| phase1_path_to_outlet(&f.dom, &tp.c, |c| f.colour_counts(c), scratch))
-        }
+        Some(f) => f.two_phase.as_ref().is_some_and(|tp| {
+            phase1_left(&f.dom, f.phase1_outflow())
+                || phase1_path_to_outlet(&f.dom, &tp.c, |c| f.colour_counts(c), scratch)
+        }),
         None => false,
     }
 }

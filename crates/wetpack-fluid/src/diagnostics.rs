@@ -64,6 +64,19 @@ const SEEN: u8 = 1;
 /// A fluid cell next to an outlet face.
 const AT_OUTLET: u8 = 2;
 
+/// Phase-1 volume, in cells, that leaving through the outlets makes a breakthrough
+/// ([`phase1_left`]).
+pub const LEFT_CELLS: f64 = 1.0;
+
+/// Breakthrough by what left: true when the phase 1 carried out through the outlets since the
+/// start (`outflow`, m3) reaches [`LEFT_CELLS`] cell volumes. A finger can reach the outlet
+/// through throats narrower than a cell whose cells hold less than [`PATH_COLOUR`]: in the
+/// fixed 30-degree quick reference cell water left through the rim from 15-16 s, and a path
+/// formed only at 28.9 s.
+pub fn phase1_left(dom: &FlowDomain, outflow: f64) -> bool {
+    outflow >= LEFT_CELLS * dom.cell_volume()
+}
+
 /// Least colour of the cells of a breakthrough path ([`phase1_path_to_outlet`]).
 pub const PATH_COLOUR: f64 = 0.1;
 

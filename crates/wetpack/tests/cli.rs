@@ -414,6 +414,16 @@ plots = false
     let e = s["displacement_efficiency"].as_f64().expect("an efficiency");
     assert!((e - (1.0 - 0.5 * h / l)).abs() < 1e-3 + 1e-9, "efficiency {e}");
     assert!(s["finger_width"].is_null(), "{}", s["finger_width"]);
+    // The front stops the run when it fills the outlet's cells past half: less than one cell of
+    // water has left by then (else the outflow would have stopped it first), and the volume
+    // error counts what left (it stays at the level of the pressure tolerance, 1e-8).
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    let head: Vec<&str> = series.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| head.iter().position(|h| *h == name).expect(name);
+    let last: Vec<f64> = series.lines().last().unwrap().split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect();
+    let out_v = last[col("phase1_outflow")];
+    assert!((0.0..h * h * b).contains(&out_v), "outflow {out_v} m3 at breakthrough");
+    assert!(last[col("volume_error")].abs() < 1e-8, "volume error {}", last[col("volume_error")]);
 }
 
 #[test]
