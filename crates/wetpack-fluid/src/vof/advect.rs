@@ -53,9 +53,9 @@ pub struct VofAdvection {
     #[serde(default)]
     pub outflow: f64,
     /// Per axis, the outlet faces with the sign of the outward direction along the axis
-    /// ([`VofAdvection::set_outlets`]).
+    /// ([`VofAdvection::set_outlets`]; None until set, and after a restart).
     #[serde(skip)]
-    outlets: [Vec<(usize, f64)>; 3],
+    outlets: Option<[Vec<(usize, f64)>; 3]>,
 }
 
 impl VofAdvection {
@@ -67,7 +67,7 @@ impl VofAdvection {
             spill: GrainSpill::default(),
             steps: 0,
             outflow: 0.0,
-            outlets: Default::default(),
+            outlets: None,
         }
     }
 
@@ -76,16 +76,13 @@ impl VofAdvection {
     /// tells on which side of each the fluid lies. Kept once set (a domain's outlets do not
     /// change; a restart sets them again).
     pub fn set_outlets(&mut self, block: &Block, faces: &[Vec<usize>; 3], fluid: &[bool]) {
-        if (0..3).all(|a| self.outlets[a].len() == faces[a].len()) {
+        if self.outlets.is_some() {
             return;
         }
         let s = block.stride();
-        for a in 0..3 {
-            self.outlets[a] = faces[a]
-                .iter()
-                .map(|&f| (f, if f >= s[a] && fluid.get(f - s[a]).copied().unwrap_or(false) { 1.0 } else { -1.0 }))
-                .collect();
-        }
+        let outward =
+            |a: usize, f: usize| if f >= s[a] && fluid.get(f - s[a]).copied().unwrap_or(false) { 1.0 } else { -1.0 };
+        self.outlets = Some([0, 1, 2].map(|a| faces[a].iter().map(|&f| (f, outward(a, f))).collect()));
     }
 
     /// A padded-cell array that is scratch between advections (its face fluxes), for other
@@ -156,7 +153,9 @@ impl VofAdvection {
                     *out = vel.signum() * vol;
                 });
             }
-            self.outflow += self.outlets[d].iter().map(|&(f, out)| out * self.flux[f]).sum::<f64>();
+            if let Some(outlets) = &self.outlets {
+                self.outflow += outlets[d].iter().map(|&(f, out)| out * self.flux[f]).sum::<f64>();
+            }
             if let Some(g) = grains {
                 self.spill.add_fluxes(g.wetting, &|id| g.open(id), &self.flux, s[d]);
             }
@@ -258,9 +257,8 @@ mod tests {
         let h = 1e-3;
         let block = Block::single([20.0 * h, 5.0 * h, h], [20, 5, 1], [0.0; 3]).unwrap();
         let mask = CellMask::all_open(&block);
-        let bc =
-            [BoundaryKind::Wall, BoundaryKind::Outlet { pressure: 0.0 }].into_iter().chain([BoundaryKind::Wall; 4]);
-        let bc: [BoundaryKind; 6] = bc.collect::<Vec<_>>().try_into().unwrap();
+        let mut bc = [BoundaryKind::Wall; 6];
+        bc[1] = BoundaryKind::Outlet { pressure: 0.0 };
         let dom = FlowDomain::new(block.clone(), FaceBoundaries(bc), [[0.0; 3]; 6], &mask, false, &[], 0.0).unwrap();
         let mut c = vec![0.0; block.len()];
         for j in 1..4 {
