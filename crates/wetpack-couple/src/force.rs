@@ -33,6 +33,10 @@ pub struct GrainLoads {
     pub torque: Vec<V3>,
     /// The forcing term alone (first term of the module doc), N.
     pub forcing: Vec<V3>,
+    /// The pressure's share of the load, `-sum_f s_if V (dp/dx_a)_f e_a` over the grain's
+    /// faces, N: what contacts must carry to hold the grain against the flow.
+    #[serde(default)]
+    pub pressure: Vec<V3>,
     /// Scratch: the covered momentum of this step before it goes to the grains.
     momentum: Vec<[f64; 6]>,
 }
@@ -71,6 +75,7 @@ pub fn grain_loads(
     dom: &FlowDomain,
     rho: &[f64],
     u: &[Vec<f64>; 3],
+    p: &[f64],
     gravity: [f64; 3],
     cover: &Cover,
     grains: &mut Grains,
@@ -81,51 +86,54 @@ pub fn grain_loads(
     loads.force.resize(n, [0.0; 3]);
     loads.torque.resize(n, [0.0; 3]);
     loads.forcing.resize(n, [0.0; 3]);
+    loads.pressure.resize(n, [0.0; 3]);
     let b = &dom.block;
-    let v = dom.cell_volume();
-    let GrainLoads { force, torque, forcing, momentum } = loads;
+    let (v, h, s) = (dom.cell_volume(), b.h, b.stride());
+    let GrainLoads { force, torque, forcing, pressure, momentum } = loads;
     momentum.resize(n, [0.0; 6]);
     covered_momentum(dom, rho, u, cover, grains, momentum);
     grains.fluid_momentum.resize(n, [0.0; 6]);
     let (pos, before, after) = (&grains.pos, &grains.fluid_momentum, &*momentum);
     let planar = grains.shape.is_planar();
-    force.par_iter_mut().zip(torque.par_iter_mut()).zip(forcing.par_iter_mut()).enumerate().for_each(
-        |(g, ((f, t), fb))| {
-            let c = pos[g];
-            let (mut force, mut torque, mut mass) = ([0.0; 3], [0.0; 3], 0.0);
-            for e in &cover.per_grain[g] {
-                let (slot, idx) = (e.slot as usize, e.idx as usize);
-                if slot == CELL {
-                    mass += e.frac as f64 * rho[idx] * v;
-                    continue;
-                }
-                let rec = cover.record(slot, idx).expect("a listed place has a record");
-                let mut dp = [0.0; 3];
-                dp[slot] =
-                    -(e.frac as f64 / rec.lambda) * face_density(dom, rho, slot, idx) * v * (rec.forced + rec.inertial)
-                        / dt;
-                let x = entry_position(b, e);
-                let l = cross([x[0] - c[0], x[1] - c[1], x[2] - c[2]], dp);
-                for k in 0..3 {
-                    force[k] += dp[k];
-                    torque[k] += l[k];
-                }
+    let out = force.par_iter_mut().zip(torque.par_iter_mut()).zip(forcing.par_iter_mut()).zip(pressure.par_iter_mut());
+    out.enumerate().for_each(|(g, (((f, t), fb), fp))| {
+        let c = pos[g];
+        let (mut force, mut torque, mut mass, mut push) = ([0.0; 3], [0.0; 3], 0.0, [0.0; 3]);
+        for e in &cover.per_grain[g] {
+            let (slot, idx) = (e.slot as usize, e.idx as usize);
+            if slot == CELL {
+                mass += e.frac as f64 * rho[idx] * v;
+                continue;
             }
-            *fb = force;
-            let (p0, p1) = (before[g], after[g]);
+            let rec = cover.record(slot, idx).expect("a listed place has a record");
+            push[slot] -= (e.frac as f64 / rec.lambda) * v * (p[idx] - p[idx - s[slot]]) / h;
+            let mut dp = [0.0; 3];
+            dp[slot] =
+                -(e.frac as f64 / rec.lambda) * face_density(dom, rho, slot, idx) * v * (rec.forced + rec.inertial)
+                    / dt;
+            let x = entry_position(b, e);
+            let l = cross([x[0] - c[0], x[1] - c[1], x[2] - c[2]], dp);
             for k in 0..3 {
-                force[k] += (p1[k] - p0[k]) / dt - mass * gravity[k];
-                torque[k] += (p1[3 + k] - p0[3 + k]) / dt;
+                force[k] += dp[k];
+                torque[k] += l[k];
             }
-            if planar {
-                // Disks move in the plane: the plates take the load across the gap.
-                force[2] = 0.0;
-                torque[0] = 0.0;
-                torque[1] = 0.0;
-            }
-            *f = force;
-            *t = torque;
-        },
-    );
+        }
+        *fb = force;
+        let (p0, p1) = (before[g], after[g]);
+        for k in 0..3 {
+            force[k] += (p1[k] - p0[k]) / dt - mass * gravity[k];
+            torque[k] += (p1[3 + k] - p0[3 + k]) / dt;
+        }
+        if planar {
+            // Disks move in the plane: the plates take the load across the gap.
+            force[2] = 0.0;
+            torque[0] = 0.0;
+            torque[1] = 0.0;
+            push[2] = 0.0;
+        }
+        *fp = push;
+        *f = force;
+        *t = torque;
+    });
     std::mem::swap(&mut grains.fluid_momentum, momentum);
 }

@@ -25,12 +25,12 @@ use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
     clear_forced, force_interior, force_velocity, forcing_momentum, keep_inertial, projected_interior, record_inertial,
     record_penalty, restore_rigid, rigid_interior, set_penalty, set_projection_inertia, set_targets, ContactSlip,
-    ForcingKind,
+    ForcingKind, Holding,
 };
 use crate::held_pressure::HeldPressure;
 use crate::wetting::grain_cells;
 use std::time::Instant;
-use wetpack_dem::DemSystem;
+use wetpack_dem::{DemSystem, Grains};
 use wetpack_fluid::timestep::{capillary_dt, CapillaryDamping};
 use wetpack_fluid::vof::solid::{GrainCell, GrainSurface};
 use wetpack_fluid::{FlowDomain, FlowSolver, SolveStats, StepStats};
@@ -55,15 +55,49 @@ fn contact_slip<'a>(flow: &'a FlowSolver, params: &CouplingParams) -> Option<Con
 }
 
 /// What damps the grid's shortest capillary wave in a coupled run with `mobility`: between
-/// plates (`gap`, m) and with fixed grains, the plates' friction as for the fluid alone, since
-/// the fixed grains' faces then hold against a pressure change (the implicit forcing,
-/// [`set_projection_inertia`]); nothing elsewhere, Brackbill's step (docs/method.md, "The
-/// capillary step"). Mobile grains answer with their own inertia, which at the larger step
-/// is no longer much above the oil's `rho + 12 mu dt / b^2`: disks held by the plates'
-/// friction let the oil through and their pack's pressure fell 14 % below the fixed pack's.
+/// plates (`gap`, m), the plates' friction as for the fluid alone, since the grains' faces
+/// answer a pressure change as the grains do, fixed or mobile (their inertia in the
+/// projection, [`set_projection_inertia`], with the share of it that contacts and plates take
+/// off a mobile grain, [`held_shares`]); nothing elsewhere, Brackbill's step (docs/method.md,
+/// "The capillary step").
 pub fn coupled_capillary_damping(gap: Option<f64>, implicit: bool, mobility: Mobility) -> CapillaryDamping {
-    let held = implicit && mobility == Mobility::Fixed;
+    let held = implicit && mobility != Mobility::Uncoupled;
     CapillaryDamping { plates: gap.filter(|_| held), ..CapillaryDamping::NONE }
+}
+
+/// Per grain and axis, the share of a pressure change that something other than the fluid
+/// takes off the grain over a step of `dt` (docs/method.md, "Grains in the projection"): the
+/// mean force of the DEM's contacts and plates over the step, from the velocity change it
+/// left, `F_o = m (v - v_before) / dt - F_ext - m g`, against the pressure's share of the
+/// fluid load, `h_a = min(|F_o,a| / |F_p,a|, 1)` (1 where the grain takes a force and no
+/// pressure load, 0 where neither). A grain the oil carries takes `F_o = 0`; one held still by
+/// a jammed pack or by the plates' friction takes `F_o = -F_ext`, whose pressure part is
+/// `F_p`. Fixed grains take 1.
+pub fn held_shares(
+    g: &Grains,
+    before: &[[f64; 3]],
+    dt: f64,
+    gravity: [f64; 3],
+    loads: &GrainLoads,
+    out: &mut Vec<[f64; 3]>,
+) {
+    out.clear();
+    out.extend((0..g.len()).map(|i| {
+        if g.fixed[i] {
+            return [1.0; 3];
+        }
+        let p = loads.pressure.get(i).copied().unwrap_or([0.0; 3]);
+        let mut h = [0.0; 3];
+        for a in 0..3 {
+            let other = g.mass[i] * ((g.vel[i][a] - before[i][a]) / dt - gravity[a]) - g.ext_force[i][a];
+            h[a] = match (other.abs(), p[a].abs()) {
+                (0.0, _) => 0.0,
+                (o, p) if o >= p => 1.0,
+                (o, p) => o / p,
+            };
+        }
+        h
+    }));
 }
 
 /// How grains and fluid interact.
@@ -231,6 +265,13 @@ pub struct CoupledSystem {
     /// Scratch: the held cells whose pressure is extended after each step.
     #[serde(skip)]
     held_pressure: HeldPressure,
+    /// Scratch: the grains' velocities before this step's DEM steps.
+    #[serde(skip)]
+    vel_before: Vec<[f64; 3]>,
+    /// Per grain and axis, the share of a pressure change that contacts and plates take off
+    /// the grain in this step ([`held_shares`]).
+    #[serde(skip)]
+    held: Vec<[f64; 3]>,
 }
 
 impl CoupledSystem {
@@ -253,6 +294,8 @@ impl CoupledSystem {
             rigid: Vec::new(),
             kept: Vec::new(),
             held_pressure: HeldPressure::default(),
+            vel_before: Vec::new(),
+            held: Vec::new(),
         };
         if s.params.mobility != Mobility::Uncoupled {
             s.track();
@@ -294,7 +337,7 @@ impl CoupledSystem {
 
     /// The time step the flow allows now, capped for mobile grains so that no grain surface
     /// moves more than `grain_cfl` cells, s. The capillary step is
-    /// [`coupled_capillary_damping`]'s: between plates fixed grains count the plates' damping
+    /// [`coupled_capillary_damping`]'s: between plates coupled grains count the plates' damping
     /// as the fluid alone does. On a resolved grid coupled grains keep Brackbill's step rather
     /// than the larger one the viscosity allows the fluid alone: there the floating disk's rest
     /// height moved by 5 % at the viscous step.
@@ -335,8 +378,11 @@ impl CoupledSystem {
         let mut sec = StageSeconds::default();
         if mobility != Mobility::Fixed && !self.dem.grains.is_empty() {
             let n = self.dem_steps(dt);
+            self.vel_before.clone_from(&self.dem.grains.vel);
             self.dem.advance(dt / n as f64, n);
             stats.dem_steps = n;
+            let g = &self.dem.grains;
+            held_shares(g, &self.vel_before, dt, self.dem.params.gravity, &self.loads, &mut self.held);
         }
         lap(&mut sec.dem);
         let coupled = mobility != Mobility::Uncoupled;
@@ -389,8 +435,8 @@ impl CoupledSystem {
         let inertial = implicit && self.flow.dom.gap.is_some();
         if inertial {
             let f = &mut self.flow;
-            let held = mobility == Mobility::Fixed;
-            set_projection_inertia(&f.dom, &f.rho, &self.cover, &self.dem.grains, held, &mut f.penalty);
+            let holding = if mobility == Mobility::Fixed { Holding::Fixed } else { Holding::Shares(&self.held) };
+            set_projection_inertia(&f.dom, &f.rho, &self.cover, &self.dem.grains, holding, &mut f.penalty);
         }
         lap(&mut sec.advection);
         sec.curvature = self.flow.curvature_seconds - before;
@@ -417,7 +463,7 @@ impl CoupledSystem {
             let f = &self.flow;
             stats.forcing_momentum = forcing_momentum(&f.dom, &f.rho, &self.cover);
             let g = &mut self.dem.grains;
-            grain_loads(&f.dom, &f.rho, &f.u, f.params.gravity, &self.cover, g, dt, &mut self.loads);
+            grain_loads(&f.dom, &f.rho, &f.u, &f.p, f.params.gravity, &self.cover, g, dt, &mut self.loads);
             if mobility == Mobility::Mobile {
                 self.dem.set_external_loads(&self.loads.force, &self.loads.torque);
             } else {
@@ -513,4 +559,45 @@ fn displaced_weight(
         })
         .collect();
     (force, vec![[0.0; 3]; n])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use wetpack_dem::Shape;
+
+    /// The held shares from the DEM's velocity change: a grain whose change is its fluid load's
+    /// and gravity's is free (0), one that did not move under its load is held (1), one whose
+    /// contacts took half its pressure load is half held, and a fixed grain is held.
+    #[test]
+    fn held_shares_read_what_the_dem_did() {
+        let mut g = Grains::new(Shape::Disk { length: 1e-3 });
+        for x in 0..4 {
+            g.push([x as f64 * 0.01, 0.0, 0.0], 2.5e-3, 25_000.0, 0).unwrap();
+        }
+        g.fixed[3] = true;
+        let dt = 1e-3;
+        let gravity = [0.0, -2.0, 0.0];
+        let m = g.mass[0];
+        let load = [3e-4, -1e-4, 0.0];
+        let mut loads = GrainLoads::default();
+        loads.pressure = vec![load; 4];
+        let before = vec![[0.0; 3]; 4];
+        for i in 0..4 {
+            g.ext_force[i] = load;
+        }
+        // Free: v = dt (F / m + g).
+        g.vel[0] = [0, 1, 2].map(|a| dt * (load[a] / m + gravity[a]));
+        // Held: no change at all (the contacts and plates took F + m g).
+        g.vel[1] = [0.0; 3];
+        // Half the x load taken off, y free.
+        g.vel[2] = [dt * 0.5 * load[0] / m, dt * (load[1] / m + gravity[1]), 0.0];
+        let mut h = Vec::new();
+        held_shares(&g, &before, dt, gravity, &loads, &mut h);
+        let close = |a: [f64; 3], b: [f64; 3]| (0..2).all(|k| (a[k] - b[k]).abs() < 1e-9);
+        assert!(close(h[0], [0.0; 3]), "{:?}", h[0]);
+        assert!(close(h[1], [1.0; 3]), "{:?}", h[1]);
+        assert!(close(h[2], [0.5, 0.0, 0.0]), "{:?}", h[2]);
+        assert_eq!(h[3], [1.0; 3]);
+    }
 }

@@ -469,11 +469,15 @@ plots = false
     assert_eq!(s["displaced_percent"].as_f64(), Some(0.0), "it moved less than its radius");
 }
 
-/// The reference cell with its 241 disks mobile, at the capillary step (1.5e-3 s), for 0.1 s:
-/// the oil carries the disks smoothly. With the plates' friction of the open fluid also in
-/// the projection's density on the grains' faces, the grains received the pressure impulse
-/// damped sixfold and the run oscillated with growing amplitude: within 0.1 s the injection
-/// pressure swung by 20 kPa and the largest speed reached 0.27 m/s, 36 times the inlet's.
+/// The reference cell with its 241 disks mobile, at the plates' capillary step (3.9e-3 s),
+/// for 0.1 s: the oil carries the disks smoothly. With the plates' friction of the open fluid
+/// also in the projection's density on the grains' faces, the grains received the pressure
+/// impulse damped sixfold and the run oscillated with growing amplitude: within 0.1 s the
+/// injection pressure swung by 20 kPa and the largest speed reached 0.27 m/s, 36 times the
+/// inlet's. The impulsive start still rings through the explicit coupling for a few steps
+/// and decays, at either step: at Brackbill's 1.7e-3 s the pressure read 313, 142, -86 and
+/// -52 Pa at the first four steps and 52-54 Pa from 0.04 s; at 3.9e-3 s, 199, 60, -66, 41
+/// and 141 Pa and 45-58 Pa from 0.085 s (the swing shrinks by about 0.86 a step).
 #[test]
 fn mobile_disks_in_the_gap_averaged_reference_cell_run_smoothly() {
     let dir = tempfile::tempdir().unwrap();
@@ -484,15 +488,27 @@ fn mobile_disks_in_the_gap_averaged_reference_cell_run_smoothly() {
     let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
     let header: Vec<&str> = series.lines().next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
-    let (p, speed, dt) = (col("injection_pressure"), col("max_speed"), col("dt"));
-    for line in series.lines().skip(2) {
-        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+    let (t, p, speed, dt) = (col("time"), col("injection_pressure"), col("max_speed"), col("dt"));
+    let rows: Vec<Vec<f64>> =
+        series.lines().skip(2).map(|line| line.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    let swing = |from: f64, to: f64| {
+        let ps = rows.iter().filter(|v| v[t] > from && v[t] <= to).map(|v| v[p]);
+        ps.clone().fold(f64::MIN, f64::max) - ps.fold(f64::MAX, f64::min)
+    };
+    for v in &rows {
         // The inlet's own speed (7.5e-3 m/s at its rim) bounds the flow; the carried pack
-        // needs a few tens of Pa.
-        assert!(v[speed] < 1.0e-2, "max speed {} m/s in {line}", v[speed]);
-        assert!(v[p] > 0.0 && v[p] < 200.0, "injection pressure {} Pa in {line}", v[p]);
-        assert!(v[dt] > 1.0e-3, "step {} s in {line}", v[dt]);
+        // needs a few tens of Pa once the start has rung out.
+        assert!(v[speed] < 1.0e-2, "max speed {} m/s in {v:?}", v[speed]);
+        assert!(v[p].abs() < 400.0, "injection pressure {} Pa in {v:?}", v[p]);
+        if v[t] > 0.06 {
+            assert!(v[p] > 20.0 && v[p] < 100.0, "injection pressure {} Pa in {v:?}", v[p]);
+        }
     }
+    // The plates' step (3.9e-3 s) is taken; the rows' steps are the ones cut to the outputs.
+    let largest = rows.iter().map(|v| v[dt]).fold(0.0, f64::max);
+    assert!(largest > 3.0e-3, "largest step {largest} s");
+    let (early, late) = (swing(0.0, 0.05), swing(0.05, 0.1));
+    assert!(late < 0.5 * early, "the start's swing grew: {early} Pa in the first 0.05 s, {late} Pa after");
     // summary.json splits the run's wall time over the stages of the coupled step and the
     // outputs: every stage is there, DEM and the pressure took time, and the stages add up
     // to no more than the run's wall time.
@@ -528,11 +544,13 @@ fn reference_row(out: &Path, sets: &[&str]) -> Vec<(String, f64)> {
 fn plates_that_hold_mobile_disks_give_the_fixed_packs_pressure() {
     // Mobile disks on plates of friction 100: the fluid's drag (below 1e-3 N) never reaches
     // mu_p N (0.45 N), so no disk moves and the injection pressure is the fixed pack's. With
-    // the plates' friction off, the same disks are carried with the oil. Measured at 0.05 s:
-    // held 918.1 Pa, fixed 921.6 Pa (0.4 % apart; the fixed pack steps at the plates'
-    // capillary step, the mobile one at Brackbill's, and the fixed grains' contact lines
-    // slip). Before the grains' faces took the grains' inertia in the projection both read
-    // 420 Pa, 55 % below the pressure at a tenth of the step.
+    // the plates' friction off, the same disks are carried with the oil. Measured at 0.05 s,
+    // both at the plates' capillary step: held 926.0 Pa, fixed 921.7 Pa (0.5 % apart; the
+    // fixed grains' contact lines slip). The held disks' faces are stiff in the projection
+    // because the DEM's plate force takes the pressure off them (`held_shares`); with their
+    // own density there they let the oil through, 791.2 Pa. Before the grains' faces took the
+    // grains' inertia in the projection both read 420 Pa, 55 % below the pressure at a tenth
+    // of the step.
     let dir = tempfile::tempdir().unwrap();
     let value = |row: &[(String, f64)], name: &str| row.iter().find(|(h, _)| h == name).unwrap().1;
     let gravity = "physics.gravity=[0, 0, -9.81]";
@@ -560,6 +578,25 @@ fn a_fixed_packs_pressure_does_not_depend_on_the_step() {
     let adaptive = value(&reference_row(&dir.path().join("adaptive"), &[]), "injection_pressure");
     let small = value(&reference_row(&dir.path().join("small"), &["time.dt_max=2e-4"]), "injection_pressure");
     assert!((adaptive / small - 1.0).abs() < 0.02, "{adaptive} Pa at the adaptive step, {small} Pa at 2e-4 s");
+}
+
+#[test]
+fn a_mobile_packs_pressure_does_not_depend_on_the_step() {
+    // Mobile disks step at the plates' capillary step (3.9e-3 s), as a fixed pack does: their
+    // faces answer a pressure change with the disks' own density, as the disks do, stiffened
+    // by the share the contacts take (`held_shares`). Once the impulsive start has rung out,
+    // at 0.3 s: 49.93 Pa against 49.88 Pa at 5e-4 s (0.1 %), the mean grain speed within
+    // 0.3 %.
+    let dir = tempfile::tempdir().unwrap();
+    let value = |row: &[(String, f64)], name: &str| row.iter().find(|(h, _)| h == name).unwrap().1;
+    let sets = ["coupling.mode=mobile", "time.end=0.3", "output.interval=0.3"];
+    let adaptive = reference_row(&dir.path().join("adaptive"), &sets);
+    let small = reference_row(&dir.path().join("small"), &[&sets[..], &["time.dt_max=5e-4"]].concat());
+    assert!(value(&adaptive, "step") < 0.2 * value(&small, "step"), "{} steps", value(&adaptive, "step"));
+    for (name, tol) in [("injection_pressure", 0.02), ("mean_particle_speed", 0.01)] {
+        let (a, b) = (value(&adaptive, name), value(&small, name));
+        assert!((a / b - 1.0).abs() < tol, "{name}: {a} at the adaptive step, {b} at 5e-4 s");
+    }
 }
 
 #[test]
