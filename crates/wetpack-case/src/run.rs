@@ -12,7 +12,7 @@ use crate::load::{case_to_toml, parse_case, LoadedCase};
 use crate::model::Model;
 use crate::output::image::write_view;
 use crate::output::paraview::{paraview_state, StateSpec};
-use crate::output::plot::write_series_plot;
+use crate::output::plot::{plain_number, write_series_plot};
 use crate::output::pvd::{write_pvd, PvdEntry};
 use crate::output::series::{SeriesRow, SeriesWriter, COLUMNS};
 use crate::output::vti::{write_vti, CellArray};
@@ -215,14 +215,22 @@ impl Writer {
             let void: Vec<f64> =
                 lam.iter().zip(&open).map(|(l, o)| if *o < 0.5 { f64::NAN } else { 1.0 - l }).collect();
             let p = self.out.join(format!("images/void_fraction_{k:05}.png"));
-            write_view(&p, &format!("void fraction, t = {time:.4e} s"), view, b.n, &void, Some((0.0, 1.0)), &[])
-                .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
+            write_view(
+                &p,
+                &format!("void fraction, t = {} s", plain_number(time)),
+                view,
+                b.n,
+                &void,
+                Some((0.0, 1.0)),
+                &[],
+            )
+            .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
         }
         if images && two_phase {
             let p = self.out.join(format!("images/volume_fraction_{k:05}.png"));
             write_view(
                 &p,
-                &format!("volume fraction of phase 1, t = {time:.4e} s"),
+                &format!("volume fraction of phase 1, t = {} s", plain_number(time)),
                 view,
                 b.n,
                 &fluid_colour,
@@ -235,8 +243,16 @@ impl Writer {
             let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
             for (name, unit, values) in [("pressure", "Pa", &pres), ("speed", "m/s", &speed)] {
                 let p = self.out.join(format!("images/{name}_{k:05}.png"));
-                write_view(&p, &format!("{name} ({unit}), t = {time:.4e} s"), view, b.n, values, None, &outlines)
-                    .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
+                write_view(
+                    &p,
+                    &format!("{name} ({unit}), t = {} s", plain_number(time)),
+                    view,
+                    b.n,
+                    values,
+                    None,
+                    &outlines,
+                )
+                .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
             }
         }
         let p = self.out.join("run.pvd");

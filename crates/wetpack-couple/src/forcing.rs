@@ -243,27 +243,9 @@ pub fn set_penalty(dom: &FlowDomain, cover: &Cover, penalty: &mut [Vec<PenaltyFa
 /// times less than the fictitious fluid would, and the fluid goes round it.
 pub const HELD_INERTIA: f64 = 1e3;
 
-/// How far something other than the fluid holds each grain, for its faces' inertia in the
-/// projection ([`set_projection_inertia`]).
-#[derive(Debug, Clone, Copy)]
-pub enum Holding<'a> {
-    /// Every grain is held where it is (fixed grains).
-    Fixed,
-    /// Per grain and axis, the share `h` in [0, 1] of a pressure change that contacts or the
-    /// plates take off the grain (0: free, 1: held).
-    Shares(&'a [[f64; 3]]),
-}
-
 /// The inertia of every forced face in the projection ([`PenaltyFace::inertia`];
-/// docs/method.md section 4, "Grains in the projection"): for a free grain its density in
-/// place of the fictitious fluid's, `max(rho_p - rho_f, 0)`; for a held one
-/// `HELD_INERTIA rho_f`; in between, the face's mobility interpolated with the grain's held
-/// share `h` on that axis ([`Holding`]):
-///
-/// ```text
-/// 1 / (rho_f + i_f) = (1 - h) / max(rho_p, rho_f) + h / ((1 + HELD_INERTIA) rho_f).
-/// ```
-///
+/// docs/method.md section 4, "Grains in the projection"): the grain's density in place of the
+/// fictitious fluid's, `max(rho_p - rho_f, 0)`, or `HELD_INERTIA rho_f` for `held` grains.
 /// Between plates the open fluid answers a pressure change with `rho + 12 mu dt / b^2`, many
 /// times the fictitious fluid's `rho`; without this the pressure pushed fluid through the
 /// grains and a pack's pressure built up over many steps, the more slowly the larger the
@@ -274,23 +256,16 @@ pub fn set_projection_inertia(
     rho: &[f64],
     cover: &Cover,
     grains: &Grains,
-    holding: Holding,
+    held: bool,
     penalty: &mut [Vec<PenaltyFace>; 3],
 ) {
     for (a, faces) in penalty.iter_mut().enumerate().take(dom.dims) {
         for pf in faces.iter_mut() {
             let rf = face_density(dom, rho, a, pf.idx);
-            pf.inertia = match (cover.record(a, pf.idx), holding) {
-                (None, _) => 0.0,
-                (Some(_), Holding::Fixed) => HELD_INERTIA * rf,
-                (Some(r), Holding::Shares(shares)) => {
-                    let g = r.grain as usize;
-                    let free = grains.density[g].max(rf);
-                    match shares.get(g).map_or(0.0, |s| s[a].clamp(0.0, 1.0)) {
-                        0.0 => free - rf,
-                        h => 1.0 / ((1.0 - h) / free + h / ((1.0 + HELD_INERTIA) * rf)) - rf,
-                    }
-                }
+            pf.inertia = match cover.record(a, pf.idx) {
+                Some(_) if held => HELD_INERTIA * rf,
+                Some(r) => (grains.density[r.grain as usize] - rf).max(0.0),
+                None => 0.0,
             };
         }
     }
@@ -441,33 +416,6 @@ mod tests {
         let mut cover = Cover::new(&dom.block);
         cover.update(&dom.block, 2, &grains);
         (dom, grains, cover)
-    }
-
-    /// The faces' projection inertia: a free grain's density, a fixed grain's `HELD_INERTIA`,
-    /// and between them the mobility interpolated with the held share on each axis.
-    #[test]
-    fn projection_inertia_follows_the_held_share() {
-        let (dom, mut grains, mut cover) = disk_in_box(false);
-        grains.density[0] = 4000.0;
-        let rho = vec![1000.0; dom.block.len()];
-        let u = [0, 1, 2].map(|_| vec![0.0; dom.block.len()]);
-        set_targets(&dom, &u, &mut cover, &grains, ForcingKind::Ghost, None);
-        let mut pen: [Vec<PenaltyFace>; 3] = Default::default();
-        set_penalty(&dom, &cover, &mut pen);
-        assert!(!pen[0].is_empty() && !pen[1].is_empty());
-        let inertia = |holding: Holding, grains: &Grains, pen: &mut [Vec<PenaltyFace>; 3]| {
-            set_projection_inertia(&dom, &rho, &cover, grains, holding, pen);
-            [pen[0][0].inertia, pen[1][0].inertia]
-        };
-        assert_eq!(inertia(Holding::Fixed, &grains, &mut pen), [HELD_INERTIA * 1000.0; 2]);
-        assert_eq!(inertia(Holding::Shares(&[[0.0; 3]]), &grains, &mut pen), [3000.0; 2]);
-        assert_eq!(inertia(Holding::Shares(&[]), &grains, &mut pen), [3000.0; 2], "no shares: free");
-        let [x, y] = inertia(Holding::Shares(&[[1.0, 0.5, 0.0]]), &grains, &mut pen);
-        assert!((x - HELD_INERTIA * 1000.0).abs() < 1e-9 * x, "held on x: {x}");
-        let half = 1.0 / (0.5 / 4000.0 + 0.5 / ((1.0 + HELD_INERTIA) * 1000.0)) - 1000.0;
-        assert!((y - half).abs() < 1e-9 * half, "half held on y: {y} against {half}");
-        grains.density[0] = 500.0;
-        assert_eq!(inertia(Holding::Shares(&[[0.0; 3]]), &grains, &mut pen), [0.0; 2], "lighter than the fluid");
     }
 
     /// The colour's round trip through the projected interior leaves the momentum where the

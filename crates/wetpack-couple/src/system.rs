@@ -25,7 +25,7 @@ use crate::force::{covered_momentum, grain_loads, GrainLoads};
 use crate::forcing::{
     clear_forced, force_interior, force_velocity, forcing_momentum, keep_inertial, projected_interior, record_inertial,
     record_penalty, restore_rigid, rigid_interior, set_penalty, set_projection_inertia, set_targets, ContactSlip,
-    ForcingKind, Holding,
+    ForcingKind,
 };
 use crate::held_pressure::HeldPressure;
 use crate::wetting::grain_cells;
@@ -55,49 +55,50 @@ fn contact_slip<'a>(flow: &'a FlowSolver, params: &CouplingParams) -> Option<Con
 }
 
 /// What damps the grid's shortest capillary wave in a coupled run with `mobility`: between
-/// plates (`gap`, m), the plates' friction as for the fluid alone, since the grains' faces
-/// answer a pressure change as the grains do, fixed or mobile (their inertia in the
-/// projection, [`set_projection_inertia`], with the share of it that contacts and plates take
-/// off a mobile grain, [`held_shares`]); nothing elsewhere, Brackbill's step (docs/method.md,
-/// "The capillary step").
-pub fn coupled_capillary_damping(gap: Option<f64>, implicit: bool, mobility: Mobility) -> CapillaryDamping {
-    let held = implicit && mobility != Mobility::Uncoupled;
+/// plates (`gap`, m), the plates' friction as for the fluid alone, for fixed grains (their
+/// faces hold against a pressure change through the implicit forcing,
+/// [`set_projection_inertia`]) and for mobile grains that nothing but the fluid holds in the
+/// plane (their faces answer a pressure change with the grain's own density, as the grain
+/// does); nothing elsewhere, Brackbill's step (docs/method.md, "The capillary step"). Mobile
+/// grains that something else holds in the plane (`held_in_plane`: the plates' Coulomb
+/// friction, or contacts that carry more than [`HELD_SHARE`] of their pressure load) keep
+/// Brackbill's step: the projection does not see those forces, and at the larger step disks
+/// held by the plates let the oil through (their pack's pressure fell 14 % below the fixed
+/// pack's).
+pub fn coupled_capillary_damping(
+    gap: Option<f64>,
+    implicit: bool,
+    mobility: Mobility,
+    held_in_plane: bool,
+) -> CapillaryDamping {
+    let free = mobility == Mobility::Mobile && !held_in_plane;
+    let held = implicit && (mobility == Mobility::Fixed || free);
     CapillaryDamping { plates: gap.filter(|_| held), ..CapillaryDamping::NONE }
 }
 
-/// Per grain and axis, the share of a pressure change that something other than the fluid
-/// takes off the grain over a step of `dt` (docs/method.md, "Grains in the projection"): the
-/// mean force of the DEM's contacts and plates over the step, from the velocity change it
-/// left, `F_o = m (v - v_before) / dt - F_ext - m g`, against the pressure's share of the
-/// fluid load, `h_a = min(|F_o,a| / |F_p,a|, 1)` (1 where the grain takes a force and no
-/// pressure load, 0 where neither). A grain the oil carries takes `F_o = 0`; one held still by
-/// a jammed pack or by the plates' friction takes `F_o = -F_ext`, whose pressure part is
-/// `F_p`. Fixed grains take 1.
-pub fn held_shares(
-    g: &Grains,
-    before: &[[f64; 3]],
-    dt: f64,
-    gravity: [f64; 3],
-    loads: &GrainLoads,
-    out: &mut Vec<[f64; 3]>,
-) {
-    out.clear();
-    out.extend((0..g.len()).map(|i| {
-        if g.fixed[i] {
-            return [1.0; 3];
-        }
-        let p = loads.pressure.get(i).copied().unwrap_or([0.0; 3]);
-        let mut h = [0.0; 3];
-        for a in 0..3 {
-            let other = g.mass[i] * ((g.vel[i][a] - before[i][a]) / dt - gravity[a]) - g.ext_force[i][a];
-            h[a] = match (other.abs(), p[a].abs()) {
-                (0.0, _) => 0.0,
-                (o, p) if o >= p => 1.0,
-                (o, p) => o / p,
-            };
-        }
-        h
-    }));
+/// Share of the mobile grains' pressure load above which their contacts count as holding them:
+/// the step then falls back to Brackbill's ([`coupled_capillary_damping`]). In the mobile
+/// quick reference cell, whose disks the oil carries and which collide now and then, the
+/// share stayed between 0.07 and 0.39 over its first 7 s; a pack jammed against the rim
+/// carries its whole pressure load on its contacts (share near 1).
+pub const HELD_SHARE: f64 = 0.5;
+
+/// Share of the mobile grains' pressure load that their contacts carry,
+/// `sum_g |F_c,g| / sum_g |F_p,g|` over the grains that are not fixed (`F_c` grain-grain and
+/// grain-wall contacts of the DEM's last evaluation, `F_p` the pressure's share of the last
+/// coupled step's load, [`GrainLoads::pressure`]); 0 without load.
+pub fn contact_held_share(g: &Grains, loads: &GrainLoads) -> f64 {
+    let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let (mut contact, mut pressure) = (0.0, 0.0);
+    for i in (0..g.len().min(loads.pressure.len())).filter(|&i| !g.fixed[i]) {
+        contact += norm(g.contact_force[i]);
+        pressure += norm(loads.pressure[i]);
+    }
+    if pressure > 0.0 {
+        contact / pressure
+    } else {
+        0.0
+    }
 }
 
 /// How grains and fluid interact.
@@ -265,13 +266,6 @@ pub struct CoupledSystem {
     /// Scratch: the held cells whose pressure is extended after each step.
     #[serde(skip)]
     held_pressure: HeldPressure,
-    /// Scratch: the grains' velocities before this step's DEM steps.
-    #[serde(skip)]
-    vel_before: Vec<[f64; 3]>,
-    /// Per grain and axis, the share of a pressure change that contacts and plates take off
-    /// the grain in this step ([`held_shares`]).
-    #[serde(skip)]
-    held: Vec<[f64; 3]>,
 }
 
 impl CoupledSystem {
@@ -294,8 +288,6 @@ impl CoupledSystem {
             rigid: Vec::new(),
             kept: Vec::new(),
             held_pressure: HeldPressure::default(),
-            vel_before: Vec::new(),
-            held: Vec::new(),
         };
         if s.params.mobility != Mobility::Uncoupled {
             s.track();
@@ -337,15 +329,18 @@ impl CoupledSystem {
 
     /// The time step the flow allows now, capped for mobile grains so that no grain surface
     /// moves more than `grain_cfl` cells, s. The capillary step is
-    /// [`coupled_capillary_damping`]'s: between plates coupled grains count the plates' damping
-    /// as the fluid alone does. On a resolved grid coupled grains keep Brackbill's step rather
-    /// than the larger one the viscosity allows the fluid alone: there the floating disk's rest
-    /// height moved by 5 % at the viscous step.
+    /// [`coupled_capillary_damping`]'s: between plates fixed grains, and mobile grains nothing
+    /// else holds, count the plates' damping as the fluid alone does. On a resolved grid
+    /// coupled grains keep Brackbill's step rather than the larger one the viscosity allows
+    /// the fluid alone: there the floating disk's rest height moved by 5 % at the viscous step.
     pub fn stable_dt(&self) -> f64 {
         let mut cap = f64::MAX;
         if let (Some(tp), false) = (&self.flow.two_phase, self.params.mobility == Mobility::Uncoupled) {
             if tp.sigma > 0.0 {
-                let damping = coupled_capillary_damping(self.flow.dom.gap, self.params.implicit, self.params.mobility);
+                let plates = self.dem.params.plate_friction.is_some_and(|p| p.coefficient > 0.0);
+                let held = plates || contact_held_share(&self.dem.grains, &self.loads) > HELD_SHARE;
+                let damping =
+                    coupled_capillary_damping(self.flow.dom.gap, self.params.implicit, self.params.mobility, held);
                 cap = capillary_dt(self.flow.dom.block.h, tp.density, tp.viscosity, tp.sigma, damping);
             }
         }
@@ -378,11 +373,8 @@ impl CoupledSystem {
         let mut sec = StageSeconds::default();
         if mobility != Mobility::Fixed && !self.dem.grains.is_empty() {
             let n = self.dem_steps(dt);
-            self.vel_before.clone_from(&self.dem.grains.vel);
             self.dem.advance(dt / n as f64, n);
             stats.dem_steps = n;
-            let g = &self.dem.grains;
-            held_shares(g, &self.vel_before, dt, self.dem.params.gravity, &self.loads, &mut self.held);
         }
         lap(&mut sec.dem);
         let coupled = mobility != Mobility::Uncoupled;
@@ -435,8 +427,8 @@ impl CoupledSystem {
         let inertial = implicit && self.flow.dom.gap.is_some();
         if inertial {
             let f = &mut self.flow;
-            let holding = if mobility == Mobility::Fixed { Holding::Fixed } else { Holding::Shares(&self.held) };
-            set_projection_inertia(&f.dom, &f.rho, &self.cover, &self.dem.grains, holding, &mut f.penalty);
+            let held = mobility == Mobility::Fixed;
+            set_projection_inertia(&f.dom, &f.rho, &self.cover, &self.dem.grains, held, &mut f.penalty);
         }
         lap(&mut sec.advection);
         sec.curvature = self.flow.curvature_seconds - before;
@@ -566,38 +558,22 @@ mod tests {
     use super::*;
     use wetpack_dem::Shape;
 
-    /// The held shares from the DEM's velocity change: a grain whose change is its fluid load's
-    /// and gravity's is free (0), one that did not move under its load is held (1), one whose
-    /// contacts took half its pressure load is half held, and a fixed grain is held.
+    /// The contacts' share of the pressure load: the sum of the contact forces' sizes over the
+    /// sum of the pressure loads' sizes, fixed grains left out, 0 without load.
     #[test]
-    fn held_shares_read_what_the_dem_did() {
+    fn contact_share_sums_the_mobile_grains() {
         let mut g = Grains::new(Shape::Disk { length: 1e-3 });
-        for x in 0..4 {
+        for x in 0..3 {
             g.push([x as f64 * 0.01, 0.0, 0.0], 2.5e-3, 25_000.0, 0).unwrap();
         }
-        g.fixed[3] = true;
-        let dt = 1e-3;
-        let gravity = [0.0, -2.0, 0.0];
-        let m = g.mass[0];
-        let load = [3e-4, -1e-4, 0.0];
         let mut loads = GrainLoads::default();
-        loads.pressure = vec![load; 4];
-        let before = vec![[0.0; 3]; 4];
-        for i in 0..4 {
-            g.ext_force[i] = load;
-        }
-        // Free: v = dt (F / m + g).
-        g.vel[0] = [0, 1, 2].map(|a| dt * (load[a] / m + gravity[a]));
-        // Held: no change at all (the contacts and plates took F + m g).
-        g.vel[1] = [0.0; 3];
-        // Half the x load taken off, y free.
-        g.vel[2] = [dt * 0.5 * load[0] / m, dt * (load[1] / m + gravity[1]), 0.0];
-        let mut h = Vec::new();
-        held_shares(&g, &before, dt, gravity, &loads, &mut h);
-        let close = |a: [f64; 3], b: [f64; 3]| (0..2).all(|k| (a[k] - b[k]).abs() < 1e-9);
-        assert!(close(h[0], [0.0; 3]), "{:?}", h[0]);
-        assert!(close(h[1], [1.0; 3]), "{:?}", h[1]);
-        assert!(close(h[2], [0.5, 0.0, 0.0]), "{:?}", h[2]);
-        assert_eq!(h[3], [1.0; 3]);
+        assert_eq!(contact_held_share(&g, &loads), 0.0, "no load yet");
+        loads.pressure = vec![[3e-4, -4e-4, 0.0]; 3];
+        g.contact_force[0] = [0.0, 1e-4, 0.0];
+        g.contact_force[1] = [-3e-4, 4e-4, 0.0];
+        g.contact_force[2] = [1.0, 0.0, 0.0];
+        g.fixed[2] = true;
+        let share = contact_held_share(&g, &loads);
+        assert!((share - 6e-4 / 1e-3).abs() < 1e-12, "{share}");
     }
 }

@@ -544,13 +544,13 @@ fn reference_row(out: &Path, sets: &[&str]) -> Vec<(String, f64)> {
 fn plates_that_hold_mobile_disks_give_the_fixed_packs_pressure() {
     // Mobile disks on plates of friction 100: the fluid's drag (below 1e-3 N) never reaches
     // mu_p N (0.45 N), so no disk moves and the injection pressure is the fixed pack's. With
-    // the plates' friction off, the same disks are carried with the oil. Measured at 0.05 s,
-    // both at the plates' capillary step: held 926.0 Pa, fixed 921.7 Pa (0.5 % apart; the
-    // fixed grains' contact lines slip). The held disks' faces are stiff in the projection
-    // because the DEM's plate force takes the pressure off them (`held_shares`); with their
-    // own density there they let the oil through, 791.2 Pa. Before the grains' faces took the
-    // grains' inertia in the projection both read 420 Pa, 55 % below the pressure at a tenth
-    // of the step.
+    // the plates' friction off, the same disks are carried with the oil (at the plates'
+    // capillary step). Measured at 0.05 s: held 918.1 Pa, fixed 921.6 Pa (0.4 % apart; the
+    // fixed pack steps at the plates' step, the held disks at Brackbill's, since the
+    // projection does not see the plates' friction: at the plates' step they let the oil
+    // through, 791.2 Pa; the fixed grains' contact lines slip). Before the grains' faces took
+    // the grains' inertia in the projection both read 420 Pa, 55 % below the pressure at a
+    // tenth of the step.
     let dir = tempfile::tempdir().unwrap();
     let value = |row: &[(String, f64)], name: &str| row.iter().find(|(h, _)| h == name).unwrap().1;
     let gravity = "physics.gravity=[0, 0, -9.81]";
@@ -582,11 +582,10 @@ fn a_fixed_packs_pressure_does_not_depend_on_the_step() {
 
 #[test]
 fn a_mobile_packs_pressure_does_not_depend_on_the_step() {
-    // Mobile disks step at the plates' capillary step (3.9e-3 s), as a fixed pack does: their
-    // faces answer a pressure change with the disks' own density, as the disks do, stiffened
-    // by the share the contacts take (`held_shares`). Once the impulsive start has rung out,
-    // at 0.3 s: 49.93 Pa against 49.88 Pa at 5e-4 s (0.1 %), the mean grain speed within
-    // 0.3 %.
+    // Disks that only the oil moves step at the plates' capillary step (3.9e-3 s), as a fixed
+    // pack does: their faces answer a pressure change with the disks' own density, as the
+    // disks do. Once the impulsive start has rung out, at 0.3 s: 50.08 Pa against 49.80 Pa
+    // at 5e-4 s (0.6 %), the mean grain speed within 0.1 %.
     let dir = tempfile::tempdir().unwrap();
     let value = |row: &[(String, f64)], name: &str| row.iter().find(|(h, _)| h == name).unwrap().1;
     let sets = ["coupling.mode=mobile", "time.end=0.3", "output.interval=0.3"];

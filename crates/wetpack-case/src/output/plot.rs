@@ -62,8 +62,9 @@ pub fn column_label(name: &str) -> String {
     label.to_string()
 }
 
-/// Axis numbers: plain where that reads well, else in engineering-style exponent form.
-fn tick(v: f64) -> String {
+/// A number as a person writes it (axis ticks, times in titles): plain to three decimals where
+/// that reads well (0.25, 12.5, 60), else in exponent form (3.90e-3).
+pub fn plain_number(v: f64) -> String {
     let a = v.abs();
     if v == 0.0 {
         "0".into()
@@ -102,8 +103,8 @@ pub fn write_curves(path: &Path, labels: &Labels, curves: &[Curve]) -> Result<bo
         .configure_mesh()
         .x_desc(labels.x)
         .y_desc(labels.y)
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
+        .x_label_formatter(&|v| plain_number(*v))
+        .y_label_formatter(&|v| plain_number(*v))
         .label_style(("sans-serif", 13))
         .draw()
         .map_err(|e| err(&e))?;

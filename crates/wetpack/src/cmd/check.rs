@@ -87,7 +87,8 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
             // The coupled step (CoupledSystem::stable_dt).
             let params = coupling_params(c);
             let damping = if c.grains.is_some() && params.mobility != Mobility::Uncoupled {
-                coupled_capillary_damping(c.domain.averaged_gap(), params.implicit, params.mobility)
+                let plates = c.grains.as_ref().and_then(|g| g.plate_friction).is_some_and(|m| m > 0.0);
+                coupled_capillary_damping(c.domain.averaged_gap(), params.implicit, params.mobility, plates)
             } else {
                 CapillaryDamping::of_grid(c.solver.theta(true), c.domain.averaged_gap(), block.is_2d())
             };

@@ -207,6 +207,20 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
 #[cfg(test)]
 mod tests {
     use super::progress;
+    use super::report::sig3;
+
+    /// Report values read as a person writes them: three significant figures below 100, whole
+    /// numbers up to 100 000, exponents beyond.
+    #[test]
+    fn report_numbers_have_three_significant_figures() {
+        let cases =
+            [(42.6843, "42.7"), (0.031249, "0.0312"), (1623.4, "1623"), (142_000.0, "1.42e5"), (-52.2, "-52.2")];
+        for (x, want) in cases {
+            assert_eq!(sig3(x), want, "{x}");
+        }
+        assert_eq!(sig3(0.0), "0");
+        assert_eq!(sig3(3.9e-3), "3.90e-3");
+    }
 
     /// The time left comes from the rate since the case started, not from the time a
     /// restart's checkpoint had already reached.

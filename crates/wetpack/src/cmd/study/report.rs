@@ -45,6 +45,20 @@ fn load(dir: &Path) -> Option<Result> {
     Some(Result { summary, header, rows })
 }
 
+/// A measured value as a person writes it: three significant figures below 100 (42.7,
+/// 0.0312), whole numbers from 100 (1623), exponent form outside 0.01..100 000 (1.42e5).
+pub fn sig3(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || !x.is_finite() {
+        format!("{x}")
+    } else if (1e-2..1e5).contains(&a) {
+        let decimals = (2 - a.log10().floor() as i32).max(0) as usize;
+        format!("{x:.decimals$}")
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
 fn cell(v: Option<f64>) -> String {
     match v {
         Some(x) if x.abs() >= 1e4 || (x != 0.0 && x.abs() < 1e-2) => format!("{x:.3e}"),

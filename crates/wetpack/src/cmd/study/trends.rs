@@ -1,7 +1,7 @@
 //! The report's statements on the trends the reference paper reports, and the pressure scale:
 //! each one computed from the runs, with the numbers, whatever they show.
 
-use super::report::other_combinations;
+use super::report::{other_combinations, sig3};
 use std::fmt::Write as _;
 use wetpack_case::study::Study;
 
@@ -32,7 +32,7 @@ fn rises(v: &[(f64, f64)]) -> &'static str {
 }
 
 fn list(v: &[(f64, f64)]) -> String {
-    v.iter().map(|(x, y)| format!("{x}: {y:.3e}")).collect::<Vec<_>>().join(", ")
+    v.iter().map(|(x, y)| format!("{x}: {}", sig3(*y))).collect::<Vec<_>>().join(", ")
 }
 
 /// The trends section of report.md.
@@ -76,8 +76,10 @@ pub fn report_trends(study: &Study, outcomes: &[Outcome]) -> String {
             if let (Some(m), Some(f)) = (first(&outcomes[i]), twin.and_then(|j| first(&outcomes[j]))) {
                 let _ = writeln!(
                     md,
-                    "- {}: mobile {m:.3e} Pa, fixed {f:.3e} Pa: mobile {:.1} % {}",
+                    "- {}: mobile {} Pa, fixed {} Pa: mobile {:.1} % {}",
                     c.name,
+                    sig3(m),
+                    sig3(f),
                     100.0 * (1.0 - m / f).abs(),
                     if m < f { "below" } else { "above" }
                 );
@@ -95,10 +97,11 @@ pub fn report_trends(study: &Study, outcomes: &[Outcome]) -> String {
         let up = if scale > 0.0 { (last - low.1) / scale } else { 0.0 };
         let _ = writeln!(
             md,
-            "- {}: lowest {:.3e} Pa at {:.3e} s, last {last:.3e} Pa: {}",
+            "- {}: lowest {} Pa at {} s, last {} Pa: {}",
             c.name,
-            low.1,
-            low.0,
+            sig3(low.1),
+            sig3(low.0),
+            sig3(last),
             if up > 0.1 {
                 format!("rises again by {:.0} % of the larger of the two", 100.0 * up)
             } else {
@@ -134,14 +137,16 @@ pub fn pressure_scale(study: &Study, outcomes: &[Outcome]) -> String {
         let hele_shaw = 6.0 * f.defending.viscosity * q * (cyl.radius / r0).ln() / (std::f64::consts::PI * b.powi(3));
         let meniscus = -2.0 * f.surface_tension * case.wetting.walls.to_radians().cos() / b;
         let p = o.as_ref().map(|(_, p)| p.as_slice()).unwrap_or(&[]);
-        let first = p.iter().find(|q| q.0 > 0.0).map(|q| format!("{:.3e}", q.1)).unwrap_or_else(|| "-".into());
+        let first = p.iter().find(|q| q.0 > 0.0).map(|q| sig3(q.1)).unwrap_or_else(|| "-".into());
         let largest = p.iter().map(|q| q.1).fold(f64::NAN, f64::max);
         let _ = writeln!(
             md,
-            "| {} | {hele_shaw:.3e} | {meniscus:.3e} | {:.3e} | {first} | {} |",
+            "| {} | {} | {} | {} | {first} | {} |",
             c.name,
-            hele_shaw + meniscus,
-            if largest.is_finite() { format!("{largest:.3e}") } else { "-".into() }
+            sig3(hele_shaw),
+            sig3(meniscus),
+            sig3(hele_shaw + meniscus),
+            if largest.is_finite() { sig3(largest) } else { "-".into() }
         );
     }
     let _ = writeln!(
