@@ -101,3 +101,34 @@ fn a_study_with_a_bad_value_is_refused_before_anything_runs() {
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("extra[0].values") && err.contains("one value per axis (2)"), "{err}");
 }
+
+#[test]
+fn a_case_that_faults_is_reported_up_to_its_fault_and_not_run_again() {
+    let dir = tempfile::tempdir().unwrap();
+    // A fixed step far above the inlet's CFL limit: the case faults after its first step.
+    let faulting = r#"
+[[extra]]
+name = "theta_60-mode_fixed_big_step"
+values = ["60", "fixed, dt 0.05"]
+set = ["wetting.walls=60", "wetting.grains=60", "coupling.mode=fixed", "time.dt=0.05", "time.end=0.5"]
+"#;
+    let study = tiny_study(dir.path(), "[60]", faulting);
+    let out = dir.path().join("out");
+    let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    let case = out.join("cases/theta_60-mode_fixed_big_step");
+    assert!(case.join("fault.json").exists() && !case.join("summary.json").exists(), "{err}");
+    let report = std::fs::read_to_string(out.join("report/report.md")).unwrap();
+    let row = report.lines().find(|l| l.contains("fixed, dt 0.05")).expect("the faulted case's row");
+    // Its end is the fault's time, from its series; its state says why it stopped.
+    let fault: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(case.join("fault.json")).unwrap()).unwrap();
+    assert!(row.contains("failed") && row.contains(&format!("{:.3}", fault["time"].as_f64().unwrap())), "{row}");
+    assert_eq!(report.matches("| finished |").count(), 2, "{report}");
+    // A second call leaves it alone and says so.
+    let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("2 finished before") && err.contains("stopped on a fault before"), "{err}");
+}

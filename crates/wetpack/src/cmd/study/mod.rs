@@ -51,11 +51,13 @@ fn folder(out: &Path, c: &StudyCase) -> PathBuf {
 }
 
 /// Start the run of one case; its output goes to the case folder's log.txt.
-fn launch(study: &Study, c: &StudyCase, dir: &Path, threads: usize) -> anyhow::Result<Child> {
+/// `exe` is the wetpack executable as found when the study started: a binary rebuilt in place
+/// since then is still found at that path (the running process's own link would name the
+/// replaced file).
+fn launch(exe: &Path, study: &Study, c: &StudyCase, dir: &Path, threads: usize) -> anyhow::Result<Child> {
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let log = std::fs::File::create(dir.join("log.txt"))
         .with_context(|| format!("cannot write {}/log.txt", dir.display()))?;
-    let exe = std::env::current_exe().context("cannot find the wetpack executable")?;
     let mut cmd = Command::new(exe);
     cmd.arg("run").arg("--quiet").args(["--threads", &threads.to_string()]);
     if dir.join("checkpoint/state.bin").exists() && !dir.join("summary.json").exists() {
@@ -67,7 +69,7 @@ fn launch(study: &Study, c: &StudyCase, dir: &Path, threads: usize) -> anyhow::R
         }
     }
     cmd.stdout(log.try_clone()?).stderr(log).stdin(Stdio::null());
-    cmd.spawn().context("cannot start a case")
+    cmd.spawn().with_context(|| format!("cannot start {}", exe.display()))
 }
 
 /// Simulated time a running case has reached (its series' last row), s.
@@ -97,6 +99,13 @@ fn short(v: f64) -> String {
     s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
+/// What stopped a case that faulted (its fault.json): the quantity, its value and the time.
+fn fault_of(dir: &Path) -> Option<String> {
+    let text = std::fs::read_to_string(dir.join("fault.json")).ok()?;
+    let f: serde_json::Value = serde_json::from_str(&text).ok()?;
+    Some(format!("{} = {} at t = {} s", f["quantity"].as_str()?, f["value"], f["time"]))
+}
+
 /// The last line a failed case printed.
 fn last_words(dir: &Path) -> String {
     std::fs::read_to_string(dir.join("log.txt"))
@@ -122,6 +131,7 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     let jobs = opts.jobs.unwrap_or(cores).clamp(1, study.cases.len().max(1));
     let threads = (cores / jobs).max(1);
+    let exe = std::env::current_exe().context("cannot find the wetpack executable")?;
     let stop = Arc::new(AtomicUsize::new(0));
     for sig in [SIGINT, SIGTERM] {
         signal_hook::flag::register_usize(sig, Arc::clone(&stop), sig as usize)?;
@@ -129,7 +139,18 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
     let mut state: Vec<CaseState> = study
         .cases
         .iter()
-        .map(|c| if folder(&out, c).join("summary.json").exists() { CaseState::Done } else { CaseState::Pending })
+        .map(|c| {
+            let dir = folder(&out, c);
+            if dir.join("summary.json").exists() {
+                CaseState::Done
+            } else if let Some(why) = fault_of(&dir) {
+                CaseState::Failed(format!(
+                    "stopped on a fault before ({why}); delete the case's folder to run it again"
+                ))
+            } else {
+                CaseState::Pending
+            }
+        })
         .collect();
     let done_before = state.iter().filter(|s| **s == CaseState::Done).count();
     if !opts.quiet {
@@ -141,6 +162,13 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
             out.display()
         );
     }
+    if !opts.quiet {
+        for (c, s) in study.cases.iter().zip(&state) {
+            if let CaseState::Failed(why) = s {
+                eprintln!("  {}: {why}", c.name);
+            }
+        }
+    }
     // (case, process, start, simulated time it started from: a restart's checkpoint).
     let mut running: Vec<(usize, Child, Instant, f64)> = Vec::new();
     let mut next = 0;
@@ -151,7 +179,16 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
                 let c = &study.cases[next];
                 let dir = folder(&out, c);
                 let from = if dir.join("checkpoint/state.bin").exists() { reached(&dir) } else { 0.0 };
-                running.push((next, launch(&study, c, &dir, threads)?, Instant::now(), from));
+                match launch(&exe, &study, c, &dir, threads) {
+                    Ok(child) => running.push((next, child, Instant::now(), from)),
+                    Err(e) => {
+                        // The other cases go on; this one is reported failed.
+                        state[next] = CaseState::Failed(format!("{e:#}"));
+                        if !opts.quiet {
+                            eprintln!("  {}: {:?}", c.name, state[next]);
+                        }
+                    }
+                }
             }
             next += 1;
         }

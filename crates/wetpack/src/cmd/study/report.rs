@@ -39,9 +39,27 @@ impl Result {
     }
 }
 
+/// A case's results: its summary.json and series.csv; for a run that stopped on a fault, its
+/// series up to the fault, with `end_time` the fault's time and `final_values` the series'
+/// last row (the metrics computed at the end are then missing).
 fn load(dir: &Path) -> Option<Result> {
-    let summary = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).ok()?).ok()?;
+    let read_json = |name: &str| -> Option<serde_json::Value> {
+        serde_json::from_str(&std::fs::read_to_string(dir.join(name)).ok()?).ok()
+    };
     let (header, rows) = read_series(&dir.join("series.csv")).ok()?;
+    let summary = match read_json("summary.json") {
+        Some(s) => s,
+        None => {
+            let fault = read_json("fault.json")?;
+            let last = rows.last()?;
+            let finals: serde_json::Map<String, serde_json::Value> = header
+                .iter()
+                .zip(last)
+                .filter_map(|(h, v)| Some((h.clone(), serde_json::Value::from((*v)?))))
+                .collect();
+            serde_json::json!({ "end_time": fault["time"], "final_values": finals, "fault": fault })
+        }
+    };
     Some(Result { summary, header, rows })
 }
 
