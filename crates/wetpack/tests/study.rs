@@ -132,3 +132,38 @@ set = ["wetting.walls=60", "wetting.grains=60", "coupling.mode=fixed", "time.dt=
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("2 finished before") && err.contains("stopped on a fault before"), "{err}");
 }
+
+#[test]
+fn a_stopped_study_reports_the_cases_it_has_not_finished_as_not_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = tiny_study(dir.path(), "[60]", "");
+    let out = dir.path().join("out");
+    // Long enough that SIGTERM finds the cases running; the study and its cases in a process
+    // group of their own, signalled together as a terminal's Ctrl-C signals its foreground.
+    use std::os::unix::process::CommandExt;
+    let mut child = wetpack()
+        .process_group(0)
+        .arg("study")
+        .arg(&study)
+        .args(["--out"])
+        .arg(&out)
+        .args(["--set", "time.end=5", "--set", "output.interval=0.5"])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    while !out.join("cases/theta_60-mode_fixed/series.csv").exists() && started.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let group = format!("-{}", child.id());
+    let killed = std::process::Command::new("kill").args(["-TERM", "--", &group]).status().unwrap();
+    assert!(killed.success());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(143), "{err}");
+    assert!(err.contains("stopped; every case left a checkpoint"), "{err}");
+    let report = std::fs::read_to_string(out.join("report/report.md")).unwrap();
+    assert_eq!(report.matches("| not run |").count(), 2, "{report}");
+    assert!(out.join("cases/theta_60-mode_fixed/checkpoint/state.bin").exists());
+}

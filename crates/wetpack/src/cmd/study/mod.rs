@@ -225,11 +225,15 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
         }
     }
     let signal = stop.load(Ordering::Relaxed);
+    let written = report::write_report(&study, &out, &state)?;
     if signal != 0 {
-        eprintln!("wetpack study: stopped; every case left a checkpoint. Run the same command again to go on.");
+        // The report holds the cases finished so far; the others read "not run".
+        eprintln!(
+            "wetpack study: stopped; every case left a checkpoint, the finished ones are in {}. Run the same command again to go on.",
+            written.display()
+        );
         return Ok(ExitCode::from(128 + signal as u8));
     }
-    let written = report::write_report(&study, &out, &state)?;
     let failed = state.iter().filter(|s| matches!(s, CaseState::Failed(_))).count();
     if !opts.quiet {
         eprintln!(
