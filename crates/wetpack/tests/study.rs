@@ -134,7 +134,7 @@ set = ["wetting.walls=60", "wetting.grains=60", "coupling.mode=fixed", "time.dt=
 }
 
 #[test]
-fn a_stopped_study_reports_the_cases_it_has_not_finished_as_not_run() {
+fn a_stopped_study_reports_the_cases_it_has_not_finished() {
     let dir = tempfile::tempdir().unwrap();
     let study = tiny_study(dir.path(), "[60]", "");
     let out = dir.path().join("out");
@@ -164,6 +164,11 @@ fn a_stopped_study_reports_the_cases_it_has_not_finished_as_not_run() {
     assert_eq!(o.status.code(), Some(143), "{err}");
     assert!(err.contains("stopped; every case left a checkpoint"), "{err}");
     let report = std::fs::read_to_string(out.join("report/report.md")).unwrap();
-    assert_eq!(report.matches("| not run |").count(), 2, "{report}");
+    // Each case reads "not finished" when its series has rows, with its curves so far, and
+    // "not run" before.
+    let open =
+        report.matches("| not run |").count() + report.matches("not finished (the same command goes on)").count();
+    assert_eq!(open, 2, "{report}");
+    assert_eq!(report.matches("| finished |").count(), 0, "{report}");
     assert!(out.join("cases/theta_60-mode_fixed/checkpoint/state.bin").exists());
 }

@@ -39,9 +39,9 @@ impl Result {
     }
 }
 
-/// A case's results: its summary.json and series.csv; for a run that stopped on a fault, its
-/// series up to the fault, with `end_time` the fault's time and `final_values` the series'
-/// last row (the metrics computed at the end are then missing).
+/// A case's results: its summary.json and series.csv; for a run that stopped on a fault or
+/// has not finished, its series so far, with `end_time` the fault's time or the series' last
+/// and `final_values` the series' last row (the metrics computed at the end are then missing).
 fn load(dir: &Path) -> Option<Result> {
     let read_json = |name: &str| -> Option<serde_json::Value> {
         serde_json::from_str(&std::fs::read_to_string(dir.join(name)).ok()?).ok()
@@ -50,14 +50,17 @@ fn load(dir: &Path) -> Option<Result> {
     let summary = match read_json("summary.json") {
         Some(s) => s,
         None => {
-            let fault = read_json("fault.json")?;
+            // Stopped on a fault, or not finished yet: what the series holds so far.
             let last = rows.last()?;
             let finals: serde_json::Map<String, serde_json::Value> = header
                 .iter()
                 .zip(last)
                 .filter_map(|(h, v)| Some((h.clone(), serde_json::Value::from((*v)?))))
                 .collect();
-            serde_json::json!({ "end_time": fault["time"], "final_values": finals, "fault": fault })
+            match read_json("fault.json") {
+                Some(fault) => serde_json::json!({ "end_time": fault["time"], "final_values": finals, "fault": fault }),
+                None => serde_json::json!({ "end_time": last.first().copied().flatten(), "final_values": finals }),
+            }
         }
     };
     Some(Result { summary, header, rows })
@@ -146,6 +149,7 @@ pub fn write_report(study: &Study, out: &Path, state: &[CaseState]) -> anyhow::R
         }
         row.push(match s {
             CaseState::Done => "finished".into(),
+            CaseState::Pending if r.is_some() => "not finished (the same command goes on)".into(),
             CaseState::Pending => "not run".into(),
             CaseState::Failed(why) => format!("failed ({})", why.replace('|', "/")),
         });
