@@ -124,7 +124,10 @@ set = ["wetting.walls=60", "wetting.grains=60", "coupling.mode=fixed", "time.dt=
     // Its end is the fault's time, from its series; its state says why it stopped.
     let fault: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(case.join("fault.json")).unwrap()).unwrap();
-    assert!(row.contains("failed") && row.contains(&format!("{:.3}", fault["time"].as_f64().unwrap())), "{row}");
+    let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+    let end: f64 = cells[4].parse().unwrap_or_else(|_| panic!("end time in {row}"));
+    let t = fault["time"].as_f64().unwrap();
+    assert!(row.contains("failed") && (end / t - 1.0).abs() < 1e-2, "{row}: fault at {t} s");
     assert_eq!(report.matches("| finished |").count(), 2, "{report}");
     // A second call leaves it alone and says so.
     let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();

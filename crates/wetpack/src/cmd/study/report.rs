@@ -81,11 +81,7 @@ pub fn sig3(x: f64) -> String {
 }
 
 fn cell(v: Option<f64>) -> String {
-    match v {
-        Some(x) if x.abs() >= 1e4 || (x != 0.0 && x.abs() < 1e-2) => format!("{x:.3e}"),
-        Some(x) => format!("{x:.3}"),
-        None => "-".into(),
-    }
+    v.map_or_else(|| "-".into(), sig3)
 }
 
 /// Write the report folder; the path of report.md.
