@@ -144,7 +144,7 @@ fn a_stopped_study_reports_the_cases_it_has_not_finished() {
     // Long enough that SIGTERM finds the cases running; the study and its cases in a process
     // group of their own, signalled together as a terminal's Ctrl-C signals its foreground.
     use std::os::unix::process::CommandExt;
-    let mut child = wetpack()
+    let child = wetpack()
         .process_group(0)
         .arg("study")
         .arg(&study)
