@@ -30,6 +30,7 @@ use crate::forcing::{
 use crate::held_pressure::HeldPressure;
 use crate::wetting::grain_cells;
 use std::time::Instant;
+use wetpack_dem::vec3::norm;
 use wetpack_dem::{DemSystem, Grains};
 use wetpack_fluid::timestep::{capillary_dt, CapillaryDamping};
 use wetpack_fluid::vof::solid::{GrainCell, GrainSurface};
@@ -88,7 +89,6 @@ pub const HELD_SHARE: f64 = 0.5;
 /// grain-wall contacts of the DEM's last evaluation, `F_p` the pressure's share of the last
 /// coupled step's load, [`GrainLoads::pressure`]); 0 without load.
 pub fn contact_held_share(g: &Grains, loads: &GrainLoads) -> f64 {
-    let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let (mut contact, mut pressure) = (0.0, 0.0);
     for i in (0..g.len().min(loads.pressure.len())).filter(|&i| !g.fixed[i]) {
         contact += norm(g.contact_force[i]);
@@ -346,7 +346,6 @@ impl CoupledSystem {
         }
         if self.params.mobility == Mobility::Mobile {
             let g = &self.dem.grains;
-            let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
             let speed = (0..g.len()).map(|i| norm(g.vel[i]) + norm(g.omega[i]) * g.radius[i]).fold(0.0, f64::max);
             if speed > 0.0 {
                 cap = cap.min(self.params.grain_cfl * self.flow.dom.block.h / speed);

@@ -19,6 +19,7 @@ use std::process::{Child, Command, ExitCode, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
+use wetpack_case::output::plot::plain_number;
 use wetpack_case::study::{read_study, Study, StudyCase};
 
 /// How a case of the study stands.
@@ -90,13 +91,7 @@ fn progress(t: f64, from: f64, end: f64, wall: f64) -> String {
     } else {
         "time left not known yet".into()
     };
-    format!("t = {} of {} s ({:.0} %), {left}", short(t), short(end), 100.0 * frac)
-}
-
-/// A time in seconds as a person writes it: 0.25, 12.5, 60.
-fn short(v: f64) -> String {
-    let s = format!("{v:.3}");
-    s.trim_end_matches('0').trim_end_matches('.').to_string()
+    format!("t = {} of {} s ({:.0} %), {left}", plain_number(t), plain_number(end), 100.0 * frac)
 }
 
 /// What stopped a case that faulted (its fault.json): the quantity, its value and the time.
@@ -161,8 +156,6 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
             study.preset,
             out.display()
         );
-    }
-    if !opts.quiet {
         for (c, s) in study.cases.iter().zip(&state) {
             if let CaseState::Failed(why) = s {
                 eprintln!("  {}: {why}", c.name);
@@ -227,7 +220,8 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
     let signal = stop.load(Ordering::Relaxed);
     let written = report::write_report(&study, &out, &state)?;
     if signal != 0 {
-        // The report holds the cases finished so far; the others read "not run".
+        // The report holds the cases finished so far; the others read "not finished" (with
+        // their series so far) or "not run".
         eprintln!(
             "wetpack study: stopped; every case left a checkpoint, the finished ones are in {}. Run the same command again to go on.",
             written.display()
