@@ -105,12 +105,17 @@ impl Writer {
         }
     }
 
+    /// Append a row to series.csv.
+    fn row(&mut self, row: SeriesRow) -> Result<(), CaseError> {
+        self.series.push(row).map_err(io(&self.out.join("series.csv")))
+    }
+
     fn output(&mut self, case: &Case, sim: &Sim, row: SeriesRow, time: f64) -> Result<(), CaseError> {
         let grains = sim.model.grains();
         let flow = sim.model.flow();
         let k = self.count;
         self.count += 1;
-        self.series.push(row).map_err(io(&self.out.join("series.csv")))?;
+        self.row(row)?;
         let b = &self.block;
         // Only the arrays the fields and images of this output use are gathered.
         let wants = |name: &str| case.output.fields.iter().any(|f| f == name);
@@ -558,6 +563,12 @@ fn drive(
     let fixed_dt = case.time.dt;
     let mut dt = sim.model.next_dt(fixed_dt);
     let interval = case.output.interval;
+    // Rows of series.csv between outputs: the next one a series interval after the last row,
+    // written at the first step that reaches it (steps are not shortened for rows: a short
+    // step would hold the next ones back by the step's growth limit).
+    let row_interval = case.output.series_interval;
+    let last_row = w.series.rows.last().and_then(|r| r[0]).unwrap_or(0.0);
+    let mut next_row = row_interval.map_or(f64::MAX, |every| last_row + every);
     let mut last_report = Instant::now();
     let mut last_checkpoint = Instant::now();
     // Without an interval of their own, checkpoints come with every output; a fresh run
@@ -581,7 +592,7 @@ fn drive(
         // Grains alone: the whole steps that fit before the next output go in one fused run
         // (at most `GRAIN_BATCH`, so the progress report and the divergence check still come).
         let batch = if sim.model.batches() && h == dt {
-            let room = (d.next_output.min(end) - time) / dt;
+            let room = (d.next_output.min(next_row).min(end) - time) / dt;
             (room.floor() as usize).clamp(1, GRAIN_BATCH)
         } else {
             1
@@ -605,7 +616,8 @@ fn drive(
             return Err(stop_on_fault(out, fault, ckpt.exists().then(|| ckpt.clone())));
         }
         let output_due = time >= d.next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) || stop_here;
-        if output_due {
+        let row_due = time >= next_row * (1.0 - 1e-9);
+        if output_due || row_due {
             let row = row_of(case, &w.block, h, &sim, wall(&start));
             let col = |name: &str| COLUMNS.iter().position(|c| *c == name).and_then(|c| row[c]);
             let m = &mut sim.monitors;
@@ -614,10 +626,19 @@ fn drive(
             m.grains_lost = m.grains_lost.max(col("grains_lost").unwrap_or(0.0) as usize);
             sim.row_cfl = 0.0;
             let clock = Instant::now();
-            w.output(case, &sim, row, time)?;
+            if output_due {
+                w.output(case, &sim, row, time)?;
+            } else {
+                w.row(row)?;
+            }
             output_seconds += clock.elapsed().as_secs_f64();
             while d.next_output <= time * (1.0 + 1e-9) {
                 d.next_output += interval;
+            }
+            if let Some(every) = row_interval {
+                while next_row <= time * (1.0 + 1e-9) {
+                    next_row += every;
+                }
             }
         }
         let signal = stop.load(Ordering::Relaxed);

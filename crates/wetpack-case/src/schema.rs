@@ -712,6 +712,10 @@ pub struct Output {
     /// Write PNG series plots at the end.
     #[serde(default = "yes")]
     pub plots: bool,
+    /// Simulated time between the rows of series.csv, s (none: a row with every output);
+    /// every output writes a row too.
+    #[serde(default)]
+    pub series_interval: Option<f64>,
     /// Simulated time between checkpoints, s (none: only on SIGINT / SIGTERM).
     #[serde(default)]
     pub checkpoint_interval: Option<f64>,
@@ -748,6 +752,7 @@ impl Default for Output {
             images: true,
             view: View::Top,
             plots: true,
+            series_interval: None,
             checkpoint_interval: None,
             checkpoint_wall_interval: None,
         }

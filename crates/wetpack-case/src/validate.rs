@@ -335,6 +335,9 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
     }
     let o = &case.output;
     positive("output.interval", o.interval)?;
+    if let Some(t) = o.series_interval {
+        positive("output.series_interval", t)?;
+    }
     if let Some(t) = o.checkpoint_interval {
         positive("output.checkpoint_interval", t)?;
     }

@@ -128,6 +128,13 @@ const TABLE: &[Bad] = &[
         &["output.checkpoint_interval"],
     ),
     bad(
+        "zero series interval",
+        GRAINS,
+        "interval = 0.0005",
+        "interval = 0.0005\nseries_interval = 0.0",
+        &["output.series_interval"],
+    ),
+    bad(
         "zero wall checkpoint interval",
         GRAINS,
         "interval = 0.0005",

@@ -64,6 +64,35 @@ fn a_grain_run_writes_the_run_folder() {
 }
 
 #[test]
+fn series_rows_come_between_outputs_at_their_own_interval() {
+    // Outputs every 0.02 s, rows every 0.005 s: nine rows to 0.04 s, three field files, and a
+    // restart goes on with the rows where the first run left them.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("rows");
+    let sets = ["output.interval=0.02", "output.series_interval=0.005", "output.images=false"];
+    run_repo_case("cases/collapse.toml", &[&["time.end=0.04"][..], &sets].concat(), &out);
+    let times = |out: &Path| -> Vec<f64> {
+        let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+        series.lines().skip(1).map(|l| l.split(',').next().unwrap().parse().unwrap()).collect()
+    };
+    let t = times(&out);
+    assert_eq!(t.len(), 9, "rows at {t:?}");
+    // A row comes at the first step that reaches its time (the run's steps here are 2.0e-4
+    // s, nine DEM steps each).
+    for (k, t) in t.iter().enumerate() {
+        assert!(*t >= 0.005 * k as f64 - 1e-12 && *t < 0.005 * k as f64 + 2.1e-4, "row {k} at {t} s");
+    }
+    assert!(out.join("fields/fields_00002.vti").exists());
+    assert!(!out.join("fields/fields_00003.vti").exists(), "a row is not an output");
+    let st =
+        wetpack().args(["run", "--quiet", "--restart"]).arg(&out).args(["--set", "time.end=0.05"]).status().unwrap();
+    assert!(st.success(), "restart failed");
+    let t = times(&out);
+    assert_eq!(t.len(), 11, "rows at {t:?}");
+    assert!((t[10] - 0.05).abs() < 1e-12 && (t[9] - 0.045).abs() < 2.1e-4, "rows at {t:?}");
+}
+
+#[test]
 fn bad_cases_name_the_key_and_exit_2() {
     let dir = tempfile::tempdir().unwrap();
     let cases: &[(&str, &str, &str)] = &[

@@ -5,11 +5,14 @@ use super::CaseState;
 use anyhow::Context;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use wetpack_case::output::plot::{column_label, write_curves, Curve, Labels};
+use wetpack_case::output::plot::{column_label, plain_number, write_curves, write_curves_scaled, Curve, Labels, Scale};
 use wetpack_case::output::series::read_series;
 use wetpack_case::study::Study;
 
 /// Series columns drawn against time, one figure per value of the first axis.
+/// The share of the shortest run, from its start, that the pressure's start figure shows.
+const START_SHARE: f64 = 0.2;
+
 const METRICS: &[&str] = &[
     "injection_pressure",
     "mean_drag",
@@ -165,11 +168,25 @@ pub fn write_report(study: &Study, out: &Path, state: &[CaseState]) -> anyhow::R
                     results[i].as_ref().map(|r| Curve { label: &study.cases[i].name, points: r.column(metric) })
                 })
                 .collect();
-            let title = format!("{label}, {} = {value}", study.axes.first().map(String::as_str).unwrap_or("case"));
-            let file = format!("figures/{metric}_{}.png", value.replace(['/', ' '], "_"));
-            let labels = Labels { title: &title, x: "time (s)", y: &label };
-            if write_curves(&dir.join(&file), &labels, &curves).map_err(anyhow::Error::msg)? {
-                let _ = writeln!(md, "![{title}]({file})\n");
+            let axis = study.axes.first().map(String::as_str).unwrap_or("case");
+            let stem = format!("figures/{metric}_{}", value.replace(['/', ' '], "_"));
+            figure(&dir, &mut md, &format!("{label}, {axis} = {value}"), &label, &format!("{stem}.png"), &curves)?;
+            // The pressure's start on its own: a jam's pressure later can be a thousand times
+            // the start's, where fixed and mobile packs differ (the paper's Fig. 4).
+            if *metric == "injection_pressure" {
+                let end = curves.iter().filter_map(|c| c.points.last().map(|p| p.0)).fold(f64::MAX, f64::min);
+                if end < f64::MAX && end > 0.0 {
+                    let window = round_down_1_2_5(START_SHARE * end);
+                    let start: Vec<Curve> = curves
+                        .iter()
+                        .map(|c| Curve {
+                            label: c.label,
+                            points: c.points.iter().copied().filter(|p| p.0 <= window).collect(),
+                        })
+                        .collect();
+                    let title = format!("{label}, first {} s, {axis} = {value}", plain_number(window));
+                    figure(&dir, &mut md, &title, &label, &format!("{stem}_start.png"), &start)?;
+                }
             }
         }
     }
@@ -277,4 +294,34 @@ pub fn other_combinations(study: &Study) -> Vec<(String, Vec<usize>)> {
         }
     }
     groups
+}
+
+/// One figure of curves against time, on the y scale that shows them all
+/// ([`Scale::for_curves`]), embedded in `md` when it holds a point.
+fn figure(dir: &Path, md: &mut String, title: &str, y: &str, file: &str, curves: &[Curve]) -> anyhow::Result<()> {
+    let scale = Scale::for_curves(curves);
+    let title = if scale == Scale::Log { format!("{title} (log axis)") } else { title.to_string() };
+    let labels = Labels { title: &title, x: "time (s)", y };
+    if write_curves_scaled(&dir.join(file), &labels, curves, scale).map_err(anyhow::Error::msg)? {
+        let _ = writeln!(md, "![{title}]({file})\n");
+    }
+    Ok(())
+}
+
+/// The largest of 1, 2 and 5 times a power of ten not above `x > 0` (2.4 gives 2).
+fn round_down_1_2_5(x: f64) -> f64 {
+    let decade = 10f64.powf(x.log10().floor());
+    [5.0, 2.0, 1.0].into_iter().map(|m| m * decade).find(|v| *v <= x * (1.0 + 1e-12)).unwrap_or(decade)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::round_down_1_2_5;
+
+    #[test]
+    fn windows_round_down_to_one_two_or_five() {
+        for (x, want) in [(2.399, 2.0), (0.7, 0.5), (19.9, 10.0), (5.0, 5.0), (0.0123, 0.01)] {
+            assert!((round_down_1_2_5(x) - want).abs() < 1e-12 * want, "{x} gave {}", round_down_1_2_5(x));
+        }
+    }
 }
