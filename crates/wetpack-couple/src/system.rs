@@ -328,7 +328,7 @@ impl CoupledSystem {
     }
 
     /// The time step the flow allows now, capped for mobile grains so that no grain surface
-    /// moves more than `grain_cfl` cells, s. The capillary step is
+    /// moves more than `grain_cfl` cells, `dt <= grain_cfl h / max |v|`, s. The capillary step is
     /// [`coupled_capillary_damping`]'s: between plates fixed grains, and mobile grains nothing
     /// else holds, count the plates' damping as the fluid alone does. On a resolved grid
     /// coupled grains keep Brackbill's step rather than the larger one the viscosity allows
@@ -346,7 +346,9 @@ impl CoupledSystem {
         }
         if self.params.mobility == Mobility::Mobile {
             let g = &self.dem.grains;
-            let speed = (0..g.len()).map(|i| norm(g.vel[i]) + norm(g.omega[i]) * g.radius[i]).fold(0.0, f64::max);
+            // Grains are round: their spin moves no surface across the grid, and the fluid's
+            // CFL limit already counts the rigid velocity the forcing gives the faces.
+            let speed = g.vel.iter().map(|v| norm(*v)).fold(0.0, f64::max);
             if speed > 0.0 {
                 cap = cap.min(self.params.grain_cfl * self.flow.dom.block.h / speed);
             }

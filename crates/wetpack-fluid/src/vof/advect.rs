@@ -157,7 +157,9 @@ impl VofAdvection {
                 self.outflow += outlets[d].iter().map(|&(f, out)| out * self.flux[f]).sum::<f64>();
             }
             if let Some(g) = grains {
-                self.spill.add_fluxes(g.wetting, &|id| g.open(id), &self.flux, s[d]);
+                // Besides the open cells, the domain's inlets and outlets: phase 1 that an inlet
+                // puts into a grain cell leaves it through the fictitious flow as the ghost's.
+                self.spill.add_fluxes(g.wetting, &|id| !g.inside[id], &self.flux, s[d]);
             }
             let (flux, cc, ud) = (&self.flux, &self.cc, &u[d]);
             par_for_each(block, block.n, c, |_, _, _, id, out| {

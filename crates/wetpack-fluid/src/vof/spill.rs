@@ -9,7 +9,7 @@
 //! these add to the open cells in a step is booked to the grain that made it:
 //!
 //! ```text
-//! S_g = sum over faces (g's cell, open cell) of the flux into the open cell
+//! S_g = sum over faces (g's cell, open cell or inlet or outlet) of the flux out of g's cell
 //!     + sum over cells g uncovers of c - sum over cells g covers of c,
 //! ```
 //!
@@ -70,16 +70,19 @@ pub struct GrainSpill {
 impl GrainSpill {
     /// After a sweep along an axis of stride `stride`: add the fluxes (`flux[f]`, phase-1
     /// volume in cell volumes through the low face of cell `f`, positive along the axis)
-    /// through the faces between the grains' cells next to the fluid and `open` cells.
-    pub fn add_fluxes(&mut self, sw: &SolidWetting, open: &dyn Fn(usize) -> bool, flux: &[f64], stride: usize) {
+    /// through the faces between the grains' cells and the cells `outside` every grain: open cells, and the ghost cells of the domain's inlets and outlets (what
+    /// an inlet puts into a grain cell is phase 1 that the ghost's fluxes will carry out as
+    /// their own; what leaves a grain cell through an outlet was the ghost's).
+    pub fn add_fluxes(&mut self, sw: &SolidWetting, outside: &dyn Fn(usize) -> bool, flux: &[f64], stride: usize) {
         self.per_grain.resize(sw.groups(), 0.0);
-        for cell in sw.cells.iter().take_while(|c| c.depth == 1) {
+        // Deeper cells have no open neighbour, but may lie on an inlet.
+        for cell in &sw.cells {
             let id = cell.id;
             let mut add = 0.0;
-            if open(id + stride) {
+            if outside(id + stride) {
                 add += flux[id + stride];
             }
-            if open(id - stride) {
+            if outside(id - stride) {
                 add -= flux[id];
             }
             self.book(cell.group, add);

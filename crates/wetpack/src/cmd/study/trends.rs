@@ -64,7 +64,7 @@ pub fn report_trends(study: &Study, outcomes: &[Outcome]) -> String {
             vals.contains(&"fixed") && vals.contains(&"mobile")
         })
     }) {
-        let _ = writeln!(md, "\nInjection pressure of mobile against fixed packs at the first output after the start (the paper: 10 to 25 % below):\n");
+        let _ = writeln!(md, "\nInjection pressure of mobile against fixed packs at the first row of series.csv after the start (the paper: 10 to 25 % below):\n");
         for (i, c) in study.cases.iter().enumerate() {
             if c.values[k] != "mobile" {
                 continue;
@@ -72,12 +72,13 @@ pub fn report_trends(study: &Study, outcomes: &[Outcome]) -> String {
             let twin = study.cases.iter().position(|d| {
                 d.values.iter().enumerate().all(|(a, v)| if a == k { v == "fixed" } else { *v == c.values[a] })
             });
-            let first = |o: &Outcome| o.as_ref().and_then(|(_, p)| p.iter().find(|q| q.0 > 0.0).map(|q| q.1));
-            if let (Some(m), Some(f)) = (first(&outcomes[i]), twin.and_then(|j| first(&outcomes[j]))) {
+            let first = |o: &Outcome| o.as_ref().and_then(|(_, p)| p.iter().find(|q| q.0 > 0.0).copied());
+            if let (Some((t, m)), Some((_, f))) = (first(&outcomes[i]), twin.and_then(|j| first(&outcomes[j]))) {
                 let _ = writeln!(
                     md,
-                    "- {}: mobile {} Pa, fixed {} Pa: mobile {:.1} % {}",
+                    "- {} at {} s: mobile {} Pa, fixed {} Pa: mobile {:.1} % {}",
                     c.name,
+                    sig3(t),
                     sig3(m),
                     sig3(f),
                     100.0 * (1.0 - m / f).abs(),
@@ -120,7 +121,7 @@ pub fn pressure_scale(study: &Study, outcomes: &[Outcome]) -> String {
     let _ = writeln!(md, "\n## Pressure scale\n");
     let _ = writeln!(
         md,
-        "The single-phase radial Hele-Shaw drop of the oil, `6 mu Q ln(R/r0) / (pi b^3)`, and the meniscus jump across the gap, `-2 sigma cos(theta) / b`, against the injection pressure measured at the first output after the start and the largest one:\n"
+        "The single-phase radial Hele-Shaw drop of the oil, `6 mu Q ln(R/r0) / (pi b^3)`, and the meniscus jump across the gap, `-2 sigma cos(theta) / b`, against the injection pressure measured at the first row of series.csv after the start and the largest one:\n"
     );
     let _ = writeln!(md, "| case | Hele-Shaw (Pa) | meniscus (Pa) | sum (Pa) | first (Pa) | largest (Pa) |");
     let _ = writeln!(md, "|---|---|---|---|---|---|");
