@@ -138,11 +138,18 @@ set = ["wetting.walls=60", "wetting.grains=60", "coupling.mode=fixed", "time.dt=
 
 #[test]
 fn a_stopped_study_reports_the_cases_it_has_not_finished() {
+    // Signalled as a terminal's Ctrl-C signals its foreground group, and by its pid alone (a
+    // batch system's TERM): the study passes the signal on to its cases.
+    stop_study(true);
+    stop_study(false);
+}
+
+fn stop_study(whole_group: bool) {
     let dir = tempfile::tempdir().unwrap();
     let study = tiny_study(dir.path(), "[60]", "");
     let out = dir.path().join("out");
-    // Long enough that SIGTERM finds the cases running; the study and its cases in a process
-    // group of their own, signalled together as a terminal's Ctrl-C signals its foreground.
+    // Long enough that SIGTERM finds the cases running; the study in a process group of its
+    // own (its cases have theirs).
     use std::os::unix::process::CommandExt;
     let child = wetpack()
         .process_group(0)
@@ -159,8 +166,8 @@ fn a_stopped_study_reports_the_cases_it_has_not_finished() {
         std::thread::sleep(std::time::Duration::from_millis(100));
     }
     std::thread::sleep(std::time::Duration::from_millis(500));
-    let group = format!("-{}", child.id());
-    let killed = std::process::Command::new("kill").args(["-TERM", "--", &group]).status().unwrap();
+    let target = if whole_group { format!("-{}", child.id()) } else { child.id().to_string() };
+    let killed = std::process::Command::new("kill").args(["-TERM", "--", &target]).status().unwrap();
     assert!(killed.success());
     let o = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr).into_owned();

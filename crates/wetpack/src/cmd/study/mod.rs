@@ -4,8 +4,9 @@
 //!
 //! A finished case (its summary.json exists) is skipped on a second call; a case that was
 //! stopped (a checkpoint without a summary) continues from its checkpoint. SIGINT or SIGTERM
-//! stops the cases after their current step, each with a checkpoint, so that the next call
-//! goes on where this one stopped.
+//! to the study (or to its process group) stops the cases after their current step, each
+//! with a checkpoint, so that the next call goes on where this one stopped: the study passes
+//! the signal on to each case, which runs in a process group of its own.
 
 mod report;
 mod trends;
@@ -70,7 +71,20 @@ fn launch(exe: &Path, study: &Study, c: &StudyCase, dir: &Path, threads: usize) 
         }
     }
     cmd.stdout(log.try_clone()?).stderr(log).stdin(Stdio::null());
+    // Each case in a process group of its own: a signal reaches the cases through the study
+    // alone ([`forward`]), once. A case signalled twice stops at once, without its checkpoint.
+    use std::os::unix::process::CommandExt;
+    cmd.process_group(0);
     cmd.spawn().with_context(|| format!("cannot start {}", exe.display()))
+}
+
+/// Pass the signal `sig` that stopped the study on to a running case, which then stops after
+/// its step with a checkpoint.
+fn forward(child: &Child, sig: usize) {
+    let status = Command::new("kill").arg(format!("-{sig}")).arg(child.id().to_string()).stderr(Stdio::null()).status();
+    if !status.is_ok_and(|s| s.success()) {
+        eprintln!("wetpack study: could not pass signal {sig} to case process {}", child.id());
+    }
 }
 
 /// Simulated time a running case has reached (its series' last row), s.
@@ -166,6 +180,7 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
     let mut running: Vec<(usize, Child, Instant, f64)> = Vec::new();
     let mut next = 0;
     let mut last_report = Instant::now();
+    let mut forwarded = false;
     loop {
         while stop.load(Ordering::Relaxed) == 0 && running.len() < jobs && next < study.cases.len() {
             if state[next] == CaseState::Pending {
@@ -187,6 +202,11 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
         }
         if running.is_empty() {
             break;
+        }
+        let signal = stop.load(Ordering::Relaxed);
+        if signal != 0 && !forwarded {
+            running.iter().for_each(|(_, child, _, _)| forward(child, signal));
+            forwarded = true;
         }
         std::thread::sleep(Duration::from_millis(200));
         let mut k = 0;

@@ -137,6 +137,8 @@ pub fn pressure_scale(study: &Study, outcomes: &[Outcome]) -> String {
         let q: f64 = case.inlet.iter().map(|i| i.flow_rate).sum();
         let hele_shaw = 6.0 * f.defending.viscosity * q * (cyl.radius / r0).ln() / (std::f64::consts::PI * b.powi(3));
         let meniscus = -2.0 * f.surface_tension * case.wetting.walls.to_radians().cos() / b;
+        // cos(90 degrees) in floating point is 6e-17, not 0.
+        let meniscus = if meniscus.abs() < 1e-9 * f.surface_tension / b { 0.0 } else { meniscus };
         let p = o.as_ref().map(|(_, p)| p.as_slice()).unwrap_or(&[]);
         let first = p.iter().find(|q| q.0 > 0.0).map(|q| sig3(q.1)).unwrap_or_else(|| "-".into());
         let largest = p.iter().map(|q| q.1).fold(f64::NAN, f64::max);
