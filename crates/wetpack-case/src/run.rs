@@ -527,7 +527,7 @@ fn save(loaded: &LoadedCase, out: &Path, sim: &Sim, w: &Writer, d: &Drive, wall:
 fn reached_outlet(model: &Model, scratch: &mut PathScratch) -> bool {
     match model.flow() {
         Some(f) => f.two_phase.as_ref().is_some_and(|tp| {
-            phase1_left(&f.dom, f.phase1_outflow())
+            phase1_left(&f.dom, f.phase1_body_outflow())
                 || phase1_path_to_outlet(&f.dom, &tp.c, |c| f.colour_counts(c), scratch)
         }),
         None => false,

@@ -69,13 +69,19 @@ const AT_OUTLET: u8 = 2;
 pub const LEFT_CELLS: f64 = 1.0;
 
 /// Breakthrough by what left: true when the phase 1 carried out through the outlets since the
-/// start (`outflow`, m3) reaches [`LEFT_CELLS`] cell volumes. A finger can reach the outlet
+/// start from cells holding at least [`BODY_COLOUR`] (`outflow`, m3; the traces the oil
+/// carries out do not count) reaches [`LEFT_CELLS`] cell volumes. A finger can reach the outlet
 /// through throats narrower than a cell whose cells hold less than [`PATH_COLOUR`]: in the
 /// fixed 30-degree quick reference cell water left through the rim from 15-16 s, and a path
 /// formed only at 28.9 s.
 pub fn phase1_left(dom: &FlowDomain, outflow: f64) -> bool {
     outflow >= LEFT_CELLS * dom.cell_volume()
 }
+
+/// Least colour of a cell whose phase 1 leaving through an outlet counts for [`phase1_left`]:
+/// below it, a neighbourhood carries no interface (the ghost fill's bound on faint
+/// neighbourhoods is the same), and the oil carries such traces out of a pack's pores.
+pub const BODY_COLOUR: f64 = 0.01;
 
 /// Least colour of the cells of a breakthrough path ([`phase1_path_to_outlet`]).
 pub const PATH_COLOUR: f64 = 0.1;

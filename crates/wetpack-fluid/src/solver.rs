@@ -617,6 +617,12 @@ impl FlowSolver {
         self.two_phase.as_ref().map_or(0.0, |tp| tp.advection.outflow * self.dom.cell_volume())
     }
 
+    /// The part of [`FlowSolver::phase1_outflow`] that left from cells holding at least
+    /// [`crate::diagnostics::BODY_COLOUR`] of phase 1 (the water's body, not its traces), m3.
+    pub fn phase1_body_outflow(&self) -> f64 {
+        self.two_phase.as_ref().map_or(0.0, |tp| tp.advection.body_outflow * self.dom.cell_volume())
+    }
+
     /// Phase-1 volume that the surfaces of grains put into the fluid (negative: took out),
     /// found no room beside its grain and was taken back along the interface away from every
     /// grain, summed with its sign over the run, m3 ([`crate::vof::spill::GrainSpill`]).

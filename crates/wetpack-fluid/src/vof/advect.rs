@@ -14,6 +14,7 @@ use super::normal::myc_normal;
 use super::plic::Plane;
 use super::solid::{GrainCell, SolidWetting};
 use super::spill::GrainSpill;
+use crate::diagnostics::BODY_COLOUR;
 use crate::loops::{face_counts, par_for_each};
 use wetpack_grid::Block;
 
@@ -52,6 +53,11 @@ pub struct VofAdvection {
     /// Phase-1 volume carried out through the outlet faces, summed over the run, cell volumes.
     #[serde(default)]
     pub outflow: f64,
+    /// The part of `outflow` that left from cells holding at least [`BODY_COLOUR`] of phase 1:
+    /// the water's body, not the traces the oil carries out (the breakthrough test's, by what
+    /// left), cell volumes.
+    #[serde(default)]
+    pub body_outflow: f64,
     /// Per axis, the outlet faces with the sign of the outward direction along the axis
     /// ([`VofAdvection::set_outlets`]; None until set, and after a restart).
     #[serde(skip)]
@@ -67,6 +73,7 @@ impl VofAdvection {
             spill: GrainSpill::default(),
             steps: 0,
             outflow: 0.0,
+            body_outflow: 0.0,
             outlets: None,
         }
     }
@@ -155,6 +162,13 @@ impl VofAdvection {
             }
             if let Some(outlets) = &self.outlets {
                 self.outflow += outlets[d].iter().map(|&(f, out)| out * self.flux[f]).sum::<f64>();
+                // Outward, the donor is the fluid side of the face (below it for out = 1).
+                let body = |&(f, out): &(usize, f64)| {
+                    let donor = if out > 0.0 { f - s[d] } else { f };
+                    out * self.flux[f] > 0.0 && c[donor] >= BODY_COLOUR
+                };
+                self.body_outflow +=
+                    outlets[d].iter().filter(|o| body(o)).map(|&(f, out)| out * self.flux[f]).sum::<f64>();
             }
             if let Some(g) = grains {
                 // Besides the open cells, the domain's inlets and outlets: phase 1 that an inlet
@@ -283,5 +297,21 @@ mod tests {
             assert!((left - v0).abs() < 1e-12 * v0, "step {step}: {left} against {v0}");
         }
         assert!((adv.outflow - v0).abs() < 1e-12 * v0, "outflow {} of {v0}", adv.outflow);
+        // The blob is the water's body: all of it left as such but the half cells' share
+        // that left after they thinned below BODY_COLOUR.
+        assert!(adv.body_outflow > 0.9 * v0 && adv.body_outflow <= adv.outflow, "body {}", adv.body_outflow);
+        // Traces the flow carries out do not count as the body.
+        c.iter_mut().for_each(|v| *v = 0.0);
+        for j in 1..4 {
+            for i in 0..20 {
+                c[block.idx(i, j, 0)] = 1e-3;
+            }
+        }
+        let (out0, body0) = (adv.outflow, adv.body_outflow);
+        for _ in 0..25 {
+            adv.advect(&block, 2, &mut c, &u, dt, &mut fill, None);
+        }
+        assert!(adv.outflow - out0 > 0.02, "traces out {}", adv.outflow - out0);
+        assert_eq!(adv.body_outflow, body0);
     }
 }
