@@ -161,14 +161,15 @@ impl VofAdvection {
                 });
             }
             if let Some(outlets) = &self.outlets {
-                self.outflow += outlets[d].iter().map(|&(f, out)| out * self.flux[f]).sum::<f64>();
-                // Outward, the donor is the fluid side of the face (below it for out = 1).
-                let body = |&(f, out): &(usize, f64)| {
+                for &(f, out) in &outlets[d] {
+                    let v = out * self.flux[f];
+                    self.outflow += v;
+                    // Outward, the donor is the fluid side of the face (below it for out = 1).
                     let donor = if out > 0.0 { f - s[d] } else { f };
-                    out * self.flux[f] > 0.0 && c[donor] >= BODY_COLOUR
-                };
-                self.body_outflow +=
-                    outlets[d].iter().filter(|o| body(o)).map(|&(f, out)| out * self.flux[f]).sum::<f64>();
+                    if v > 0.0 && c[donor] >= BODY_COLOUR {
+                        self.body_outflow += v;
+                    }
+                }
             }
             if let Some(g) = grains {
                 // Besides the open cells, the domain's inlets and outlets: phase 1 that an inlet

@@ -70,9 +70,10 @@ pub struct GrainSpill {
 impl GrainSpill {
     /// After a sweep along an axis of stride `stride`: add the fluxes (`flux[f]`, phase-1
     /// volume in cell volumes through the low face of cell `f`, positive along the axis)
-    /// through the faces between the grains' cells and the cells `outside` every grain: open cells, and the ghost cells of the domain's inlets and outlets (what
-    /// an inlet puts into a grain cell is phase 1 that the ghost's fluxes will carry out as
-    /// their own; what leaves a grain cell through an outlet was the ghost's).
+    /// through the faces between the grains' cells and the cells `outside` every grain: open
+    /// cells, and the ghost cells of the domain's inlets and outlets (what an inlet puts into
+    /// a grain cell is phase 1 that the ghost's fluxes will carry out as their own; what
+    /// leaves a grain cell through an outlet was the ghost's).
     pub fn add_fluxes(&mut self, sw: &SolidWetting, outside: &dyn Fn(usize) -> bool, flux: &[f64], stride: usize) {
         self.per_grain.resize(sw.groups(), 0.0);
         // Deeper cells have no open neighbour, but may lie on an inlet.

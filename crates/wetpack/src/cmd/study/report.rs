@@ -9,10 +9,10 @@ use wetpack_case::output::plot::{column_label, plain_number, write_curves, write
 use wetpack_case::output::series::read_series;
 use wetpack_case::study::Study;
 
-/// Series columns drawn against time, one figure per value of the first axis.
 /// The share of the shortest run, from its start, that the pressure's start figure shows.
 const START_SHARE: f64 = 0.2;
 
+/// Series columns drawn against time, one figure per value of the first axis.
 const METRICS: &[&str] = &[
     "injection_pressure",
     "mean_drag",
