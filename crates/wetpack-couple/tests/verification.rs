@@ -42,15 +42,20 @@ fn neutral_sphere_leaves_the_fluids_at_rest() {
 }
 
 /// The two extreme angles of `wetpack validate floating_disk` (which also runs 60 and 120):
-/// a free disk at an interface comes to rest at -R cos(theta) within 0.05 R.
+/// a free disk at an interface comes to rest (it moves less than 0.002 R over 0.1 s within
+/// 1.5 s) at -R cos(theta) within 0.05 R.
 #[test]
 fn floating_disk_rests_where_the_interface_meets_it_at_its_angle() {
     wetpack_verify::on_pool(|| {
         for theta in [30.0f64, 150.0] {
-            let f = floating::floating_disk(theta, 10.0, 0.3, 0.0, false);
-            let end = f.track.last().expect("steps").1;
+            let f = floating::floating_disk_at_rest(theta, 10.0, 0.0);
+            let (t, end) = *f.track.last().expect("steps");
+            assert!(t < floating::REST_LIMIT, "theta {theta}: still moving at {t:.2} s ({end:.4} R)");
             let exact = -theta.to_radians().cos();
-            assert!((end - exact).abs() < 0.05, "theta {theta}: rests at {end:.4} R, expected {exact:.4} R");
+            assert!(
+                (end - exact).abs() < 0.05,
+                "theta {theta}: rests at {end:.4} R by {t:.2} s, expected {exact:.4} R"
+            );
         }
     });
 }

@@ -41,7 +41,7 @@ pub fn floating_disk_shifted(
     shift: f64,
     fixed: bool,
 ) -> Floating {
-    floating(false, theta_deg, per_radius, t_end, [start, shift], fixed, None)
+    floating(false, theta_deg, per_radius, t_end, [start, shift], fixed, None, false)
 }
 
 /// The free disk of [`floating_disk`] in the gap-averaged model: plates `gap` (m) apart at 90
@@ -49,16 +49,42 @@ pub fn floating_disk_shifted(
 /// friction `12 mu u / b^2` on the fluid only. The in-plane angle on the disk alone sets
 /// where it rests.
 pub fn floating_disk_averaged(theta_deg: f64, per_radius: f64, t_end: f64, start: f64, gap: f64) -> Floating {
-    floating(false, theta_deg, per_radius, t_end, [start, 0.0], false, Some(gap))
+    floating(false, theta_deg, per_radius, t_end, [start, 0.0], false, Some(gap), false)
 }
 
 /// The same with a sphere on a 3D grid 6 R x 6 R (periodic) by 5 R (walls).
 pub fn floating_sphere(theta_deg: f64, per_radius: f64, t_end: f64, start: f64, fixed: bool) -> Floating {
-    floating(true, theta_deg, per_radius, t_end, [start, 0.0], fixed, None)
+    floating(true, theta_deg, per_radius, t_end, [start, 0.0], fixed, None, false)
+}
+
+/// Time over which a grain at rest moves less than [`REST_BAND`], s.
+pub const REST_WINDOW: f64 = 0.1;
+/// How far a grain at rest may move over [`REST_WINDOW`], radii.
+pub const REST_BAND: f64 = 2e-3;
+/// The longest a free disk is given to come to rest, s.
+pub const REST_LIMIT: f64 = 1.5;
+
+/// The free disk of [`floating_disk_shifted`] (released on the interface, placed `shift` cells
+/// over) run until it has come to rest: its centre moved less than [`REST_BAND`] over the last
+/// [`REST_WINDOW`], or [`REST_LIMIT`] passed. Its track ends there.
+pub fn floating_disk_at_rest(theta_deg: f64, per_radius: f64, shift: f64) -> Floating {
+    floating(false, theta_deg, per_radius, REST_LIMIT, [0.0, shift], false, None, true)
+}
+
+/// Whether the grain of `track` has come to rest (see [`floating_disk_at_rest`]).
+fn at_rest(track: &[(f64, f64)]) -> bool {
+    let Some(&(now, z)) = track.last() else { return false };
+    if now < REST_WINDOW {
+        return false;
+    }
+    let from = track.partition_point(|&(t, _)| t < now - REST_WINDOW);
+    track[from..].iter().all(|&(_, y)| (y - z).abs() < REST_BAND)
 }
 
 /// The runs above; `place`: the grain's centre above the interface (radii), and the shift of
-/// interface and grain together across the cells (cells).
+/// interface and grain together across the cells (cells); `settle`: stop once the grain has
+/// come to rest ([`floating_disk_at_rest`]).
+#[allow(clippy::too_many_arguments)]
 fn floating(
     sphere: bool,
     theta_deg: f64,
@@ -67,6 +93,7 @@ fn floating(
     place: [f64; 2],
     fixed: bool,
     gap: Option<f64>,
+    settle: bool,
 ) -> Floating {
     let r = 1e-3;
     let h = r / per_radius;
@@ -120,6 +147,9 @@ fn floating(
             }
         }
         track.push((sys.flow.time, (sys.dem.grains.pos[0][up] - height) / r));
+        if settle && at_rest(&track) {
+            break;
+        }
     }
     let max_speed = wetpack_fluid::diagnostics::max_speed(&sys.flow.dom, &sys.flow.u);
     Floating { track, exact: -theta_deg.to_radians().cos(), max_speed }
@@ -134,11 +164,20 @@ pub fn floating_disk_checks() -> Vec<Check> {
 }
 
 /// The row of a free disk at `theta` released on the interface, placed `shift` cells over
-/// (10 cells per radius, 0.3 s): its rest height within 0.05 R of `-R cos(theta)`.
+/// (10 cells per radius, run until at rest, [`floating_disk_at_rest`]): its rest height within
+/// 0.05 R of `-R cos(theta)`. A disk still moving at [`REST_LIMIT`] is reported where it is.
 fn free_disk_row(case: &str, label: &str, theta: f64, shift: f64) -> Check {
-    let f = floating_disk_shifted(theta, 10.0, 0.3, 0.0, shift, false);
-    let end = f.track.last().map_or(f64::NAN, |t| t.1);
-    Check::scaled(case, &format!("{label}: rest height of the centre above the interface (R)"), end, f.exact, 1.0, 0.05)
+    let f = floating_disk_at_rest(theta, 10.0, shift);
+    let (t, end) = f.track.last().copied().unwrap_or((f64::NAN, f64::NAN));
+    let state = if at_rest(&f.track) { format!("at rest by {t:.2} s") } else { format!("still moving at {t:.2} s") };
+    Check::scaled(
+        case,
+        &format!("{label}: rest height of the centre above the interface, {state} (R)"),
+        end,
+        f.exact,
+        1.0,
+        0.05,
+    )
 }
 
 /// Rows: a free sphere of [`floating_sphere`] (6 cells per radius) at theta = 30, 60, 120, 150,

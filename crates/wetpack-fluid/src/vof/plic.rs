@@ -12,7 +12,13 @@
 //! otherwise (alpha >= m12)  : (2 alpha - m12) / (2 m3)
 //! ```
 //! The branch order never divides by a zero component, so 2D (m1 = 0) and axis-aligned planes
-//! are exact. The inverse is found by safeguarded bisection to round-off.
+//! are exact.
+//!
+//! The inverse (docs/method.md, "Interface reconstruction") picks the piece from the volumes at
+//! the break points m1, m2, min(m12, m3), then solves it: the first piece by a cube root, the
+//! second as a quadratic, `alpha = m1 / 2 + sqrt(2 m2 m3 c - m1^2 / 12)`, the last as a line,
+//! and the two cubic pieces by Newton's method started at the secant of the piece, kept inside
+//! the piece by bisection; a last Newton step on the exact piece leaves round-off.
 
 /// Volume fraction of the unit cube below `m . x = alpha`, `m` non-negative with unit L1 norm.
 pub fn cube_volume(m: [f64; 3], alpha: f64) -> f64 {
@@ -104,7 +110,8 @@ impl Pieces {
     }
 }
 
-/// The `alpha` for which [`cube_volume`]`(m, alpha) = c`.
+/// The `alpha` for which [`cube_volume`]`(m, alpha) = c` (module doc: the piece's closed form
+/// or its safeguarded Newton root).
 pub fn cube_alpha(m: [f64; 3], c: f64) -> f64 {
     if c <= 0.0 {
         return 0.0;
@@ -113,19 +120,81 @@ pub fn cube_alpha(m: [f64; 3], c: f64) -> f64 {
         return 1.0;
     }
     let pieces = Pieces::new(m);
-    let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if pieces.volume(mid) < c {
-            lo = mid;
+    // V(1 - alpha) = 1 - V(alpha): solve the lower half.
+    if c > 0.5 {
+        return 1.0 - pieces.lower_alpha(1.0 - c);
+    }
+    pieces.lower_alpha(c)
+}
+
+impl Pieces {
+    /// The slope dV/dalpha of [`Pieces::lower`] (the plane's cross-section) in the piece that
+    /// holds `alpha`.
+    fn slope(&self, alpha: f64) -> f64 {
+        let Pieces { m1, m2, m3, m12, sq, .. } = *self;
+        if alpha < m1 {
+            3.0 * alpha * alpha / self.d123
+        } else if alpha < m2 {
+            (2.0 * alpha - m1) / self.d23
+        } else if alpha < self.end3 {
+            3.0 * (2.0 * m12 * alpha - alpha * alpha - sq[0] - sq[1]) / self.d123
+        } else if m3 < m12 {
+            3.0 * (2.0 * alpha - 2.0 * alpha * alpha - sq[0] - sq[1] - sq[2]) / self.d123
         } else {
-            hi = mid;
-        }
-        if hi - lo < 1e-15 {
-            break;
+            1.0 / m3
         }
     }
-    0.5 * (lo + hi)
+
+    /// The `alpha` in (0, 1/2] below which the volume is `c` in (0, 1/2].
+    fn lower_alpha(&self, c: f64) -> f64 {
+        let Pieces { m1, m2, m3, m12, .. } = *self;
+        // First piece: V = alpha^3 / (6 m1 m2 m3).
+        if m1 > 0.0 && c < self.v1 {
+            return (self.d123 * c).cbrt();
+        }
+        // Second piece: a quadratic (v1 is 0 where m1 is).
+        let v2 = if m2 > 0.0 { (m2 - m1) / self.d3 + self.v1 } else { 0.0 };
+        if m2 > 0.0 && c < v2 {
+            return 0.5 * m1 + (self.d23 * c - m1 * m1 / 12.0).max(0.0).sqrt();
+        }
+        // Third piece (empty unless m1 > 0), then the fourth (only where m3 < m12): cubics.
+        let v3 = if self.end3 > m2 { self.lower(self.end3) } else { v2 };
+        if self.end3 > m2 && c < v3 {
+            return self.newton(c, [m2, self.end3], [v2, v3]);
+        }
+        if m3 < m12 {
+            return self.newton(c, [m3, 0.5], [v3, 0.5]);
+        }
+        // Last piece: V = (2 alpha - m12) / (2 m3).
+        (m3 * c + 0.5 * m12).min(0.5)
+    }
+
+    /// The root of `lower(alpha) = c` in the piece `[a0, a1]` (volumes `v`), where `lower` is
+    /// one smooth increasing cubic: Newton from the secant, bisection where a step leaves the
+    /// bracket.
+    fn newton(&self, c: f64, [mut lo, mut hi]: [f64; 2], v: [f64; 2]) -> f64 {
+        let mut a = if v[1] > v[0] { lo + (hi - lo) * (c - v[0]) / (v[1] - v[0]) } else { 0.5 * (lo + hi) };
+        for _ in 0..50 {
+            let r = self.lower(a) - c;
+            if r == 0.0 {
+                return a;
+            }
+            if r < 0.0 {
+                lo = a;
+            } else {
+                hi = a;
+            }
+            let d = self.slope(a);
+            let next = if d > 0.0 { a - r / d } else { f64::NAN };
+            let next = if next >= lo && next <= hi { next } else { 0.5 * (lo + hi) };
+            let done = (next - a).abs() <= 4.0 * f64::EPSILON * a || hi - lo < 1e-15;
+            a = next;
+            if done {
+                break;
+            }
+        }
+        a
+    }
 }
 
 /// A cut cell's interface: phase 1 is `{x : n . x <= alpha}` in cell coordinates `x in
@@ -243,6 +312,74 @@ mod tests {
         let q = p.interface_centre(3).unwrap();
         assert!((q[0] - 0.5).abs() < 1e-15 && (q[1] - 0.5).abs() < 1e-15 && (q[2] - 0.3).abs() < 1e-15);
         assert!(Plane { n: [0.0, 0.0, 1.0], alpha: 1.5 }.interface_centre(3).is_none());
+    }
+
+    /// The inverse by plain bisection on the volume, to round-off.
+    fn bisected_alpha(m: [f64; 3], c: f64) -> f64 {
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if cube_volume(m, mid) < c {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
+    #[test]
+    fn closed_form_inverse_matches_bisection_in_every_piece() {
+        // Normals of every kind: 1D, 2D, 3D with m3 below and above m1 + m2, near-degenerate
+        // components, and pseudo-random ones; fractions in every piece, near 0, 1/2 and 1.
+        let mut normals = vec![
+            [0.0, 0.0, 1.0],
+            [0.0, 0.3, 0.7],
+            [0.0, 0.5, 0.5],
+            [1.0 / 3.0; 3],
+            [0.2, 0.3, 0.5],
+            [0.1, 0.1, 0.8],
+            [0.45, 0.1, 0.45],
+            [1e-8, 0.3, 0.7],
+            [1e-7, 1e-7, 1.0 - 2e-7],
+            [0.25, 0.25, 0.5],
+        ];
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..300 {
+            let v = [next(), next(), next()];
+            let s: f64 = v.iter().sum();
+            normals.push(v.map(|x| x / s));
+        }
+        let mut worst: f64 = 0.0;
+        for m in normals {
+            let s: f64 = m.iter().sum();
+            let m = m.map(|x| x / s);
+            for k in 0..=400 {
+                let c = match k {
+                    0 => 1e-12,
+                    400 => 1.0 - 1e-12,
+                    _ => k as f64 / 400.0,
+                };
+                let a = cube_alpha(m, c);
+                let b = bisected_alpha(m, c);
+                // Near c = 0 and 1 alpha is ill-conditioned (d alpha / dc grows without
+                // bound): the volumes' round-off of 1e-16 is allowed its image in alpha.
+                let p = Pieces::new(m);
+                let x = if b > 0.5 { 1.0 - b } else { b };
+                let conditioning = 1e-16 / p.slope(x).max(1e-300);
+                let tol = 1e-13 + conditioning;
+                worst = worst.max((a - b).abs() / tol);
+                assert!((a - b).abs() < tol, "m {m:?} c {c}: closed form {a}, bisection {b}");
+                assert!((cube_volume(m, a) - c).abs() < 1e-13, "m {m:?} c {c}: volume {}", cube_volume(m, a));
+            }
+        }
+        assert!(worst < 1.0, "{worst}");
     }
 
     #[test]
