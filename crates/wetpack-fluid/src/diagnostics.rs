@@ -79,9 +79,13 @@ pub fn phase1_left(dom: &FlowDomain, outflow: f64) -> bool {
 }
 
 /// Least colour of a cell whose phase 1 leaving through an outlet counts for [`phase1_left`]:
-/// below it, a neighbourhood carries no interface (the ghost fill's bound on faint
-/// neighbourhoods is the same), and the oil carries such traces out of a pack's pores.
-pub const BODY_COLOUR: f64 = 0.01;
+/// the least colour of a breakthrough path's cells ([`PATH_COLOUR`]), so that one colour says
+/// what belongs to the water's body. Below it lie the traces the oil carries out of a pack's
+/// pores and the diffuse colour that moving grains spread ahead of the front: in
+/// `cases/pack3d.toml` cells of up to 8 % of water reached the outlet while the body
+/// (c > 1/2) was still a fifth of the box below it, and counted from 1 % they had made a
+/// breakthrough at 0.513 s.
+pub const BODY_COLOUR: f64 = PATH_COLOUR;
 
 /// Least colour of the cells of a breakthrough path ([`phase1_path_to_outlet`]).
 pub const PATH_COLOUR: f64 = 0.1;

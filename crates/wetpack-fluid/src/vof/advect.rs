@@ -301,11 +301,12 @@ mod tests {
         // The blob is the water's body: all of it left as such but the half cells' share
         // that left after they thinned below BODY_COLOUR.
         assert!(adv.body_outflow > 0.9 * v0 && adv.body_outflow <= adv.outflow, "body {}", adv.body_outflow);
-        // Traces the flow carries out do not count as the body.
+        // Traces and diffuse colour below BODY_COLOUR that the flow carries out do not count
+        // as the body.
         c.iter_mut().for_each(|v| *v = 0.0);
         for j in 1..4 {
             for i in 0..20 {
-                c[block.idx(i, j, 0)] = 1e-3;
+                c[block.idx(i, j, 0)] = if i % 2 == 0 { 1e-3 } else { 0.08 };
             }
         }
         let (out0, body0) = (adv.outflow, adv.body_outflow);
