@@ -70,10 +70,9 @@ pub const LEFT_CELLS: f64 = 1.0;
 
 /// Breakthrough by what left: true when the phase 1 carried out through the outlets since the
 /// start from cells holding at least [`BODY_COLOUR`] (`outflow`, m3; the traces the oil
-/// carries out do not count) reaches [`LEFT_CELLS`] cell volumes. A finger can reach the outlet
-/// through throats narrower than a cell whose cells hold less than [`PATH_COLOUR`]: in the
-/// fixed 30-degree quick reference cell water left through the rim from 15-16 s, and a path
-/// formed only at 28.9 s.
+/// carries out do not count) reaches [`LEFT_CELLS`] cell volumes. It catches a finger that
+/// leaves before [`phase1_path_to_outlet`] sees it: one whose cells at the outlet hold less
+/// than 1/2, or whose path dips below [`PATH_COLOUR`] in a throat narrower than a cell.
 pub fn phase1_left(dom: &FlowDomain, outflow: f64) -> bool {
     outflow >= LEFT_CELLS * dom.cell_volume()
 }

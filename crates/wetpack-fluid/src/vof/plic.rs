@@ -14,11 +14,11 @@
 //! The branch order never divides by a zero component, so 2D (m1 = 0) and axis-aligned planes
 //! are exact.
 //!
-//! The inverse (docs/method.md, "Interface reconstruction") picks the piece from the volumes at
-//! the break points m1, m2, min(m12, m3), then solves it: the first piece by a cube root, the
+//! The inverse (docs/method.md section 2, step 1) picks the piece from the volumes at the
+//! break points m1, m2, min(m12, m3), then solves it: the first piece by a cube root, the
 //! second as a quadratic, `alpha = m1 / 2 + sqrt(2 m2 m3 c - m1^2 / 12)`, the last as a line,
 //! and the two cubic pieces by Newton's method started at the secant of the piece, kept inside
-//! the piece by bisection; a last Newton step on the exact piece leaves round-off.
+//! the piece by bisection, to round-off.
 
 /// Volume fraction of the unit cube below `m . x = alpha`, `m` non-negative with unit L1 norm.
 pub fn cube_volume(m: [f64; 3], alpha: f64) -> f64 {
@@ -330,8 +330,9 @@ mod tests {
 
     #[test]
     fn closed_form_inverse_matches_bisection_in_every_piece() {
-        // Normals of every kind: 1D, 2D, 3D with m3 below and above m1 + m2, near-degenerate
-        // components, and pseudo-random ones; fractions in every piece, near 0, 1/2 and 1.
+        // Normals of every kind (scaled to unit L1 norm below): 1D, 2D, 3D with m3 below and
+        // above m1 + m2, near-degenerate components, and pseudo-random ones; fractions in every
+        // piece, near 0, 1/2 and 1.
         let mut normals = vec![
             [0.0, 0.0, 1.0],
             [0.0, 0.3, 0.7],
@@ -352,9 +353,7 @@ mod tests {
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
         for _ in 0..300 {
-            let v = [next(), next(), next()];
-            let s: f64 = v.iter().sum();
-            normals.push(v.map(|x| x / s));
+            normals.push([next(), next(), next()]);
         }
         let mut worst: f64 = 0.0;
         for m in normals {
