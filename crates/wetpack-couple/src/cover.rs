@@ -324,6 +324,16 @@ pub fn covered_cells(block: &Block, dims: usize, grains: &Grains, g: usize, list
 
 /// [`grain_places`], or with `cells_only` the cells alone.
 fn places_of(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mut Vec<Entry>, cells_only: bool) {
+    fill_places(block, dims, grains, g, list, cells_only);
+    // The list is refilled at every step and grew by doubling, which can leave half of it
+    // spare: a sixteenth is kept (the list grows again only when the grain's places outgrow it).
+    if list.capacity() > list.len() + list.len() / 8 + 16 {
+        list.shrink_to(list.len() + list.len() / 16 + 8);
+    }
+}
+
+/// The places of [`places_of`] into `list`.
+fn fill_places(block: &Block, dims: usize, grains: &Grains, g: usize, list: &mut Vec<Entry>, cells_only: bool) {
     list.clear();
     let (x, r, h) = (grains.pos[g], grains.radius[g], block.h);
     let planar = grains.shape.is_planar();

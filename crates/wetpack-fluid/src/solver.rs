@@ -15,7 +15,7 @@
 //!
 //! A step is three stages, so that a caller can act between them (the grain coupling forces
 //! the velocity after the projection and projects once more):
-//! [`FlowSolver::begin_step`] (interface transport, properties, tension),
+//! [`FlowSolver::begin_step`] (interface transport, properties, curvature),
 //! [`FlowSolver::predict_and_project`] (items 1 and 2), [`FlowSolver::end_step`] (the clock and
 //! the advection history). [`FlowSolver::step`] runs all three.
 
@@ -27,7 +27,7 @@ use crate::loops::{face_counts, par_for_each, par_rows_sum, stencil_rows};
 use crate::poisson::SolveStats;
 use crate::projection::{face_gradient, FaceCoefficients, FrictionDensity, Projection};
 use crate::tension::curvature::curvature;
-use crate::tension::force::surface_tension_acceleration;
+use crate::tension::force::Tension;
 use crate::timestep::{capillary_dt, next_dt, CapillaryDamping};
 use crate::viscous::{cv_viscosity, PenaltyFace, Props, Viscous};
 use crate::vof::advect::VofAdvection;
@@ -97,9 +97,6 @@ pub struct TwoPhase {
     /// Scratch: the cells the grains covered before the last [`FlowSolver::set_grain_cells`].
     #[serde(skip)]
     covered: Vec<(usize, u32)>,
-    /// Surface-tension acceleration on the faces, m/s2 (paper eq. 8-10), updated by
-    /// [`FlowSolver::begin_step`].
-    pub tension: [Vec<f64>; 3],
     /// Curvature of the meniscus across the gap of a gap-averaged grid, 1/m, added to the
     /// in-plane curvature ([`crate::gap::plate_curvature`]; 0 otherwise).
     pub plate_curvature: f64,
@@ -107,6 +104,14 @@ pub struct TwoPhase {
     source_colour: Vec<f64>,
     /// Scratch: whether each source cell held more than half phase 1 at the step's start.
     source_full: Vec<f64>,
+}
+
+impl TwoPhase {
+    /// The surface-tension acceleration of the faces (paper eq. 8-10), formed where it is used
+    /// from the colour and curvature [`FlowSolver::begin_step`] left.
+    pub fn tension(&self) -> Tension<'_> {
+        Tension { c: &self.c, kappa: &self.kappa, extra: self.plate_curvature, sigma: self.sigma }
+    }
 }
 
 /// The body acceleration `body[f]`, zero where none was set (`body` empty).
@@ -169,8 +174,8 @@ pub struct FlowSolver {
     /// The step the projection's operator was built for on a gap-averaged grid (its density
     /// carries the plates' friction, `rho_f + dt k_f`; see [`FlowSolver::project`]).
     projection_dt: f64,
-    /// Wall time spent so far on the curvature and the surface-tension acceleration of
-    /// [`FlowSolver::begin_step`], s (not checkpointed).
+    /// Wall time spent so far on the curvature of [`FlowSolver::begin_step`], s (not
+    /// checkpointed).
     #[serde(skip)]
     pub curvature_seconds: f64,
 }
@@ -307,7 +312,7 @@ impl FlowSolver {
         for c in 0..dims {
             let (u, mu, p) = (&self.u, &self.mu, &self.p);
             let (adv, adv_prev, body) = (&self.delta[c], &self.adv_prev[c], &self.body[c]);
-            let tension = self.two_phase.as_ref().map(|tp| &tp.tension[c]);
+            let tension = self.two_phase.as_ref().map(TwoPhase::tension);
             let g = self.params.gravity[c];
             let props = Props::of(self.uniform, &self.rho, &self.mu);
             let h2 = b.h * b.h;
@@ -323,7 +328,7 @@ impl FlowSolver {
                         v += (mp * (u[bb][f + eb] - u[bb][f + eb - ec]) - mm * (u[bb][f] - u[bb][f - ec])) / h2;
                     }
                 }
-                let f_sigma = tension.map_or(0.0, |t| t[f]);
+                let f_sigma = tension.map_or(0.0, |t| t.at(dom, &self.rho, c, f));
                 v += rf * (-(w1 * adv[f] + w0 * adv_prev[f]) + g + body_at(body, f) + f_sigma);
                 v - face_gradient(dom, p, dom.outlet_pressure, c, f)
             };
@@ -498,8 +503,8 @@ impl FlowSolver {
     }
 
     /// Make the flow two-phase with colour `c` (cells, padded layout): densities, viscosities
-    /// (phase 1, phase 2) and interfacial tension. The surface-tension acceleration
-    /// ([`TwoPhase::tension`]) is then updated at every step.
+    /// (phase 1, phase 2) and interfacial tension. The curvature behind the surface-tension
+    /// acceleration ([`TwoPhase::tension`]) is then updated at every step.
     pub fn set_two_phase(&mut self, c: Vec<f64>, density: [f64; 2], viscosity: [f64; 2], sigma: f64) {
         let len = self.dom.block.len();
         assert_eq!(c.len(), len);
@@ -512,7 +517,6 @@ impl FlowSolver {
             advection: VofAdvection::new(&self.dom.block),
             ghosts: ColourGhosts::default(),
             covered: Vec::new(),
-            tension: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
             plate_curvature: 0.0,
             source_colour: self.dom.sources().map(|_| 0.0).collect(),
             source_full: self.dom.sources().map(|_| 0.0).collect(),
@@ -530,8 +534,8 @@ impl FlowSolver {
         self.properties_changed();
     }
 
-    /// Carry the colour over dt with the current velocity, then update the properties, the
-    /// curvature and the surface-tension acceleration.
+    /// Carry the colour over dt with the current velocity, then update the properties and the
+    /// curvature.
     fn advance_interface(&mut self, dt: f64) {
         let dom = &self.dom;
         fill_velocity_ghosts(dom, &mut self.u, false);
@@ -543,7 +547,9 @@ impl FlowSolver {
             let (ghosts, kappa) = (&tp.ghosts, &tp.kappa);
             let mut fill = |f: &mut [f64]| ghosts.fill_with(dom, f, kappa, &mut work);
             tp.advection.set_outlets(&dom.block, &dom.outlets, &dom.fluid);
-            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, ghosts.grain_colour(dom));
+            // `delta` is free between predictors: its first array takes the face fluxes.
+            let (flux, grains) = (&mut self.delta[0], ghosts.grain_colour(dom));
+            tp.advection.advect(&dom.block, dom.dims, &mut tp.c, &self.u, dt, &mut fill, grains, flux);
             // A source cell gains its inlet's colour at the rate s; the sweeps credited it the
             // start-of-step indicator instead (the c_c div u terms), so the difference is
             // added (docs/method.md section 4, "Inlets on the plates").
@@ -560,10 +566,8 @@ impl FlowSolver {
         let advected = std::time::Instant::now();
         if let Some(tp) = &mut self.two_phase {
             let contact = tp.ghosts.angle.map(|a| a.is_some());
-            // The advection's flux array is free once the colour is advected.
-            curvature(&dom.block, dom.dims, &tp.c, contact, &mut tp.kappa, tp.advection.scratch_mut());
-            let extra = tp.plate_curvature;
-            surface_tension_acceleration(dom, &tp.c, &tp.kappa, extra, tp.sigma, &self.rho, &mut tp.tension);
+            // So is its scratch for the curvature.
+            curvature(&dom.block, dom.dims, &tp.c, contact, &mut tp.kappa, &mut self.delta[0]);
         }
         self.curvature_seconds += advected.elapsed().as_secs_f64();
     }
@@ -682,9 +686,9 @@ impl FlowSolver {
         fill_flow_ghosts(dom, &mut self.rho);
         for a in 0..dom.dims {
             let (body, g) = (&self.body[a], self.params.gravity[a]);
-            let tension = self.two_phase.as_ref().map(|tp| &tp.tension[a]);
+            let tension = self.two_phase.as_ref().map(TwoPhase::tension);
             par_for_each(b, face_counts(b, a), &mut self.delta[a], |_, _, _, f, out| {
-                let f_sigma = tension.map_or(0.0, |t| t[f]);
+                let f_sigma = tension.map_or(0.0, |t| t.at(dom, &self.rho, a, f));
                 *out = if dom.is_unknown(a, f) { g + body_at(body, f) + f_sigma } else { 0.0 };
             });
         }

@@ -2,7 +2,7 @@
 //! the stencil kernels (apply, red-black Gauss-Seidel sweep) over them.
 
 use crate::halo;
-use crate::loops::{dot, par_for_each, par_rows2, par_rows_sum, par_sum};
+use crate::loops::{dot, par_for_each, par_rows_sum, par_sum};
 use wetpack_grid::Block;
 
 /// A raw pointer shared by the tasks of one colour sweep.
@@ -31,19 +31,15 @@ pub struct Level {
     /// Dirichlet coefficient of each cell along each axis; empty along an axis without one
     /// (all zero there: most axes of most grids carry no outlet), see [`Level::dirichlet_mut`].
     pub d: [Vec<f64>; 3],
-    /// Diagonal.
-    pub diag: Vec<f64>,
     /// 1 / diagonal on active cells with a positive diagonal, 0 elsewhere (the sweep's
     /// multiplier: no division in the smoother).
     pub inv_diag: Vec<f64>,
     /// Axes with neighbours (more than one cell and a ghost layer).
     pub axes: Vec<usize>,
-    /// Work vectors of coarse levels: solution, right-hand side, residual.
+    /// Work vectors of coarse levels: solution and right-hand side.
     pub x: Vec<f64>,
     /// Right-hand side.
     pub b: Vec<f64>,
-    /// Residual.
-    pub r: Vec<f64>,
 }
 
 impl Level {
@@ -56,12 +52,10 @@ impl Level {
             active: vec![false; len],
             c: [vec![0.0; len], vec![0.0; len], vec![0.0; len]],
             d: Default::default(),
-            diag: vec![0.0; len],
             inv_diag: vec![0.0; len],
             axes,
             x: vec![0.0; len],
             b: vec![0.0; len],
-            r: vec![0.0; len],
             block,
         }
     }
@@ -74,35 +68,44 @@ impl Level {
         &mut self.d[a]
     }
 
-    /// Recompute the diagonal from `c` and `d`, and 1/diag, in one pass over whole rows.
-    pub fn update_diag(&mut self) {
-        let b = &self.block;
-        let s = b.stride();
-        let (c, d, active, axes) = (&self.c, &self.d, &self.active, &self.axes);
-        let inv = &mut self.inv_diag;
-        par_rows2(b, b.n, &mut self.diag, inv, |st, dg, iv| {
-            let n = dg.len();
-            // d_x + d_y + d_z, the axes without a Dirichlet part adding nothing (0 + d is d).
-            dg.iter_mut().for_each(|v| *v = 0.0);
-            for da in d.iter().filter(|da| !da.is_empty()) {
-                let da = &da[st..st + n];
-                for i in 0..n {
-                    dg[i] += da[i];
-                }
-            }
-            for &a in axes {
-                let (lo, hi) = (&c[a][st..st + n], &c[a][st + s[a]..st + s[a] + n]);
-                for i in 0..n {
-                    dg[i] += lo[i] + hi[i];
-                }
-            }
+    /// The diagonal of one row into `dg = diag[st..st + n]`: `sum_a d_a + sum_a (c_a,lo +
+    /// c_a,hi)` on active cells, 0 elsewhere. Formed where it is used, never stored (the
+    /// coefficients it reads are those the off-diagonal part reads next).
+    #[inline(always)]
+    fn diag_row(&self, st: usize, dg: &mut [f64]) {
+        let s = self.block.stride();
+        let n = dg.len();
+        // d_x + d_y + d_z, the axes without a Dirichlet part adding nothing (0 + d is d).
+        dg.iter_mut().for_each(|v| *v = 0.0);
+        for da in self.d.iter().filter(|da| !da.is_empty()) {
+            let da = &da[st..st + n];
             for i in 0..n {
-                let on = active[st + i];
-                dg[i] = if on { dg[i] } else { 0.0 };
-                iv[i] = if on && dg[i] > 0.0 { 1.0 / dg[i] } else { 0.0 };
+                dg[i] += da[i];
             }
-            (0.0, 0.0)
+        }
+        for &a in &self.axes {
+            let (lo, hi) = (&self.c[a][st..st + n], &self.c[a][st + s[a]..st + s[a] + n]);
+            for i in 0..n {
+                dg[i] += lo[i] + hi[i];
+            }
+        }
+        let active = &self.active[st..st + n];
+        for i in 0..n {
+            dg[i] = if active[i] { dg[i] } else { 0.0 };
+        }
+    }
+
+    /// Recompute 1/diag from `c` and `d` ([`Level::diag_row`]), in one pass over whole rows.
+    pub fn update_diag(&mut self) {
+        let mut inv = std::mem::take(&mut self.inv_diag);
+        par_rows_sum(&self.block, self.block.n, &mut inv, |st, iv| {
+            self.diag_row(st, iv);
+            for v in iv.iter_mut() {
+                *v = if *v > 0.0 { 1.0 / *v } else { 0.0 };
+            }
+            0.0
         });
+        self.inv_diag = inv;
     }
 
     /// y = M x on the owned cells (x's periodic ghosts must be filled).
@@ -116,9 +119,10 @@ impl Level {
     fn apply_row(&self, x: &[f64], st: usize, out: &mut [f64]) {
         let s = self.block.stride();
         let n = out.len();
-        let (xc, dg, act) = (&x[st..st + n], &self.diag[st..st + n], &self.active[st..st + n]);
+        let (xc, act) = (&x[st..st + n], &self.active[st..st + n]);
+        self.diag_row(st, out);
         for i in 0..n {
-            out[i] = dg[i] * xc[i];
+            out[i] *= xc[i];
         }
         for &a in &self.axes {
             let sa = s[a];
@@ -324,14 +328,21 @@ impl Level {
     pub fn residual(&self, x: &[f64], rhs: &[f64], r: &mut [f64]) {
         let b = &self.block;
         par_rows_sum(b, b.n, r, |st, out| {
-            self.apply_row(x, st, out);
-            let n = out.len();
-            let (f, act) = (&rhs[st..st + n], &self.active[st..st + n]);
-            for i in 0..n {
-                out[i] = if act[i] { f[i] - out[i] } else { 0.0 };
-            }
+            self.residual_row(x, rhs, st, out);
             0.0
         });
+    }
+
+    /// One row of [`Level::residual`]: `out = (rhs - M x)[st..st + n]` on active cells, 0
+    /// elsewhere.
+    #[inline(always)]
+    pub fn residual_row(&self, x: &[f64], rhs: &[f64], st: usize, out: &mut [f64]) {
+        self.apply_row(x, st, out);
+        let n = out.len();
+        let (f, act) = (&rhs[st..st + n], &self.active[st..st + n]);
+        for i in 0..n {
+            out[i] = if act[i] { f[i] - out[i] } else { 0.0 };
+        }
     }
 
     /// Dot product over active owned cells.

@@ -12,6 +12,7 @@
 
 use super::level::Level;
 use crate::loops::par_rows_sum;
+use std::cell::RefCell;
 use wetpack_grid::Block;
 
 /// Smoothing sweeps before and after the coarse correction.
@@ -162,7 +163,7 @@ pub fn restrict_operator(fine: &Level, coarse: &mut Level) {
 }
 
 /// x += V-cycle approximation of M^-1 r on level `l` (x starts at zero on coarse levels).
-pub fn v_cycle(levels: &mut [Level], l: usize, x: &mut [f64], rhs: &[f64], r: &mut [f64]) {
+pub fn v_cycle(levels: &mut [Level], l: usize, x: &mut [f64], rhs: &[f64]) {
     if l + 1 == levels.len() {
         for _ in 0..COARSE_SWEEPS {
             levels[l].sweep(x, rhs, [0, 1]);
@@ -178,27 +179,32 @@ pub fn v_cycle(levels: &mut [Level], l: usize, x: &mut [f64], rhs: &[f64], r: &m
     // assume; the periodic duct of `wetpack bench flow --quick` took 3.7 pressure iterations
     // per step instead of 2.5).
     levels[l].halo(x);
-    levels[l].residual(x, rhs, r);
     let (fine_part, coarse_part) = levels.split_at_mut(l + 1);
     let fine = &fine_part[l];
     let coarse = &mut coarse_part[0];
-    restrict_residual(fine, r, coarse);
+    restrict_residual(fine, x, rhs, coarse);
     let mut cx = std::mem::take(&mut coarse.x);
     let cb = std::mem::take(&mut coarse.b);
-    let mut cr = std::mem::take(&mut coarse.r);
     cx.iter_mut().for_each(|v| *v = 0.0);
-    v_cycle(levels, l + 1, &mut cx, &cb, &mut cr);
+    v_cycle(levels, l + 1, &mut cx, &cb);
     prolong_add(&levels[l], &levels[l + 1], &cx, x);
     let coarse = &mut levels[l + 1];
     coarse.x = cx;
     coarse.b = cb;
-    coarse.r = cr;
     for _ in 0..PRE_SWEEPS {
         levels[l].sweep(x, rhs, [1, 0]);
     }
 }
 
-fn restrict_residual(fine: &Level, r: &[f64], coarse: &mut Level) {
+thread_local! {
+    /// Per worker: the fine residual rows under one coarse row ([`restrict_residual`]).
+    static FINE_ROW: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The coarse right-hand side: the fine residual `rhs - M x`, restricted. Each fine row's
+/// residual is formed under its coarse row and summed at once ([`sum_children`]'s order), so
+/// that the fine level needs no residual array.
+fn restrict_residual(fine: &Level, x: &[f64], rhs: &[f64], coarse: &mut Level) {
     let fb = &fine.block;
     let cb = coarse.block.clone();
     let active = &coarse.active;
@@ -207,9 +213,25 @@ fn restrict_residual(fine: &Level, r: &[f64], coarse: &mut Level) {
     // symmetric preconditioner.
     let coarsened = (0..3).filter(|&a| fb.n[a] > 1).count() as i32;
     let w = 0.5f64.powi(coarsened);
+    let fnx = fb.n[0];
     par_rows_sum(&cb, cb.n, &mut coarse.b, |st, out| {
         let (j, k) = cb.row_of(st);
-        sum_children(fb, r, j, k, out);
+        out.iter_mut().for_each(|v| *v = 0.0);
+        FINE_ROW.with_borrow_mut(|row| {
+            row.resize(fnx, 0.0);
+            for fk in child_range(fb, 2, k) {
+                for fj in child_range(fb, 1, j) {
+                    fine.residual_row(x, rhs, fb.idx(0, fj, fk), row);
+                    for (i, o) in out.iter_mut().enumerate() {
+                        let (f0, f1) = x_children(fb, i);
+                        *o += row[f0];
+                        if let Some(f1) = f1 {
+                            *o += row[f1];
+                        }
+                    }
+                }
+            }
+        });
         for (o, &a) in out.iter_mut().zip(&active[st..st + cb.n[0]]) {
             *o = if a { w * *o } else { 0.0 };
         }

@@ -38,11 +38,10 @@ impl Poisson {
             }
         }
         // The V-cycle's work vectors live on the coarse levels; the finest level's x and b
-        // are the solve's own, and its residual is the conjugate gradients' q, which is free
-        // while the preconditioner runs (24 bytes per cell saved).
+        // are the solve's own, and no level keeps its residual: it is formed row by row where
+        // it is restricted.
         levels[0].x = Vec::new();
         levels[0].b = Vec::new();
-        levels[0].r = Vec::new();
         Poisson {
             levels,
             tol,
@@ -90,8 +89,7 @@ impl Poisson {
     fn precondition(&mut self) {
         let z = &mut self.z;
         z.iter_mut().for_each(|v| *v = 0.0);
-        // q = M p is used up once x and r are updated: it is the finest level's residual.
-        v_cycle(&mut self.levels, 0, z, &self.r, &mut self.q);
+        v_cycle(&mut self.levels, 0, z, &self.r);
         if self.pure_neumann {
             self.levels[0].remove_mean(z);
         }

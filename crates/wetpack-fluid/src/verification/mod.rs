@@ -315,11 +315,12 @@ fn advect_shape(
     let steps = (period * umax / (0.5 * h)).ceil() as usize;
     let dt = period / steps as f64;
     let mut adv = VofAdvection::new(&b);
+    let mut flux = vec![0.0; b.len()];
     let mut fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
     for s in 0..steps {
         set_u(&mut u, (s as f64 + 0.5) * dt);
-        adv.advect(&b, 2, &mut c, &u, dt, &mut fill, None);
+        adv.advect(&b, 2, &mut c, &u, dt, &mut fill, None, &mut flux);
         for (i, j, k) in b.owned() {
             let v = c[b.idx(i, j, k)];
             lo = lo.min(v);

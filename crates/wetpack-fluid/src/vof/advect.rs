@@ -42,7 +42,6 @@ impl GrainColour<'_> {
 /// Scratch and state of the colour advection.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct VofAdvection {
-    flux: Vec<f64>,
     /// Per cell, whether it held more than half phase 1 at the step's start (the `c_c` of the
     /// split's divergence term, 1 or 0).
     cc: Vec<bool>,
@@ -68,7 +67,6 @@ impl VofAdvection {
     /// Work arrays for `block`.
     pub fn new(block: &Block) -> Self {
         VofAdvection {
-            flux: vec![0.0; block.len()],
             cc: vec![false; block.len()],
             spill: GrainSpill::default(),
             steps: 0,
@@ -92,13 +90,8 @@ impl VofAdvection {
         self.outlets = Some([0, 1, 2].map(|a| faces[a].iter().map(|&f| (f, outward(a, f))).collect()));
     }
 
-    /// A padded-cell array that is scratch between advections (its face fluxes), for other
-    /// stages' work.
-    pub fn scratch_mut(&mut self) -> &mut [f64] {
-        &mut self.flux
-    }
-
-    /// Advance `c` by `dt` with face velocities `u`; `fill` fills c's ghost cells.
+    /// Advance `c` by `dt` with face velocities `u`; `fill` fills c's ghost cells; `flux` is a
+    /// padded-cell scratch for the face fluxes (any values on entry, overwritten).
     /// `grains` marks the cells inside grains (None: none), whose colour `c` is a ghost that
     /// carries the grain's contact angle. Every face, those between a fluid cell and a grain
     /// cell included, carries the volume cut from its upwind cell's PLIC plane, the ghost's
@@ -117,7 +110,9 @@ impl VofAdvection {
         dt: f64,
         fill: &mut dyn FnMut(&mut [f64]),
         grains: Option<GrainColour>,
+        flux: &mut [f64],
     ) {
+        assert_eq!(flux.len(), block.len(), "the flux scratch is a padded-cell array");
         let h = block.h;
         let s = block.stride();
         par_for_each(block, block.n, &mut self.cc, |_, _, _, id, out| {
@@ -131,7 +126,7 @@ impl VofAdvection {
             {
                 let cr = &*c;
                 let ud = &u[d];
-                par_for_each(block, face_counts(block, d), &mut self.flux, |_, _, _, f, out| {
+                par_for_each(block, face_counts(block, d), &mut *flux, |_, _, _, f, out| {
                     let vel = ud[f];
                     if vel == 0.0 {
                         *out = 0.0;
@@ -162,7 +157,7 @@ impl VofAdvection {
             }
             if let Some(outlets) = &self.outlets {
                 for &(f, out) in &outlets[d] {
-                    let v = out * self.flux[f];
+                    let v = out * flux[f];
                     self.outflow += v;
                     // Outward, the donor is the fluid side of the face (below it for out = 1).
                     let donor = if out > 0.0 { f - s[d] } else { f };
@@ -174,9 +169,9 @@ impl VofAdvection {
             if let Some(g) = grains {
                 // Besides the open cells, the domain's inlets and outlets: phase 1 that an inlet
                 // puts into a grain cell leaves it through the fictitious flow as the ghost's.
-                self.spill.add_fluxes(g.wetting, &|id| !g.inside[id], &self.flux, s[d]);
+                self.spill.add_fluxes(g.wetting, &|id| !g.inside[id], &*flux, s[d]);
             }
-            let (flux, cc, ud) = (&self.flux, &self.cc, &u[d]);
+            let (flux, cc, ud) = (&*flux, &self.cc, &u[d]);
             par_for_each(block, block.n, c, |_, _, _, id, out| {
                 let div = (ud[id + s[d]] - ud[id]) * dt / h;
                 let cc = if cc[id] { 1.0 } else { 0.0 };
@@ -244,10 +239,11 @@ mod tests {
         let steps = (1.0 / (0.4 * h)).ceil() as usize;
         let dt = 1.0 / steps as f64;
         let mut adv = VofAdvection::new(&block);
+        let mut flux = vec![0.0; block.len()];
         let mut fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
         let (mut lo, mut hi) = (0.0f64, 1.0f64);
         for _ in 0..steps {
-            adv.advect(&block, 3, &mut c, &u, dt, &mut fill, None);
+            adv.advect(&block, 3, &mut c, &u, dt, &mut fill, None, &mut flux);
             for (i, j, k) in block.owned() {
                 lo = lo.min(c[block.idx(i, j, k)]);
                 hi = hi.max(c[block.idx(i, j, k)]);
@@ -290,10 +286,11 @@ mod tests {
         let u = [vec![speed; block.len()], vec![0.0; block.len()], vec![0.0; block.len()]];
         let dt = 0.4 * h / speed;
         let mut adv = VofAdvection::new(&block);
+        let mut flux = vec![0.0; block.len()];
         adv.set_outlets(&block, &dom.outlets, &dom.fluid);
         let mut fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
         for step in 0..25 {
-            adv.advect(&block, 2, &mut c, &u, dt, &mut fill, None);
+            adv.advect(&block, 2, &mut c, &u, dt, &mut fill, None, &mut flux);
             let left = owned(&c) + adv.outflow;
             assert!((left - v0).abs() < 1e-12 * v0, "step {step}: {left} against {v0}");
         }
@@ -311,7 +308,7 @@ mod tests {
         }
         let (out0, body0) = (adv.outflow, adv.body_outflow);
         for _ in 0..25 {
-            adv.advect(&block, 2, &mut c, &u, dt, &mut fill, None);
+            adv.advect(&block, 2, &mut c, &u, dt, &mut fill, None, &mut flux);
         }
         assert!(adv.outflow - out0 > 0.02, "traces out {}", adv.outflow - out0);
         assert_eq!(adv.body_outflow, body0);

@@ -84,13 +84,14 @@ fn vof_seconds(n: usize, repeats: usize) -> f64 {
     let speed = 0.3 * block.h / dt;
     let u = [vec![speed; block.len()], vec![speed; block.len()], vec![speed; block.len()]];
     let mut vof = VofAdvection::new(&block);
+    let mut flux = vec![0.0; block.len()];
     // The sphere stays far from the box's faces over the steps timed: no ghost to fill.
     let mut fill = |_: &mut [f64]| {};
-    vof.advect(&block, 3, &mut c, &u, dt, &mut fill, None);
+    vof.advect(&block, 3, &mut c, &u, dt, &mut fill, None, &mut flux);
     let mut best = f64::MAX;
     for _ in 0..repeats {
         let t0 = Instant::now();
-        vof.advect(&block, 3, &mut c, &u, dt, &mut fill, None);
+        vof.advect(&block, 3, &mut c, &u, dt, &mut fill, None, &mut flux);
         best = best.min(t0.elapsed().as_secs_f64());
     }
     best
