@@ -136,7 +136,7 @@ fn fixed_grain_interior_stays_at_rest() {
             let (n, l) = (16, 1.0);
             let h = l / n as f64;
             let mut flow = fluid(domain([l; 3], [n; 3], [Periodic; 6]), 1.0, 1.0, h * h, [0.0; 3]);
-            flow.body_mut(0).iter_mut().for_each(|v| *v = 1.0);
+            flow.set_uniform_body(0, 1.0);
             let mut g = Grains::new(Shape::Sphere);
             g.push([0.5, 0.52, 0.49], 0.3, 2.0, 0).unwrap();
             let mut sys = couple(flow, g, vec![], Mobility::Fixed, kind, true);

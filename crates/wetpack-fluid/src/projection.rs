@@ -149,17 +149,17 @@ impl Projection {
         }
     }
 
-    /// Lend the solve's work vectors between projections: the conjugate gradients' four and
+    /// Lend the solve's work vectors between projections: the conjugate gradients' three and
     /// the right-hand side, each written by a projection before it is read.
-    pub fn lend_work(&mut self) -> [Vec<f64>; 5] {
-        let [r, p, q, z] = self.poisson.lend_work();
-        [r, p, q, z, std::mem::take(&mut self.rhs)]
+    pub fn lend_work(&mut self) -> [Vec<f64>; 4] {
+        let [r, p, w] = self.poisson.lend_work();
+        [r, p, w, std::mem::take(&mut self.rhs)]
     }
 
     /// Take back what [`Projection::lend_work`] lent.
-    pub fn take_back_work(&mut self, work: [Vec<f64>; 5]) {
-        let [r, p, q, z, rhs] = work;
-        self.poisson.take_back_work([r, p, q, z]);
+    pub fn take_back_work(&mut self, work: [Vec<f64>; 4]) {
+        let [r, p, w, rhs] = work;
+        self.poisson.take_back_work([r, p, w]);
         self.rhs = rhs;
         let len = self.phi.len();
         if self.rhs.len() != len {

@@ -114,10 +114,10 @@ impl TwoPhase {
     }
 }
 
-/// The body acceleration `body[f]`, zero where none was set (`body` empty).
+/// The body acceleration `body[f]`, or `uniform` where no field was set (`body` empty).
 #[inline(always)]
-fn body_at(body: &[f64], f: usize) -> f64 {
-    body.get(f).copied().unwrap_or(0.0)
+fn body_at(body: &[f64], uniform: f64, f: usize) -> f64 {
+    body.get(f).copied().unwrap_or(uniform)
 }
 
 /// State and work arrays of the flow.
@@ -134,9 +134,13 @@ pub struct FlowSolver {
     /// Cell dynamic viscosity, Pa s.
     pub mu: Vec<f64>,
     /// Body acceleration on the faces added in the predictor, m/s2 ([`FlowSolver::body_mut`];
-    /// empty, meaning zero, until set: gravity is [`FlowParams::gravity`], surface tension
-    /// [`TwoPhase::tension`]).
+    /// empty until set, meaning [`FlowSolver::body_uniform`]: gravity is
+    /// [`FlowParams::gravity`], surface tension [`TwoPhase::tension`]).
     body: [Vec<f64>; 3],
+    /// The body acceleration of every face of each component whose `body` field is empty,
+    /// m/s2 ([`FlowSolver::set_uniform_body`]; zero until set).
+    #[serde(default)]
+    body_uniform: [f64; 3],
     /// Parameters.
     pub params: FlowParams,
     /// Simulated time, s.
@@ -200,6 +204,7 @@ impl FlowSolver {
             rho: vec![density; len],
             mu: vec![viscosity; len],
             body: Default::default(),
+            body_uniform: [0.0; 3],
             params,
             time: 0.0,
             steps: 0,
@@ -273,7 +278,9 @@ impl FlowSolver {
         if self.two_phase.is_some() {
             self.advance_interface(dt);
         }
-        let forced = self.params.gravity.iter().any(|&g| g != 0.0) || self.body.iter().flatten().any(|&a| a != 0.0);
+        let forced = self.params.gravity.iter().any(|&g| g != 0.0)
+            || self.body.iter().flatten().any(|&a| a != 0.0)
+            || self.body_uniform.iter().any(|&a| a != 0.0);
         if self.steps == 0 && (self.two_phase.is_some() || forced) {
             self.balance_initial_pressure();
         }
@@ -311,7 +318,7 @@ impl FlowSolver {
         self.viscous.lend(self.projection.lend_work(), b.len());
         for c in 0..dims {
             let (u, mu, p) = (&self.u, &self.mu, &self.p);
-            let (adv, adv_prev, body) = (&self.delta[c], &self.adv_prev[c], &self.body[c]);
+            let (adv, adv_prev, body, ub) = (&self.delta[c], &self.adv_prev[c], &self.body[c], self.body_uniform[c]);
             let tension = self.two_phase.as_ref().map(TwoPhase::tension);
             let g = self.params.gravity[c];
             let props = Props::of(self.uniform, &self.rho, &self.mu);
@@ -329,7 +336,7 @@ impl FlowSolver {
                     }
                 }
                 let f_sigma = tension.map_or(0.0, |t| t.at(dom, &self.rho, c, f));
-                v += rf * (-(w1 * adv[f] + w0 * adv_prev[f]) + g + body_at(body, f) + f_sigma);
+                v += rf * (-(w1 * adv[f] + w0 * adv_prev[f]) + g + body_at(body, ub, f) + f_sigma);
                 v - face_gradient(dom, p, dom.outlet_pressure, c, f)
             };
             match props {
@@ -344,7 +351,8 @@ impl FlowSolver {
                         let (pc, pl, kd) = (&p[st..st + n], &p[st - sc..st - sc + n], &kind[st..st + n]);
                         let lap = |i: usize| (xw[i] + xe[i]) + (xs[i] + xn[i]) + (xb[i] + xt[i]) - 6.0 * x[i];
                         if body.is_empty() {
-                            // No body acceleration: `g + 0` is `g`.
+                            // The same body acceleration on every face (`g + 0` is `g`).
+                            let g = if ub == 0.0 { g } else { g + ub };
                             for i in 0..n {
                                 let v = m * lap(i) + rho * (g - (w1 * a[i] + w0 * ap[i])) - (pc[i] - pl[i]) * inv_h;
                                 out[i] = if kd[i] == FaceKind::Interior { v } else { 0.0 };
@@ -685,11 +693,11 @@ impl FlowSolver {
         let b = &dom.block;
         fill_flow_ghosts(dom, &mut self.rho);
         for a in 0..dom.dims {
-            let (body, g) = (&self.body[a], self.params.gravity[a]);
+            let (body, ub, g) = (&self.body[a], self.body_uniform[a], self.params.gravity[a]);
             let tension = self.two_phase.as_ref().map(TwoPhase::tension);
             par_for_each(b, face_counts(b, a), &mut self.delta[a], |_, _, _, f, out| {
                 let f_sigma = tension.map_or(0.0, |t| t.at(dom, &self.rho, a, f));
-                *out = if dom.is_unknown(a, f) { g + body_at(body, f) + f_sigma } else { 0.0 };
+                *out = if dom.is_unknown(a, f) { g + body_at(body, ub, f) + f_sigma } else { 0.0 };
             });
         }
         self.projection.project(dom, &mut self.delta, &mut self.p, &self.rho, None, None, 1.0, false);
@@ -701,6 +709,13 @@ impl FlowSolver {
     /// max |div u - s| over fluid cells, 1/s (`s` the sources of a gap-averaged grid).
     pub fn max_divergence(&self) -> f64 {
         Projection::max_divergence(&self.dom, &self.u)
+    }
+
+    /// The same body acceleration `value` (m/s2) on every face normal to axis `a` (a mean
+    /// pressure gradient that drives a periodic flow, over the density), held without a field.
+    pub fn set_uniform_body(&mut self, a: usize, value: f64) {
+        self.body[a] = Vec::new();
+        self.body_uniform[a] = value;
     }
 
     /// The body acceleration on the faces normal to axis `a`, m/s2, to set by hand

@@ -284,9 +284,6 @@ pub struct Viscous {
     p: Vec<f64>,
     #[serde(skip)]
     q: Vec<f64>,
-    /// The inverse Jacobi diagonal (0 on fixed faces); lent like `r`.
-    #[serde(skip)]
-    inv_diag: Vec<f64>,
     /// Variable properties (or forced faces): per face, the row-scaled diagonal `S d` with
     /// `d = rho_f/dt + sum of the k` (plus the forcing's and the friction's parts), set once
     /// per solve (sized on the first such solve). The off-diagonal entries `S k+-_b`,
@@ -328,7 +325,6 @@ impl Viscous {
             r: Vec::new(),
             p: Vec::new(),
             q: Vec::new(),
-            inv_diag: Vec::new(),
             diag: Vec::new(),
             use_coef: false,
             held: Vec::new(),
@@ -399,13 +395,12 @@ impl Viscous {
         &mut self.r
     }
 
-    /// Take five work vectors of the grid's length for the solves to come (the pressure
+    /// Take four work vectors of the grid's length for the solves to come (the pressure
     /// solve's, free while the predictor runs: the two solves never overlap): residual,
-    /// search direction, product, diagonal and inverse diagonal. Sized here when `work` is
-    /// empty.
-    pub fn lend(&mut self, work: [Vec<f64>; 5], len: usize) {
-        [self.r, self.p, self.q, self.diag, self.inv_diag] = work;
-        for v in [&mut self.r, &mut self.p, &mut self.q, &mut self.diag, &mut self.inv_diag] {
+    /// search direction, product and diagonal. Sized here when `work` is empty.
+    pub fn lend(&mut self, work: [Vec<f64>; 4], len: usize) {
+        [self.r, self.p, self.q, self.diag] = work;
+        for v in [&mut self.r, &mut self.p, &mut self.q, &mut self.diag] {
             if v.len() != len {
                 v.resize(len, 0.0);
             }
@@ -413,13 +408,12 @@ impl Viscous {
     }
 
     /// Give the work vectors back (empty ones if none were lent).
-    pub fn give_back(&mut self) -> [Vec<f64>; 5] {
+    pub fn give_back(&mut self) -> [Vec<f64>; 4] {
         [
             std::mem::take(&mut self.r),
             std::mem::take(&mut self.p),
             std::mem::take(&mut self.q),
             std::mem::take(&mut self.diag),
-            std::mem::take(&mut self.inv_diag),
         ]
     }
 
@@ -447,18 +441,18 @@ impl Viscous {
         let counts = face_counts(b, c);
         let code = &self.code[c];
         // Scaled right-hand side; the inverse Jacobi diagonal is a five-entry table for uniform
-        // properties and an array otherwise.
+        // properties and `1 / diag` otherwise, formed where it is used.
         par_for_each(b, counts, &mut self.r, |_, _, _, f, out| {
             let k = code[f];
             *out = if k == FIXED { 0.0 } else { SCALE[k as usize] * *out };
         });
         // Inverse Jacobi diagonal (0 on fixed faces).
         self.use_coef = matches!(props, Props::Field { .. }) || !penalty.is_empty() || !friction.is_empty();
+        let mut table = [0.0; 8];
         match props {
             Props::Uniform { rho, .. } if !self.use_coef => {
                 let d0 = rho / dt + theta * props.diag_sum(dom, c, 0);
-                let table = SCALE.map(|s| if s > 0.0 { 1.0 / (s * d0) } else { 0.0 });
-                par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| *out = table[(code[f] & 7) as usize]);
+                table = SCALE.map(|s| if s > 0.0 { 1.0 / (s * d0) } else { 0.0 });
             }
             _ => {
                 if self.diag.len() != b.len() {
@@ -483,14 +477,21 @@ impl Viscous {
                     let sc = SCALE[(code[pf.idx] & 7) as usize];
                     self.diag[pf.idx] += sc * props.rho_face(dom, c, pf.idx) / dt * pf.weight;
                 }
-                let diag = &self.diag;
-                par_for_each(b, counts, &mut self.inv_diag, |_, _, _, f, out| {
-                    let d = diag[f];
-                    *out = if d > 0.0 { 1.0 / d } else { 0.0 };
-                });
             }
         }
-        let inv_diag = &self.inv_diag;
+        let (use_diag, diag) = (self.use_coef, &self.diag);
+        let inv_diag = |f: usize| {
+            if use_diag {
+                let d = diag[f];
+                if d > 0.0 {
+                    1.0 / d
+                } else {
+                    0.0
+                }
+            } else {
+                table[(code[f] & 7) as usize]
+            }
+        };
         let norm = |v: &[f64]| par_max(b, counts, |_, _, _, f| v[f].abs());
         let r0 = norm(&self.r);
         // The scale of the tolerance leaves out the penalised faces, whose right-hand sides are
@@ -520,9 +521,9 @@ impl Viscous {
         let r = &self.r;
         let mut rz = par_rows_sum(b, counts, &mut self.p, |st, p| {
             let n = p.len();
-            let (r, inv) = (&r[st..st + n], &inv_diag[st..st + n]);
+            let r = &r[st..st + n];
             for i in 0..n {
-                p[i] = r[i] * inv[i];
+                p[i] = r[i] * inv_diag(st + i);
             }
             dot(r, p)
         });
@@ -538,14 +539,14 @@ impl Viscous {
             let (p, q) = (&self.p, &self.q);
             let (rn, rz_new) = par_rows2(b, counts, delta, &mut self.r, |st, d, r| {
                 let n = d.len();
-                let (p, q, inv) = (&p[st..st + n], &q[st..st + n], &inv_diag[st..st + n]);
+                let (p, q) = (&p[st..st + n], &q[st..st + n]);
                 let mut rz = 0.0;
                 for i in 0..n {
                     d[i] += alpha * p[i];
                     r[i] -= alpha * q[i];
                 }
                 for i in 0..n {
-                    rz += r[i] * r[i] * inv[i];
+                    rz += r[i] * r[i] * inv_diag(st + i);
                 }
                 (max_abs(r), rz)
             });
@@ -560,9 +561,9 @@ impl Viscous {
             let r = &self.r;
             par_rows_sum(b, counts, &mut self.p, |st, p| {
                 let n = p.len();
-                let (r, inv) = (&r[st..st + n], &inv_diag[st..st + n]);
+                let r = &r[st..st + n];
                 for i in 0..n {
-                    p[i] = r[i] * inv[i] + beta * p[i];
+                    p[i] = r[i] * inv_diag(st + i) + beta * p[i];
                 }
                 0.0
             });

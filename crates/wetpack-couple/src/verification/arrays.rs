@@ -39,7 +39,7 @@ pub fn cubic_array_dt(phi: f64, n: usize, forcing: ForcingKind, implicit: bool, 
     let h = l / n as f64;
     let dt = viscous * h * h * rho / mu;
     let mut flow = fluid(domain([l; 3], [n; 3], [Periodic; 6]), rho, mu, dt, [0.0; 3]);
-    flow.body_mut(0).iter_mut().for_each(|v| *v = g);
+    flow.set_uniform_body(0, g);
     let mut grains = Grains::new(Shape::Sphere);
     grains.push([0.5 * l + 0.01 * h, 0.5 * l - 0.02 * h, 0.5 * l + 0.03 * h], a, 2000.0, 0).expect("grain");
     let mut sys = couple(flow, grains, vec![], Mobility::Fixed, forcing, implicit);

@@ -37,7 +37,7 @@ fn array_drag(n: usize, averaged: bool) -> f64 {
     };
     let z = 0.5 * dom.block.global_size()[2];
     let mut flow = fluid(dom, rho, mu, dt, [0.0; 3]);
-    flow.body_mut(0).iter_mut().for_each(|v| *v = g);
+    flow.set_uniform_body(0, g);
     let mut grains = Grains::new(Shape::Disk { length: b });
     grains.push([0.5 * l + 0.013 * h, 0.5 * l - 0.021 * h, z], 2.0 * b, 2000.0, 0).expect("grain");
     let mut sys = couple(flow, grains, vec![], Mobility::Fixed, ForcingKind::Ghost, true);
@@ -90,7 +90,7 @@ pub fn carried_disk(r_over_b: f64, per_radius: usize, t_end: f64) -> Vec<(f64, f
     let mut flow = fluid(dom, rho, mu, 1.0e-3, [0.0; 3]);
     // Darcy: U = b^2 / (12 mu) rho a.
     let a = 12.0 * mu * u / (b * b * rho);
-    flow.body_mut(0).iter_mut().for_each(|v| *v = a);
+    flow.set_uniform_body(0, a);
     let mut grains = Grains::new(Shape::Disk { length: b });
     grains.push([0.5 * l + 0.17 * h, 0.5 * l - 0.23 * h, 0.5 * h], r, 25.0 * rho, 0).expect("grain");
     let mut sys = couple(flow, grains, vec![], Mobility::Mobile, ForcingKind::Ghost, true);

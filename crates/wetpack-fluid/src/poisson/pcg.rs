@@ -7,6 +7,10 @@ use crate::loops::{par_for_each, par_for_each2};
 use wetpack_grid::Block;
 
 /// The Poisson solver: its level hierarchy and the CG work vectors (no allocation per solve).
+///
+/// Conjugate gradients keep three vectors besides x and b: the residual r, the direction p
+/// and `w`, which holds the preconditioned residual z = V r until p is updated from it and
+/// then the product q = M p (z is used up before q is formed).
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Poisson {
     /// Levels, finest first. Callers fill `levels[0]`'s `active`, `c`, `d`, then call
@@ -19,9 +23,9 @@ pub struct Poisson {
     /// True when the operator has no Dirichlet part (solution defined up to a constant).
     pub pure_neumann: bool,
     r: Vec<f64>,
-    z: Vec<f64>,
     p: Vec<f64>,
-    q: Vec<f64>,
+    /// z, then q (see the type's doc).
+    w: Vec<f64>,
 }
 
 impl Poisson {
@@ -48,28 +52,22 @@ impl Poisson {
             max_iter: 500,
             pure_neumann: true,
             r: vec![0.0; len],
-            z: vec![0.0; len],
             p: vec![0.0; len],
-            q: vec![0.0; len],
+            w: vec![0.0; len],
         }
     }
 
-    /// Lend the conjugate gradients' work vectors (r, p, q, z: scratch between solves; every
+    /// Lend the conjugate gradients' work vectors (r, p, w: scratch between solves; every
     /// solve writes them before it reads them) to another solver.
-    pub fn lend_work(&mut self) -> [Vec<f64>; 4] {
-        [
-            std::mem::take(&mut self.r),
-            std::mem::take(&mut self.p),
-            std::mem::take(&mut self.q),
-            std::mem::take(&mut self.z),
-        ]
+    pub fn lend_work(&mut self) -> [Vec<f64>; 3] {
+        [std::mem::take(&mut self.r), std::mem::take(&mut self.p), std::mem::take(&mut self.w)]
     }
 
     /// Take back what [`Poisson::lend_work`] lent.
-    pub fn take_back_work(&mut self, work: [Vec<f64>; 4]) {
+    pub fn take_back_work(&mut self, work: [Vec<f64>; 3]) {
         let len = self.levels[0].block.len();
-        [self.r, self.p, self.q, self.z] = work;
-        for v in [&mut self.r, &mut self.p, &mut self.q, &mut self.z] {
+        [self.r, self.p, self.w] = work;
+        for v in [&mut self.r, &mut self.p, &mut self.w] {
             if v.len() != len {
                 v.resize(len, 0.0);
             }
@@ -86,8 +84,9 @@ impl Poisson {
         }
     }
 
+    /// z = V r into `w`.
     fn precondition(&mut self) {
-        let z = &mut self.z;
+        let z = &mut self.w;
         z.iter_mut().for_each(|v| *v = 0.0);
         v_cycle(&mut self.levels, 0, z, &self.r);
         if self.pure_neumann {
@@ -111,17 +110,18 @@ impl Poisson {
             return stats;
         }
         self.precondition();
-        self.p.copy_from_slice(&self.z);
-        let mut rz = self.levels[0].dot(&self.r, &self.z);
+        self.p.copy_from_slice(&self.w);
+        let mut rz = self.levels[0].dot(&self.r, &self.w);
         for it in 1..=self.max_iter {
             let lv = &self.levels[0];
             lv.halo(&mut self.p);
-            let pq = lv.apply_dot(&self.p, &mut self.q);
+            // q = M p into `w` (z is used up).
+            let pq = lv.apply_dot(&self.p, &mut self.w);
             if pq <= 0.0 || !pq.is_finite() {
                 break;
             }
             let alpha = rz / pq;
-            let (p, q) = (&self.p, &self.q);
+            let (p, q) = (&self.p, &self.w);
             let (rmax, _) = par_for_each2(&lv.block, lv.block.n, x, &mut self.r, |id, xi, ri| {
                 *xi += alpha * p[id];
                 *ri -= alpha * q[id];
@@ -144,10 +144,10 @@ impl Poisson {
             stats.final_residual = rn;
             self.precondition();
             let lv = &self.levels[0];
-            let rz_new = lv.dot(&self.r, &self.z);
+            let rz_new = lv.dot(&self.r, &self.w);
             let beta = rz_new / rz;
             rz = rz_new;
-            let z = &self.z;
+            let z = &self.w;
             par_for_each(&lv.block, lv.block.n, &mut self.p, |_, _, _, id, out| *out = z[id] + beta * *out);
         }
         if self.pure_neumann {

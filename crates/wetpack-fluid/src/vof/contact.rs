@@ -164,7 +164,8 @@ impl ColourGhosts {
         let inside = &self.inside;
         let open = |id: usize| dom.fluid[id] && !inside[id];
         SolidWetting::in_grains(dom, cells, &open, &mut self.listed, &mut self.pending, &mut self.grains.cells);
-        self.grains.set_rings(dom, &open);
+        // The layering's scratch is all `u32::MAX` again: the rings take it over.
+        self.grains.set_rings(dom, &open, &mut self.listed);
         self.grains.nearest = true;
         self.grains.surfaces.clear();
         self.grains.surfaces.extend_from_slice(surfaces);

@@ -63,10 +63,6 @@ pub struct SolidWetting {
     /// Scratch of [`SolidWetting::set_rings`]: the cells next to the fluid, by group.
     #[serde(skip)]
     by_group: Vec<u32>,
-    /// Scratch of [`SolidWetting::set_rings`]: per padded cell, the last group that listed
-    /// it in its ring (u32::MAX between calls).
-    #[serde(skip)]
-    listed_by: Vec<u32>,
 }
 
 /// A grain's surface as the contact fill needs it: a ball of `radius` about `centre`, or, when
@@ -276,7 +272,6 @@ impl SolidWetting {
             ring: Vec::new(),
             ring_start: Vec::new(),
             by_group: Vec::new(),
-            listed_by: Vec::new(),
         }
     }
 
@@ -361,7 +356,9 @@ impl SolidWetting {
     /// exactly 0 (or all exactly 1) has no interface within reach, and each of its cells next
     /// to the fluid takes that colour, the mean of its open neighbours; the fill then skips
     /// their neighbourhoods, with the same result to the bit. Call after the cells change.
-    pub fn set_rings(&mut self, dom: &FlowDomain, open: &dyn Fn(usize) -> bool) {
+    /// `listed_by` is scratch of one entry per padded cell, all `u32::MAX` on entry and on
+    /// return (the last group that listed each open cell while the rings are built).
+    pub fn set_rings(&mut self, dom: &FlowDomain, open: &dyn Fn(usize) -> bool, listed_by: &mut [u32]) {
         let nbs = Neighbours::new(&dom.block, dom.dims, 2);
         let groups = self.cells.iter().map(|c| c.group as usize + 1).max().unwrap_or(0);
         // The cells next to the fluid, grouped by a counting sort: ring_start[g] counts
@@ -384,9 +381,7 @@ impl SolidWetting {
             *cursor += 1;
         }
         // Each group's open cells within two cells, each listed once, in increasing index.
-        if self.listed_by.len() != dom.block.len() {
-            self.listed_by = vec![u32::MAX; dom.block.len()];
-        }
+        assert_eq!(listed_by.len(), dom.block.len(), "one scratch entry per padded cell");
         self.ring.clear();
         let mut a = 0;
         for g in 0..groups {
@@ -397,8 +392,8 @@ impl SolidWetting {
                 let cell = &self.cells[at as usize];
                 for (nb, _, _) in nbs.around(cell.ijk, cell.id) {
                     if let Some(nb) = nb.filter(|&nb| open(nb)) {
-                        if self.listed_by[nb] != g as u32 {
-                            self.listed_by[nb] = g as u32;
+                        if listed_by[nb] != g as u32 {
+                            listed_by[nb] = g as u32;
                             self.ring.push(nb);
                         }
                     }
@@ -409,7 +404,7 @@ impl SolidWetting {
         }
         self.ring_start[groups] = self.ring.len();
         for &id in &self.ring {
-            self.listed_by[id] = u32::MAX;
+            listed_by[id] = u32::MAX;
         }
     }
 

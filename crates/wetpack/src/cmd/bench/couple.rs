@@ -30,7 +30,7 @@ pub(super) fn pack_of(per_side: usize, d: f64, pitch: usize, three_d: bool, wet:
     let (cells, size) =
         if three_d { ([n; 3], [n as f64 * h; 3]) } else { ([n, n, 1], [n as f64 * h, n as f64 * h, h]) };
     let mut flow = fluid(domain(size, cells, [Periodic; 6]), 1000.0, 1e-3, 1e-4, [0.0; 3]);
-    flow.body_mut(0).iter_mut().for_each(|v| *v = 1.0);
+    flow.set_uniform_body(0, 1.0);
     if wet.is_some() {
         let b = flow.dom.block.clone();
         let mid = 0.5 * size[1] + 0.3 * h;
@@ -95,7 +95,7 @@ fn gap_strip(averaged: bool) -> CoupledSystem {
         flow.set_wall_angles(walls);
     }
     // 2 kPa/m over the mean density.
-    flow.body_mut(0).iter_mut().for_each(|v| *v = 2000.0 / 980.0);
+    flow.set_uniform_body(0, 2000.0 / 980.0);
     let mut grains = Grains::new(Shape::Disk { length: b });
     for j in 0..3 {
         for i in 0..6 {
