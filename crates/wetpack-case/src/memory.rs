@@ -13,15 +13,16 @@ use crate::schema::Case;
 /// Resident memory of the program before it builds anything (binary, thread pool, allocator), bytes.
 pub const BASE_BYTES: f64 = 10.0 * 1024.0 * 1024.0;
 
-/// Bytes per padded cell of a single-phase flow (measured 255 in 2D, 254 in 3D).
-pub const FLOW_BYTES_PER_CELL: f64 = 255.0;
-/// Extra bytes per padded cell of a two-phase flow: colour, curvature, tension, VOF work
-/// (measured in all 314 in 2D, 344 in 3D).
-pub const TWO_PHASE_BYTES_PER_CELL: f64 = 75.0;
+/// Bytes per padded cell of a single-phase flow (measured 245 in 2D, 238 in 3D).
+pub const FLOW_BYTES_PER_CELL: f64 = 242.0;
+/// Extra bytes per padded cell of a two-phase flow: colour, curvature, VOF work (measured in
+/// all 255 in 2D, 286 in 3D).
+pub const TWO_PHASE_BYTES_PER_CELL: f64 = 30.0;
 /// Extra bytes per padded cell of a coupled run: the grains' cover and solid fractions
-/// (measured 143 above the same flow without grains in a sparse gap-averaged pack, whose
-/// estimate is then 9 % high, and 240 in a settled 3D pack half solid, 14 % low).
-pub const COUPLED_BYTES_PER_CELL: f64 = 170.0;
+/// (measured 133 above the same flow without grains in a sparse gap-averaged pack, 388 in all,
+/// whose estimate is then 15 % high, and 246 in a settled 3D pack half solid, 532 in all, 16 %
+/// low).
+pub const COUPLED_BYTES_PER_CELL: f64 = 175.0;
 /// Bytes per padded cell of a grains-only run: the output's solid fraction, mask and images
 /// (measured 44).
 pub const GRAINS_ONLY_BYTES_PER_CELL: f64 = 44.0;

@@ -36,8 +36,9 @@ pub struct Entry {
 /// A cell covered by at least one grain.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct CellRecord {
-    /// Flat index of the cell.
-    pub idx: usize,
+    /// Flat index of the cell (32 bits: a cover's grid has fewer than 2^32 cells, asserted in
+    /// [`Cover::new`]).
+    pub idx: u32,
     /// Summed fraction of every grain that covers it (may exceed 1 where grains touch).
     pub lambda: f64,
     /// Signed distance of the cell's centre from the surface of the covering grain it lies
@@ -161,8 +162,14 @@ pub struct Cover {
     pub records: [Vec<Record>; 3],
     /// The cells covered by any grain.
     pub cells: Vec<CellRecord>,
-    /// Per slot and flat index, the record's index (u32::MAX where none).
-    record_of: [Vec<u32>; 4],
+    /// Per flat index, the index of its row in `slots` (u32::MAX where no grain covers any
+    /// of its places).
+    place_of: Vec<u32>,
+    /// Per row (a flat index some grain covers a place of) and slot, the record's index
+    /// (u32::MAX where none): four entries per covered index instead of four per cell.
+    slots: [Vec<u32>; 4],
+    /// The flat index of each row of `slots`.
+    located: Vec<u32>,
     /// Scratch of [`crate::forcing::set_targets`]: each face record's target, weight and
     /// depth flag.
     #[serde(skip)]
@@ -173,12 +180,13 @@ impl Cover {
     /// An empty cover for `block`.
     pub fn new(block: &Block) -> Self {
         assert!(block.len() < u32::MAX as usize, "grid too large for 32-bit place indices");
-        let none = || vec![u32::MAX; block.len()];
         Cover {
             per_grain: Vec::new(),
             records: Default::default(),
             cells: Vec::new(),
-            record_of: [none(), none(), none(), none()],
+            place_of: vec![u32::MAX; block.len()],
+            slots: Default::default(),
+            located: Vec::new(),
             chosen: Vec::new(),
         }
     }
@@ -186,22 +194,34 @@ impl Cover {
     /// Recompute the places every grain covers and the records, for grains at their current
     /// positions and velocities. `dims` is 2 for a 2D grid.
     pub fn update(&mut self, block: &Block, dims: usize, grains: &Grains) {
-        for (slot, recs) in self.records.iter_mut().enumerate() {
-            for r in recs.drain(..) {
-                self.record_of[slot][r.idx] = u32::MAX;
-            }
+        for recs in &mut self.records {
+            recs.clear();
         }
-        for r in self.cells.drain(..) {
-            self.record_of[CELL][r.idx] = u32::MAX;
+        self.cells.clear();
+        for &idx in &self.located {
+            self.place_of[idx as usize] = u32::MAX;
         }
+        self.located.clear();
         self.per_grain.resize_with(grains.len(), Vec::new);
         self.per_grain.truncate(grains.len());
         self.per_grain.par_iter_mut().enumerate().for_each(|(g, list)| grain_places(block, dims, grains, g, list));
+        // Every covered flat index gets its row of `slots`, in the grains' order.
+        for e in self.per_grain.iter().flatten() {
+            let at = &mut self.place_of[e.idx as usize];
+            if *at == u32::MAX {
+                *at = self.located.len() as u32;
+                self.located.push(e.idx);
+            }
+        }
+        for column in &mut self.slots {
+            column.clear();
+            column.resize(self.located.len(), u32::MAX);
+        }
         // The places of each slot are gathered by a task of their own, in the grains' order
         // (the same records and sums as one pass over all); an entry finds its record through
-        // `record_of`.
-        let per_grain = &self.per_grain;
-        let [of_x, of_y, of_z, of_cell] = &mut self.record_of;
+        // its row of `slots`.
+        let (per_grain, place_of) = (&self.per_grain, &self.place_of);
+        let [of_x, of_y, of_z, of_cell] = &mut self.slots;
         let [rec_x, rec_y, rec_z] = &mut self.records;
         let cells = &mut self.cells;
         let faces = |slot: usize, of: &mut Vec<u32>, recs: &mut Vec<Record>| {
@@ -211,7 +231,11 @@ impl Cover {
                     let x = entry_position(block, e);
                     let depth = surface_distance(grains, g, x);
                     let frac = e.frac as f64;
-                    let rec = find_or_push(of, recs, idx, || Record { idx, depth: f64::MAX, ..Default::default() });
+                    let rec = find_or_push(&mut of[place_of[idx] as usize], recs, || Record {
+                        idx,
+                        depth: f64::MAX,
+                        ..Default::default()
+                    });
                     rec.lambda += frac;
                     if depth < rec.depth {
                         rec.depth = depth;
@@ -226,8 +250,11 @@ impl Cover {
                 for e in list.iter().filter(|e| e.slot as usize == CELL) {
                     let idx = e.idx as usize;
                     let depth = surface_distance(grains, g, entry_position(block, e));
-                    let rec =
-                        find_or_push(of_cell, cells, idx, || CellRecord { idx, depth: f64::MAX, ..Default::default() });
+                    let rec = find_or_push(&mut of_cell[place_of[idx] as usize], cells, || CellRecord {
+                        idx: e.idx,
+                        depth: f64::MAX,
+                        ..Default::default()
+                    });
                     rec.lambda += e.frac as f64;
                     if depth < rec.depth {
                         rec.depth = depth;
@@ -251,51 +278,56 @@ impl Cover {
         for (g, list) in self.per_grain.iter().enumerate() {
             for e in list.iter().filter(|e| (e.slot as usize) < CELL) {
                 let slot = e.slot as usize;
-                let r = self.record_of[slot][e.idx as usize] as usize;
+                let r = self.slots[slot][self.place_of[e.idx as usize] as usize] as usize;
                 self.records[slot][r].rigid +=
                     e.frac as f64 * rigid_velocity(grains, g, entry_position(block, e))[slot];
             }
         }
     }
 
+    /// The index in its slot's records of place `slot` at flat index `idx`, if a grain covers
+    /// it.
+    fn record_index(&self, slot: usize, idx: usize) -> Option<usize> {
+        let at = *self.place_of.get(idx)?;
+        if at == u32::MAX {
+            return None;
+        }
+        let r = self.slots[slot][at as usize];
+        (r != u32::MAX).then_some(r as usize)
+    }
+
     /// The record of the face normal to `axis` (0, 1, 2) at flat index `idx`, if a grain
     /// covers its control volume.
     pub fn record(&self, axis: usize, idx: usize) -> Option<&Record> {
-        let r = *self.record_of[axis].get(idx)?;
-        (r != u32::MAX).then(|| &self.records[axis][r as usize])
+        self.record_index(axis, idx).map(|r| &self.records[axis][r])
     }
 
     /// As [`Cover::record`], mutably.
     pub fn record_mut(&mut self, axis: usize, idx: usize) -> Option<&mut Record> {
-        let r = *self.record_of[axis].get(idx)?;
-        (r != u32::MAX).then(|| &mut self.records[axis][r as usize])
+        self.record_index(axis, idx).map(|r| &mut self.records[axis][r])
     }
 
     /// The record of the cell at flat index `idx`, if a grain covers it.
     pub fn cell_record(&self, idx: usize) -> Option<&CellRecord> {
-        let r = *self.record_of[CELL].get(idx)?;
-        (r != u32::MAX).then(|| &self.cells[r as usize])
+        self.record_index(CELL, idx).map(|r| &self.cells[r])
     }
 
     /// The capped solid fraction of every cell into `lambda` (padded layout; zero elsewhere).
     pub fn cell_fraction(&self, lambda: &mut [f64]) {
         lambda.iter_mut().for_each(|v| *v = 0.0);
         for r in &self.cells {
-            lambda[r.idx] = r.capped();
+            lambda[r.idx as usize] = r.capped();
         }
     }
 }
 
-/// The record of place `idx` in `recs` (indexed by `of`, u32::MAX where none), pushed as
-/// `new()` when the place has none yet.
-fn find_or_push<'a, R>(of: &mut [u32], recs: &'a mut Vec<R>, idx: usize, new: impl FnOnce() -> R) -> &'a mut R {
-    let mut r = of[idx];
-    if r == u32::MAX {
-        r = recs.len() as u32;
-        of[idx] = r;
+/// The record that `of` indexes in `recs` (u32::MAX: none yet, then pushed as `new()`).
+fn find_or_push<'a, R>(of: &mut u32, recs: &'a mut Vec<R>, new: impl FnOnce() -> R) -> &'a mut R {
+    if *of == u32::MAX {
+        *of = recs.len() as u32;
         recs.push(new());
     }
-    &mut recs[r as usize]
+    &mut recs[*of as usize]
 }
 
 thread_local! {

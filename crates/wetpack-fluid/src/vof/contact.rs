@@ -163,7 +163,15 @@ impl ColourGhosts {
         }
         let inside = &self.inside;
         let open = |id: usize| dom.fluid[id] && !inside[id];
-        SolidWetting::in_grains(dom, cells, &open, &mut self.listed, &mut self.pending, &mut self.grains.cells);
+        SolidWetting::in_grains(
+            dom,
+            cells,
+            surfaces,
+            &open,
+            &mut self.listed,
+            &mut self.pending,
+            &mut self.grains.cells,
+        );
         // The layering's scratch is all `u32::MAX` again: the rings take it over.
         self.grains.set_rings(dom, &open, &mut self.listed);
         self.grains.nearest = true;

@@ -132,20 +132,18 @@ fn parent_tag(parent: Option<usize>) -> u32 {
     parent.map_or(NO_PARENT, |p| u32::try_from(p).expect("fewer than 2^32 solid cells"))
 }
 
-/// A cell inside a grain, as the coupling hands it over: index in the padded layout, local
-/// (i, j, k), the unit normal of the grain's surface out of the grain (into the fluid) at the
-/// cell centre, and the grain's contact angle (radians, through phase 1).
+/// A cell inside a grain, as the coupling hands it over: index in the padded layout, the
+/// grain's contact angle (radians, through phase 1) and the grain. The layering
+/// ([`SolidWetting::in_grains`]) forms its (i, j, k) from the index and the unit normal of the
+/// grain's surface out of the grain (into the fluid) at its centre from the grain's
+/// [`GrainSurface`].
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct GrainCell {
     /// Index in the padded layout.
     pub id: usize,
-    /// Local (i, j, k).
-    pub ijk: [isize; 3],
-    /// Unit surface normal out of the grain.
-    pub normal: [f64; 3],
     /// Contact angle, radians, through phase 1.
     pub theta: f64,
-    /// Index of the grain.
+    /// Index of the grain: its [`GrainSurface`] gives the cell's surface normal.
     pub group: u32,
 }
 
@@ -284,6 +282,7 @@ impl SolidWetting {
     pub fn in_grains(
         dom: &FlowDomain,
         inside: &[GrainCell],
+        surfaces: &[GrainSurface],
         open: &dyn Fn(usize) -> bool,
         listed: &mut [u32],
         pending: &mut Vec<usize>,
@@ -291,11 +290,18 @@ impl SolidWetting {
     ) {
         assert!(inside.len() < UNLISTED as usize, "too many grain cells for 32-bit layering tags");
         let nbs = Neighbours::new(&dom.block, dom.dims, 1);
+        let b = &dom.block;
+        // A grain cell's (i, j, k) and its grain's outward normal at its centre.
+        let place = |g: &GrainCell| {
+            let ijk = b.ijk_of(g.id);
+            (ijk, surfaces[g.group as usize].nearest(b.centre(ijk[0], ijk[1], ijk[2])).0)
+        };
         let push = |g: &GrainCell, depth: isize, parent: Option<usize>, cells: &mut Vec<SolidCell>| {
+            let (ijk, normal) = place(g);
             cells.push(SolidCell {
                 id: g.id,
-                ijk: g.ijk,
-                normal: g.normal,
+                ijk,
+                normal,
                 theta: g.theta,
                 depth,
                 group: g.group,
@@ -309,7 +315,7 @@ impl SolidWetting {
         let mut k = 0;
         while k < pending.len() {
             let g = &inside[pending[k]];
-            if nbs.around(g.ijk, g.id).any(|(nb, _, _)| nb.is_some_and(open)) {
+            if nbs.around(b.ijk_of(g.id), g.id).any(|(nb, _, _)| nb.is_some_and(open)) {
                 push(g, 1, None, cells);
                 pending.swap_remove(k);
             } else {
@@ -337,7 +343,8 @@ impl SolidWetting {
                     // Listed at once: a cell's depth is its distance from the layer above, which
                     // does not depend on the order, and its parent is read from that layer alone.
                     let g = &inside[(listed[nb] - UNLISTED) as usize];
-                    let parent = parent_of(&nbs, (g.id, g.ijk), g.normal, from..to, listed);
+                    let (ijk, normal) = place(g);
+                    let parent = parent_of(&nbs, (g.id, ijk), normal, from..to, listed);
                     listed[nb] = cells.len() as u32;
                     push(g, d, parent, cells);
                 }
@@ -762,9 +769,7 @@ mod tests {
                 let (dx, dy) = (x[0] - d[0], x[1] - d[1]);
                 let r = (dx * dx + dy * dy).sqrt();
                 if r < 6.0 {
-                    let normal = if r > 0.0 { [dx / r, dy / r, 0.0] } else { [1.0, 0.0, 0.0] };
-                    let id = block.idx(i, j, k);
-                    cells.push(GrainCell { id, ijk: [i, j, k], normal, theta: 1.2, group: g as u32 });
+                    cells.push(GrainCell { id: block.idx(i, j, k), theta: 1.2, group: g as u32 });
                 }
             }
         }
@@ -788,7 +793,7 @@ mod tests {
         assert_eq!(pure, vec![Some(0.0), None], "the first disk lies in pure oil, the second at the interface");
         assert!(cells.iter().any(|g| g.group == 1 && full_c[g.id] > 0.0 && full_c[g.id] < 1.0), "ghosts cut");
         for g in &cells {
-            assert_eq!(fast_c[g.id].to_bits(), full_c[g.id].to_bits(), "cell {:?}", g.ijk);
+            assert_eq!(fast_c[g.id].to_bits(), full_c[g.id].to_bits(), "cell {}", g.id);
         }
     }
 
@@ -807,19 +812,18 @@ mod tests {
         for (i, j, k) in block.owned() {
             let x = block.centre(i, j, k);
             let hit = disks.iter().enumerate().find(|(_, (d, r))| (x[0] - d[0]).hypot(x[1] - d[1]) < *r);
-            if let Some((g, (d, _))) = hit {
-                let (dx, dy) = (x[0] - d[0], x[1] - d[1]);
-                let r = dx.hypot(dy);
-                let normal = if r > 0.0 { [dx / r, dy / r, 0.0] } else { [1.0, 0.0, 0.0] };
+            if let Some((g, _)) = hit {
                 let id = block.idx(i, j, k);
                 inside[id] = true;
-                cells.push(GrainCell { id, ijk: [i, j, k], normal, theta: 1.0, group: g as u32 });
+                cells.push(GrainCell { id, theta: 1.0, group: g as u32 });
             }
         }
         let open = |id: usize| dom.fluid[id] && !inside[id];
         let mut listed = vec![u32::MAX; block.len()];
         let (mut pending, mut out) = (Vec::new(), Vec::new());
-        SolidWetting::in_grains(&dom, &cells, &open, &mut listed, &mut pending, &mut out);
+        let surfaces: Vec<GrainSurface> =
+            disks.iter().map(|&(d, r)| GrainSurface { centre: [d[0], d[1], 0.5], radius: r, planar: true }).collect();
+        SolidWetting::in_grains(&dom, &cells, &surfaces, &open, &mut listed, &mut pending, &mut out);
         assert_eq!(out.len(), cells.len(), "every grain cell is layered");
         assert!(listed.iter().all(|&v| v == u32::MAX), "scratch restored");
         assert!(out.windows(2).all(|w| w[0].depth <= w[1].depth), "listed in order of depth");
