@@ -252,6 +252,24 @@ where
     )
 }
 
+/// Row form over three outputs of one layout: `f(start, row1, row2, row3)` returns `(m, s)`;
+/// the loop returns `(max of m, sum of s)`.
+pub fn par_rows3<F>(b: &Block, counts: [usize; 3], o1: &mut [f64], o2: &mut [f64], o3: &mut [f64], f: F) -> (f64, f64)
+where
+    F: Fn(usize, &mut [f64], &mut [f64], &mut [f64]) -> (f64, f64) + Sync + Send,
+{
+    assert_eq!(o1.len(), o3.len());
+    let p3 = SharedMut(o3.as_mut_ptr());
+    let n0 = counts[0];
+    par_rows2(b, counts, o1, o2, move |start, r1, r2| {
+        let p = p3;
+        // SAFETY: rows are disjoint and `o3` has the layout of `o1` (asserted), so each task
+        // borrows its own row of `o3` exactly once.
+        let r3 = unsafe { std::slice::from_raw_parts_mut(p.0.add(start), n0) };
+        f(start, r1, r2, r3)
+    })
+}
+
 /// A raw pointer that row tasks share to reach their own disjoint rows.
 #[derive(Clone, Copy)]
 struct SharedMut(*mut f64);

@@ -19,7 +19,7 @@
 
 use crate::boundary::{fill_component_ghosts, viscous_row_scale};
 use crate::domain::FlowDomain;
-use crate::loops::{dot, face_counts, max_abs, par_for_each, par_max, par_rows2, par_rows_sum, stencil_rows};
+use crate::loops::{dot, face_counts, max_abs, par_for_each, par_max, par_rows3, par_rows_sum, stencil_rows};
 use crate::poisson::SolveStats;
 use crate::projection::face_density;
 
@@ -536,17 +536,21 @@ impl Viscous {
                 break;
             }
             let alpha = rz / pq;
-            let (p, q) = (&self.p, &self.q);
-            let (rn, rz_new) = par_rows2(b, counts, delta, &mut self.r, |st, d, r| {
+            let p = &self.p;
+            // q is used up once r is updated: it takes z = D^-1 r, which the direction's update
+            // reads (one inverse of the diagonal per face and iteration).
+            let (rn, rz_new) = par_rows3(b, counts, delta, &mut self.r, &mut self.q, |st, d, r, q| {
                 let n = d.len();
-                let (p, q) = (&p[st..st + n], &q[st..st + n]);
+                let p = &p[st..st + n];
                 let mut rz = 0.0;
                 for i in 0..n {
                     d[i] += alpha * p[i];
                     r[i] -= alpha * q[i];
                 }
                 for i in 0..n {
-                    rz += r[i] * r[i] * inv_diag(st + i);
+                    let inv = inv_diag(st + i);
+                    q[i] = r[i] * inv;
+                    rz += r[i] * r[i] * inv;
                 }
                 (max_abs(r), rz)
             });
@@ -558,12 +562,12 @@ impl Viscous {
             }
             let beta = rz_new / rz;
             rz = rz_new;
-            let r = &self.r;
+            let z = &self.q;
             par_rows_sum(b, counts, &mut self.p, |st, p| {
                 let n = p.len();
-                let r = &r[st..st + n];
+                let z = &z[st..st + n];
                 for i in 0..n {
-                    p[i] = r[i] * inv_diag(st + i) + beta * p[i];
+                    p[i] = z[i] + beta * p[i];
                 }
                 0.0
             });
