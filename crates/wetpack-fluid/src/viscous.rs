@@ -480,16 +480,19 @@ impl Viscous {
             }
         }
         let (use_diag, diag) = (self.use_coef, &self.diag);
-        let inv_diag = |f: usize| {
+        // The inverse diagonal of the row at `st` into `out`, in one pass that vectorises.
+        let inverse_row = |st: usize, out: &mut [f64]| {
+            let n = out.len();
             if use_diag {
-                let d = diag[f];
-                if d > 0.0 {
-                    1.0 / d
-                } else {
-                    0.0
+                let dg = &diag[st..st + n];
+                for i in 0..n {
+                    out[i] = if dg[i] > 0.0 { 1.0 / dg[i] } else { 0.0 };
                 }
             } else {
-                table[(code[f] & 7) as usize]
+                let cd = &code[st..st + n];
+                for i in 0..n {
+                    out[i] = table[(cd[i] & 7) as usize];
+                }
             }
         };
         let norm = |v: &[f64]| par_max(b, counts, |_, _, _, f| v[f].abs());
@@ -522,8 +525,9 @@ impl Viscous {
         let mut rz = par_rows_sum(b, counts, &mut self.p, |st, p| {
             let n = p.len();
             let r = &r[st..st + n];
+            inverse_row(st, p);
             for i in 0..n {
-                p[i] = r[i] * inv_diag(st + i);
+                p[i] *= r[i];
             }
             dot(r, p)
         });
@@ -547,8 +551,9 @@ impl Viscous {
                     d[i] += alpha * p[i];
                     r[i] -= alpha * q[i];
                 }
+                inverse_row(st, q);
                 for i in 0..n {
-                    let inv = inv_diag(st + i);
+                    let inv = q[i];
                     q[i] = r[i] * inv;
                     rz += r[i] * r[i] * inv;
                 }

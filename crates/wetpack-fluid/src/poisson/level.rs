@@ -95,6 +95,35 @@ impl Level {
         }
     }
 
+    /// `out = diag x` on one row (`xc = x[st..st + n]`), inactive cells left unmasked (the
+    /// caller masks them): the diagonal's terms of [`Level::diag_row`] in the same order, the
+    /// first assigned (`0 + t` is `t` for the non-negative terms), the last added and
+    /// multiplied by x in the same pass, so that the diagonal costs one pass per term.
+    #[inline(always)]
+    fn diag_times(&self, xc: &[f64], st: usize, out: &mut [f64]) {
+        let s = self.block.stride();
+        let n = out.len();
+        let ds = self.d.iter().filter(|da| !da.is_empty());
+        let terms = ds.count() + self.axes.len();
+        if terms == 0 {
+            for i in 0..n {
+                out[i] = 0.0 * xc[i];
+            }
+            return;
+        }
+        let mut k = 0;
+        for da in self.d.iter().filter(|da| !da.is_empty()) {
+            let da = &da[st..st + n];
+            diag_pass(out, xc, k == 0, k + 1 == terms, |i| da[i]);
+            k += 1;
+        }
+        for &a in &self.axes {
+            let (lo, hi) = (&self.c[a][st..st + n], &self.c[a][st + s[a]..st + s[a] + n]);
+            diag_pass(out, xc, k == 0, k + 1 == terms, |i| lo[i] + hi[i]);
+            k += 1;
+        }
+    }
+
     /// Recompute 1/diag from `c` and `d` ([`Level::diag_row`]), in one pass over whole rows.
     pub fn update_diag(&mut self) {
         let mut inv = std::mem::take(&mut self.inv_diag);
@@ -120,10 +149,7 @@ impl Level {
         let s = self.block.stride();
         let n = out.len();
         let (xc, act) = (&x[st..st + n], &self.active[st..st + n]);
-        self.diag_row(st, out);
-        for i in 0..n {
-            out[i] *= xc[i];
-        }
+        self.diag_times(xc, st, out);
         for &a in &self.axes {
             let sa = s[a];
             let (cl, ch) = (&self.c[a][st..st + n], &self.c[a][st + sa..st + sa + n]);
@@ -371,6 +397,36 @@ impl Level {
                 *out -= mean;
             }
         });
+    }
+}
+
+/// One term `t` of a row's diagonal into `out` ([`Level::diag_times`]): assigned when `first`,
+/// added otherwise, and the sum multiplied by `xc` when `last`.
+#[inline(always)]
+fn diag_pass(out: &mut [f64], xc: &[f64], first: bool, last: bool, t: impl Fn(usize) -> f64) {
+    let n = out.len();
+    let xc = &xc[..n];
+    match (first, last) {
+        (true, true) => {
+            for i in 0..n {
+                out[i] = t(i) * xc[i];
+            }
+        }
+        (true, false) => {
+            for i in 0..n {
+                out[i] = t(i);
+            }
+        }
+        (false, true) => {
+            for i in 0..n {
+                out[i] = (out[i] + t(i)) * xc[i];
+            }
+        }
+        (false, false) => {
+            for i in 0..n {
+                out[i] += t(i);
+            }
+        }
     }
 }
 
