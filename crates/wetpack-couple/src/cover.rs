@@ -58,8 +58,9 @@ impl CellRecord {
 /// A face control volume covered by at least one grain: what the forcing of its face needs.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Record {
-    /// Flat index of the cell or face.
-    pub idx: usize,
+    /// Flat index of the face (32 bits: a cover's grid has fewer than 2^32 cells, asserted in
+    /// [`Cover::new`]; with the grain's 32-bit index it fills one 8-byte word).
+    pub idx: u32,
     /// Summed fraction of every grain that covers it (may exceed 1 where grains touch).
     pub lambda: f64,
     /// Fraction-weighted sum of the grains' rigid velocity normal to the face, m/s.
@@ -79,15 +80,17 @@ pub struct Record {
     pub target: f64,
     /// Weight of the forcing in (0, 1]: `u~ = (1 - b) u + b target`.
     pub blend: f64,
-    /// True for a face wholly inside the grains, away from the surface: after the last
-    /// projection it is set to its target again, so that the grains' interior moves rigidly.
-    pub deep: bool,
     /// What that last setting added to the projected velocity of a deep face, m/s: the colour
     /// of the next step is carried with the projected, divergence-free field.
     pub interior_shift: f64,
 }
 
 impl Record {
+    /// The flat index of the face.
+    #[inline]
+    pub fn face(&self) -> usize {
+        self.idx as usize
+    }
     /// lambda capped at 1.
     pub fn capped(&self) -> f64 {
         self.lambda.min(1.0)
@@ -160,6 +163,10 @@ pub struct Cover {
     pub per_grain: Vec<Vec<Entry>>,
     /// Per face axis, the face control volumes covered by any grain.
     pub records: [Vec<Record>; 3],
+    /// Per face axis and record, true for a face wholly inside the grains, away from the
+    /// surface: after the last projection it is set to its target again, so that the grains'
+    /// interior moves rigidly (set with the targets, [`crate::forcing::set_targets`]).
+    pub deep: [Vec<bool>; 3],
     /// The cells covered by any grain.
     pub cells: Vec<CellRecord>,
     /// Per flat index, the index of its row in `slots` (u32::MAX where no grain covers any
@@ -183,6 +190,7 @@ impl Cover {
         Cover {
             per_grain: Vec::new(),
             records: Default::default(),
+            deep: Default::default(),
             cells: Vec::new(),
             place_of: vec![u32::MAX; block.len()],
             slots: Default::default(),
@@ -232,7 +240,7 @@ impl Cover {
                     let depth = surface_distance(grains, g, x);
                     let frac = e.frac as f64;
                     let rec = find_or_push(&mut of[place_of[idx] as usize], recs, || Record {
-                        idx,
+                        idx: e.idx,
                         depth: f64::MAX,
                         ..Default::default()
                     });
@@ -267,6 +275,11 @@ impl Cover {
             || rayon::join(|| faces(0, of_x, rec_x), || faces(1, of_y, rec_y)),
             || rayon::join(|| faces(2, of_z, rec_z), cell_task),
         );
+        // No face is deep until the forcing chooses its targets.
+        for (deep, recs) in self.deep.iter_mut().zip(&self.records) {
+            deep.clear();
+            deep.resize(recs.len(), false);
+        }
     }
 
     /// Refresh the rigid velocities of the records for grains that kept their positions (fixed

@@ -160,10 +160,11 @@ pub fn set_targets(
                 .with_min_len(RECORDS_PER_TASK)
                 .map(|r| choose_target(dom, u, view, grains, kind, slip, a, r))
                 .collect_into_vec(&mut chosen);
-            for (r, &(target, blend, deep)) in cover.records[a][start..end].iter_mut().zip(&chosen) {
+            let records = cover.records[a][start..end].iter_mut().zip(&mut cover.deep[a][start..end]);
+            for ((r, is_deep), &(target, blend, deep)) in records.zip(&chosen) {
                 r.target = target;
                 r.blend = blend;
-                r.deep = deep;
+                *is_deep = deep;
             }
         }
     }
@@ -189,9 +190,9 @@ fn choose_target(
         ForcingKind::Fraction => (r.mean_rigid(), r.capped(), r.lambda >= 1.0),
         ForcingKind::Ghost if r.depth >= 0.0 => (0.0, 0.0, false),
         ForcingKind::Ghost => {
-            let x = indexed_position(b, a, r.idx);
+            let x = indexed_position(b, a, r.face());
             let g = r.grain as usize;
-            if !borders_fluid(dom, cover, a, r.idx) {
+            if !borders_fluid(dom, cover, a, r.face()) {
                 return (rigid_velocity(grains, g, x)[a], 1.0, true);
             }
             let n = surface_normal(grains, g, x);
@@ -201,7 +202,7 @@ fn choose_target(
             let xi = [xb[0] + l * n[0], xb[1] + l * n[1], xb[2] + l * n[2]];
             let up = rigid_velocity(grains, g, xb);
             let ui = interpolate_face(b, dom.dims, &u[a], a, xi);
-            let ub = match slip.filter(|sl| sl.length > 0.0 && sl.near_line(dom, a, r.idx)) {
+            let ub = match slip.filter(|sl| sl.length > 0.0 && sl.near_line(dom, a, r.face())) {
                 Some(sl) => {
                     let mut w = [0.0; 3];
                     for (c, wc) in w.iter_mut().enumerate().take(dom.dims) {
@@ -231,9 +232,9 @@ pub fn set_penalty(dom: &FlowDomain, cover: &Cover, penalty: &mut [Vec<PenaltyFa
         if a >= dom.dims {
             continue;
         }
-        for r in cover.records[a].iter().filter(|r| r.blend > 0.0 && dom.is_unknown(a, r.idx)) {
+        for r in cover.records[a].iter().filter(|r| r.blend > 0.0 && dom.is_unknown(a, r.face())) {
             let weight = if r.blend >= 1.0 { MAX_WEIGHT } else { (r.blend / (1.0 - r.blend)).min(MAX_WEIGHT) };
-            penalty[a].push(PenaltyFace { idx: r.idx, weight, target: r.target, inertia: 0.0 });
+            penalty[a].push(PenaltyFace { idx: r.face(), weight, target: r.target, inertia: 0.0 });
         }
     }
 }
@@ -320,11 +321,11 @@ pub fn force_velocity(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &mut Cover
     let mut largest: f64 = 0.0;
     for a in 0..dom.dims {
         for r in cover.records[a].iter_mut() {
-            if r.blend == 0.0 || !dom.is_unknown(a, r.idx) {
+            if r.blend == 0.0 || !dom.is_unknown(a, r.face()) {
                 continue;
             }
-            let du = r.blend * (r.target - u[a][r.idx]);
-            u[a][r.idx] += du;
+            let du = r.blend * (r.target - u[a][r.face()]);
+            u[a][r.face()] += du;
             r.forced += du;
             largest = largest.max(du.abs());
         }
@@ -337,9 +338,10 @@ pub fn force_velocity(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &mut Cover
 /// them its divergence, are left as projected.
 pub fn force_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &mut Cover) {
     for a in 0..dom.dims {
-        for r in cover.records[a].iter_mut().filter(|r| r.deep && dom.is_unknown(a, r.idx)) {
-            let du = r.target - u[a][r.idx];
-            u[a][r.idx] += du;
+        let records = cover.records[a].iter_mut().zip(&cover.deep[a]);
+        for (r, _) in records.filter(|(r, &deep)| deep && dom.is_unknown(a, r.face())) {
+            let du = r.target - u[a][r.face()];
+            u[a][r.face()] += du;
             r.forced += du;
             r.interior_shift = du;
         }
@@ -352,8 +354,8 @@ pub fn force_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &mut Cover
 /// [`restore_rigid`] (docs/method.md, section 3, "The colour at grain surfaces").
 pub fn projected_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &Cover) {
     for a in 0..dom.dims {
-        for r in cover.records[a].iter().filter(|r| r.deep && dom.is_unknown(a, r.idx)) {
-            u[a][r.idx] = r.target - r.interior_shift;
+        for r in deep_records(dom, cover, a) {
+            u[a][r.face()] = r.target - r.interior_shift;
         }
     }
 }
@@ -365,10 +367,14 @@ pub fn projected_interior(dom: &FlowDomain, u: &mut [Vec<f64>; 3], cover: &Cover
 pub fn rigid_interior(dom: &FlowDomain, cover: &Cover, out: &mut Vec<(usize, usize, f64)>) {
     out.clear();
     for a in 0..dom.dims {
-        out.extend(
-            cover.records[a].iter().filter(|r| r.deep && dom.is_unknown(a, r.idx)).map(|r| (a, r.idx, r.target)),
-        );
+        out.extend(deep_records(dom, cover, a).map(|r| (a, r.face(), r.target)));
     }
+}
+
+/// The records of the deep unknown faces normal to `a`.
+fn deep_records<'a>(dom: &'a FlowDomain, cover: &'a Cover, a: usize) -> impl Iterator<Item = &'a Record> {
+    let records = cover.records[a].iter().zip(&cover.deep[a]);
+    records.filter(move |(r, &deep)| deep && dom.is_unknown(a, r.face())).map(|(r, _)| r)
 }
 
 /// Put back the rigid velocities [`rigid_interior`] kept, whatever cover the grains have now.
@@ -393,7 +399,7 @@ pub fn forcing_momentum(dom: &FlowDomain, rho: &[f64], cover: &Cover) -> [f64; 3
     let v = dom.cell_volume();
     let mut p = [0.0; 3];
     for a in 0..dom.dims {
-        p[a] = cover.records[a].iter().map(|r| face_density(dom, rho, a, r.idx) * v * r.forced).sum();
+        p[a] = cover.records[a].iter().map(|r| face_density(dom, rho, a, r.face()) * v * r.forced).sum();
     }
     p
 }
@@ -478,16 +484,21 @@ mod tests {
         set_targets(&dom, &u, &mut cover, &grains, ForcingKind::Ghost, Some(slip));
         let (mut slipping, mut kept) = (0, 0);
         for a in 0..2 {
-            for (r, p) in cover.records[a].iter().zip(&plain.records[a]) {
-                let ghost = r.depth < 0.0 && !r.deep;
-                if ghost && slip.near_line(&dom, a, r.idx) {
+            for ((r, &deep), p) in cover.records[a].iter().zip(&cover.deep[a]).zip(&plain.records[a]) {
+                let ghost = r.depth < 0.0 && !deep;
+                if ghost && slip.near_line(&dom, a, r.face()) {
                     slipping += 1;
                     if a == 0 {
-                        assert!(r.target > p.target + 1e-3, "x face {} slips: {} vs {}", r.idx, r.target, p.target);
+                        assert!(r.target > p.target + 1e-3, "x face {} slips: {} vs {}", r.face(), r.target, p.target);
                     }
                 } else {
                     kept += 1;
-                    assert_eq!(r.target.to_bits(), p.target.to_bits(), "face {} of axis {a} far from the line", r.idx);
+                    assert_eq!(
+                        r.target.to_bits(),
+                        p.target.to_bits(),
+                        "face {} of axis {a} far from the line",
+                        r.face()
+                    );
                 }
             }
         }

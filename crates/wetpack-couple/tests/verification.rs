@@ -145,10 +145,13 @@ fn fixed_grain_interior_stays_at_rest() {
             }
             let umax = wetpack_fluid::diagnostics::max_speed(&sys.flow.dom, &sys.flow.u);
             let inside = (0..3)
-                .flat_map(|a| sys.cover.records[a].iter().filter(|r| r.deep).map(move |r| (a, r.idx)))
+                .flat_map(|a| {
+                    let cover = &sys.cover;
+                    cover.records[a].iter().zip(&cover.deep[a]).filter(|(_, &d)| d).map(move |(r, _)| (a, r.face()))
+                })
                 .map(|(a, f)| sys.flow.u[a][f].abs())
                 .fold(0.0, f64::max);
-            let count = (0..3).map(|a| sys.cover.records[a].iter().filter(|r| r.deep).count()).sum::<usize>();
+            let count = (0..3).map(|a| sys.cover.deep[a].iter().filter(|&&d| d).count()).sum::<usize>();
             assert!(count > 100 && umax > 1e-3, "{kind:?}: {count} interior faces, max|u| {umax}");
             assert!(inside <= 1e-14 * umax, "{kind:?}: interior speed {inside} against max|u| {umax}");
         }
