@@ -68,69 +68,48 @@ impl Level {
         &mut self.d[a]
     }
 
-    /// The diagonal of one row into `dg = diag[st..st + n]`: `sum_a d_a + sum_a (c_a,lo +
-    /// c_a,hi)` on active cells, 0 elsewhere. Formed where it is used, never stored (the
-    /// coefficients it reads are those the off-diagonal part reads next).
+    /// The diagonal of one row times `xc` into `out` (`xc = x[st..st + n]`; None: the
+    /// diagonal itself), inactive cells left unmasked (callers mask them). The diagonal is
+    /// `sum_a d_a + sum_a (c_a,lo + c_a,hi)`, its terms in that order, one pass per term: the
+    /// first assigned (`0 + t` is `t` for these non-negative terms), the last added and
+    /// multiplied by x in the same pass. It is formed where it is used, never stored: the
+    /// coefficients it reads are those the off-diagonal part reads next.
     #[inline(always)]
-    fn diag_row(&self, st: usize, dg: &mut [f64]) {
-        let s = self.block.stride();
-        let n = dg.len();
-        // d_x + d_y + d_z, the axes without a Dirichlet part adding nothing (0 + d is d).
-        dg.iter_mut().for_each(|v| *v = 0.0);
-        for da in self.d.iter().filter(|da| !da.is_empty()) {
-            let da = &da[st..st + n];
-            for i in 0..n {
-                dg[i] += da[i];
-            }
-        }
-        for &a in &self.axes {
-            let (lo, hi) = (&self.c[a][st..st + n], &self.c[a][st + s[a]..st + s[a] + n]);
-            for i in 0..n {
-                dg[i] += lo[i] + hi[i];
-            }
-        }
-        let active = &self.active[st..st + n];
-        for i in 0..n {
-            dg[i] = if active[i] { dg[i] } else { 0.0 };
-        }
-    }
-
-    /// `out = diag x` on one row (`xc = x[st..st + n]`), inactive cells left unmasked (the
-    /// caller masks them): the diagonal's terms of [`Level::diag_row`] in the same order, the
-    /// first assigned (`0 + t` is `t` for the non-negative terms), the last added and
-    /// multiplied by x in the same pass, so that the diagonal costs one pass per term.
-    #[inline(always)]
-    fn diag_times(&self, xc: &[f64], st: usize, out: &mut [f64]) {
+    fn diag_times(&self, xc: Option<&[f64]>, st: usize, out: &mut [f64]) {
         let s = self.block.stride();
         let n = out.len();
         let ds = self.d.iter().filter(|da| !da.is_empty());
-        let terms = ds.count() + self.axes.len();
+        let terms = ds.clone().count() + self.axes.len();
         if terms == 0 {
-            for i in 0..n {
-                out[i] = 0.0 * xc[i];
+            out.iter_mut().for_each(|v| *v = 0.0);
+            if let Some(xc) = xc {
+                for i in 0..n {
+                    out[i] *= xc[i];
+                }
             }
             return;
         }
         let mut k = 0;
-        for da in self.d.iter().filter(|da| !da.is_empty()) {
+        for da in ds {
             let da = &da[st..st + n];
-            diag_pass(out, xc, k == 0, k + 1 == terms, |i| da[i]);
+            diag_pass(out, xc.filter(|_| k + 1 == terms), k == 0, |i| da[i]);
             k += 1;
         }
         for &a in &self.axes {
             let (lo, hi) = (&self.c[a][st..st + n], &self.c[a][st + s[a]..st + s[a] + n]);
-            diag_pass(out, xc, k == 0, k + 1 == terms, |i| lo[i] + hi[i]);
+            diag_pass(out, xc.filter(|_| k + 1 == terms), k == 0, |i| lo[i] + hi[i]);
             k += 1;
         }
     }
 
-    /// Recompute 1/diag from `c` and `d` ([`Level::diag_row`]), in one pass over whole rows.
+    /// Recompute 1/diag from `c` and `d` ([`Level::diag_times`]), in one pass over whole rows.
     pub fn update_diag(&mut self) {
         let mut inv = std::mem::take(&mut self.inv_diag);
         par_rows_sum(&self.block, self.block.n, &mut inv, |st, iv| {
-            self.diag_row(st, iv);
-            for v in iv.iter_mut() {
-                *v = if *v > 0.0 { 1.0 / *v } else { 0.0 };
+            self.diag_times(None, st, iv);
+            let active = &self.active[st..st + iv.len()];
+            for (v, &on) in iv.iter_mut().zip(active) {
+                *v = if on && *v > 0.0 { 1.0 / *v } else { 0.0 };
             }
             0.0
         });
@@ -149,7 +128,7 @@ impl Level {
         let s = self.block.stride();
         let n = out.len();
         let (xc, act) = (&x[st..st + n], &self.active[st..st + n]);
-        self.diag_times(xc, st, out);
+        self.diag_times(Some(xc), st, out);
         for &a in &self.axes {
             let sa = s[a];
             let (cl, ch) = (&self.c[a][st..st + n], &self.c[a][st + sa..st + sa + n]);
@@ -401,28 +380,29 @@ impl Level {
 }
 
 /// One term `t` of a row's diagonal into `out` ([`Level::diag_times`]): assigned when `first`,
-/// added otherwise, and the sum multiplied by `xc` when `last`.
+/// added otherwise, and the sum multiplied by `times` when given (the last term).
 #[inline(always)]
-fn diag_pass(out: &mut [f64], xc: &[f64], first: bool, last: bool, t: impl Fn(usize) -> f64) {
+fn diag_pass(out: &mut [f64], times: Option<&[f64]>, first: bool, t: impl Fn(usize) -> f64) {
     let n = out.len();
-    let xc = &xc[..n];
-    match (first, last) {
-        (true, true) => {
+    match (first, times) {
+        (true, Some(xc)) => {
+            let xc = &xc[..n];
             for i in 0..n {
                 out[i] = t(i) * xc[i];
             }
         }
-        (true, false) => {
+        (true, None) => {
             for i in 0..n {
                 out[i] = t(i);
             }
         }
-        (false, true) => {
+        (false, Some(xc)) => {
+            let xc = &xc[..n];
             for i in 0..n {
                 out[i] = (out[i] + t(i)) * xc[i];
             }
         }
-        (false, false) => {
+        (false, None) => {
             for i in 0..n {
                 out[i] += t(i);
             }

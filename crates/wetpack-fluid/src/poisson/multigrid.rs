@@ -76,14 +76,20 @@ fn sum_children(fb: &Block, fine: &[f64], j: isize, k: isize, out: &mut [f64]) {
     out.iter_mut().for_each(|v| *v = 0.0);
     for fk in child_range(fb, 2, k) {
         for fj in child_range(fb, 1, j) {
-            let fst = fb.idx(0, fj, fk);
-            for (i, o) in out.iter_mut().enumerate() {
-                let (f0, f1) = x_children(fb, i);
-                *o += fine[fst + f0];
-                if let Some(f1) = f1 {
-                    *o += fine[fst + f1];
-                }
-            }
+            add_x_children(fb, &fine[fb.idx(0, fj, fk)..], out);
+        }
+    }
+}
+
+/// `out[i] += row[f0] (+ row[f1])` over the x children `f0, f1` of coarse index `i`, `row` one
+/// fine row from its first owned cell.
+#[inline(always)]
+fn add_x_children(fb: &Block, row: &[f64], out: &mut [f64]) {
+    for (i, o) in out.iter_mut().enumerate() {
+        let (f0, f1) = x_children(fb, i);
+        *o += row[f0];
+        if let Some(f1) = f1 {
+            *o += row[f1];
         }
     }
 }
@@ -222,13 +228,7 @@ fn restrict_residual(fine: &Level, x: &[f64], rhs: &[f64], coarse: &mut Level) {
             for fk in child_range(fb, 2, k) {
                 for fj in child_range(fb, 1, j) {
                     fine.residual_row(x, rhs, fb.idx(0, fj, fk), row);
-                    for (i, o) in out.iter_mut().enumerate() {
-                        let (f0, f1) = x_children(fb, i);
-                        *o += row[f0];
-                        if let Some(f1) = f1 {
-                            *o += row[f1];
-                        }
-                    }
+                    add_x_children(fb, row, out);
                 }
             }
         });

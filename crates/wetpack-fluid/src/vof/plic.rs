@@ -355,7 +355,6 @@ mod tests {
         for _ in 0..300 {
             normals.push([next(), next(), next()]);
         }
-        let mut worst: f64 = 0.0;
         for m in normals {
             let s: f64 = m.iter().sum();
             let m = m.map(|x| x / s);
@@ -373,12 +372,10 @@ mod tests {
                 let x = if b > 0.5 { 1.0 - b } else { b };
                 let conditioning = 1e-16 / p.slope(x).max(1e-300);
                 let tol = 1e-13 + conditioning;
-                worst = worst.max((a - b).abs() / tol);
                 assert!((a - b).abs() < tol, "m {m:?} c {c}: closed form {a}, bisection {b}");
                 assert!((cube_volume(m, a) - c).abs() < 1e-13, "m {m:?} c {c}: volume {}", cube_volume(m, a));
             }
         }
-        assert!(worst < 1.0, "{worst}");
     }
 
     #[test]

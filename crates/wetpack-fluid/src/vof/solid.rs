@@ -296,8 +296,7 @@ impl SolidWetting {
             let ijk = b.ijk_of(g.id);
             (ijk, surfaces[g.group as usize].nearest(b.centre(ijk[0], ijk[1], ijk[2])).0)
         };
-        let push = |g: &GrainCell, depth: isize, parent: Option<usize>, cells: &mut Vec<SolidCell>| {
-            let (ijk, normal) = place(g);
+        let push = |g: &GrainCell, (ijk, normal), depth: isize, parent: Option<usize>, cells: &mut Vec<SolidCell>| {
             cells.push(SolidCell {
                 id: g.id,
                 ijk,
@@ -315,8 +314,9 @@ impl SolidWetting {
         let mut k = 0;
         while k < pending.len() {
             let g = &inside[pending[k]];
-            if nbs.around(b.ijk_of(g.id), g.id).any(|(nb, _, _)| nb.is_some_and(open)) {
-                push(g, 1, None, cells);
+            let ijk = b.ijk_of(g.id);
+            if nbs.around(ijk, g.id).any(|(nb, _, _)| nb.is_some_and(open)) {
+                push(g, place(g), 1, None, cells);
                 pending.swap_remove(k);
             } else {
                 k += 1;
@@ -346,7 +346,7 @@ impl SolidWetting {
                     let (ijk, normal) = place(g);
                     let parent = parent_of(&nbs, (g.id, ijk), normal, from..to, listed);
                     listed[nb] = cells.len() as u32;
-                    push(g, d, parent, cells);
+                    push(g, (ijk, normal), d, parent, cells);
                 }
             }
             from = to;
