@@ -65,8 +65,13 @@ pub struct ColourGhosts {
     inside: Vec<bool>,
     /// The cells `inside` marks, in the order they were handed over.
     marked: Vec<(usize, u32)>,
+    /// The cells the grains' layering was last built from (None: not built since this was
+    /// made or restored); handed the same cells again, the layering is kept and only the
+    /// normals follow the grains ([`SolidWetting::renormal`]).
+    #[serde(skip)]
+    layered_from: Option<Vec<GrainCell>>,
     /// Scratch of [`SolidWetting::in_grains`], per padded cell.
-    listed: Vec<u32>,
+    pub(super) listed: Vec<u32>,
     pending: Vec<usize>,
     work: GhostScratch,
 }
@@ -151,29 +156,41 @@ impl ColourGhosts {
     /// ([`ColourGhosts::is_open`]).
     pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface]) {
         let len = dom.block.len();
-        for &(id, _) in &self.marked {
-            self.inside[id] = false;
-        }
-        self.marked.clear();
-        self.inside.resize(len, false);
         self.listed.resize(len, u32::MAX);
-        for g in cells {
-            self.inside[g.id] = true;
-            self.marked.push((g.id, g.group));
+        if self.layered_from.as_deref() == Some(cells) {
+            // The same cells: the marks, the layers and the rings stand; the normals and the
+            // parents follow the surfaces.
+            if self.grains.surfaces != surfaces {
+                self.grains.renormal(dom, surfaces, &mut self.listed);
+            }
+        } else {
+            for &(id, _) in &self.marked {
+                self.inside[id] = false;
+            }
+            self.marked.clear();
+            self.inside.resize(len, false);
+            for g in cells {
+                self.inside[g.id] = true;
+                self.marked.push((g.id, g.group));
+            }
+            let inside = &self.inside;
+            let open = |id: usize| dom.fluid[id] && !inside[id];
+            SolidWetting::in_grains(
+                dom,
+                cells,
+                surfaces,
+                &open,
+                &mut self.listed,
+                &mut self.pending,
+                &mut self.grains.cells,
+            );
+            // The layering's scratch is all `u32::MAX` again: the rings take it over.
+            self.grains.set_rings(dom, &open, &mut self.listed);
+            let mut from = self.layered_from.take().unwrap_or_default();
+            from.clear();
+            from.extend_from_slice(cells);
+            self.layered_from = Some(from);
         }
-        let inside = &self.inside;
-        let open = |id: usize| dom.fluid[id] && !inside[id];
-        SolidWetting::in_grains(
-            dom,
-            cells,
-            surfaces,
-            &open,
-            &mut self.listed,
-            &mut self.pending,
-            &mut self.grains.cells,
-        );
-        // The layering's scratch is all `u32::MAX` again: the rings take it over.
-        self.grains.set_rings(dom, &open, &mut self.listed);
         self.grains.nearest = true;
         self.grains.surfaces.clear();
         self.grains.surfaces.extend_from_slice(surfaces);
@@ -338,10 +355,23 @@ impl Wetting {
         let centre = [0, 1, 2].map(|i| off[i] + 0.5 - self.line[i]);
         let arc = (centre[0] * tau[0] + centre[1] * tau[1] + centre[2] * tau[2]).max(0.0);
         let th = (self.theta + 0.5 * self.kappa_h * arc).clamp(1e-6, std::f64::consts::PI - 1e-6);
+        self.chord(th).volume_in(off, [1.0; 3])
+    }
+
+    /// The plane through the contact line at the chord angle `th` (radians), in the source
+    /// cell's coordinates: `n = n_w cos(th) + t_w sin(th)`, L1-normalised.
+    fn chord(&self, th: f64) -> Plane {
         let n = [0, 1, 2].map(|i| self.n_w[i] * th.cos() + self.t_w[i] * th.sin());
         let alpha = n[0] * self.line[0] + n[1] * self.line[1] + n[2] * self.line[2];
         let l1 = n[0].abs() + n[1].abs() + n[2].abs();
-        Plane { n: n.map(|v| v / l1), alpha: alpha / l1 }.volume_in(off, [1.0; 3])
+        Plane { n: n.map(|v| v / l1), alpha: alpha / l1 }
+    }
+
+    /// The plane that [`Wetting::unbent`]'s [`Wetting::ghost_fraction`] cuts from every cell:
+    /// `unbent().ghost_fraction(off) == straight().volume_in(off, [1; 3])`, to the bit (with no
+    /// bend the chord angle is theta wherever the cell lies).
+    pub fn straight(&self) -> Plane {
+        self.chord(self.theta.clamp(1e-6, std::f64::consts::PI - 1e-6))
     }
 }
 

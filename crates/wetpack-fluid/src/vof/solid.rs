@@ -14,6 +14,7 @@
 
 use super::contact::{normal_curvature, Wetting};
 use super::normal::myc_normal;
+use super::plic::Plane;
 use crate::domain::FlowDomain;
 use crate::tension::heights::{interfacial, Stencil};
 use std::ops::Range;
@@ -67,7 +68,7 @@ pub struct SolidWetting {
 
 /// A grain's surface as the contact fill needs it: a ball of `radius` about `centre`, or, when
 /// `planar`, a disk whose axis is z.
-#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct GrainSurface {
     /// Centre, m.
     pub centre: [f64; 3],
@@ -137,7 +138,7 @@ fn parent_tag(parent: Option<usize>) -> u32 {
 /// ([`SolidWetting::in_grains`]) forms its (i, j, k) from the index and the unit normal of the
 /// grain's surface out of the grain (into the fluid) at its centre from the grain's
 /// [`GrainSurface`].
-#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct GrainCell {
     /// Index in the padded layout.
     pub id: usize,
@@ -279,11 +280,11 @@ impl SolidWetting {
     /// and is left as it was found; `pending` is scratch. Depth 1 takes one pass over `inside`;
     /// each deeper layer is found from the neighbours of the layer above it, so the whole
     /// layering costs a fixed number of neighbour visits per cell.
-    pub fn in_grains(
+    pub fn in_grains<O: Fn(usize) -> bool + ?Sized>(
         dom: &FlowDomain,
         inside: &[GrainCell],
         surfaces: &[GrainSurface],
-        open: &dyn Fn(usize) -> bool,
+        open: &O,
         listed: &mut [u32],
         pending: &mut Vec<usize>,
         cells: &mut Vec<SolidCell>,
@@ -358,6 +359,39 @@ impl SolidWetting {
         }
     }
 
+    /// The layering of [`SolidWetting::in_grains`] for grains that moved without changing the
+    /// cells they hold: the depths and the order depend on the cells alone and stay; each
+    /// cell's normal is taken from the grains' new `surfaces` and, below depth 1, its parent
+    /// from the new normal ([`parent_of`] over the same layer above), so that the cells are
+    /// those a new layering of the same cells would list, to the bit. `listed` (one entry per
+    /// padded cell, all `u32::MAX`) is scratch and is left as it was found.
+    pub fn renormal(&mut self, dom: &FlowDomain, surfaces: &[GrainSurface], listed: &mut [u32]) {
+        use rayon::prelude::*;
+        let b = &dom.block;
+        let nbs = Neighbours::new(b, dom.dims, 1);
+        for (at, cell) in self.cells.iter().enumerate() {
+            listed[cell.id] = at as u32;
+        }
+        let n = self.cells.len();
+        let (mut above, mut start) = (0..0, 0);
+        while start < n {
+            let depth = self.cells[start].depth;
+            let len = self.cells[start..].iter().take_while(|cell| cell.depth == depth).count();
+            let (listed, above_r) = (&*listed, above.clone());
+            self.cells[start..start + len].par_iter_mut().with_min_len(CELLS_PER_TASK).for_each(|cell| {
+                let ijk = cell.ijk;
+                cell.normal = surfaces[cell.group as usize].nearest(b.centre(ijk[0], ijk[1], ijk[2])).0;
+                let parent = parent_of(&nbs, (cell.id, ijk), cell.normal, above_r.clone(), listed);
+                cell.parent = parent_tag(parent);
+            });
+            above = start..start + len;
+            start += len;
+        }
+        for cell in &self.cells {
+            listed[cell.id] = NOT_LISTED;
+        }
+    }
+
     /// List, per group, the open cells within two cells of the group's cells next to the
     /// fluid: everything [`solid_contact`] reads for them. A group whose listed cells all hold
     /// exactly 0 (or all exactly 1) has no interface within reach, and each of its cells next
@@ -365,7 +399,7 @@ impl SolidWetting {
     /// their neighbourhoods, with the same result to the bit. Call after the cells change.
     /// `listed_by` is scratch of one entry per padded cell, all `u32::MAX` on entry and on
     /// return (the last group that listed each open cell while the rings are built).
-    pub fn set_rings(&mut self, dom: &FlowDomain, open: &dyn Fn(usize) -> bool, listed_by: &mut [u32]) {
+    pub fn set_rings<O: Fn(usize) -> bool + ?Sized>(&mut self, dom: &FlowDomain, open: &O, listed_by: &mut [u32]) {
         let nbs = Neighbours::new(&dom.block, dom.dims, 2);
         let groups = self.cells.iter().map(|c| c.group as usize + 1).max().unwrap_or(0);
         // The cells next to the fluid, grouped by a counting sort: ring_start[g] counts
@@ -462,6 +496,10 @@ pub struct ContactScratch {
     /// Per group, its pure colour ([`SolidWetting::set_rings`]).
     #[serde(skip)]
     pure: Vec<Option<f64>>,
+    /// Per cell one cell from the fluid with a source, the plane its straight continuation
+    /// cuts from a grain's cells ([`Wetting::straight`]).
+    #[serde(skip)]
+    straight: Vec<Option<Plane>>,
 }
 
 /// Solid cells per parallel task of [`solid_contact`].
@@ -473,23 +511,30 @@ fn cut(src: &(Wetting, [isize; 3]), ijk: [isize; 3]) -> f64 {
     src.0.ghost_fraction([0, 1, 2].map(|a| (ijk[a] - src.1[a]) as f64))
 }
 
+/// The colour at `ijk` of a source's straight continuation `plane` ([`Wetting::straight`]),
+/// the source cell at `at`: `cut(&(w.unbent(), at), ijk)` to the bit.
+fn cut_straight(plane: &Plane, at: [isize; 3], ijk: [isize; 3]) -> f64 {
+    plane.volume_in([0, 1, 2].map(|a| (ijk[a] - at[a]) as f64), [1.0; 3])
+}
+
 /// What a depth-1 solid cell's ghost reads: the fields and the solid.
-struct SurfaceContext<'a> {
+struct SurfaceContext<'a, O: ?Sized> {
     dom: &'a FlowDomain,
-    st: Stencil,
     sw: &'a SolidWetting,
-    open: &'a (dyn Fn(usize) -> bool + Sync),
+    open: &'a O,
     c: &'a [f64],
     kappa: &'a [f64],
     pure: &'a [Option<f64>],
+    /// The cells within two cells (in the order the fill reads them).
+    within_two: Neighbours,
 }
 
-impl SurfaceContext<'_> {
+impl<O: Fn(usize) -> bool + Sync + ?Sized> SurfaceContext<'_, O> {
     /// The ghost of a cell one cell from the fluid: its colour, the range of the open colours
     /// within two cells that bounds it, and the turned interface it continues.
     fn surface_cell(&self, cell: &SolidCell) -> (f64, [f64; 2], Source) {
         let (dom, sw, c, kappa) = (self.dom, self.sw, self.c, self.kappa);
-        let (b, st) = (&dom.block, self.st);
+        let b = &dom.block;
         let dims = dom.dims;
         let s = b.stride();
         let (ijk, nw) = (cell.ijk, cell.normal);
@@ -497,27 +542,20 @@ impl SurfaceContext<'_> {
             // No interface within reach: the open neighbours' colour (see set_rings).
             return (v, [v, v], None);
         }
-        let zr = |r: isize| if dims == 3 { -r..=r } else { 0..=0 };
         let mut best: Option<(usize, [isize; 3], isize)> = None;
         let (mut sum, mut count) = (0.0, 0.0);
         let mut range = [f64::INFINITY, f64::NEG_INFINITY];
-        for dz in zr(2) {
-            for dy in -2..=2isize {
-                for dx in -2..=2isize {
-                    let Some(nb) = st.at(ijk, [dx, dy, dz]) else { continue };
-                    if !(self.open)(nb) {
-                        continue;
-                    }
-                    range = [range[0].min(c[nb]), range[1].max(c[nb])];
-                    if dx.abs() <= 1 && dy.abs() <= 1 && dz.abs() <= 1 {
-                        sum += c[nb];
-                        count += 1.0;
-                    }
-                    let dist = dx * dx + dy * dy + dz * dz;
-                    if interfacial(c[nb]) && best.is_none_or(|(_, _, d)| dist < d) {
-                        best = Some((nb, [dx, dy, dz], dist));
-                    }
-                }
+        for (nb, off, _) in self.within_two.around(ijk, cell.id) {
+            let Some(nb) = nb.filter(|&nb| (self.open)(nb)) else { continue };
+            let [dx, dy, dz] = off;
+            range = [range[0].min(c[nb]), range[1].max(c[nb])];
+            if dx.abs() <= 1 && dy.abs() <= 1 && dz.abs() <= 1 {
+                sum += c[nb];
+                count += 1.0;
+            }
+            let dist = dx * dx + dy * dy + dz * dz;
+            if interfacial(c[nb]) && best.is_none_or(|(_, _, d)| dist < d) {
+                best = Some((nb, off, dist));
             }
         }
         let turned = best.and_then(|(nb, off, _)| {
@@ -599,16 +637,16 @@ const NO_SOURCE: u32 = u32::MAX;
 /// the order of the cells. The cells are listed in order of depth (depth 1, the only ones
 /// without a parent, first), and a cell reads only shallower cells, so each depth is one
 /// parallel pass.
-pub fn solid_contact(
+pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
     dom: &FlowDomain,
     sw: &SolidWetting,
-    open: &(dyn Fn(usize) -> bool + Sync),
+    open: &O,
     c: &mut [f64],
     kappa: &[f64],
     scratch: &mut ContactScratch,
 ) {
     use rayon::prelude::*;
-    let ContactScratch { values, bounds, sources, origin, by_group, pure } = scratch;
+    let ContactScratch { values, bounds, sources, origin, by_group, pure, straight } = scratch;
     let n = sw.cells.len();
     assert!(n < NO_SOURCE as usize, "too many solid cells for 32-bit source indices");
     // Depth 1 (the cells without a parent) comes first.
@@ -625,7 +663,8 @@ pub fn solid_contact(
     sw.pure_groups(c, pure);
     let cr: &[f64] = &*c;
     // Depth 1: each cell from the open cells around it.
-    let ctx = SurfaceContext { dom, st: Stencil::new(&dom.block), sw, open, c: cr, kappa, pure };
+    let within_two = Neighbours::new(&dom.block, dom.dims, 2);
+    let ctx = SurfaceContext { dom, sw, open, c: cr, kappa, pure, within_two };
     (&mut values[..first], &mut bounds[..first], &mut sources[..first])
         .into_par_iter()
         .enumerate()
@@ -636,7 +675,9 @@ pub fn solid_contact(
             origin[at] = at as u32;
         }
     }
+    straight.clear();
     if sw.nearest {
+        straight.extend(sources.iter().map(|src| src.as_ref().map(|(w, _)| w.straight())));
         for (at, cell) in sw.cells[..first].iter().enumerate() {
             if sources[at].is_some() {
                 let g = cell.group as usize;
@@ -650,6 +691,7 @@ pub fn solid_contact(
     }
     // Deeper cells, one depth at a time, from the shallower ones.
     let by_group: &[Vec<([isize; 3], u32)>] = by_group;
+    let (pure, straight): (&[Option<f64>], &[Option<Plane>]) = (pure, straight);
     let mut start = first;
     while start < n {
         let depth = sw.cells[start].depth;
@@ -664,6 +706,12 @@ pub fn solid_contact(
             .with_min_len(CELLS_PER_TASK)
             .for_each(|(i, (v, r, o))| {
                 let cell = &sw.cells[start + i];
+                if let Some(&Some(colour)) = pure.get(cell.group as usize) {
+                    // A pure group has no source: each cell takes its parent's colour, which
+                    // is the group's.
+                    (*v, *r, *o) = (colour, [colour, colour], NO_SOURCE);
+                    return;
+                }
                 let p = cell.parent().expect("a cell below depth 1 has a parent");
                 let from =
                     if sw.nearest { nearest_source(by_group, cell) } else { (done_o[p] != NO_SOURCE).then_some(p) };
@@ -672,7 +720,10 @@ pub fn solid_contact(
                 // Across a grain the continuation is straight: bent by the curvature of the
                 // interface at the contact line, it curls over a grain's width.
                 let value = match &source {
-                    Some((w, at)) if sw.nearest => cut(&(w.unbent(), *at), cell.ijk),
+                    Some((_, at)) if sw.nearest => {
+                        let plane = straight[root as usize].as_ref().expect("a source's plane");
+                        cut_straight(plane, *at, cell.ijk)
+                    }
                     Some(src) => cut(src, cell.ijk),
                     None => done_v[p],
                 };
@@ -691,7 +742,7 @@ pub fn solid_contact(
             let cell = &sw.cells[at];
             if sources[at].is_none() {
                 if let Some(k) = nearest_source(by_group, cell) {
-                    if let Some((w, src)) = sources[k] {
+                    if let (Some((_, src)), Some(plane)) = (sources[k], &straight[k]) {
                         // Bounded by the source's range; further than REACH cells from the
                         // source also by the cell's own, so that the plane continued across
                         // a grain puts no phase into a pure neighbourhood of the other.
@@ -703,7 +754,7 @@ pub fn solid_contact(
                         } else {
                             (range[0].max(own[0]), range[1].min(own[1]))
                         };
-                        *v = cut(&(w.unbent(), src), cell.ijk).clamp(lo.min(hi), hi);
+                        *v = cut_straight(plane, src, cell.ijk).clamp(lo.min(hi), hi);
                     }
                 }
             }
@@ -795,6 +846,52 @@ mod tests {
         for g in &cells {
             assert_eq!(fast_c[g.id].to_bits(), full_c[g.id].to_bits(), "cell {}", g.id);
         }
+    }
+
+    /// Grains that move without changing the cells they hold keep their layering and take new
+    /// normals and parents: the same cells, to the bit, as a layering built afresh from the
+    /// moved surfaces, and with parents that differ from the unmoved ones somewhere (the test
+    /// sees the normals turn).
+    #[test]
+    fn moved_grains_keep_their_layers_and_turn_their_normals() {
+        let n = 40;
+        let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
+        let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
+        let disks = [([14.0, 20.0], 8.0), ([26.5, 21.0], 4.5)];
+        let mut cells = Vec::new();
+        for (i, j, k) in block.owned() {
+            let x = block.centre(i, j, k);
+            let hit = disks.iter().enumerate().find(|(_, (d, r))| (x[0] - d[0]).hypot(x[1] - d[1]) < *r);
+            if let Some((g, _)) = hit {
+                cells.push(GrainCell { id: block.idx(i, j, k), theta: 1.0, group: g as u32 });
+            }
+        }
+        let surfaces = |shift: [f64; 2]| -> Vec<GrainSurface> {
+            disks
+                .iter()
+                .map(|&(d, r)| GrainSurface {
+                    centre: [d[0] + shift[0], d[1] + shift[1], 0.5],
+                    radius: r,
+                    planar: true,
+                })
+                .collect()
+        };
+        let mut kept = ColourGhosts::new([None; 6]);
+        kept.set_grain_cells(&dom, &cells, &surfaces([0.0; 2]));
+        let before = kept.grains.cells.clone();
+        let moved = surfaces([0.31, -0.27]);
+        kept.set_grain_cells(&dom, &cells, &moved);
+        let mut fresh = ColourGhosts::new([None; 6]);
+        fresh.set_grain_cells(&dom, &cells, &moved);
+        assert_eq!(kept.grains.cells.len(), fresh.grains.cells.len());
+        for (a, b) in kept.grains.cells.iter().zip(&fresh.grains.cells) {
+            assert_eq!((a.id, a.ijk, a.depth, a.group, a.parent()), (b.id, b.ijk, b.depth, b.group, b.parent()));
+            assert_eq!(a.normal.map(f64::to_bits), b.normal.map(f64::to_bits), "cell {:?}", a.ijk);
+        }
+        assert_eq!(kept.grains.ring, fresh.grains.ring);
+        assert_eq!(kept.grains.ring_start, fresh.grains.ring_start);
+        assert!(before.iter().zip(&kept.grains.cells).any(|(a, b)| a.parent() != b.parent()), "parents follow");
+        assert!(kept.listed.iter().all(|&v| v == u32::MAX), "scratch restored");
     }
 
     /// The breadth-first layering gives every grain cell its Chebyshev distance to the open

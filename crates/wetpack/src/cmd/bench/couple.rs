@@ -132,6 +132,9 @@ fn per_simulated_second(
     Ok((best, simulated))
 }
 
+/// Rounds of the comparison with and without the grains' contact angle.
+const ANGLE_ROUNDS: usize = 3;
+
 /// Summed stage times and cells of `steps` steps after 2 warm-up steps, best of two runs.
 fn measure(
     make: &(dyn Fn() -> CoupledSystem + Sync),
@@ -201,10 +204,19 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
     // What the grains' contact angle adds to a two-phase coupled step.
     let (per_side, pitch) = if quick { (8, 16) } else { (16, 25) };
     let name = format!("{} disks, 2D, two-phase", per_side * per_side);
-    let (off, work) =
-        measure(&|| pack_of(per_side, if quick { 10.0 } else { 20.0 }, pitch, false, Some(false)), steps, all)?;
-    let (on, _) =
-        measure(&|| pack_of(per_side, if quick { 10.0 } else { 20.0 }, pitch, false, Some(true)), steps, all)?;
+    // Measured in turn, each its best of three rounds, so that a slow spell of the machine
+    // weighs on both alike.
+    let d = if quick { 10.0 } else { 20.0 };
+    let (mut off, mut on, mut work) = (StageSeconds::default(), StageSeconds::default(), 0.0);
+    for _ in 0..ANGLE_ROUNDS {
+        for (wet, best) in [(false, &mut off), (true, &mut on)] {
+            let (t, w) = measure(&|| pack_of(per_side, d, pitch, false, Some(wet)), steps, all)?;
+            if best.total() == 0.0 || t.total() < best.total() {
+                *best = t;
+            }
+            work = w;
+        }
+    }
     println!("{name}: {:.0} cells, {steps} steps", work / steps as f64);
     println!(
         "  grain contact angle: {:.3e} s per step with, {:.3e} s without: {:+.1} % (limit +15 %)",
