@@ -35,7 +35,7 @@
 use super::advect::GrainColour;
 use super::normal::myc_normal;
 use super::plic::Plane;
-use super::solid::{solid_contact, ContactScratch, GrainCell, GrainSurface, SolidWetting};
+use super::solid::{solid_contact, ContactScratch, GrainCell, GrainSurface, LayerScratch, SolidWetting};
 use crate::boundary::{extend_cells, mirror_cells_behind};
 use crate::domain::FlowDomain;
 use crate::tension::heights::{interfacial, REACHES};
@@ -72,7 +72,8 @@ pub struct ColourGhosts {
     layered_from: Option<Vec<GrainCell>>,
     /// Scratch of [`SolidWetting::in_grains`], per padded cell.
     pub(super) listed: Vec<u32>,
-    pending: Vec<usize>,
+    #[serde(skip)]
+    layering: LayerScratch,
     work: GhostScratch,
 }
 
@@ -175,15 +176,7 @@ impl ColourGhosts {
             }
             let inside = &self.inside;
             let open = |id: usize| dom.fluid[id] && !inside[id];
-            SolidWetting::in_grains(
-                dom,
-                cells,
-                surfaces,
-                &open,
-                &mut self.listed,
-                &mut self.pending,
-                &mut self.grains.cells,
-            );
+            self.grains.in_grains(dom, cells, surfaces, &open, &mut self.listed, &mut self.layering);
             // The layering's scratch is all `u32::MAX` again: the rings take it over.
             self.grains.set_rings(dom, &open, &mut self.listed);
             let mut from = self.layered_from.take().unwrap_or_default();

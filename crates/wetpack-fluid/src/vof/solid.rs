@@ -53,6 +53,13 @@ pub struct SolidWetting {
     pub nearest: bool,
     /// The grains' surfaces, by group (empty for a masked solid).
     pub surfaces: Vec<GrainSurface>,
+    /// Where each depth's cells start in `cells`: depth d (from 1) holds
+    /// `cells[layer_start[d - 1]..layer_start[d]]` ([`SolidWetting::layer`]).
+    layer_start: Vec<usize>,
+    /// Per cell of `cells`, its index in the padded layout and its group: what the fill's
+    /// passes over every cell read, apart from the cells' other fields.
+    ids: Vec<u32>,
+    groups: Vec<u32>,
     /// The open cells the fill reads for each group's cells next to the fluid (those within
     /// two cells of them), group `g`'s in `ring[ring_start[g]..ring_start[g + 1]]`: where they
     /// all hold one pure phase, so do the group's cells ([`SolidWetting::set_rings`]). Empty:
@@ -237,6 +244,7 @@ impl SolidWetting {
         let mut listed = vec![NOT_LISTED; b.len()];
         let mut cells: Vec<SolidCell> = Vec::new();
         let mut above = 0..0;
+        let mut layer_start = vec![0];
         for d in 1..=SOLID_DEPTH {
             let start = cells.len();
             for (i, j, k) in b.owned() {
@@ -263,61 +271,69 @@ impl SolidWetting {
                 });
             }
             above = start..cells.len();
+            layer_start.push(cells.len());
         }
-        SolidWetting {
+        let mut sw = SolidWetting {
             cells,
             nearest: false,
             surfaces: Vec::new(),
+            layer_start,
+            ids: Vec::new(),
+            groups: Vec::new(),
             ring: Vec::new(),
             ring_start: Vec::new(),
             by_group: Vec::new(),
-        }
+        };
+        sw.index();
+        sw
     }
 
     /// The cells inside grains, layered through the whole interior: depth 1 where a neighbour
     /// (Chebyshev distance 1) is `open` (fluid outside every grain), depth d + 1 where a
-    /// neighbour is at depth d. `listed` (one entry per padded cell, all `u32::MAX`) is scratch
-    /// and is left as it was found; `pending` is scratch. Depth 1 takes one pass over `inside`;
-    /// each deeper layer is found from the neighbours of the layer above it, so the whole
-    /// layering costs a fixed number of neighbour visits per cell.
-    pub fn in_grains<O: Fn(usize) -> bool + ?Sized>(
+    /// neighbour is at depth d; the normals and parents as [`SolidWetting::renormal`] sets
+    /// them. `listed` (one entry per padded cell, all `u32::MAX`) is scratch and is left as it
+    /// was found. Depth 1 takes one parallel pass over `inside`; each deeper layer is found from
+    /// the neighbours of the layer above it, so the whole layering costs a fixed number of
+    /// neighbour visits per cell.
+    pub fn in_grains<O: Fn(usize) -> bool + Sync + ?Sized>(
+        &mut self,
         dom: &FlowDomain,
         inside: &[GrainCell],
         surfaces: &[GrainSurface],
         open: &O,
         listed: &mut [u32],
-        pending: &mut Vec<usize>,
-        cells: &mut Vec<SolidCell>,
+        scratch: &mut LayerScratch,
     ) {
+        use rayon::prelude::*;
         assert!(inside.len() < UNLISTED as usize, "too many grain cells for 32-bit layering tags");
         let nbs = Neighbours::new(&dom.block, dom.dims, 1);
         let b = &dom.block;
-        // A grain cell's (i, j, k) and its grain's outward normal at its centre.
-        let place = |g: &GrainCell| {
-            let ijk = b.ijk_of(g.id);
-            (ijk, surfaces[g.group as usize].nearest(b.centre(ijk[0], ijk[1], ijk[2])).0)
+        let LayerScratch { pending, near } = scratch;
+        // The normal and the parent are set below, once the layers stand.
+        let cell_of = |g: &GrainCell, depth: isize| SolidCell {
+            id: g.id,
+            ijk: b.ijk_of(g.id),
+            normal: [0.0; 3],
+            theta: g.theta,
+            depth,
+            group: g.group,
+            parent: NO_PARENT,
         };
-        let push = |g: &GrainCell, (ijk, normal), depth: isize, parent: Option<usize>, cells: &mut Vec<SolidCell>| {
-            cells.push(SolidCell {
-                id: g.id,
-                ijk,
-                normal,
-                theta: g.theta,
-                depth,
-                group: g.group,
-                parent: parent_tag(parent),
-            })
-        };
+        let cells = &mut self.cells;
         cells.clear();
         pending.clear();
         pending.extend(0..inside.len());
-        // Depth 1: the cells next to the open fluid.
+        // Depth 1: the cells next to the open fluid, found in parallel and listed in the order
+        // of the scan below.
+        near.clear();
+        near.resize(inside.len(), false);
+        near.par_iter_mut().zip(inside).with_min_len(CELLS_PER_TASK).for_each(|(near, g)| {
+            *near = nbs.around(b.ijk_of(g.id), g.id).any(|(nb, _, _)| nb.is_some_and(open));
+        });
         let mut k = 0;
         while k < pending.len() {
-            let g = &inside[pending[k]];
-            let ijk = b.ijk_of(g.id);
-            if nbs.around(ijk, g.id).any(|(nb, _, _)| nb.is_some_and(open)) {
-                push(g, place(g), 1, None, cells);
+            if near[pending[k]] {
+                cells.push(cell_of(&inside[pending[k]], 1));
                 pending.swap_remove(k);
             } else {
                 k += 1;
@@ -331,9 +347,12 @@ impl SolidWetting {
         for (at, cell) in cells.iter().enumerate() {
             listed[cell.id] = at as u32;
         }
+        self.layer_start.clear();
+        self.layer_start.push(0);
         let (mut from, mut d) = (0, 2);
         while from < cells.len() {
             let to = cells.len();
+            self.layer_start.push(to);
             for at in from..to {
                 let (id, ijk) = (cells[at].id, cells[at].ijk);
                 for (nb, _, _) in nbs.around(ijk, id) {
@@ -342,12 +361,10 @@ impl SolidWetting {
                         continue;
                     }
                     // Listed at once: a cell's depth is its distance from the layer above, which
-                    // does not depend on the order, and its parent is read from that layer alone.
+                    // does not depend on the order.
                     let g = &inside[(listed[nb] - UNLISTED) as usize];
-                    let (ijk, normal) = place(g);
-                    let parent = parent_of(&nbs, (g.id, ijk), normal, from..to, listed);
                     listed[nb] = cells.len() as u32;
-                    push(g, (ijk, normal), d, parent, cells);
+                    cells.push(cell_of(g, d));
                 }
             }
             from = to;
@@ -357,14 +374,25 @@ impl SolidWetting {
         for g in inside {
             listed[g.id] = NOT_LISTED;
         }
+        self.index();
+        self.renormal(dom, surfaces, listed);
     }
 
-    /// The layering of [`SolidWetting::in_grains`] for grains that moved without changing the
-    /// cells they hold: the depths and the order depend on the cells alone and stay; each
-    /// cell's normal is taken from the grains' new `surfaces` and, below depth 1, its parent
-    /// from the new normal ([`parent_of`] over the same layer above), so that the cells are
-    /// those a new layering of the same cells would list, to the bit. `listed` (one entry per
-    /// padded cell, all `u32::MAX`) is scratch and is left as it was found.
+    /// Each cell's index and group into the side lists the fill reads.
+    fn index(&mut self) {
+        self.ids.clear();
+        self.groups.clear();
+        self.ids.extend(self.cells.iter().map(|c| u32::try_from(c.id).expect("fewer than 2^32 padded cells")));
+        self.groups.extend(self.cells.iter().map(|c| c.group));
+    }
+
+    /// Each cell's normal from the grains' `surfaces` (the unit normal of its grain's surface
+    /// out of the grain at its centre) and, below depth 1, its parent from that normal
+    /// ([`parent_of`], over the layer above), in parallel. For grains that moved without
+    /// changing the cells they hold, this is the whole new layering: the depths and the order
+    /// depend on the cells alone, so the cells are those [`SolidWetting::in_grains`] would list
+    /// for the same cells, to the bit. `listed` (one entry per padded cell, all `u32::MAX`) is
+    /// scratch and is left as it was found.
     pub fn renormal(&mut self, dom: &FlowDomain, surfaces: &[GrainSurface], listed: &mut [u32]) {
         use rayon::prelude::*;
         let b = &dom.block;
@@ -372,23 +400,25 @@ impl SolidWetting {
         for (at, cell) in self.cells.iter().enumerate() {
             listed[cell.id] = at as u32;
         }
-        let n = self.cells.len();
-        let (mut above, mut start) = (0..0, 0);
-        while start < n {
-            let depth = self.cells[start].depth;
-            let len = self.cells[start..].iter().take_while(|cell| cell.depth == depth).count();
-            let (listed, above_r) = (&*listed, above.clone());
-            self.cells[start..start + len].par_iter_mut().with_min_len(CELLS_PER_TASK).for_each(|cell| {
-                let ijk = cell.ijk;
-                cell.normal = surfaces[cell.group as usize].nearest(b.centre(ijk[0], ijk[1], ijk[2])).0;
-                let parent = parent_of(&nbs, (cell.id, ijk), cell.normal, above_r.clone(), listed);
-                cell.parent = parent_tag(parent);
-            });
-            above = start..start + len;
-            start += len;
-        }
+        let (listed_r, starts) = (&*listed, &self.layer_start);
+        self.cells.par_iter_mut().with_min_len(CELLS_PER_TASK).for_each(|cell| {
+            let ijk = cell.ijk;
+            cell.normal = surfaces[cell.group as usize].nearest(b.centre(ijk[0], ijk[1], ijk[2])).0;
+            // The layer above: depth d - 1 holds cells starts[d - 2]..starts[d - 1].
+            let d = cell.depth as usize;
+            let above = if d >= 2 { starts[d - 2]..starts[d - 1] } else { 0..0 };
+            cell.parent = parent_tag(parent_of(&nbs, (cell.id, ijk), cell.normal, above, listed_r));
+        });
         for cell in &self.cells {
             listed[cell.id] = NOT_LISTED;
+        }
+    }
+
+    /// The indices in `cells` of the cells of depth `d` (from 1; empty where there are none).
+    pub fn layer(&self, d: usize) -> Range<usize> {
+        match (d.checked_sub(1).and_then(|p| self.layer_start.get(p)), self.layer_start.get(d)) {
+            (Some(&a), Some(&b)) => a..b,
+            _ => 0..0,
         }
     }
 
@@ -474,6 +504,15 @@ impl SolidWetting {
             out.push(pure);
         }
     }
+}
+
+/// Scratch of [`SolidWetting::in_grains`].
+#[derive(Debug, Clone, Default)]
+pub struct LayerScratch {
+    /// The grain cells not yet layered, by index in the cells handed over.
+    pending: Vec<usize>,
+    /// Per cell handed over, whether it lies next to the open fluid.
+    near: Vec<bool>,
 }
 
 /// Scratch of [`solid_contact`].
@@ -649,12 +688,10 @@ pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
     let ContactScratch { values, bounds, sources, origin, by_group, pure, straight } = scratch;
     let n = sw.cells.len();
     assert!(n < NO_SOURCE as usize, "too many solid cells for 32-bit source indices");
-    // Depth 1 (the cells without a parent) comes first.
-    let first = sw.cells.iter().take_while(|cell| cell.parent().is_none()).count();
-    values.clear();
-    bounds.clear();
-    sources.clear();
-    origin.clear();
+    assert!(sw.ids.len() == n && sw.groups.len() == n, "the side lists follow the cells");
+    // Depth 1 (the cells without a parent) comes first. Every entry of the scratch is written
+    // below before it is read.
+    let first = sw.layer(1).end;
     values.resize(n, 0.0);
     bounds.resize(n, [0.0; 2]);
     sources.resize(first, None);
@@ -670,10 +707,8 @@ pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
         .enumerate()
         .with_min_len(CELLS_PER_TASK)
         .for_each(|(at, (v, r, src))| (*v, *r, *src) = ctx.surface_cell(&sw.cells[at]));
-    for (at, src) in sources.iter().enumerate() {
-        if src.is_some() {
-            origin[at] = at as u32;
-        }
+    for (at, (src, o)) in sources.iter().zip(origin.iter_mut()).enumerate() {
+        *o = if src.is_some() { at as u32 } else { NO_SOURCE };
     }
     straight.clear();
     if sw.nearest {
@@ -692,10 +727,12 @@ pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
     // Deeper cells, one depth at a time, from the shallower ones.
     let by_group: &[Vec<([isize; 3], u32)>] = by_group;
     let (pure, straight): (&[Option<f64>], &[Option<Plane>]) = (pure, straight);
-    let mut start = first;
-    while start < n {
-        let depth = sw.cells[start].depth;
-        let len = sw.cells[start..].iter().take_while(|cell| cell.depth == depth).count();
+    for depth in 2.. {
+        let layer = sw.layer(depth);
+        if layer.is_empty() {
+            break;
+        }
+        let (start, len) = (layer.start, layer.len());
         let (done_v, rest_v) = values.split_at_mut(start);
         let (done_b, rest_b) = bounds.split_at_mut(start);
         let (done_o, rest_o) = origin.split_at_mut(start);
@@ -705,13 +742,13 @@ pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
             .enumerate()
             .with_min_len(CELLS_PER_TASK)
             .for_each(|(i, (v, r, o))| {
-                let cell = &sw.cells[start + i];
-                if let Some(&Some(colour)) = pure.get(cell.group as usize) {
+                if let Some(&Some(colour)) = pure.get(sw.groups[start + i] as usize) {
                     // A pure group has no source: each cell takes its parent's colour, which
                     // is the group's.
                     (*v, *r, *o) = (colour, [colour, colour], NO_SOURCE);
                     return;
                 }
+                let cell = &sw.cells[start + i];
                 let p = cell.parent().expect("a cell below depth 1 has a parent");
                 let from =
                     if sw.nearest { nearest_source(by_group, cell) } else { (done_o[p] != NO_SOURCE).then_some(p) };
@@ -730,7 +767,6 @@ pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
                 let range = from.map_or(done_b[p], |k| done_b[k]);
                 (*v, *r, *o) = (value.clamp(range[0], range[1]), range, root);
             });
-        start += len;
     }
     if sw.nearest {
         // Grain cells next to the fluid but far from any interface continue the nearest
@@ -760,8 +796,8 @@ pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
             }
         });
     }
-    for (cell, &v) in sw.cells.iter().zip(values.iter()) {
-        c[cell.id] = v;
+    for (&id, &v) in sw.ids.iter().zip(values.iter()) {
+        c[id as usize] = v;
     }
 }
 
@@ -917,16 +953,27 @@ mod tests {
         }
         let open = |id: usize| dom.fluid[id] && !inside[id];
         let mut listed = vec![u32::MAX; block.len()];
-        let (mut pending, mut out) = (Vec::new(), Vec::new());
         let surfaces: Vec<GrainSurface> =
             disks.iter().map(|&(d, r)| GrainSurface { centre: [d[0], d[1], 0.5], radius: r, planar: true }).collect();
-        SolidWetting::in_grains(&dom, &cells, &surfaces, &open, &mut listed, &mut pending, &mut out);
+        let mut layered = SolidWetting::default();
+        layered.in_grains(&dom, &cells, &surfaces, &open, &mut listed, &mut LayerScratch::default());
+        let out = &layered.cells;
         assert_eq!(out.len(), cells.len(), "every grain cell is layered");
         assert!(listed.iter().all(|&v| v == u32::MAX), "scratch restored");
         assert!(out.windows(2).all(|w| w[0].depth <= w[1].depth), "listed in order of depth");
+        let deepest = out.iter().map(|c| c.depth as usize).max().unwrap();
+        let mut covered = 0;
+        for d in 1..=deepest {
+            let layer = layered.layer(d);
+            assert_eq!(layer.start, covered, "layer {d} follows the one above");
+            assert!(out[layer.clone()].iter().all(|c| c.depth as usize == d), "layer {d}");
+            covered = layer.end;
+        }
+        assert_eq!(covered, out.len(), "the layers hold every cell");
+        assert!(layered.layer(deepest + 1).is_empty() && layered.layer(0).is_empty());
         let opens: Vec<[isize; 3]> =
             block.owned().filter(|&(i, j, k)| open(block.idx(i, j, k))).map(|(i, j, k)| [i, j, k]).collect();
-        for cell in &out {
+        for cell in out {
             let distance = opens.iter().map(|o| (o[0] - cell.ijk[0]).abs().max((o[1] - cell.ijk[1]).abs())).min();
             assert_eq!(Some(cell.depth), distance, "cell {:?}", cell.ijk);
             match cell.parent() {
