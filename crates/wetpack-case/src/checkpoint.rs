@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use wetpack_fluid::StepStats;
 
 /// Version of the checkpoint layout and of the state it holds; bumped whenever either changes.
-pub const FORMAT_VERSION: u32 = 10;
+pub const FORMAT_VERSION: u32 = 11;
 
 const MAGIC: &[u8; 12] = b"WETPACK-CKPT";
 

@@ -70,7 +70,8 @@ pub struct ColourGhosts {
     /// normals follow the grains ([`SolidWetting::renormal`]).
     #[serde(skip)]
     layered_from: Option<Vec<GrainCell>>,
-    /// Scratch of [`SolidWetting::in_grains`], per padded cell.
+    /// Per padded cell, its index in the grains' layered cells (`u32::MAX`: none), as
+    /// [`SolidWetting::in_grains`] leaves it; the fill finds grain cells' parents from it.
     pub(super) listed: Vec<u32>,
     #[serde(skip)]
     layering: LayerScratch,
@@ -109,10 +110,10 @@ impl ColourGhosts {
         }
         let open = |id: usize| self.is_open(dom, id);
         if let Some(sw) = &self.solid {
-            solid_contact(dom, sw, &open, c, kappa, &mut work.contact);
+            solid_contact(dom, sw, &open, c, kappa, &[], &mut work.contact);
         }
         if !self.grains.cells.is_empty() {
-            solid_contact(dom, &self.grains, &open, c, kappa, &mut work.contact);
+            solid_contact(dom, &self.grains, &open, c, kappa, &self.listed, &mut work.contact);
         }
     }
 
@@ -158,13 +159,12 @@ impl ColourGhosts {
     pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface]) {
         let len = dom.block.len();
         self.listed.resize(len, u32::MAX);
-        if self.layered_from.as_deref() == Some(cells) {
-            // The same cells: the marks, the layers and the rings stand; the normals and the
-            // parents follow the surfaces.
-            if self.grains.surfaces != surfaces {
-                self.grains.renormal(dom, surfaces, &mut self.listed);
+        if self.layered_from.as_deref() != Some(cells) {
+            // New cells (the same cells keep the marks, the layers and the rings: what follows
+            // the surfaces is found from them where the fill needs it).
+            for cell in &self.grains.cells {
+                self.listed[cell.id] = u32::MAX;
             }
-        } else {
             for &(id, _) in &self.marked {
                 self.inside[id] = false;
             }
@@ -176,8 +176,8 @@ impl ColourGhosts {
             }
             let inside = &self.inside;
             let open = |id: usize| dom.fluid[id] && !inside[id];
-            self.grains.in_grains(dom, cells, surfaces, &open, &mut self.listed, &mut self.layering);
-            // The layering's scratch is all `u32::MAX` again: the rings take it over.
+            self.grains.in_grains(dom, cells, &open, &mut self.listed, &mut self.layering);
+            // The rings take the open cells' entries as scratch.
             self.grains.set_rings(dom, &open, &mut self.listed);
             let mut from = self.layered_from.take().unwrap_or_default();
             from.clear();

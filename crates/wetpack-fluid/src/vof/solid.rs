@@ -110,7 +110,8 @@ pub struct SolidCell {
     pub id: usize,
     /// Local (i, j, k).
     pub ijk: [isize; 3],
-    /// Unit surface normal into the fluid.
+    /// Unit surface normal into the fluid (a masked solid's; zero in a grain, whose surface
+    /// gives it, [`GrainSurface::nearest`]).
     pub normal: [f64; 3],
     /// Contact angle, radians, through phase 1.
     pub theta: f64,
@@ -118,8 +119,9 @@ pub struct SolidCell {
     pub depth: isize,
     /// The grain the cell lies in (u32::MAX for a masked solid).
     pub group: u32,
-    /// For depth > 1: the index (in `cells`) of the neighbour one cell shallower that lies
-    /// furthest along the normal, [`NO_PARENT`] for depth 1 ([`SolidCell::parent`]).
+    /// For depth > 1 in a masked solid: the index (in `cells`) of the neighbour one cell
+    /// shallower that lies furthest along the normal, [`NO_PARENT`] for depth 1 and in grains
+    /// (found on demand there, [`SolidWetting::grain_parent`]) ([`SolidCell::parent`]).
     parent: u32,
 }
 
@@ -290,16 +292,17 @@ impl SolidWetting {
 
     /// The cells inside grains, layered through the whole interior: depth 1 where a neighbour
     /// (Chebyshev distance 1) is `open` (fluid outside every grain), depth d + 1 where a
-    /// neighbour is at depth d; the normals and parents as [`SolidWetting::renormal`] sets
-    /// them. `listed` (one entry per padded cell, all `u32::MAX`) is scratch and is left as it
-    /// was found. Depth 1 takes one parallel pass over `inside`; each deeper layer is found from
-    /// the neighbours of the layer above it, so the whole layering costs a fixed number of
-    /// neighbour visits per cell.
+    /// neighbour is at depth d. The depths and the order depend on the cells alone: the cells'
+    /// normals are left zero and their parents unset, both follow the grains' surfaces and are
+    /// found where the fill needs them ([`SolidWetting::grain_parent`]). `listed` (one entry per
+    /// padded cell, all `u32::MAX` on entry) holds on return each listed cell's index in
+    /// `cells`, `u32::MAX` elsewhere. Depth 1 takes one parallel pass over `inside`; each
+    /// deeper layer is found from the neighbours of the layer above it, so the whole layering
+    /// costs a fixed number of neighbour visits per cell.
     pub fn in_grains<O: Fn(usize) -> bool + Sync + ?Sized>(
         &mut self,
         dom: &FlowDomain,
         inside: &[GrainCell],
-        surfaces: &[GrainSurface],
         open: &O,
         listed: &mut [u32],
         scratch: &mut LayerScratch,
@@ -310,9 +313,9 @@ impl SolidWetting {
         let b = &dom.block;
         let LayerScratch { pending, near } = scratch;
         // The normal and the parent are set below, once the layers stand.
-        let cell_of = |g: &GrainCell, depth: isize| SolidCell {
+        let cell_of = |g: &GrainCell, ijk: [isize; 3], depth: isize| SolidCell {
             id: g.id,
-            ijk: b.ijk_of(g.id),
+            ijk,
             normal: [0.0; 3],
             theta: g.theta,
             depth,
@@ -326,14 +329,16 @@ impl SolidWetting {
         // Depth 1: the cells next to the open fluid, found in parallel and listed in the order
         // of the scan below.
         near.clear();
-        near.resize(inside.len(), false);
+        near.resize(inside.len(), ([0; 3], false));
         near.par_iter_mut().zip(inside).with_min_len(CELLS_PER_TASK).for_each(|(near, g)| {
-            *near = nbs.around(b.ijk_of(g.id), g.id).any(|(nb, _, _)| nb.is_some_and(open));
+            let ijk = b.ijk_of(g.id);
+            *near = (ijk, nbs.around(ijk, g.id).any(|(nb, _, _)| nb.is_some_and(open)));
         });
         let mut k = 0;
         while k < pending.len() {
-            if near[pending[k]] {
-                cells.push(cell_of(&inside[pending[k]], 1));
+            let (ijk, next_to_fluid) = near[pending[k]];
+            if next_to_fluid {
+                cells.push(cell_of(&inside[pending[k]], ijk, 1));
                 pending.swap_remove(k);
             } else {
                 k += 1;
@@ -362,9 +367,9 @@ impl SolidWetting {
                     }
                     // Listed at once: a cell's depth is its distance from the layer above, which
                     // does not depend on the order.
-                    let g = &inside[(listed[nb] - UNLISTED) as usize];
+                    let k = (listed[nb] - UNLISTED) as usize;
                     listed[nb] = cells.len() as u32;
-                    cells.push(cell_of(g, d));
+                    cells.push(cell_of(&inside[k], near[k].0, d));
                 }
             }
             from = to;
@@ -372,10 +377,11 @@ impl SolidWetting {
         }
         // Cells with no path to the fluid (a grain wholly inside a masked solid) are left out.
         for g in inside {
-            listed[g.id] = NOT_LISTED;
+            if listed[g.id] >= UNLISTED {
+                listed[g.id] = NOT_LISTED;
+            }
         }
         self.index();
-        self.renormal(dom, surfaces, listed);
     }
 
     /// Each cell's index and group into the side lists the fill reads.
@@ -386,32 +392,16 @@ impl SolidWetting {
         self.groups.extend(self.cells.iter().map(|c| c.group));
     }
 
-    /// Each cell's normal from the grains' `surfaces` (the unit normal of its grain's surface
-    /// out of the grain at its centre) and, below depth 1, its parent from that normal
-    /// ([`parent_of`], over the layer above), in parallel. For grains that moved without
-    /// changing the cells they hold, this is the whole new layering: the depths and the order
-    /// depend on the cells alone, so the cells are those [`SolidWetting::in_grains`] would list
-    /// for the same cells, to the bit. `listed` (one entry per padded cell, all `u32::MAX`) is
-    /// scratch and is left as it was found.
-    pub fn renormal(&mut self, dom: &FlowDomain, surfaces: &[GrainSurface], listed: &mut [u32]) {
-        use rayon::prelude::*;
-        let b = &dom.block;
-        let nbs = Neighbours::new(b, dom.dims, 1);
-        for (at, cell) in self.cells.iter().enumerate() {
-            listed[cell.id] = at as u32;
-        }
-        let (listed_r, starts) = (&*listed, &self.layer_start);
-        self.cells.par_iter_mut().with_min_len(CELLS_PER_TASK).for_each(|cell| {
-            let ijk = cell.ijk;
-            cell.normal = surfaces[cell.group as usize].nearest(b.centre(ijk[0], ijk[1], ijk[2])).0;
-            // The layer above: depth d - 1 holds cells starts[d - 2]..starts[d - 1].
-            let d = cell.depth as usize;
-            let above = if d >= 2 { starts[d - 2]..starts[d - 1] } else { 0..0 };
-            cell.parent = parent_tag(parent_of(&nbs, (cell.id, ijk), cell.normal, above, listed_r));
-        });
-        for cell in &self.cells {
-            listed[cell.id] = NOT_LISTED;
-        }
+    /// The parent of the grain cell `at` of a layering by [`SolidWetting::in_grains`]: the
+    /// neighbour one layer shallower that lies furthest along its grain's outward normal at its
+    /// centre ([`parent_of`]); None at depth 1. `listed` as [`SolidWetting::in_grains`] leaves
+    /// it. Found where the fill needs it (a grain with no interface near, but not pure): the
+    /// normals follow the grains' surfaces, so nothing is kept from step to step.
+    fn grain_parent(&self, nbs: &Neighbours, b: &wetpack_grid::Block, at: usize, listed: &[u32]) -> Option<usize> {
+        let cell = &self.cells[at];
+        let ijk = cell.ijk;
+        let normal = self.surfaces[cell.group as usize].nearest(b.centre(ijk[0], ijk[1], ijk[2])).0;
+        parent_of(nbs, (cell.id, ijk), normal, self.layer(cell.depth as usize - 1), listed)
     }
 
     /// The indices in `cells` of the cells of depth `d` (from 1; empty where there are none).
@@ -427,15 +417,16 @@ impl SolidWetting {
     /// exactly 0 (or all exactly 1) has no interface within reach, and each of its cells next
     /// to the fluid takes that colour, the mean of its open neighbours; the fill then skips
     /// their neighbourhoods, with the same result to the bit. Call after the cells change.
-    /// `listed_by` is scratch of one entry per padded cell, all `u32::MAX` on entry and on
-    /// return (the last group that listed each open cell while the rings are built).
+    /// `listed_by` is scratch of one entry per padded cell, `u32::MAX` at every open cell on
+    /// entry and on return (the last group that listed each open cell while the rings are
+    /// built); other entries are not touched.
     pub fn set_rings<O: Fn(usize) -> bool + ?Sized>(&mut self, dom: &FlowDomain, open: &O, listed_by: &mut [u32]) {
         let nbs = Neighbours::new(&dom.block, dom.dims, 2);
         let groups = self.cells.iter().map(|c| c.group as usize + 1).max().unwrap_or(0);
         // The cells next to the fluid, grouped by a counting sort: ring_start[g] counts
         // group g - 1, then holds group g's start, then (as the cursor of the placement) its
         // end, until the rings take it over below.
-        let surface = |c: &SolidCell| c.parent().is_none() && c.group != u32::MAX;
+        let surface = |c: &SolidCell| c.depth == 1 && c.group != u32::MAX;
         self.ring_start.clear();
         self.ring_start.resize(groups + 1, 0);
         for c in self.cells.iter().filter(|c| surface(c)) {
@@ -511,8 +502,8 @@ impl SolidWetting {
 pub struct LayerScratch {
     /// The grain cells not yet layered, by index in the cells handed over.
     pending: Vec<usize>,
-    /// Per cell handed over, whether it lies next to the open fluid.
-    near: Vec<bool>,
+    /// Per cell handed over, its (i, j, k) and whether it lies next to the open fluid.
+    near: Vec<([isize; 3], bool)>,
 }
 
 /// Scratch of [`solid_contact`].
@@ -673,18 +664,21 @@ const NO_SOURCE: u32 = u32::MAX;
 /// the grain's, so that the continued interface crosses the grain from one contact line to the
 /// next (a flat interface meeting a grain at its angle continues flat through it). Where there
 /// is none, the parent's colour. Values are gathered first so the result does not depend on
-/// the order of the cells. The cells are listed in order of depth (depth 1, the only ones
-/// without a parent, first), and a cell reads only shallower cells, so each depth is one
-/// parallel pass.
+/// the order of the cells. The cells are listed in order of depth (depth 1 first), and a cell
+/// reads only shallower cells, so each depth is one parallel pass. `listed` holds each grain
+/// cell's index in `sw.cells` (as [`SolidWetting::in_grains`] leaves it; empty for a masked
+/// solid, whose parents are listed).
 pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
     dom: &FlowDomain,
     sw: &SolidWetting,
     open: &O,
     c: &mut [f64],
     kappa: &[f64],
+    listed: &[u32],
     scratch: &mut ContactScratch,
 ) {
     use rayon::prelude::*;
+    let within_one = Neighbours::new(&dom.block, dom.dims, 1);
     let ContactScratch { values, bounds, sources, origin, by_group, pure, straight } = scratch;
     let n = sw.cells.len();
     assert!(n < NO_SOURCE as usize, "too many solid cells for 32-bit source indices");
@@ -749,22 +743,38 @@ pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
                     return;
                 }
                 let cell = &sw.cells[start + i];
-                let p = cell.parent().expect("a cell below depth 1 has a parent");
-                let from =
-                    if sw.nearest { nearest_source(by_group, cell) } else { (done_o[p] != NO_SOURCE).then_some(p) };
-                let root = from.map_or(NO_SOURCE, |k| done_o[k]);
-                let source = if root == NO_SOURCE { None } else { sources[root as usize] };
-                // Across a grain the continuation is straight: bent by the curvature of the
-                // interface at the contact line, it curls over a grain's width.
-                let value = match &source {
-                    Some((_, at)) if sw.nearest => {
-                        let plane = straight[root as usize].as_ref().expect("a source's plane");
-                        cut_straight(plane, *at, cell.ijk)
-                    }
-                    Some(src) => cut(src, cell.ijk),
-                    None => done_v[p],
+                // The parent: a masked solid's is listed, a grain's is found here.
+                let parent = || {
+                    cell.parent()
+                        .or_else(|| sw.grain_parent(&within_one, &dom.block, start + i, listed))
+                        .expect("a cell below depth 1 has a parent")
                 };
-                let range = from.map_or(done_b[p], |k| done_b[k]);
+                let from = if sw.nearest {
+                    nearest_source(by_group, cell)
+                } else {
+                    let p = parent();
+                    (done_o[p] != NO_SOURCE).then_some(p)
+                };
+                // A source is found exactly where `from` is (it names a cell with one).
+                let (value, range, root) = match from {
+                    Some(k) => {
+                        let root = done_o[k];
+                        let src = sources[root as usize].as_ref().expect("a source");
+                        // Across a grain the continuation is straight: bent by the curvature
+                        // of the interface at the contact line, it curls over a grain's width.
+                        let value = if sw.nearest {
+                            let plane = straight[root as usize].as_ref().expect("a source's plane");
+                            cut_straight(plane, src.1, cell.ijk)
+                        } else {
+                            cut(src, cell.ijk)
+                        };
+                        (value, done_b[k], root)
+                    }
+                    None => {
+                        let p = parent();
+                        (done_v[p], done_b[p], NO_SOURCE)
+                    }
+                };
                 (*v, *r, *o) = (value.clamp(range[0], range[1]), range, root);
             });
     }
@@ -884,16 +894,17 @@ mod tests {
         }
     }
 
-    /// Grains that move without changing the cells they hold keep their layering and take new
-    /// normals and parents: the same cells, to the bit, as a layering built afresh from the
-    /// moved surfaces, and with parents that differ from the unmoved ones somewhere (the test
-    /// sees the normals turn).
+    /// Grains that move without changing the cells they hold keep their layering, and their
+    /// fill follows the moved surfaces: the same ghosts, to the bit, as a layering built afresh
+    /// with the moved surfaces, for a disk cut by an interface and for one in a faint trace of
+    /// phase 1 (no interface near, not pure: its deep cells take their parents' colour, and the
+    /// parents turn with the normals, so some ghost changes with the move).
     #[test]
-    fn moved_grains_keep_their_layers_and_turn_their_normals() {
+    fn moved_grains_keep_their_layers_and_fill_as_a_new_layering() {
         let n = 40;
         let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
         let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
-        let disks = [([14.0, 20.0], 8.0), ([26.5, 21.0], 4.5)];
+        let disks = [([12.0, 20.0], 8.0), ([29.5, 21.0], 4.5)];
         let mut cells = Vec::new();
         for (i, j, k) in block.owned() {
             let x = block.centre(i, j, k);
@@ -912,28 +923,41 @@ mod tests {
                 })
                 .collect()
         };
+        // A faint trace growing along x and y on the left, an interface at y = 20.6 on the right.
+        let mut c = vec![0.0; block.len()];
+        for (i, j, k) in block.owned() {
+            let x = block.centre(i, j, k);
+            c[block.idx(i, j, k)] =
+                if x[0] < 22.0 { 1e-9 * (1.0 + x[0] + 2.0 * x[1]) } else { (20.6 - (x[1] - 0.5)).clamp(0.0, 1.0) };
+        }
+        let fill = |g: &mut ColourGhosts| {
+            let mut out = c.clone();
+            g.fill(&dom, &mut out, &[]);
+            out
+        };
         let mut kept = ColourGhosts::new([None; 6]);
         kept.set_grain_cells(&dom, &cells, &surfaces([0.0; 2]));
-        let before = kept.grains.cells.clone();
+        let unmoved = fill(&mut kept);
         let moved = surfaces([0.31, -0.27]);
         kept.set_grain_cells(&dom, &cells, &moved);
         let mut fresh = ColourGhosts::new([None; 6]);
         fresh.set_grain_cells(&dom, &cells, &moved);
-        assert_eq!(kept.grains.cells.len(), fresh.grains.cells.len());
-        for (a, b) in kept.grains.cells.iter().zip(&fresh.grains.cells) {
-            assert_eq!((a.id, a.ijk, a.depth, a.group, a.parent()), (b.id, b.ijk, b.depth, b.group, b.parent()));
-            assert_eq!(a.normal.map(f64::to_bits), b.normal.map(f64::to_bits), "cell {:?}", a.ijk);
+        let (a, b) = (fill(&mut kept), fill(&mut fresh));
+        let mut pure = Vec::new();
+        kept.grains.pure_groups(&c, &mut pure);
+        assert_eq!(pure, vec![None, None], "neither disk is pure");
+        for g in &cells {
+            assert_eq!(a[g.id].to_bits(), b[g.id].to_bits(), "cell {}", g.id);
         }
-        assert_eq!(kept.grains.ring, fresh.grains.ring);
-        assert_eq!(kept.grains.ring_start, fresh.grains.ring_start);
-        assert!(before.iter().zip(&kept.grains.cells).any(|(a, b)| a.parent() != b.parent()), "parents follow");
-        assert!(kept.listed.iter().all(|&v| v == u32::MAX), "scratch restored");
+        assert!(cells.iter().any(|g| g.group == 1 && a[g.id] > 0.01 && a[g.id] < 0.99), "the interface is continued");
+        assert!(cells.iter().any(|g| g.group == 0 && a[g.id] != unmoved[g.id]), "the faint disk's ghosts follow");
+        assert_eq!(kept.listed, fresh.listed);
     }
 
     /// The breadth-first layering gives every grain cell its Chebyshev distance to the open
     /// cells (two touching disks, one wholly covering a corner of the other's neighbourhood),
     /// lists the cells in order of depth, and gives each deeper cell a parent one layer up,
-    /// adjacent to it and furthest along its normal; `listed` is left as it was found.
+    /// adjacent to it and furthest along its normal; `listed` names each layered cell's index.
     #[test]
     fn layers_are_the_distance_to_the_fluid() {
         let n = 40;
@@ -955,11 +979,14 @@ mod tests {
         let mut listed = vec![u32::MAX; block.len()];
         let surfaces: Vec<GrainSurface> =
             disks.iter().map(|&(d, r)| GrainSurface { centre: [d[0], d[1], 0.5], radius: r, planar: true }).collect();
-        let mut layered = SolidWetting::default();
-        layered.in_grains(&dom, &cells, &surfaces, &open, &mut listed, &mut LayerScratch::default());
+        let mut layered = SolidWetting { surfaces: surfaces.clone(), ..Default::default() };
+        layered.in_grains(&dom, &cells, &open, &mut listed, &mut LayerScratch::default());
         let out = &layered.cells;
         assert_eq!(out.len(), cells.len(), "every grain cell is layered");
-        assert!(listed.iter().all(|&v| v == u32::MAX), "scratch restored");
+        for (id, &at) in listed.iter().enumerate() {
+            let expected = out.iter().position(|c| c.id == id).map_or(u32::MAX, |at| at as u32);
+            assert_eq!(at, expected, "listed holds each layered cell's index");
+        }
         assert!(out.windows(2).all(|w| w[0].depth <= w[1].depth), "listed in order of depth");
         let deepest = out.iter().map(|c| c.depth as usize).max().unwrap();
         let mut covered = 0;
@@ -973,18 +1000,24 @@ mod tests {
         assert!(layered.layer(deepest + 1).is_empty() && layered.layer(0).is_empty());
         let opens: Vec<[isize; 3]> =
             block.owned().filter(|&(i, j, k)| open(block.idx(i, j, k))).map(|(i, j, k)| [i, j, k]).collect();
-        for cell in out {
+        let nbs = Neighbours::new(&block, 2, 1);
+        for (at, cell) in out.iter().enumerate() {
             let distance = opens.iter().map(|o| (o[0] - cell.ijk[0]).abs().max((o[1] - cell.ijk[1]).abs())).min();
             assert_eq!(Some(cell.depth), distance, "cell {:?}", cell.ijk);
-            match cell.parent() {
+            match layered.grain_parent(&nbs, &block, at, &listed) {
                 None => assert_eq!(cell.depth, 1),
                 Some(p) => {
                     let q = &out[p];
                     let off = [q.ijk[0] - cell.ijk[0], q.ijk[1] - cell.ijk[1]];
                     assert_eq!(q.depth, cell.depth - 1, "parent one layer up");
                     assert!(off[0].abs() <= 1 && off[1].abs() <= 1, "parent adjacent");
+                    // The normal of the grain whose cell it is, at the cell's centre.
+                    let x = block.centre(cell.ijk[0], cell.ijk[1], 0);
+                    let (d, _) = disks[cell.group as usize];
+                    let r = (x[0] - d[0]).hypot(x[1] - d[1]);
+                    let normal = [(x[0] - d[0]) / r, (x[1] - d[1]) / r];
                     let along = |o: [isize; 2]| {
-                        (o[0] as f64 * cell.normal[0] + o[1] as f64 * cell.normal[1])
+                        (o[0] as f64 * normal[0] + o[1] as f64 * normal[1])
                             / ((o[0] * o[0] + o[1] * o[1]) as f64).sqrt()
                     };
                     let best = out
@@ -994,7 +1027,7 @@ mod tests {
                         .filter(|o| o[0].abs() <= 1 && o[1].abs() <= 1)
                         .map(along)
                         .fold(f64::MIN, f64::max);
-                    assert_eq!(along(off), best, "parent furthest along the normal");
+                    assert!((along(off) - best).abs() < 1e-12, "parent furthest along the normal");
                 }
             }
         }
