@@ -187,6 +187,7 @@ impl ColourGhosts {
         self.grains.nearest = true;
         self.grains.surfaces.clear();
         self.grains.surfaces.extend_from_slice(surfaces);
+        self.grains.forget_parents();
     }
 
     /// Put a contact angle `theta` (radians) on the masked solid of `dom`, whose surface normal

@@ -18,6 +18,7 @@ use super::plic::Plane;
 use crate::domain::FlowDomain;
 use crate::tension::heights::{interfacial, Stencil};
 use std::ops::Range;
+use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// A neighbourhood holding less than this of a phase in every cell carries no resolvable
 /// interface of it: the ghost colour a grain continues from it is bounded by it (see
@@ -60,6 +61,10 @@ pub struct SolidWetting {
     /// passes over every cell read, apart from the cells' other fields.
     ids: Vec<u32>,
     groups: Vec<u32>,
+    /// The grain cells' parents the fill has found since the surfaces were last set
+    /// ([`SolidWetting::forget_parents`]).
+    #[serde(skip)]
+    found: FoundParents,
     /// The open cells the fill reads for each group's cells next to the fluid (those within
     /// two cells of them), group `g`'s in `ring[ring_start[g]..ring_start[g + 1]]`: where they
     /// all hold one pure phase, so do the group's cells ([`SolidWetting::set_rings`]). Empty:
@@ -285,6 +290,7 @@ impl SolidWetting {
             ring: Vec::new(),
             ring_start: Vec::new(),
             by_group: Vec::new(),
+            found: FoundParents::default(),
         };
         sw.index();
         sw
@@ -404,6 +410,29 @@ impl SolidWetting {
         parent_of(nbs, (cell.id, ijk), normal, self.layer(cell.depth as usize - 1), listed)
     }
 
+    /// Forget the parents found for grain cells (call whenever the surfaces or the cells
+    /// change): they follow the surfaces' normals.
+    pub fn forget_parents(&mut self) {
+        let n = self.cells.len();
+        self.found.0.truncate(n);
+        self.found.0.iter().for_each(|p| p.store(UNFOUND, Relaxed));
+        self.found.0.resize_with(n, || AtomicU32::new(UNFOUND));
+    }
+
+    /// [`SolidWetting::grain_parent`], found once between calls of
+    /// [`SolidWetting::forget_parents`] (every fill of a step asks again).
+    fn found_parent(&self, nbs: &Neighbours, b: &wetpack_grid::Block, at: usize, listed: &[u32]) -> Option<usize> {
+        let Some(slot) = self.found.0.get(at) else { return self.grain_parent(nbs, b, at, listed) };
+        match slot.load(Relaxed) {
+            UNFOUND => {
+                let p = self.grain_parent(nbs, b, at, listed)?;
+                slot.store(p as u32, Relaxed);
+                Some(p)
+            }
+            p => Some(p as usize),
+        }
+    }
+
     /// The indices in `cells` of the cells of depth `d` (from 1; empty where there are none).
     pub fn layer(&self, d: usize) -> Range<usize> {
         match (d.checked_sub(1).and_then(|p| self.layer_start.get(p)), self.layer_start.get(d)) {
@@ -494,6 +523,20 @@ impl SolidWetting {
             let pure = first.filter(|&v| (v == 0.0 || v == 1.0) && cells.iter().all(|&id| c[id] == v));
             out.push(pure);
         }
+    }
+}
+
+/// In [`FoundParents`], a parent not yet found.
+const UNFOUND: u32 = u32::MAX - 1;
+
+/// Per grain cell, its parent (index in the cells) once found, [`UNFOUND`] before: written by
+/// the fill's parallel passes, each cell its own entry.
+#[derive(Debug, Default)]
+struct FoundParents(Vec<AtomicU32>);
+
+impl Clone for FoundParents {
+    fn clone(&self) -> Self {
+        FoundParents(self.0.iter().map(|p| AtomicU32::new(p.load(Relaxed))).collect())
     }
 }
 
@@ -746,7 +789,7 @@ pub fn solid_contact<O: Fn(usize) -> bool + Sync + ?Sized>(
                 // The parent: a masked solid's is listed, a grain's is found here.
                 let parent = || {
                     cell.parent()
-                        .or_else(|| sw.grain_parent(&within_one, &dom.block, start + i, listed))
+                        .or_else(|| sw.found_parent(&within_one, &dom.block, start + i, listed))
                         .expect("a cell below depth 1 has a parent")
                 };
                 let from = if sw.nearest {

@@ -135,6 +135,40 @@ fn per_simulated_second(
 /// Rounds of the comparison with and without the grains' contact angle.
 const ANGLE_ROUNDS: usize = 3;
 
+/// Summed stage times of `steps` steps of two systems stepped in turn, one step of each at a
+/// time (after 2 warm-up steps each), so that a slow spell of the machine weighs on both
+/// alike; each the best of [`ANGLE_ROUNDS`] rounds, and the cell-steps of one.
+fn measure_pair(
+    make: &(dyn Fn(bool) -> CoupledSystem + Sync),
+    steps: usize,
+    threads: usize,
+) -> anyhow::Result<([StageSeconds; 2], f64)> {
+    let mut best = [StageSeconds::default(), StageSeconds::default()];
+    let mut cells = 0.0;
+    best_of(threads, ANGLE_ROUNDS, || {
+        let mut pair = [make(false), make(true)];
+        cells = pair[0].flow.dom.block.cells() as f64;
+        for s in pair.iter_mut() {
+            for _ in 0..2 {
+                s.step(1e-4);
+            }
+        }
+        let mut sum = [StageSeconds::default(), StageSeconds::default()];
+        for _ in 0..steps {
+            for (s, t) in pair.iter_mut().zip(sum.iter_mut()) {
+                t.add(&s.step(1e-4).seconds);
+            }
+        }
+        for (b, t) in best.iter_mut().zip(sum) {
+            if b.total() == 0.0 || t.total() < b.total() {
+                *b = t;
+            }
+        }
+        sum[0].total() + sum[1].total()
+    })?;
+    Ok((best, cells * steps as f64))
+}
+
 /// Summed stage times and cells of `steps` steps after 2 warm-up steps, best of two runs.
 fn measure(
     make: &(dyn Fn() -> CoupledSystem + Sync),
@@ -204,19 +238,8 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
     // What the grains' contact angle adds to a two-phase coupled step.
     let (per_side, pitch) = if quick { (8, 16) } else { (16, 25) };
     let name = format!("{} disks, 2D, two-phase", per_side * per_side);
-    // Measured in turn, each its best of three rounds, so that a slow spell of the machine
-    // weighs on both alike.
     let d = if quick { 10.0 } else { 20.0 };
-    let (mut off, mut on, mut work) = (StageSeconds::default(), StageSeconds::default(), 0.0);
-    for _ in 0..ANGLE_ROUNDS {
-        for (wet, best) in [(false, &mut off), (true, &mut on)] {
-            let (t, w) = measure(&|| pack_of(per_side, d, pitch, false, Some(wet)), steps, all)?;
-            if best.total() == 0.0 || t.total() < best.total() {
-                *best = t;
-            }
-            work = w;
-        }
-    }
+    let ([off, on], work) = measure_pair(&|wet| pack_of(per_side, d, pitch, false, Some(wet)), steps, all)?;
     println!("{name}: {:.0} cells, {steps} steps", work / steps as f64);
     println!(
         "  grain contact angle: {:.3e} s per step with, {:.3e} s without: {:+.1} % (limit +15 %)",
