@@ -65,11 +65,6 @@ pub struct ColourGhosts {
     inside: Vec<bool>,
     /// The cells `inside` marks, in the order they were handed over.
     marked: Vec<(usize, u32)>,
-    /// The cells the grains' layering was last built from (None: not built since this was
-    /// made or restored); handed the same cells again, the layering is kept and only the
-    /// normals follow the grains ([`SolidWetting::renormal`]).
-    #[serde(skip)]
-    layered_from: Option<Vec<GrainCell>>,
     /// Per padded cell, its index in the grains' layered cells (`u32::MAX`: none), as
     /// [`SolidWetting::in_grains`] leaves it; the fill finds grain cells' parents from it.
     pub(super) listed: Vec<u32>,
@@ -159,31 +154,23 @@ impl ColourGhosts {
     pub fn set_grain_cells(&mut self, dom: &FlowDomain, cells: &[GrainCell], surfaces: &[GrainSurface]) {
         let len = dom.block.len();
         self.listed.resize(len, u32::MAX);
-        if self.layered_from.as_deref() != Some(cells) {
-            // New cells (the same cells keep the marks, the layers and the rings: what follows
-            // the surfaces is found from them where the fill needs it).
-            for cell in &self.grains.cells {
-                self.listed[cell.id] = u32::MAX;
-            }
-            for &(id, _) in &self.marked {
-                self.inside[id] = false;
-            }
-            self.marked.clear();
-            self.inside.resize(len, false);
-            for g in cells {
-                self.inside[g.id] = true;
-                self.marked.push((g.id, g.group));
-            }
-            let inside = &self.inside;
-            let open = |id: usize| dom.fluid[id] && !inside[id];
-            self.grains.in_grains(dom, cells, &open, &mut self.listed, &mut self.layering);
-            // The rings take the open cells' entries as scratch.
-            self.grains.set_rings(dom, &open, &mut self.listed);
-            let mut from = self.layered_from.take().unwrap_or_default();
-            from.clear();
-            from.extend_from_slice(cells);
-            self.layered_from = Some(from);
+        for cell in &self.grains.cells {
+            self.listed[cell.id] = u32::MAX;
         }
+        for &(id, _) in &self.marked {
+            self.inside[id] = false;
+        }
+        self.marked.clear();
+        self.inside.resize(len, false);
+        for g in cells {
+            self.inside[g.id] = true;
+            self.marked.push((g.id, g.group));
+        }
+        let inside = &self.inside;
+        let open = |id: usize| dom.fluid[id] && !inside[id];
+        self.grains.in_grains(dom, cells, &open, &mut self.listed, &mut self.layering);
+        // The rings take the open cells' entries as scratch.
+        self.grains.set_rings(dom, &open, &mut self.listed);
         self.grains.nearest = true;
         self.grains.surfaces.clear();
         self.grains.surfaces.extend_from_slice(surfaces);

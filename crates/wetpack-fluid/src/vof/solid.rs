@@ -335,16 +335,15 @@ impl SolidWetting {
         // Depth 1: the cells next to the open fluid, found in parallel and listed in the order
         // of the scan below.
         near.clear();
-        near.resize(inside.len(), ([0; 3], false));
+        near.resize(inside.len(), false);
         near.par_iter_mut().zip(inside).with_min_len(CELLS_PER_TASK).for_each(|(near, g)| {
-            let ijk = b.ijk_of(g.id);
-            *near = (ijk, nbs.around(ijk, g.id).any(|(nb, _, _)| nb.is_some_and(open)));
+            *near = nbs.around(b.ijk_of(g.id), g.id).any(|(nb, _, _)| nb.is_some_and(open));
         });
         let mut k = 0;
         while k < pending.len() {
-            let (ijk, next_to_fluid) = near[pending[k]];
-            if next_to_fluid {
-                cells.push(cell_of(&inside[pending[k]], ijk, 1));
+            if near[pending[k]] {
+                let g = &inside[pending[k]];
+                cells.push(cell_of(g, b.ijk_of(g.id), 1));
                 pending.swap_remove(k);
             } else {
                 k += 1;
@@ -366,16 +365,17 @@ impl SolidWetting {
             self.layer_start.push(to);
             for at in from..to {
                 let (id, ijk) = (cells[at].id, cells[at].ijk);
-                for (nb, _, _) in nbs.around(ijk, id) {
+                for (nb, off, _) in nbs.around(ijk, id) {
                     let Some(nb) = nb else { continue };
                     if listed[nb] == NOT_LISTED || listed[nb] < UNLISTED {
                         continue;
                     }
+                    let nb_ijk = [ijk[0] + off[0], ijk[1] + off[1], ijk[2] + off[2]];
                     // Listed at once: a cell's depth is its distance from the layer above, which
                     // does not depend on the order.
                     let k = (listed[nb] - UNLISTED) as usize;
                     listed[nb] = cells.len() as u32;
-                    cells.push(cell_of(&inside[k], near[k].0, d));
+                    cells.push(cell_of(&inside[k], nb_ijk, d));
                 }
             }
             from = to;
@@ -545,8 +545,8 @@ impl Clone for FoundParents {
 pub struct LayerScratch {
     /// The grain cells not yet layered, by index in the cells handed over.
     pending: Vec<usize>,
-    /// Per cell handed over, its (i, j, k) and whether it lies next to the open fluid.
-    near: Vec<([isize; 3], bool)>,
+    /// Per cell handed over, whether it lies next to the open fluid.
+    near: Vec<bool>,
 }
 
 /// Scratch of [`solid_contact`].
@@ -937,13 +937,14 @@ mod tests {
         }
     }
 
-    /// Grains that move without changing the cells they hold keep their layering, and their
-    /// fill follows the moved surfaces: the same ghosts, to the bit, as a layering built afresh
-    /// with the moved surfaces, for a disk cut by an interface and for one in a faint trace of
-    /// phase 1 (no interface near, not pure: its deep cells take their parents' colour, and the
-    /// parents turn with the normals, so some ghost changes with the move).
+    /// Grains that move without changing the cells they hold fill as they would in a new
+    /// ghost fill: the same ghosts, to the bit, as a layering built afresh with the moved
+    /// surfaces (no parent kept from before the move), for a disk cut by an interface and for
+    /// one in a faint trace of phase 1 (no interface near, not pure: its deep cells take their
+    /// parents' colour, and the parents turn with the normals, so some ghost changes with the
+    /// move).
     #[test]
-    fn moved_grains_keep_their_layers_and_fill_as_a_new_layering() {
+    fn moved_grains_fill_as_a_new_layering() {
         let n = 40;
         let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
         let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
