@@ -3,7 +3,8 @@
 //! the pack, it prints the share of the step that grain tracking, forcing (with the second
 //! projection) and the grain forces take, and the whole coupled step's cell-steps per second
 //! on 1 and 2 threads. Last, a two-phase disk pack with and without the grains' contact angle
-//! (without it the colour inside grains is carried like the fluid's): what the angle costs.
+//! (without it the colour inside grains is carried like the fluid's), the two stepped in turn:
+//! what the angle costs.
 //! Then the two gap models side by side: a Hele-Shaw strip with fixed disks and a water-oil
 //! front, the gap resolved by 4 cells or averaged on one layer at the same in-plane cells,
 //! as wall time per simulated second.
