@@ -892,14 +892,34 @@ mod tests {
     use crate::vof::contact::ColourGhosts;
     use wetpack_grid::{Block, BoundaryKind};
 
+    /// A 2D square of 40 x 40 unit cells in walls.
+    fn walled_square() -> (Block, FlowDomain) {
+        let n = 40;
+        let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
+        let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
+        (block, dom)
+    }
+
+    /// The cells of `block` whose centres lie inside the disks (centre, radius), the first
+    /// disk that holds a centre taking the cell, at 1 radian.
+    fn disk_cells(block: &Block, disks: &[([f64; 2], f64)]) -> Vec<GrainCell> {
+        let mut cells = Vec::new();
+        for (i, j, k) in block.owned() {
+            let x = block.centre(i, j, k);
+            let hit = disks.iter().enumerate().find(|(_, (d, r))| (x[0] - d[0]).hypot(x[1] - d[1]) < *r);
+            if let Some((g, _)) = hit {
+                cells.push(GrainCell { id: block.idx(i, j, k), theta: 1.0, group: g as u32 });
+            }
+        }
+        cells
+    }
+
     /// Two disks, one in pure oil and one cut by an interface: the fill that skips the pure
     /// grain's neighbourhoods (`set_rings`) gives every ghost the colour the full fill gives,
     /// to the bit.
     #[test]
     fn skipping_pure_grains_changes_no_ghost() {
-        let n = 40;
-        let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
-        let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
+        let (block, dom) = walled_square();
         let disks = [[12.0, 20.0], [28.0, 20.0]];
         let (mut cells, mut surfaces) = (Vec::new(), Vec::new());
         for (g, d) in disks.iter().enumerate() {
@@ -945,18 +965,9 @@ mod tests {
     /// move).
     #[test]
     fn moved_grains_fill_as_a_new_layering() {
-        let n = 40;
-        let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
-        let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
+        let (block, dom) = walled_square();
         let disks = [([12.0, 20.0], 8.0), ([29.5, 21.0], 4.5)];
-        let mut cells = Vec::new();
-        for (i, j, k) in block.owned() {
-            let x = block.centre(i, j, k);
-            let hit = disks.iter().enumerate().find(|(_, (d, r))| (x[0] - d[0]).hypot(x[1] - d[1]) < *r);
-            if let Some((g, _)) = hit {
-                cells.push(GrainCell { id: block.idx(i, j, k), theta: 1.0, group: g as u32 });
-            }
-        }
+        let cells = disk_cells(&block, &disks);
         let surfaces = |shift: [f64; 2]| -> Vec<GrainSurface> {
             disks
                 .iter()
@@ -1004,21 +1015,11 @@ mod tests {
     /// adjacent to it and furthest along its normal; `listed` names each layered cell's index.
     #[test]
     fn layers_are_the_distance_to_the_fluid() {
-        let n = 40;
-        let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
-        let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
+        let (block, dom) = walled_square();
         let disks = [([14.0, 20.0], 8.0), ([25.5, 21.0], 5.5)];
-        let mut cells = Vec::new();
+        let cells = disk_cells(&block, &disks);
         let mut inside = vec![false; block.len()];
-        for (i, j, k) in block.owned() {
-            let x = block.centre(i, j, k);
-            let hit = disks.iter().enumerate().find(|(_, (d, r))| (x[0] - d[0]).hypot(x[1] - d[1]) < *r);
-            if let Some((g, _)) = hit {
-                let id = block.idx(i, j, k);
-                inside[id] = true;
-                cells.push(GrainCell { id, theta: 1.0, group: g as u32 });
-            }
-        }
+        cells.iter().for_each(|g| inside[g.id] = true);
         let open = |id: usize| dom.fluid[id] && !inside[id];
         let mut listed = vec![u32::MAX; block.len()];
         let surfaces: Vec<GrainSurface> =
