@@ -80,7 +80,7 @@ pub struct SolidWetting {
 
 /// A grain's surface as the contact fill needs it: a ball of `radius` about `centre`, or, when
 /// `planar`, a disk whose axis is z.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct GrainSurface {
     /// Centre, m.
     pub centre: [f64; 3],
@@ -152,7 +152,7 @@ fn parent_tag(parent: Option<usize>) -> u32 {
 /// ([`SolidWetting::in_grains`]) forms its (i, j, k) from the index and the unit normal of the
 /// grain's surface out of the grain (into the fluid) at its centre from the grain's
 /// [`GrainSurface`].
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct GrainCell {
     /// Index in the padded layout.
     pub id: usize,
