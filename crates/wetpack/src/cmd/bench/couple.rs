@@ -136,27 +136,32 @@ fn per_simulated_second(
 /// Rounds of the comparison with and without the grains' contact angle.
 const ANGLE_ROUNDS: usize = 3;
 
-/// Summed stage times of `steps` steps of two systems stepped in turn, one step of each at a
-/// time (after 2 warm-up steps each), so that a slow spell of the machine weighs on both
-/// alike; each the best of [`ANGLE_ROUNDS`] rounds, and the cell-steps of one.
-fn measure_pair(
-    make: &(dyn Fn(bool) -> CoupledSystem + Sync),
+/// Rounds of a single system's measurement.
+const ROUNDS: usize = 2;
+
+/// Summed stage times of `steps` steps (after 2 warm-up steps each) of the `N` systems
+/// `make(0..N)`, stepped in turn, one step of each at a time, so that a slow spell of the
+/// machine weighs on all alike; each system's best of `rounds` rounds, and the cell-steps of
+/// one system.
+fn measure_in_turn<const N: usize>(
+    make: &(dyn Fn(usize) -> CoupledSystem + Sync),
     steps: usize,
     threads: usize,
-) -> anyhow::Result<([StageSeconds; 2], f64)> {
-    let mut best = [StageSeconds::default(), StageSeconds::default()];
+    rounds: usize,
+) -> anyhow::Result<([StageSeconds; N], f64)> {
+    let mut best = [StageSeconds::default(); N];
     let mut cells = 0.0;
-    best_of(threads, ANGLE_ROUNDS, || {
-        let mut pair = [make(false), make(true)];
-        cells = pair[0].flow.dom.block.cells() as f64;
-        for s in pair.iter_mut() {
+    best_of(threads, rounds, || {
+        let mut systems: [CoupledSystem; N] = std::array::from_fn(make);
+        cells = systems[0].flow.dom.block.cells() as f64;
+        for s in systems.iter_mut() {
             for _ in 0..2 {
                 s.step(1e-4);
             }
         }
-        let mut sum = [StageSeconds::default(), StageSeconds::default()];
+        let mut sum = [StageSeconds::default(); N];
         for _ in 0..steps {
-            for (s, t) in pair.iter_mut().zip(sum.iter_mut()) {
+            for (s, t) in systems.iter_mut().zip(sum.iter_mut()) {
                 t.add(&s.step(1e-4).seconds);
             }
         }
@@ -165,33 +170,7 @@ fn measure_pair(
                 *b = t;
             }
         }
-        sum[0].total() + sum[1].total()
-    })?;
-    Ok((best, cells * steps as f64))
-}
-
-/// Summed stage times and cells of `steps` steps after 2 warm-up steps, best of two runs.
-fn measure(
-    make: &(dyn Fn() -> CoupledSystem + Sync),
-    steps: usize,
-    threads: usize,
-) -> anyhow::Result<(StageSeconds, f64)> {
-    let mut best = StageSeconds::default();
-    let mut cells = 0.0;
-    best_of(threads, 2, || {
-        let mut s = make();
-        cells = s.flow.dom.block.cells() as f64;
-        for _ in 0..2 {
-            s.step(1e-4);
-        }
-        let mut sum = StageSeconds::default();
-        for _ in 0..steps {
-            sum.add(&s.step(1e-4).seconds);
-        }
-        if best.total() == 0.0 || sum.total() < best.total() {
-            best = sum;
-        }
-        sum.total()
+        sum.iter().map(StageSeconds::total).sum()
     })?;
     Ok((best, cells * steps as f64))
 }
@@ -214,8 +193,8 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
         ]
     };
     for (name, make) in &cases {
-        let (one, work) = measure(make.as_ref(), steps, 1)?;
-        let (many, _) = measure(make.as_ref(), steps, all)?;
+        let ([one], work) = measure_in_turn(&|_| make(), steps, 1, ROUNDS)?;
+        let ([many], _) = measure_in_turn(&|_| make(), steps, all, ROUNDS)?;
         let share = |x: f64| 100.0 * x / many.total();
         println!("{name}: {:.0} cells, {steps} steps", work / steps as f64);
         println!(
@@ -240,7 +219,8 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
     let (per_side, pitch) = if quick { (8, 16) } else { (16, 25) };
     let name = format!("{} disks, 2D, two-phase", per_side * per_side);
     let d = if quick { 10.0 } else { 20.0 };
-    let ([off, on], work) = measure_pair(&|wet| pack_of(per_side, d, pitch, false, Some(wet)), steps, all)?;
+    let ([off, on], work) =
+        measure_in_turn(&|wet| pack_of(per_side, d, pitch, false, Some(wet == 1)), steps, all, ANGLE_ROUNDS)?;
     println!("{name}: {:.0} cells, {steps} steps", work / steps as f64);
     println!(
         "  grain contact angle: {:.3e} s per step with, {:.3e} s without: {:+.1} % (limit +15 %)",
