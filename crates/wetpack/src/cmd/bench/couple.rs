@@ -136,6 +136,11 @@ fn per_simulated_second(
 /// Rounds of the comparison with and without the grains' contact angle.
 const ANGLE_ROUNDS: usize = 3;
 
+/// Steps of each round of that comparison (the angle's cost grows over the first steps as the
+/// ghost's interfaces form: +21.6 % over ten steps, +24.7 % over thirty, before the grains'
+/// partial fills).
+const ANGLE_STEPS: usize = 30;
+
 /// Rounds of a single system's measurement.
 const ROUNDS: usize = 2;
 
@@ -219,13 +224,14 @@ pub fn bench_couple(threads: Option<usize>, quick: bool) -> anyhow::Result<ExitC
     let (per_side, pitch) = if quick { (8, 16) } else { (16, 25) };
     let name = format!("{} disks, 2D, two-phase", per_side * per_side);
     let d = if quick { 10.0 } else { 20.0 };
+    let angle_steps = if quick { steps } else { ANGLE_STEPS };
     let ([off, on], work) =
-        measure_in_turn(&|wet| pack_of(per_side, d, pitch, false, Some(wet == 1)), steps, all, ANGLE_ROUNDS)?;
-    println!("{name}: {:.0} cells, {steps} steps", work / steps as f64);
+        measure_in_turn(&|wet| pack_of(per_side, d, pitch, false, Some(wet == 1)), angle_steps, all, ANGLE_ROUNDS)?;
+    println!("{name}: {:.0} cells, {angle_steps} steps", work / angle_steps as f64);
     println!(
         "  grain contact angle: {:.3e} s per step with, {:.3e} s without: {:+.1} % (limit +15 %)",
-        on.total() / steps as f64,
-        off.total() / steps as f64,
+        on.total() / angle_steps as f64,
+        off.total() / angle_steps as f64,
         100.0 * (on.total() / off.total() - 1.0)
     );
     let added: Vec<String> = on
