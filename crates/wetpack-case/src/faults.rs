@@ -184,7 +184,7 @@ pub fn detect(case: &Case, block: &Block, model: &Model, cfl: f64, stats: Option
                     ratio,
                     Place::Grain { id: g.id[i], position: g.pos[i] },
                     &format!(
-                        "a contact ({with}) at most {OVERLAP_LIMIT} of the smaller radius deep; lower time.dem_dt or stiffen the material"
+                        "a contact ({with}) at most {OVERLAP_LIMIT} of the smaller radius deep; for a collision too fast for the step, lower time.dem_dt; for a steady load (the fluid's pressure on a pack jammed against a wall), raise grains.material.young"
                     ),
                 );
             }

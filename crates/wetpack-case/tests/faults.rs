@@ -145,4 +145,7 @@ fn a_contact_deeper_than_a_fifth_of_the_radius_is_a_fault() {
     let fault = check(&loaded, &model, 0.0, None).expect("deep contact");
     assert_eq!(fault.quantity, "grain_overlap");
     assert!((fault.value - 0.3).abs() < 1e-9, "{}", fault.value);
+    // The message names the keys that answer a fast collision and a steady load.
+    let text = fault.to_string();
+    assert!(text.contains("time.dem_dt") && text.contains("grains.material.young"), "{text}");
 }
