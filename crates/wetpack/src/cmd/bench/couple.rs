@@ -136,9 +136,9 @@ fn per_simulated_second(
 /// Rounds of the comparison with and without the grains' contact angle.
 const ANGLE_ROUNDS: usize = 3;
 
-/// Steps of each round of that comparison (the angle's cost grows over the first steps as the
-/// ghost's interfaces form: +21.6 % over ten steps, +24.7 % over thirty, before the grains'
-/// partial fills).
+/// Steps of each round of that comparison: the angle's cost grows over the first steps as the
+/// ghost's interfaces form (one binary read +21.6 % over ten steps and +24.7 % over thirty;
+/// docs/performance.md).
 const ANGLE_STEPS: usize = 30;
 
 /// Rounds of a single system's measurement.
