@@ -20,6 +20,9 @@ pub const COLOUR_SLACK: f64 = 1e-9;
 pub const CFL_LIMIT: f64 = 0.5;
 /// Largest CFL number of a single-phase step (explicit advection of momentum).
 pub const CFL_LIMIT_SINGLE: f64 = 1.0;
+/// Relative round-off allowed above a CFL limit: a step chosen at the limit,
+/// `dt = cfl h / max|u|`, reads back `max|u| dt / h` a few units in the last place above it.
+pub const CFL_ROUNDOFF: f64 = 1e-12;
 /// Deepest contact, as a fraction of the smaller radius, before the Hertz law is meaningless.
 pub const OVERLAP_LIMIT: f64 = 0.2;
 
@@ -134,7 +137,7 @@ pub fn detect(case: &Case, block: &Block, model: &Model, cfl: f64, stats: Option
             }
         }
         let limit = if f.two_phase.is_some() { CFL_LIMIT } else { CFL_LIMIT_SINGLE };
-        if !(cfl <= limit) {
+        if !(cfl <= limit * (1.0 + CFL_ROUNDOFF)) {
             let allowed = format!(
                 "at most {limit} (max|u| dt / h{}); lower time.dt or time.dt_max",
                 if f.two_phase.is_some() { ", the colour's bound" } else { "" }

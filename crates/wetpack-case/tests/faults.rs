@@ -80,6 +80,18 @@ fn colour_outside_its_bounds_is_a_fault() {
 fn a_step_above_the_cfl_limit_is_a_fault() {
     let (loaded, model) = model_of("cases/injection.toml");
     assert_eq!(check(&loaded, &model, 0.5, None), None);
+    // A step the stepper chose at the default limit (time.cfl = 0.5) reads back within
+    // round-off of it, sometimes above: never a fault.
+    let h = 1e-4;
+    let mut above = 0;
+    for k in 0..2000 {
+        let speed = 1e-3 * (1.0 + 0.37 * k as f64);
+        let dt = wetpack_fluid::timestep::next_dt(h, speed, 0.5, 1.0, f64::MAX, 1.2, None);
+        let cfl = wetpack_case::faults::step_cfl(speed, dt, h);
+        above += usize::from(cfl > 0.5);
+        assert_eq!(check(&loaded, &model, cfl, None), None, "speed {speed}: cfl {cfl}");
+    }
+    assert!(above > 0, "no speed read back above the limit: the round-off case is not exercised");
     let fault = check(&loaded, &model, 0.51, None).expect("two-phase limit 0.5");
     assert_eq!((fault.quantity.as_str(), fault.value), ("cfl", 0.51));
     let (loaded, model) = model_of("cases/cavity.toml");
