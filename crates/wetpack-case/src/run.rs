@@ -474,6 +474,13 @@ pub fn restart_case(
     }
     let p = dir.join("case.toml");
     write_atomic(&p, case_to_toml(case).as_bytes()).map_err(io(&p))?;
+    // The run goes on from before the end these describe (a fault, or an earlier end time).
+    for stale in ["fault.json", "summary.json"] {
+        let p = dir.join(stale);
+        if p.exists() {
+            std::fs::remove_file(&p).map_err(io(&p))?;
+        }
+    }
     let d = snap.driver;
     let series = SeriesWriter::resume(&dir.join("series.csv"), d.rows).map_err(io(&dir.join("series.csv")))?;
     let w = Writer::new(case, dir, series, d.pvd, d.count);
@@ -613,6 +620,10 @@ fn drive(
         }
         let stop_here = case.time.stop_at_breakthrough && sim.breakthrough.is_some();
         if let Some(fault) = faults::detect(case, &w.block, &sim.model, cfl, sim.last.as_ref()) {
+            obs.finish();
+            // What the run reached is kept: summary.json with the fault in it, and the plots.
+            let ended = Ended { wall: wall(&start), output_seconds, state_bytes };
+            write_summary(loaded, out, &sim, &w, ended, Some(&fault))?;
             return Err(stop_on_fault(out, fault, ckpt.exists().then(|| ckpt.clone())));
         }
         let output_due = time >= d.next_output * (1.0 - 1e-9) || time >= end * (1.0 - 1e-12) || stop_here;
@@ -671,22 +682,56 @@ fn drive(
     let (time, steps) = (sim.model.time(), sim.model.steps());
     obs.progress(time, dt, steps);
     obs.finish();
+    let summary =
+        write_summary(loaded, out, &sim, &w, Ended { wall: wall(&start), output_seconds, state_bytes }, None)?;
+    Ok(RunEnd::Finished(Box::new(summary)))
+}
 
-    let invasion = sim.model.flow().and_then(|f| invasion(f, sim.model.grains().map(|g| &g.grains), case.output.view));
+/// How the time loop ended, for summary.json.
+struct Ended {
+    /// Wall time of the run, restarts included, s.
+    wall: f64,
+    /// Wall time spent writing outputs and checkpoints, s.
+    output_seconds: f64,
+    /// Size of the last checkpoint, bytes.
+    state_bytes: u64,
+}
+
+/// Write summary.json (and the plots) for the state `sim` has reached. After a `fault` the
+/// summary holds it; the metrics of the end state (fracture, displacement, the invasion
+/// pattern) are left out when the fault is a value that is not finite, whose fields they
+/// would read.
+fn write_summary(
+    loaded: &LoadedCase,
+    out: &Path,
+    sim: &Sim,
+    w: &Writer,
+    ended: Ended,
+    fault: Option<&Fault>,
+) -> Result<RunSummary, CaseError> {
+    let case = &loaded.case;
+    let (time, steps) = (sim.model.time(), sim.model.steps());
+    let state = fault.is_none_or(|f| f.value.is_finite());
+    let grains = sim.model.grains().filter(|_| state);
+    let invasion = sim
+        .model
+        .flow()
+        .filter(|_| state)
+        .and_then(|f| invasion(f, sim.model.grains().map(|g| &g.grains), case.output.view));
     let mut summary = RunSummary {
         name: case.name.clone(),
         steps,
         dem_steps: sim.model.grains().map(|g| g.steps).unwrap_or(0),
-        wall_seconds: wall(&start),
+        wall_seconds: ended.wall,
         monitors: sim.monitors,
         peak_memory_bytes: crate::memory::peak_resident_bytes(),
-        state_bytes,
+        state_bytes: ended.state_bytes,
         cells: w.block.cells(),
         particles: sim.model.grains().map(|g| g.grains.len()).unwrap_or(0),
         end_time: time,
         breakthrough_time: sim.breakthrough,
-        fracture_percent: sim.model.grains().map(|g| fracture_percent(case, &w.block, &w.mask, &g.grains)),
-        displaced_percent: sim.model.grains().map(|g| displaced_percent(&g.grains)),
+        fracture_percent: grains.map(|g| fracture_percent(case, &w.block, &w.mask, &g.grains)),
+        displaced_percent: grains.map(|g| displaced_percent(&g.grains)),
         displacement_efficiency: invasion.as_ref().map(|v| v.efficiency),
         fractal_dimension: invasion.as_ref().and_then(|v| v.fractal.as_ref().map(|f| f.0)),
         fractal_box_sizes: invasion.as_ref().and_then(|v| v.fractal.as_ref().map(|f| f.1.clone())),
@@ -696,11 +741,12 @@ fn drive(
             Model::Coupled(c) if sim.model.is_coupled() => {
                 let mut stages: BTreeMap<String, f64> =
                     c.seconds.named().iter().map(|(name, s)| (name.to_string(), *s)).collect();
-                stages.insert("output".into(), output_seconds);
+                stages.insert("output".into(), ended.output_seconds);
                 Some(stages)
             }
             _ => None,
         },
+        fault: fault.cloned(),
     };
     if let Some(last) = w.series.rows.last() {
         summary.set_final(last);
@@ -710,7 +756,7 @@ fn drive(
     if case.output.plots {
         write_plots(out, &w.series.rows)?;
     }
-    Ok(RunEnd::Finished(Box::new(summary)))
+    Ok(summary)
 }
 
 /// One PNG per series column that holds values (time, step and wall_seconds excepted).

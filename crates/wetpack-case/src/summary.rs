@@ -52,6 +52,11 @@ pub struct RunSummary {
     /// forcing with the second projection, forces, output; null for runs without grains and
     /// fluid together).
     pub stage_seconds: Option<BTreeMap<String, f64>>,
+    /// The fault that stopped the run (also in fault.json); absent for a run that reached its
+    /// end or its breakthrough. The values above are then those of the state the faulted step
+    /// left, the end-state metrics left out when the fault is a value that is not finite.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fault: Option<crate::faults::Fault>,
 }
 
 impl RunSummary {

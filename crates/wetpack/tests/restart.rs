@@ -248,10 +248,17 @@ fn a_fault_exits_3_with_a_diagnostic_and_keeps_the_last_good_state() {
         serde_json::from_str(&std::fs::read_to_string(out.join("fault.json")).unwrap()).unwrap();
     assert_eq!(diag["quantity"], "cfl");
     assert!(diag["value"].as_f64().unwrap() > 0.5);
+    // summary.json keeps what the run reached, with the fault.
+    let summary = || -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+    };
+    assert_eq!((summary()["fault"]["quantity"].clone(), summary()["steps"].clone()), ("cfl".into(), 1.into()));
+    assert!(summary()["end_time"].as_f64().unwrap() > 0.0 && summary()["final_values"]["invading_volume"].is_f64());
     // The last good state is the start; the restart from it meets the same fault.
     let o = restart(&out);
     assert_eq!(o.status.code(), Some(3));
     assert!(String::from_utf8_lossy(&o.stderr).contains("step 1"));
+    assert_eq!(summary()["fault"]["step"], 1);
 
     // Grains: a grain step a hundred times the Rayleigh limit drives the pack into itself.
     let out = dir.path().join("dem");

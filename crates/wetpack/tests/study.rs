@@ -118,7 +118,10 @@ set = ["wetting.walls=60", "wetting.grains=60", "coupling.mode=fixed", "time.dt=
     let err = String::from_utf8_lossy(&o.stderr).into_owned();
     assert_eq!(o.status.code(), Some(1), "{err}");
     let case = out.join("cases/theta_60-mode_fixed_big_step");
-    assert!(case.join("fault.json").exists() && !case.join("summary.json").exists(), "{err}");
+    // What it reached is kept: summary.json with the fault in it.
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(case.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["fault"]["quantity"], "cfl", "{summary}");
     let report = std::fs::read_to_string(out.join("report/report.md")).unwrap();
     let row = report.lines().find(|l| l.contains("fixed, dt 0.05")).expect("the faulted case's row");
     // Its end is the fault's time, from its series; its state says why it stopped.
@@ -128,6 +131,9 @@ set = ["wetting.walls=60", "wetting.grains=60", "coupling.mode=fixed", "time.dt=
     let end: f64 = cells[4].parse().unwrap_or_else(|_| panic!("end time in {row}"));
     let t = fault["time"].as_f64().unwrap();
     assert!(row.contains("failed") && (end / t - 1.0).abs() < 1e-2, "{row}: fault at {t} s");
+    // The end-state metrics are those of the state at the fault (a finite value: the CFL).
+    assert!(cells[7].parse::<f64>().is_ok(), "fracture at the fault in {row}");
+    assert_eq!(summary["fracture_percent"].as_f64().map(|f| f.is_finite()), Some(true), "{summary}");
     assert_eq!(report.matches("| finished |").count(), 2, "{report}");
     // A second call leaves it alone and says so.
     let o = wetpack().arg("study").arg(&study).arg("--out").arg(&out).output().unwrap();

@@ -150,12 +150,13 @@ pub fn study(path: &Path, opts: StudyOptions) -> anyhow::Result<ExitCode> {
         .iter()
         .map(|c| {
             let dir = folder(&out, c);
-            if dir.join("summary.json").exists() {
-                CaseState::Done
-            } else if let Some(why) = fault_of(&dir) {
+            // A faulted run writes its summary too (with the fault in it): the fault decides.
+            if let Some(why) = fault_of(&dir) {
                 CaseState::Failed(format!(
                     "stopped on a fault before ({why}); delete the case's folder to run it again"
                 ))
+            } else if dir.join("summary.json").exists() {
+                CaseState::Done
             } else {
                 CaseState::Pending
             }
