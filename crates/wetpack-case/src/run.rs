@@ -244,8 +244,21 @@ impl Writer {
             )
             .map_err(|e| CaseError::Write { path: p.clone(), cause: std::io::Error::other(e) })?;
         }
-        if images && flow.is_some() {
-            let speed: Vec<f64> = vel.chunks(3).map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).collect();
+        if let (true, Some(f)) = (images, flow) {
+            // The fluids only, and their range: inside grains the pressure is held (it moves
+            // no fluid) and the velocity is the grain's, drawn as solid like the mask.
+            let shown: Vec<bool> = b
+                .owned()
+                .enumerate()
+                .map(|(n, (i, j, k))| f.colour_counts(b.idx(i, j, k)) && lam.get(n).is_none_or(|l| *l < 0.5))
+                .collect();
+            let hide = |v: f64, show: &bool| if *show { v } else { f64::NAN };
+            let pres: Vec<f64> = pres.iter().zip(&shown).map(|(&p, s)| hide(p, s)).collect();
+            let speed: Vec<f64> = vel
+                .chunks(3)
+                .zip(&shown)
+                .map(|(v, s)| hide((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt(), s))
+                .collect();
             for (name, unit, values) in [("pressure", "Pa", &pres), ("speed", "m/s", &speed)] {
                 let p = self.out.join(format!("images/{name}_{k:05}.png"));
                 write_view(

@@ -594,6 +594,42 @@ fn plates_that_hold_mobile_disks_give_the_fixed_packs_pressure() {
     assert!(p_free < 0.5 * p_fixed, "carried {p_free} Pa, fixed {p_fixed} Pa");
 }
 
+/// The RGB pixels of a PNG written by the image writer (8-bit RGB), with its width.
+fn png_pixels(path: &Path) -> (Vec<[u8; 3]>, usize) {
+    let decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!((info.color_type, info.bit_depth), (png::ColorType::Rgb, png::BitDepth::Eight), "{path:?}");
+    (buf[..info.buffer_size()].chunks(3).map(|c| [c[0], c[1], c[2]]).collect(), info.width as usize)
+}
+
+#[test]
+fn pressure_and_speed_images_show_the_fluid_and_draw_grains_as_solid() {
+    // Inside a fixed grain the pressure is held (it moves no fluid and wanders, to 1e5 Pa in
+    // one disk of the quick study's 120-degree pack) and the velocity is the grain's: the
+    // images draw those cells in the solid's grey, and their colour range is the fluid's.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("fixed");
+    run_repo_case(
+        "cases/reference/reference.toml",
+        &["time.end=0.02", "output.interval=0.02", "output.plots=false"],
+        &out,
+    );
+    let (void, width) = png_pixels(&out.join("images/void_fraction_00001.png"));
+    // The void fraction's map at 0: the cells wholly inside grains.
+    let inside: Vec<usize> = (0..void.len()).filter(|&k| void[k] == [68, 1, 84]).collect();
+    assert!(inside.len() > 10_000, "{} pixels wholly in grains", inside.len());
+    for name in ["pressure", "speed"] {
+        let (img, w) = png_pixels(&out.join(format!("images/{name}_00001.png")));
+        assert_eq!((w, img.len()), (width, void.len()));
+        let coloured = inside.iter().filter(|&&k| img[k] != [200, 200, 200] && img[k] != [255, 255, 255]).count();
+        assert_eq!(coloured, 0, "{name}: {coloured} of {} grain pixels coloured by the field", inside.len());
+        let fluid = img.iter().filter(|p| **p != [200, 200, 200] && **p != [255, 255, 255]).count();
+        assert!(fluid > 50_000, "{name}: {fluid} fluid pixels");
+    }
+}
+
 #[test]
 fn a_fixed_packs_pressure_does_not_depend_on_the_step() {
     // Between plates the open oil answers a pressure change with `rho + 12 mu dt / b^2`. With
