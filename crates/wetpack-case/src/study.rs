@@ -209,13 +209,15 @@ mod tests {
 
     /// The shipped study files read, with every preset, into cases that each load and
     /// validate: the reference study's ten cases and its extra one, the grid study's three
-    /// averaged and two resolved grids.
+    /// averaged and two resolved grids, the averaged grid study's three grids by two modes.
     #[test]
     fn shipped_studies_expand_into_valid_cases() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/reference");
-        for (file, presets, count) in
-            [("study.toml", &["quick", "paper", "fine"][..], 11), ("grid.toml", &["full", "early"][..], 5)]
-        {
+        for (file, presets, count) in [
+            ("study.toml", &["quick", "paper", "fine"][..], 11),
+            ("grid.toml", &["full", "early"][..], 5),
+            ("grid-averaged.toml", &["breakthrough"][..], 6),
+        ] {
             for preset in presets {
                 let study =
                     read_study(&root.join(file), Some(preset), &[]).unwrap_or_else(|e| panic!("{file} {preset}: {e}"));
