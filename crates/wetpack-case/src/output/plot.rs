@@ -63,16 +63,21 @@ pub fn column_label(name: &str) -> String {
 }
 
 /// A number as a person writes it (axis ticks, times in titles): plain to three decimals where
-/// that reads well (0.25, 12.5, 60), else in exponent form (3.90e-3).
+/// that reads well (0.25, 12.5, 60), else in exponent form with three significant figures at
+/// most (3.9e-3, 1e4, 2.55e5).
 pub fn plain_number(v: f64) -> String {
     let a = v.abs();
+    let trim = |s: &str| s.trim_end_matches('0').trim_end_matches('.').to_string();
     if v == 0.0 {
         "0".into()
     } else if (1e-2..1e4).contains(&a) {
-        let s = format!("{v:.3}");
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
+        trim(&format!("{v:.3}"))
     } else {
-        format!("{v:.2e}")
+        let s = format!("{v:.2e}");
+        match s.split_once('e') {
+            Some((mantissa, exponent)) => format!("{}e{exponent}", trim(mantissa)),
+            None => s,
+        }
     }
 }
 
@@ -223,6 +228,25 @@ mod tests {
 
     fn curve(points: &[(f64, f64)]) -> Curve<'static> {
         Curve { label: "c", points: points.to_vec() }
+    }
+
+    #[test]
+    fn numbers_read_as_a_person_writes_them() {
+        let cases = [
+            (0.0, "0"),
+            (0.25, "0.25"),
+            (60.0, "60"),
+            (12.5, "12.5"),
+            (1000.0, "1000"),
+            (1e4, "1e4"),
+            (2.55e5, "2.55e5"),
+            (-1.5e4, "-1.5e4"),
+            (3.9e-3, "3.9e-3"),
+            (1e-5, "1e-5"),
+        ];
+        for (v, text) in cases {
+            assert_eq!(plain_number(v), text, "{v}");
+        }
     }
 
     #[test]

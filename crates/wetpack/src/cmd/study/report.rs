@@ -83,6 +83,20 @@ pub fn sig3(x: f64) -> String {
     }
 }
 
+/// `value` as part of a file name: letters, digits, `-` and `.` kept, every run of other
+/// characters one `_` (`[100, 100, 1]` gives `100_100_1`).
+fn file_part(value: &str) -> String {
+    let mut out = String::new();
+    for ch in value.chars() {
+        if ch.is_ascii_alphanumeric() || ch == '-' || ch == '.' {
+            out.push(ch);
+        } else if !out.is_empty() && !out.ends_with('_') {
+            out.push('_');
+        }
+    }
+    out.trim_end_matches('_').to_string()
+}
+
 fn cell(v: Option<f64>) -> String {
     v.map_or_else(|| "-".into(), sig3)
 }
@@ -169,7 +183,7 @@ pub fn write_report(study: &Study, out: &Path, state: &[CaseState]) -> anyhow::R
                 })
                 .collect();
             let axis = study.axes.first().map(String::as_str).unwrap_or("case");
-            let stem = format!("figures/{metric}_{}", value.replace(['/', ' '], "_"));
+            let stem = format!("figures/{metric}_{}", file_part(value));
             figure(&dir, &mut md, &format!("{label}, {axis} = {value}"), &label, &format!("{stem}.png"), &curves)?;
             // The pressure's start on its own: a jam's pressure later can be a thousand times
             // the start's, where fixed and mobile packs differ (the paper's Fig. 4).
@@ -316,7 +330,19 @@ fn round_down_1_2_5(x: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
-    use super::round_down_1_2_5;
+    use super::{file_part, round_down_1_2_5};
+
+    #[test]
+    fn axis_values_make_plain_file_names() {
+        for (value, want) in [
+            ("[100, 100, 1]", "100_100_1"),
+            ("120", "120"),
+            ("mobile, plate friction 0.1", "mobile_plate_friction_0.1"),
+            ("a/b", "a_b"),
+        ] {
+            assert_eq!(file_part(value), want);
+        }
+    }
 
     #[test]
     fn windows_round_down_to_one_two_or_five() {
