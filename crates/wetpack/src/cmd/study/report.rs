@@ -42,9 +42,11 @@ impl Result {
     }
 }
 
-/// A case's results: its summary.json and series.csv; for a run that stopped on a fault or
-/// has not finished, its series so far, with `end_time` the fault's time or the series' last
-/// and `final_values` the series' last row (the metrics computed at the end are then missing).
+/// A case's results: its summary.json and series.csv (a run that stopped on a fault writes its
+/// summary too, with the fault in it). For a run that has not finished, or that faulted
+/// without a summary (before runs wrote one at a fault), its series so far, with `end_time`
+/// the fault's time or the series' last and `final_values` the series' last row (the metrics
+/// computed at the end are then missing).
 fn load(dir: &Path) -> Option<Result> {
     let read_json = |name: &str| -> Option<serde_json::Value> {
         serde_json::from_str(&std::fs::read_to_string(dir.join(name)).ok()?).ok()
