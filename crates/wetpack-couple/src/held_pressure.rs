@@ -53,6 +53,11 @@ const HELD_CELL: u8 = 1 << 3;
 pub struct HeldPressure {
     marks: Vec<u8>,
     cells: Vec<usize>,
+    /// The neighbours of the held cells across faces that are not walls, cell after cell in
+    /// the order of `cells` (those of `cells[k]` at `first[k]..first[k + 1]`).
+    around: Vec<usize>,
+    /// Where each held cell's neighbours start in `around`, and their end.
+    first: Vec<usize>,
     /// Per grain, whether another grain covers part of one of its faces' control volumes.
     shared: Vec<bool>,
 }
@@ -128,6 +133,13 @@ impl HeldPressure {
             return 0;
         }
         self.cells.sort_unstable();
+        self.around.clear();
+        self.first.clear();
+        for &c in &self.cells {
+            self.first.push(self.around.len());
+            self.around.extend(neighbours(dom, c));
+        }
+        self.first.push(self.around.len());
         let periodic = dom.periodic.iter().any(|&q| q);
         if periodic {
             periodic_cells(b, dom.periodic, p);
@@ -143,9 +155,9 @@ impl HeldPressure {
         let tol = TOLERANCE * (hi - lo).max(0.0);
         for sweep in 1..=MAX_SWEEPS {
             let mut change: f64 = 0.0;
-            for &c in &self.cells {
+            for (k, &c) in self.cells.iter().enumerate() {
                 let (mut sum, mut count) = (0.0, 0.0);
-                for nb in neighbours(dom, c) {
+                for &nb in &self.around[self.first[k]..self.first[k + 1]] {
                     sum += p[nb];
                     count += 1.0;
                 }
