@@ -1,10 +1,11 @@
 //! A drop on a fixed grain, no gravity (2D: a disk of radius R = 2 mm, the drop of initial
-//! radius r0 = 1 mm centred on the disk's top): the contact line slides over the curved
-//! surface until the drop is the circular arc that meets the disk at the grain's contact
-//! angle. Without gravity the drop may also turn about the disk, so the apparent angle is
-//! measured from the drop's shape alone, wherever it sits, never from the imposed angle: the
-//! circle fitted (Kasa's least squares) to the PLIC interface of the cells more than two cells
-//! from the disk, of radius rho and centre d from the disk's, meets the disk at
+//! radius r0 = 1 mm centred on the disk's top; 3D: the same on a sphere): the contact line
+//! slides over the curved surface until the drop is the circular arc (spherical cap) that
+//! meets the grain at its contact angle. Without gravity the drop may also turn about the
+//! grain, so the apparent angle is measured from the drop's shape alone, wherever it sits,
+//! never from the imposed angle: the circle (sphere) fitted by Kasa's least squares to the
+//! PLIC interface of the cells more than two cells from the grain, of radius rho and centre d
+//! from the grain's, meets the grain at
 //!
 //! ```text
 //! cos theta = (R^2 + rho^2 - d^2) / (2 R rho)            (through the drop).
@@ -52,6 +53,33 @@ pub fn fit_circle(points: &[[f64; 2]]) -> ([f64; 2], f64) {
     let (dd, ee, ff) = (solve(0), solve(1), solve(2));
     let centre = [m[0] - 0.5 * dd, m[1] - 0.5 * ee];
     (centre, (0.25 * (dd * dd + ee * ee) - ff).max(0.0).sqrt())
+}
+
+/// The sphere through `points` in the least-squares sense of Kasa (1976), in 3D:
+/// `|x|^2 + D x + E y + F z + G = 0`, linear in D, E, F, G. Returns (centre, radius); None
+/// when the points do not fix a sphere (fewer than four, or all in one plane).
+pub fn fit_sphere(points: &[[f64; 3]]) -> Option<([f64; 3], f64)> {
+    let n = points.len() as f64;
+    if points.len() < 4 {
+        return None;
+    }
+    let m = points.iter().fold([0.0; 3], |a, p| [0, 1, 2].map(|k| a[k] + p[k] / n));
+    let (mut a, mut rhs) = ([0.0f64; 16], [0.0f64; 4]);
+    for p in points {
+        let x = [0, 1, 2].map(|k| p[k] - m[k]);
+        let row = [x[0], x[1], x[2], 1.0];
+        let z = -(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+        for i in 0..4 {
+            for j in 0..4 {
+                a[4 * i + j] += row[i] * row[j];
+            }
+            rhs[i] += row[i] * z;
+        }
+    }
+    wetpack_fluid::dense::solve(&mut a, &mut rhs, 1e-12)?;
+    let centre = [0, 1, 2].map(|k| m[k] - 0.5 * rhs[k]);
+    let r2 = 0.25 * (rhs[0] * rhs[0] + rhs[1] * rhs[1] + rhs[2] * rhs[2]) - rhs[3];
+    Some((centre, r2.max(0.0).sqrt()))
 }
 
 /// The angle (radians, through the drop) at which a drop circle of radius `rho`, its centre
@@ -124,6 +152,69 @@ pub fn drop_on_disk(theta_deg: f64, per_radius: f64, t_end: f64, held: bool) -> 
     GrainDrop { apparent, area_change: volume / start - 1.0 }
 }
 
+/// The drop of the module doc on a sphere (3D), `per_radius` cells per r0, the same fluids,
+/// run to `t_end` s; `held`: a fixed grain, else a mobile grain a million times denser than
+/// the fluids. The sphere (R = 2 r0) has its centre on the floor of a box
+/// 7 r0 wide and 5 r0 high, walls all round, its centre on a vertex of the cells and its top
+/// on a face between two layers; the drop (a ball of r0 about the sphere's top) spreads over
+/// the upper half. The apparent angle comes from the sphere fitted to the PLIC interface of
+/// the cells more than two cells from the grain (two intersecting spheres meet at the angle
+/// of [`drop_angle_on_disk`] in every plane through their centres).
+pub fn drop_on_sphere(theta_deg: f64, per_radius: f64, t_end: f64, held: bool) -> GrainDrop {
+    let (r0, r) = (1e-3, 2e-3);
+    let h = r0 / per_radius;
+    let cells = |len: f64| (len / h).round() as usize;
+    let (nx, nz) = (2 * cells(3.5 * r0), cells(r + 3.0 * r0));
+    let size = [nx as f64 * h, nx as f64 * h, nz as f64 * h];
+    let centre = [0.5 * size[0], 0.5 * size[1], 0.0];
+    let params = FlowParams { dt_max: 1e-3, theta: 1.0, ..Default::default() };
+    let mu = 0.1;
+    let mut flow = FlowSolver::new(domain(size, [nx, nx, nz], [Wall; 6]), 1000.0, mu, params);
+    let b = flow.dom.block.clone();
+    let top = [centre[0], centre[1], r];
+    let mut c = vec![0.0; b.len()];
+    for (i, j, k) in b.owned() {
+        c[b.idx(i, j, k)] = wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * h, top, r0, 3, 8);
+    }
+    flow.set_two_phase(c, [1000.0, 1000.0], [mu, mu], 0.05);
+    let mut grains = Grains::new(Shape::Sphere);
+    grains.push(centre, r, if held { 1000.0 } else { 1e9 }, 0).expect("grain");
+    grains.contact_angle[0] = theta_deg.to_radians();
+    let mode = if held { Mobility::Fixed } else { Mobility::Mobile };
+    let mut sys = couple(flow, grains, vec![], mode, ForcingKind::Ghost, true);
+    let start = sys.flow.phase_volume();
+    while sys.flow.time < t_end {
+        let dt = sys.stable_dt();
+        sys.step(dt);
+    }
+    GrainDrop { apparent: angle_on_sphere(&sys, centre, r), area_change: sys.flow.phase_volume() / start - 1.0 }
+}
+
+/// The apparent angle (degrees) of the drop on the sphere of radius `r` about `centre`: the
+/// sphere fitted to the PLIC interface of the cells more than two cells from the grain.
+fn angle_on_sphere(sys: &crate::CoupledSystem, centre: [f64; 3], r: f64) -> f64 {
+    let b = &sys.flow.dom.block;
+    let h = b.h;
+    let tp = sys.flow.two_phase.as_ref().expect("two-phase");
+    let s3 = b.stride();
+    let mut points = Vec::new();
+    for (i, j, k) in b.owned() {
+        let id = b.idx(i, j, k);
+        let x = b.centre(i, j, k);
+        let from_grain = (0..3).map(|a| (x[a] - centre[a]).powi(2)).sum::<f64>().sqrt() - r;
+        if tp.c[id] > 1e-3 && tp.c[id] < 1.0 - 1e-3 && from_grain > 2.0 * h {
+            let plane = Plane::from_fraction(myc_normal(&tp.c, id, s3, 3), tp.c[id]);
+            if let Some(p) = plane.interface_centre(3) {
+                points.push([0, 1, 2].map(|a| x[a] + (p[a] - 0.5) * h));
+            }
+        }
+    }
+    fit_sphere(&points).map_or(f64::NAN, |(fit, rho)| {
+        let d = (0..3).map(|a| (fit[a] - centre[a]).powi(2)).sum::<f64>().sqrt();
+        drop_angle_on_disk(r, rho, d).to_degrees()
+    })
+}
+
 /// Rows: the apparent angle of a drop on a fixed disk at 30, 60, 90, 120 and 150 degrees, and
 /// on the immovable mobile disk at 30 and 150, 16 cells per drop radius, after 40 capillary
 /// times (0.18 s), within 1 % of the angle or 0.5 degree. Measured on the fixed disk, with the
@@ -150,9 +241,60 @@ pub fn drop_on_disk_checks() -> Vec<Check> {
     rows
 }
 
+/// Rows: the apparent angle of a drop on a fixed sphere ([`drop_on_sphere`]) at 30, 60, 90,
+/// 120 and 150 degrees, and on the immovable mobile sphere at 30 and 150, 8 cells per drop
+/// radius (16 per sphere radius), after 40 capillary times (0.18 s), within 1 % of the angle
+/// or 0.5 degree; about ten minutes a row on one thread. Measured on the fixed sphere: 26.4,
+/// 59.8, 87.8, 29.9 and 38.6 (60 passes): a drop started at 75.5 degrees spreads over an
+/// oil-wet sphere as far as over a water-wet one. On the immovable mobile sphere the same
+/// 120-degree drop recedes (87.6 at 0.05 s against 42.5 on the fixed sphere); see
+/// docs/method.md, section 3, "A drop on a sphere (3D)".
+pub fn drop_on_sphere_checks() -> Vec<Check> {
+    let runs = [30.0, 60.0, 90.0, 120.0, 150.0].map(|t| (t, true)).into_iter().chain([(30.0, false), (150.0, false)]);
+    runs.map(|(theta, held)| {
+        let d = drop_on_sphere(theta, 8.0, 0.18, held);
+        let grain = if held { "fixed" } else { "immovable mobile" };
+        Check::scaled(
+            "drop_on_sphere",
+            &format!("theta {theta}: apparent angle of a drop on a {grain} sphere, 8 cells per drop radius (deg)"),
+            d.apparent,
+            theta,
+            1.0,
+            wetpack_fluid::verification::apparent::angle_tolerance(theta),
+        )
+    })
+    .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The fit returns a sphere through exact points of a cap, and the angle its place gives
+    /// is the angle that placed it.
+    #[test]
+    fn sphere_fit_and_angle_invert_a_drop() {
+        let r = 2.0f64;
+        for deg in [20.0f64, 60.0, 90.0, 135.0, 170.0] {
+            let t = deg.to_radians();
+            let rho = 1.1f64;
+            let d = (r * r + rho * rho - 2.0 * r * rho * t.cos()).sqrt();
+            let c = [0.2 * d, -0.1 * d, (1.0f64 - 0.05).sqrt() * d];
+            let mut points = Vec::new();
+            for a in 0..12 {
+                for q in 0..10 {
+                    let (polar, azimuth) = (0.1 + 0.08 * q as f64, 0.5 * a as f64);
+                    let dir = [polar.sin() * azimuth.cos(), polar.sin() * azimuth.sin(), polar.cos()];
+                    points.push([0, 1, 2].map(|k| c[k] + rho * dir[k]));
+                }
+            }
+            let (fit, fitted) = fit_sphere(&points).expect("a sphere");
+            assert!((0..3).all(|k| (fit[k] - c[k]).abs() < 1e-9) && (fitted - rho).abs() < 1e-9, "{deg}");
+            let dd = (fit[0] * fit[0] + fit[1] * fit[1] + fit[2] * fit[2]).sqrt();
+            assert!((drop_angle_on_disk(r, fitted, dd).to_degrees() - deg).abs() < 1e-6, "{deg}");
+        }
+        assert!(fit_sphere(&[[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]]).is_none(), "coplanar");
+    }
 
     /// The fit returns a circle through exact points of an arc, and the angle its place
     /// gives is the angle that placed it.

@@ -66,6 +66,7 @@ const FULL: &[Case] = &[
     ("ten_cate_fine", ten_cate_fine),
     ("ten_cate_e1_convergence", couple::settling::ten_cate_e1_convergence),
     ("drop_on_disk", couple::grain_drop::drop_on_disk_checks),
+    ("drop_on_sphere", couple::grain_drop::drop_on_sphere_checks),
     ("wetting_sweep_2d_water_oil", wetting_sweep_water_oil),
     ("wetting_sweep_2d_equal", wetting_sweep_equal),
     ("saffman_taylor_curve", saffman_taylor_curve),
