@@ -246,9 +246,9 @@ pub fn drop_on_disk_checks() -> Vec<Check> {
 /// radius (16 per sphere radius), after 40 capillary times (0.18 s), within 1 % of the angle
 /// or 0.5 degree; about ten minutes a row on one thread. Measured on the fixed sphere: 26.4,
 /// 59.8, 87.8, 29.9 and 38.6 (60 passes): a drop started at 75.5 degrees spreads over an
-/// oil-wet sphere as far as over a water-wet one. On the immovable mobile sphere the same
-/// 120-degree drop recedes (87.6 at 0.05 s against 42.5 on the fixed sphere); see
-/// docs/method.md, section 3, "A drop on a sphere (3D)".
+/// oil-wet sphere as far as over a water-wet one. On the immovable mobile sphere 35.5 and
+/// 44.2 (the 120-degree drop there first recedes: 87.6 at 0.05 s against 42.5 on the fixed
+/// sphere); see docs/method.md, section 3, "A drop on a sphere (3D)".
 pub fn drop_on_sphere_checks() -> Vec<Check> {
     let runs = [30.0, 60.0, 90.0, 120.0, 150.0].map(|t| (t, true)).into_iter().chain([(30.0, false), (150.0, false)]);
     runs.map(|(theta, held)| {
