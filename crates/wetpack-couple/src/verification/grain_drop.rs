@@ -121,7 +121,27 @@ pub fn drop_on_disk(theta_deg: f64, per_radius: f64, t_end: f64, held: bool) -> 
         c[b.idx(i, j, k)] = wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * h, top, r0, 2, 16);
     }
     flow.set_two_phase(c, [1000.0, 1000.0], [mu, mu], 0.05);
-    let mut grains = Grains::new(Shape::Disk { length: h });
+    let grains = Grains::new(Shape::Disk { length: h });
+    let (sys, volume) = run_drop(flow, grains, centre, r, theta_deg, held, t_end);
+    let points: Vec<[f64; 2]> = interface_points(&sys, centre, r, 2).iter().map(|p| [p[0], p[1]]).collect();
+    let (fit, rho) = fit_circle(&points);
+    let d = ((fit[0] - centre[0]).powi(2) + (fit[1] - centre[1]).powi(2)).sqrt();
+    GrainDrop { apparent: drop_angle_on_disk(r, rho, d).to_degrees(), area_change: volume }
+}
+
+/// The drop in `flow` on the one grain of `grains` (its shape), radius `r` about `centre`, at
+/// `theta_deg`, fixed (`held`) or a mobile grain of 1e9 kg/m3, run to `t_end`: the coupled
+/// system and the drop's volume change (end over start, minus 1).
+#[allow(clippy::too_many_arguments)]
+fn run_drop(
+    flow: FlowSolver,
+    mut grains: Grains,
+    centre: [f64; 3],
+    r: f64,
+    theta_deg: f64,
+    held: bool,
+    t_end: f64,
+) -> (crate::CoupledSystem, f64) {
     grains.push(centre, r, if held { 1000.0 } else { 1e9 }, 0).expect("grain");
     grains.contact_angle[0] = theta_deg.to_radians();
     let mode = if held { Mobility::Fixed } else { Mobility::Mobile };
@@ -131,25 +151,30 @@ pub fn drop_on_disk(theta_deg: f64, per_radius: f64, t_end: f64, held: bool) -> 
         let dt = sys.stable_dt();
         sys.step(dt);
     }
+    let change = sys.flow.phase_volume() / start - 1.0;
+    (sys, change)
+}
+
+/// The centres of the PLIC interface (`dims`-D) of the cells holding 1e-3 to 1 - 1e-3 of
+/// phase 1 whose centres lie more than two cells from the grain of radius `r` about `centre`.
+fn interface_points(sys: &crate::CoupledSystem, centre: [f64; 3], r: f64, dims: usize) -> Vec<[f64; 3]> {
+    let b = &sys.flow.dom.block;
+    let h = b.h;
     let tp = sys.flow.two_phase.as_ref().expect("two-phase");
     let s3 = b.stride();
     let mut points = Vec::new();
     for (i, j, k) in b.owned() {
         let id = b.idx(i, j, k);
         let x = b.centre(i, j, k);
-        let from_disk = ((x[0] - centre[0]).powi(2) + (x[1] - centre[1]).powi(2)).sqrt() - r;
-        if tp.c[id] > 1e-3 && tp.c[id] < 1.0 - 1e-3 && from_disk > 2.0 * h {
-            let plane = Plane::from_fraction(myc_normal(&tp.c, id, s3, 2), tp.c[id]);
-            if let Some(p) = plane.interface_centre(2) {
-                points.push([x[0] + (p[0] - 0.5) * h, x[1] + (p[1] - 0.5) * h]);
+        let from_grain = (0..dims).map(|a| (x[a] - centre[a]).powi(2)).sum::<f64>().sqrt() - r;
+        if tp.c[id] > 1e-3 && tp.c[id] < 1.0 - 1e-3 && from_grain > 2.0 * h {
+            let plane = Plane::from_fraction(myc_normal(&tp.c, id, s3, dims), tp.c[id]);
+            if let Some(p) = plane.interface_centre(dims) {
+                points.push([0, 1, 2].map(|a| x[a] + (p[a] - 0.5) * h));
             }
         }
     }
-    let (fit, rho) = fit_circle(&points);
-    let d = ((fit[0] - centre[0]).powi(2) + (fit[1] - centre[1]).powi(2)).sqrt();
-    let apparent = drop_angle_on_disk(r, rho, d).to_degrees();
-    let volume = sys.flow.phase_volume();
-    GrainDrop { apparent, area_change: volume / start - 1.0 }
+    points
 }
 
 /// The drop of the module doc on a sphere (3D), `per_radius` cells per r0, the same fluids,
@@ -177,42 +202,12 @@ pub fn drop_on_sphere(theta_deg: f64, per_radius: f64, t_end: f64, held: bool) -
         c[b.idx(i, j, k)] = wetpack_grid::geometry::ball_fraction(b.centre(i, j, k), 0.5 * h, top, r0, 3, 8);
     }
     flow.set_two_phase(c, [1000.0, 1000.0], [mu, mu], 0.05);
-    let mut grains = Grains::new(Shape::Sphere);
-    grains.push(centre, r, if held { 1000.0 } else { 1e9 }, 0).expect("grain");
-    grains.contact_angle[0] = theta_deg.to_radians();
-    let mode = if held { Mobility::Fixed } else { Mobility::Mobile };
-    let mut sys = couple(flow, grains, vec![], mode, ForcingKind::Ghost, true);
-    let start = sys.flow.phase_volume();
-    while sys.flow.time < t_end {
-        let dt = sys.stable_dt();
-        sys.step(dt);
-    }
-    GrainDrop { apparent: angle_on_sphere(&sys, centre, r), area_change: sys.flow.phase_volume() / start - 1.0 }
-}
-
-/// The apparent angle (degrees) of the drop on the sphere of radius `r` about `centre`: the
-/// sphere fitted to the PLIC interface of the cells more than two cells from the grain.
-fn angle_on_sphere(sys: &crate::CoupledSystem, centre: [f64; 3], r: f64) -> f64 {
-    let b = &sys.flow.dom.block;
-    let h = b.h;
-    let tp = sys.flow.two_phase.as_ref().expect("two-phase");
-    let s3 = b.stride();
-    let mut points = Vec::new();
-    for (i, j, k) in b.owned() {
-        let id = b.idx(i, j, k);
-        let x = b.centre(i, j, k);
-        let from_grain = (0..3).map(|a| (x[a] - centre[a]).powi(2)).sum::<f64>().sqrt() - r;
-        if tp.c[id] > 1e-3 && tp.c[id] < 1.0 - 1e-3 && from_grain > 2.0 * h {
-            let plane = Plane::from_fraction(myc_normal(&tp.c, id, s3, 3), tp.c[id]);
-            if let Some(p) = plane.interface_centre(3) {
-                points.push([0, 1, 2].map(|a| x[a] + (p[a] - 0.5) * h));
-            }
-        }
-    }
-    fit_sphere(&points).map_or(f64::NAN, |(fit, rho)| {
+    let (sys, volume) = run_drop(flow, Grains::new(Shape::Sphere), centre, r, theta_deg, held, t_end);
+    let apparent = fit_sphere(&interface_points(&sys, centre, r, 3)).map_or(f64::NAN, |(fit, rho)| {
         let d = (0..3).map(|a| (fit[a] - centre[a]).powi(2)).sum::<f64>().sqrt();
         drop_angle_on_disk(r, rho, d).to_degrees()
-    })
+    });
+    GrainDrop { apparent, area_change: volume }
 }
 
 /// Rows: the apparent angle of a drop on a fixed disk at 30, 60, 90, 120 and 150 degrees, and
