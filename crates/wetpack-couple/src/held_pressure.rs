@@ -146,11 +146,9 @@ impl HeldPressure {
         }
         // The range of the pressure the held cells are extended from.
         let (mut lo, mut hi) = (f64::MAX, f64::MIN);
-        for &c in &self.cells {
-            for nb in neighbours(dom, c).filter(|&nb| self.marks[nb] & HELD_CELL == 0) {
-                lo = lo.min(p[nb]);
-                hi = hi.max(p[nb]);
-            }
+        for &nb in self.around.iter().filter(|&&nb| self.marks[nb] & HELD_CELL == 0) {
+            lo = lo.min(p[nb]);
+            hi = hi.max(p[nb]);
         }
         let tol = TOLERANCE * (hi - lo).max(0.0);
         for sweep in 1..=MAX_SWEEPS {

@@ -219,21 +219,29 @@ pub fn drop_on_sphere(theta_deg: f64, per_radius: f64, t_end: f64, held: bool) -
 /// 0.36 s; 33.6, 60.1, 90.3, 104.3 and 144.4 without the slip), the area kept to 1e-10; on the mobile disk (no slip): 33.8 and 147.8 (both fail; 33.6 and 148.45 before the surface cells far from their contact were bounded; 33.7 and 148.6, 150 passing, with the global correction of moving grains' colour before the band). With the banks the fixed disk's drops had
 /// stopped at 57.0 for 30 and 77.9 for 150.
 pub fn drop_on_disk_checks() -> Vec<Check> {
-    let mut rows = Vec::new();
+    drop_rows("drop_on_disk", "disk", 16.0, drop_on_disk)
+}
+
+/// The rows `case` of a drop on a `grain` (its shape's name) run by `run(theta, per_radius,
+/// t_end, held)` to 0.18 s at `per_radius` cells per drop radius: fixed at 30, 60, 90, 120
+/// and 150 degrees, immovable mobile at 30 and 150, each within 1 % of the angle or 0.5 degree.
+fn drop_rows(case: &str, grain: &str, per_radius: f64, run: fn(f64, f64, f64, bool) -> GrainDrop) -> Vec<Check> {
     let runs = [30.0, 60.0, 90.0, 120.0, 150.0].map(|t| (t, true)).into_iter().chain([(30.0, false), (150.0, false)]);
-    for (theta, held) in runs {
-        let d = drop_on_disk(theta, 16.0, 0.18, held);
-        let grain = if held { "fixed" } else { "immovable mobile" };
-        rows.push(Check::scaled(
-            "drop_on_disk",
-            &format!("theta {theta}: apparent angle of a drop on a {grain} disk, 16 cells per drop radius (deg)"),
+    runs.map(|(theta, held)| {
+        let d = run(theta, per_radius, 0.18, held);
+        let kind = if held { "fixed" } else { "immovable mobile" };
+        Check::scaled(
+            case,
+            &format!(
+                "theta {theta}: apparent angle of a drop on a {kind} {grain}, {per_radius} cells per drop radius (deg)"
+            ),
             d.apparent,
             theta,
             1.0,
             wetpack_fluid::verification::apparent::angle_tolerance(theta),
-        ));
-    }
-    rows
+        )
+    })
+    .collect()
 }
 
 /// Rows: the apparent angle of a drop on a fixed sphere ([`drop_on_sphere`]) at 30, 60, 90,
@@ -245,20 +253,7 @@ pub fn drop_on_disk_checks() -> Vec<Check> {
 /// 44.2 (the 120-degree drop there first recedes: 87.6 at 0.05 s against 42.5 on the fixed
 /// sphere); see docs/method.md, section 3, "A drop on a sphere (3D)".
 pub fn drop_on_sphere_checks() -> Vec<Check> {
-    let runs = [30.0, 60.0, 90.0, 120.0, 150.0].map(|t| (t, true)).into_iter().chain([(30.0, false), (150.0, false)]);
-    runs.map(|(theta, held)| {
-        let d = drop_on_sphere(theta, 8.0, 0.18, held);
-        let grain = if held { "fixed" } else { "immovable mobile" };
-        Check::scaled(
-            "drop_on_sphere",
-            &format!("theta {theta}: apparent angle of a drop on a {grain} sphere, 8 cells per drop radius (deg)"),
-            d.apparent,
-            theta,
-            1.0,
-            wetpack_fluid::verification::apparent::angle_tolerance(theta),
-        )
-    })
-    .collect()
+    drop_rows("drop_on_sphere", "sphere", 8.0, drop_on_sphere)
 }
 
 #[cfg(test)]
