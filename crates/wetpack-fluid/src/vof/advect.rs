@@ -12,7 +12,7 @@
 
 use super::normal::myc_normal;
 use super::plic::Plane;
-use super::solid::{GrainCell, SolidWetting};
+use super::solid::{non_wetting_bound, GrainCell, SolidWetting};
 use super::spill::GrainSpill;
 use crate::diagnostics::BODY_COLOUR;
 use crate::loops::{face_counts, par_for_each};
@@ -30,12 +30,43 @@ pub struct GrainColour<'a> {
     pub fluid: &'a [bool],
     /// The grains' cells, layered, and the open cells around each grain.
     pub wetting: &'a SolidWetting,
+    /// Per padded cell, its index in `wetting.cells` (`u32::MAX`: none).
+    pub listed: &'a [u32],
 }
 
 impl GrainColour<'_> {
     /// Whether the colour of cell `id` counts: a fluid cell outside every grain.
     pub fn open(&self, id: usize) -> bool {
         self.fluid[id] && !self.inside[id]
+    }
+
+    /// For a grain cell `id`, the range the colour of its outflow into the fluid is kept in
+    /// where the grains are fixed: the non-wetting bound ([`non_wetting_bound`]) of the open
+    /// colours `c` in the cells next to it (strides `s`). Through a fixed grain's surface only
+    /// the fictitious flow passes; cut from the ghost's continued interface alone, its flux
+    /// into a speck of the non-wetting phase beside the grain grows the speck, whose
+    /// interface the ghost then continues: on a fixed sphere at 120 degrees such specks grew
+    /// into fingers of water running down the sphere (docs/method.md, "The colour at grain
+    /// surfaces"). None: not a grain cell.
+    pub fn ghost_bound(&self, c: &[f64], id: usize, s: [usize; 3], dims: usize) -> Option<[f64; 2]> {
+        if !self.inside[id] {
+            return None;
+        }
+        let theta = self.wetting.cells.get(*self.listed.get(id)? as usize)?.theta;
+        let mut range = [f64::INFINITY, f64::NEG_INFINITY];
+        let reach = if dims == 3 { 1 } else { 0 };
+        for dz in -reach..=reach {
+            for dy in -1isize..=1 {
+                for dx in -1isize..=1 {
+                    let nb = id as isize + dx * s[0] as isize + dy * s[1] as isize + dz * s[2] as isize;
+                    let nb = nb as usize;
+                    if self.open(nb) {
+                        range = [range[0].min(c[nb]), range[1].max(c[nb])];
+                    }
+                }
+            }
+        }
+        (range[0] <= range[1]).then(|| non_wetting_bound(range, theta))
     }
 }
 
@@ -119,6 +150,7 @@ impl VofAdvection {
             *out = c[id] > 0.5;
         });
         let k = self.steps as usize;
+        let held = grains.filter(|_| self.spill.fixed);
         for sweep in 0..dims {
             let d = (k + sweep) % dims;
             fill(c);
@@ -151,6 +183,14 @@ impl VofAdvection {
                             wid[d] = w;
                             p.volume_in(lo, wid)
                         }
+                    };
+                    // A fixed grain's ghost gives an open cell no more of its non-wetting
+                    // phase than the open cells beside the ghost hold.
+                    let down = if vel > 0.0 { f } else { f - s[d] };
+                    let bounded = held.filter(|g| g.open(down));
+                    let vol = match bounded.and_then(|g| g.ghost_bound(cr, up, s, dims)) {
+                        Some([lo, hi]) => vol.clamp(w * lo, w * hi),
+                        None => vol,
                     };
                     *out = vel.signum() * vol;
                 });
@@ -209,6 +249,62 @@ mod tests {
     use crate::boundary::fill_cell_ghosts;
     use crate::domain::FlowDomain;
     use wetpack_grid::BoundaryKind;
+
+    /// The flux out of a fixed grain's ghost into the fluid holds no more of the grain's
+    /// non-wetting phase than the open cells beside the ghost: a full ghost cell of phase 1
+    /// beside open cells of at most 0.9 gives 0.9 of the swept volume at 120 and 90 degrees,
+    /// the whole of it at 60 (phase 1 wets the grain) and from a moving grain; the bound
+    /// reads only open cells.
+    #[test]
+    fn ghost_outflow_keeps_the_non_wetting_bound() {
+        use super::super::contact::ColourGhosts;
+        use super::super::solid::{GrainCell, GrainSurface};
+        let n = 20;
+        let block = Block::single([n as f64, n as f64, 1.0], [n, n, 1], [0.0; 3]).unwrap();
+        let dom = FlowDomain::boxed(block.clone(), BoundaryKind::Wall).unwrap();
+        let (centre, r) = ([10.0, 10.0, 0.5], 4.0);
+        for (deg, want) in [(120.0f64, 0.9), (60.0, 1.0), (90.0, 0.9)] {
+            let cells: Vec<GrainCell> = block
+                .owned()
+                .filter(|&(i, j, k)| {
+                    let x = block.centre(i, j, k);
+                    (x[0] - centre[0]).hypot(x[1] - centre[1]) < r
+                })
+                .map(|(i, j, k)| GrainCell { id: block.idx(i, j, k), theta: deg.to_radians(), group: 0 })
+                .collect();
+            let mut ghosts = ColourGhosts::new([None; 6]);
+            ghosts.set_grain_cells(&dom, &cells, &[GrainSurface { centre, radius: r, planar: true }]);
+            let g = ghosts.grain_colour(&dom).expect("grains");
+            let mut c = vec![0.0; block.len()];
+            // The grain cell (13, 10) and its open neighbours (14, 9..=11).
+            let ghost = block.idx(13, 10, 0);
+            assert!(g.inside[ghost] && !g.inside[block.idx(14, 10, 0)]);
+            c[ghost] = 1.0;
+            for (j, v) in [(9, 0.2), (10, 0.5), (11, 0.9)] {
+                c[block.idx(14, j, 0)] = v;
+            }
+            let s = block.stride();
+            let lo = if deg <= 90.0 { 0.2 } else { 0.0 };
+            let hi = if deg >= 90.0 { 0.9 } else { 1.0 };
+            assert_eq!(g.ghost_bound(&c, ghost, s, 2), Some([lo, hi]), "{deg}");
+            assert_eq!(g.ghost_bound(&c, block.idx(14, 10, 0), s, 2), None, "an open cell has no bound");
+            // One x sweep last (steps = 1: y first, then x) at 0.4 cells per step, v = 0; a
+            // moving grain's ghost carries its plane's cut, unbounded.
+            for fixed in [true, false] {
+                let u = [vec![1.0; block.len()], vec![0.0; block.len()], vec![0.0; block.len()]];
+                let mut adv = VofAdvection::new(&block);
+                adv.steps = 1;
+                adv.spill.fixed = fixed;
+                let mut flux = vec![0.0; block.len()];
+                let mut fill = |f: &mut [f64]| fill_cell_ghosts(&dom, f);
+                let mut c = c.clone();
+                adv.advect(&block, 2, &mut c, &u, 0.4, &mut fill, Some(g), &mut flux);
+                let into = flux[block.idx(14, 10, 0)];
+                let want = if fixed { want } else { 1.0 };
+                assert!((into - 0.4 * want).abs() < 1e-12, "{deg}, fixed {fixed}: {into}");
+            }
+        }
+    }
 
     /// A sphere carried once diagonally through a periodic 3D box: the 3D PLIC and normal
     /// paths conserve volume to round-off, stay in [0, 1] and keep the shape.

@@ -133,6 +133,7 @@ impl ColourGhosts {
             inside: &self.inside,
             fluid: &dom.fluid,
             wetting: &self.grains,
+            listed: &self.listed,
         })
     }
 
