@@ -214,9 +214,13 @@ pub fn drop_on_sphere(theta_deg: f64, per_radius: f64, t_end: f64, held: bool) -
 /// on the immovable mobile disk at 30 and 150, 16 cells per drop radius, after 40 capillary
 /// times (0.18 s), within 1 % of the angle or 0.5 degree. Measured on the fixed disk, with the
 /// ghost fluxes and the local correction of docs/method.md section 3 ("The colour at grain
-/// surfaces") and the slip at its contact lines ("Slip at grain contact lines"): 39.3, 60.1,
+/// surfaces") and the slip at its contact lines ("Slip at grain contact lines"): 39.4, 60.1,
 /// 90.3, 120.1 and 151.4 (all but 30 pass, the 150 degree drop still receding: 151.6 at
-/// 0.36 s; 33.6, 60.1, 90.3, 104.3 and 144.4 without the slip), the area kept to 1e-10; on the mobile disk (no slip): 33.8 and 147.8 (both fail; 33.6 and 148.45 before the surface cells far from their contact were bounded; 33.7 and 148.6, 150 passing, with the global correction of moving grains' colour before the band). With the banks the fixed disk's drops had
+/// 0.36 s; 39.3 for 30 before the fixed grains' non-wetting bound; 33.6, 60.1, 90.3, 104.3
+/// and 144.4 without the slip), the area kept to 1e-10; on the mobile disk (no slip): 33.2 and
+/// 148.75 (30 fails; 33.6 and 148.45 before the surface cells far from their contact were
+/// bounded; 33.7 and 148.6 with the global correction of moving grains' colour before the
+/// band). With the banks the fixed disk's drops had
 /// stopped at 57.0 for 30 and 77.9 for 150.
 pub fn drop_on_disk_checks() -> Vec<Check> {
     drop_rows("drop_on_disk", "disk", 16.0, drop_on_disk)
@@ -247,11 +251,12 @@ fn drop_rows(case: &str, grain: &str, per_radius: f64, run: fn(f64, f64, f64, bo
 /// Rows: the apparent angle of a drop on a fixed sphere ([`drop_on_sphere`]) at 30, 60, 90,
 /// 120 and 150 degrees, and on the immovable mobile sphere at 30 and 150, 8 cells per drop
 /// radius (16 per sphere radius), after 40 capillary times (0.18 s), within 1 % of the angle
-/// or 0.5 degree; about ten minutes a row on one thread. Measured on the fixed sphere: 26.4,
-/// 59.8, 87.8, 29.9 and 38.6 (60 passes): a drop started at 75.5 degrees spreads over an
-/// oil-wet sphere as far as over a water-wet one. On the immovable mobile sphere 35.5 and
-/// 44.2 (the 120-degree drop there first recedes: 87.6 at 0.05 s against 42.5 on the fixed
-/// sphere); see docs/method.md, section 3, "A drop on a sphere (3D)".
+/// or 0.5 degree; about ten minutes a row on one thread. Measured on the fixed sphere: 47.3,
+/// 59.8, 87.8, 95.5 and 25.5; before the fixed grains' non-wetting
+/// bound 26.4, 59.8, 87.8, 29.9 and 38.6, a drop started at 75.5 degrees spreading over an
+/// oil-wet sphere as far as over a water-wet one. With the bound the 120-degree line recedes
+/// part of the way and stops; the 150-degree drop still spreads. On the immovable mobile
+/// sphere 35.5 and 44.2; see docs/method.md, section 3, "A drop on a sphere (3D)".
 pub fn drop_on_sphere_checks() -> Vec<Check> {
     drop_rows("drop_on_sphere", "sphere", 8.0, drop_on_sphere)
 }
