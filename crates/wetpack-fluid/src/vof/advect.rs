@@ -12,7 +12,7 @@
 
 use super::normal::myc_normal;
 use super::plic::Plane;
-use super::solid::{non_wetting_bound, GrainCell, SolidWetting};
+use super::solid::{block, GrainCell, SolidWetting};
 use super::spill::GrainSpill;
 use crate::diagnostics::BODY_COLOUR;
 use crate::loops::{face_counts, par_for_each};
@@ -41,33 +41,41 @@ impl GrainColour<'_> {
     }
 
     /// For a grain cell `id`, the range the colour of its outflow into the fluid is kept in
-    /// where the grains are fixed: the non-wetting bound ([`non_wetting_bound`]) of the open
-    /// colours `c` in the cells next to it (strides `s`). Through a fixed grain's surface only
-    /// the fictitious flow passes; cut from the ghost's continued interface alone, its flux
-    /// into a speck of the non-wetting phase beside the grain grows the speck, whose
+    /// (the advection applies it where the grains are fixed): [`non_wetting_bound`] of the
+    /// open colours `c` in the cells next to it (strides `s`). Through a fixed grain's surface
+    /// only the fictitious flow passes; cut from the ghost's continued interface alone, its
+    /// flux into a speck of the non-wetting phase beside the grain grows the speck, whose
     /// interface the ghost then continues: on a fixed sphere at 120 degrees such specks grew
-    /// into fingers of water running down the sphere (docs/method.md, "The colour at grain
-    /// surfaces"). None: not a grain cell.
+    /// into fingers of water running down the sphere (docs/method.md, section 3, "The
+    /// non-wetting side of the pump, bounded"). None: not a grain cell.
     pub fn ghost_bound(&self, c: &[f64], id: usize, s: [usize; 3], dims: usize) -> Option<[f64; 2]> {
         if !self.inside[id] {
             return None;
         }
         let theta = self.wetting.cells.get(*self.listed.get(id)? as usize)?.theta;
         let mut range = [f64::INFINITY, f64::NEG_INFINITY];
-        let reach = if dims == 3 { 1 } else { 0 };
-        for dz in -reach..=reach {
-            for dy in -1isize..=1 {
-                for dx in -1isize..=1 {
-                    let nb = id as isize + dx * s[0] as isize + dy * s[1] as isize + dz * s[2] as isize;
-                    let nb = nb as usize;
-                    if self.open(nb) {
-                        range = [range[0].min(c[nb]), range[1].max(c[nb])];
-                    }
-                }
+        for o in block(dims, 1) {
+            let nb = (id as isize + (0..3).map(|a| o[a] * s[a] as isize).sum::<isize>()) as usize;
+            if self.open(nb) {
+                range = [range[0].min(c[nb]), range[1].max(c[nb])];
             }
         }
         (range[0] <= range[1]).then(|| non_wetting_bound(range, theta))
     }
+}
+
+/// The range of colour a grain's ghost may hand to the fluid, from the range `range` = [lo, hi]
+/// of the open colours beside it and the contact angle `theta` (radians, through phase 1).
+/// Continued into the solid, an interface meeting it at theta holds a wedge of 180 - theta
+/// of phase 1 where the fluid holds theta, so a ghost cell rightly holds no more of the
+/// non-wetting phase than the fluid beside it:
+///
+/// ```text
+/// theta > 90:  c <= hi,     theta < 90:  c >= lo,     theta = 90: both.
+/// ```
+fn non_wetting_bound(range: [f64; 2], theta: f64) -> [f64; 2] {
+    let right = std::f64::consts::FRAC_PI_2;
+    [if theta <= right { range[0] } else { 0.0 }, if theta >= right { range[1] } else { 1.0 }]
 }
 
 /// Scratch and state of the colour advection.

@@ -163,7 +163,7 @@ pub struct GrainCell {
 }
 
 /// Offsets of the cube of half-width `r` (a square in 2D).
-fn block(dims: usize, r: isize) -> impl Iterator<Item = [isize; 3]> {
+pub(super) fn block(dims: usize, r: isize) -> impl Iterator<Item = [isize; 3]> {
     let zr = if dims == 3 { -r..=r } else { 0..=0 };
     zr.flat_map(move |dz| (-r..=r).flat_map(move |dy| (-r..=r).map(move |dx| [dx, dy, dz])))
 }
@@ -690,21 +690,6 @@ impl<O: Fn(usize) -> bool + Sync + ?Sized> SurfaceContext<'_, O> {
         .clamp(range[0], range[1]);
         (v, range, turned)
     }
-}
-
-/// The range of colour a grain's ghost may hand to the fluid, from the range `range` = [lo, hi]
-/// of the open colours beside it and the contact angle `theta` (radians, through phase 1).
-/// Continued into the solid, an interface meeting it at theta holds a wedge of 180 - theta
-/// of phase 1 where the fluid holds theta, so a ghost cell rightly holds no more of the
-/// non-wetting phase than the fluid beside it (docs/method.md, section 3, "The non-wetting
-/// side of the pump, bounded"):
-///
-/// ```text
-/// theta > 90:  c_ghost <= hi,     theta < 90:  c_ghost >= lo,     theta = 90: both.
-/// ```
-pub fn non_wetting_bound(range: [f64; 2], theta: f64) -> [f64; 2] {
-    let right = std::f64::consts::FRAC_PI_2;
-    [if theta <= right { range[0] } else { 0.0 }, if theta >= right { range[1] } else { 1.0 }]
 }
 
 /// The turned interface a solid cell's ghost continues, with the open cell it was turned at.
