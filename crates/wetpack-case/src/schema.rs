@@ -74,6 +74,12 @@ impl Domain {
         }
     }
 
+    /// Whether the case declares plates at z_min and z_max whose gap the grid resolves
+    /// (`domain.gap.model = "resolved"`).
+    pub fn resolved_gap(&self) -> bool {
+        matches!(self.gap, Some(GapSpec { model: GapModel::Resolved, .. }))
+    }
+
     /// Edge lengths of the grid: `size`, except that a gap-averaged grid is one in-plane cell
     /// thick (its single layer of cells stands for the whole gap).
     pub fn grid_size(&self) -> [f64; 3] {

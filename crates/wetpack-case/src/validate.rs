@@ -49,6 +49,13 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
         if let Some(t) = g.thickness {
             positive("domain.gap.thickness", t)?;
         }
+        if g.model == GapModel::Resolved && d.cells[2] < 2 {
+            return Err(CaseError::invalid(
+                "domain.cells[2] (z)",
+                d.cells[2],
+                "at least 2 with domain.gap.model = \"resolved\" (the grid resolves the gap)",
+            ));
+        }
         if g.model == GapModel::Averaged {
             if d.cells[2] != 1 {
                 return Err(CaseError::invalid(

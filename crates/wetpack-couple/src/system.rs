@@ -55,8 +55,9 @@ fn contact_slip<'a>(flow: &'a FlowSolver, params: &CouplingParams) -> Option<Con
     Some(ContactSlip { c: &tp.c, length: params.contact_slip * flow.dom.block.h })
 }
 
-/// What damps the grid's shortest capillary wave in a coupled run with `mobility`: between
-/// plates (`gap`, m), the plates' friction as for the fluid alone, for fixed grains (their
+/// What damps the grid's shortest capillary wave in a coupled run with `mobility`, given what
+/// damps it in the fluid alone (`grid`, [`FlowSolver::capillary_damping`]): between plates,
+/// averaged or resolved, the plates' friction as for the fluid alone, for fixed grains (their
 /// faces hold against a pressure change through the implicit forcing,
 /// [`set_projection_inertia`]) and for mobile grains that nothing but the fluid holds in the
 /// plane (their faces answer a pressure change with the grain's own density, as the grain
@@ -67,14 +68,18 @@ fn contact_slip<'a>(flow: &'a FlowSolver, params: &CouplingParams) -> Option<Con
 /// held by the plates let the oil through (their pack's pressure fell 14 % below the fixed
 /// pack's).
 pub fn coupled_capillary_damping(
-    gap: Option<f64>,
+    grid: CapillaryDamping,
     implicit: bool,
     mobility: Mobility,
     held_in_plane: bool,
 ) -> CapillaryDamping {
     let free = mobility == Mobility::Mobile && !held_in_plane;
     let held = implicit && (mobility == Mobility::Fixed || free);
-    CapillaryDamping { plates: gap.filter(|_| held), ..CapillaryDamping::NONE }
+    CapillaryDamping {
+        plates: grid.plates.filter(|_| held),
+        resolved_plates: grid.resolved_plates.filter(|_| held),
+        ..CapillaryDamping::NONE
+    }
 }
 
 /// Share of the mobile grains' pressure load above which their contacts count as holding them:
@@ -339,8 +344,12 @@ impl CoupledSystem {
             if tp.sigma > 0.0 {
                 let plates = self.dem.params.plate_friction.is_some_and(|p| p.coefficient > 0.0);
                 let held = plates || contact_held_share(&self.dem.grains, &self.loads) > HELD_SHARE;
-                let damping =
-                    coupled_capillary_damping(self.flow.dom.gap, self.params.implicit, self.params.mobility, held);
+                let damping = coupled_capillary_damping(
+                    self.flow.capillary_damping(),
+                    self.params.implicit,
+                    self.params.mobility,
+                    held,
+                );
                 cap = capillary_dt(self.flow.dom.block.h, tp.density, tp.viscosity, tp.sigma, damping);
             }
         }
@@ -422,10 +431,11 @@ impl CoupledSystem {
             // are forced by this step's forcing, not set beforehand.
             restore_rigid(&mut self.flow.u, &self.rigid);
         }
-        // Between plates the grains' faces take their inertia in the projection. On resolved
-        // grids they keep the fictitious fluid's: held there, a fixed disk's surface held a
-        // receding contact line (docs/method.md, "Grains in the projection").
-        let inertial = implicit && self.flow.dom.gap.is_some();
+        // Between plates, averaged or resolved, the grains' faces take their inertia in the
+        // projection. On other resolved grids they keep the fictitious fluid's: held there, a
+        // fixed disk's surface held a receding contact line (docs/method.md, "Grains in the
+        // projection").
+        let inertial = implicit && self.flow.dom.has_plates();
         if inertial {
             let f = &mut self.flow;
             let held = mobility == Mobility::Fixed;

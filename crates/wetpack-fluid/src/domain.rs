@@ -101,6 +101,10 @@ pub struct FlowDomain {
     /// Plate spacing b of a gap-averaged Hele-Shaw grid, m (None: the grid resolves every
     /// direction); see [`FlowDomain::with_gap`].
     pub gap: Option<f64>,
+    /// The slowest viscous mode across z plates that the grid resolves, 1/m2
+    /// ([`FlowDomain::with_resolved_gap`]; None otherwise).
+    #[serde(default)]
+    pub resolved_plates: Option<f64>,
     /// The cells fed by a source, sorted ([`FlowDomain::sources`]).
     pub source_cells: Vec<usize>,
 }
@@ -198,6 +202,7 @@ impl FlowDomain {
             dims,
             outlets: [vec![], vec![], vec![]],
             gap: None,
+            resolved_plates: None,
             source_cells: vec![],
         };
         for (index, spec) in inlets.iter().enumerate() {
@@ -307,6 +312,29 @@ impl FlowDomain {
         }
         self.source_cells.sort_unstable();
         Ok(self)
+    }
+
+    /// Declare the no-slip walls at `z_min` and `z_max` of this 3D grid the plates of a
+    /// Hele-Shaw cell whose gap the grid resolves (docs/method.md section 4, "A resolved gap"):
+    /// the projection and the capillary step then count the friction `mu lambda` that a
+    /// velocity change uniform across the gap meets there, `lambda` the column's slowest
+    /// viscous mode ([`crate::gap::resolved_gap_mode`]).
+    pub fn with_resolved_gap(mut self) -> Result<Self, FluidError> {
+        if self.dims != 3 {
+            return Err(FluidError::ResolvedGapNeeds3d);
+        }
+        let walls = [Face::ALL[4], Face::ALL[5]].map(|f| self.bc.get(f) == BoundaryKind::Wall);
+        if walls != [true, true] {
+            return Err(FluidError::ResolvedGapNeedsWalls);
+        }
+        self.resolved_plates = Some(crate::gap::resolved_gap_mode(self.block.global_n[2], self.block.h));
+        Ok(self)
+    }
+
+    /// Whether plates bound the fluid in z: averaged over the gap ([`FlowDomain::with_gap`]) or
+    /// resolved by the grid ([`FlowDomain::with_resolved_gap`]).
+    pub fn has_plates(&self) -> bool {
+        self.gap.is_some() || self.resolved_plates.is_some()
     }
 
     /// Extent of a cell across the plane of a 2D grid, m: the gap b of a gap-averaged grid,

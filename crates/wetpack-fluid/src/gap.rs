@@ -33,15 +33,27 @@ pub fn plate_curvature(theta_lo: f64, theta_hi: f64, thickness: f64) -> f64 {
     -(theta_lo.cos() + theta_hi.cos()) / thickness
 }
 
-/// The plates' friction coefficient `12 mu_f / b^2` (Pa s / m2) of every unknown face of
-/// component `c` into `out` (0 elsewhere), with the face viscosity the mean of its two
-/// cells' (the stencil of the face density). On the faces the grain forcing draws to a
-/// grain's motion with weight `w`, only the fluid's share `1 / (1 + w)` (`1 - lambda` of a
-/// face the solid covers by `lambda`) rubs on the plates: the grain itself meets them through
-/// its contacts, not through the fluid.
+/// The plates' friction per unit viscosity on the faces of component `c`, 1/m2: `12 / b^2`
+/// on a gap-averaged grid, the slowest viscous mode across the gap
+/// ([`resolved_gap_mode`]) on the in-plane components of a grid that resolves its plates
+/// ([`FlowDomain::with_resolved_gap`]) and 0 on the component across them; None without
+/// plates.
+pub fn friction_per_viscosity(dom: &FlowDomain, c: usize) -> Option<f64> {
+    match (dom.gap, dom.resolved_plates) {
+        (Some(b), _) => Some(PLATE_FRICTION / (b * b)),
+        (None, Some(mode)) => Some(if c < 2 { mode } else { 0.0 }),
+        (None, None) => None,
+    }
+}
+
+/// The plates' friction coefficient `k mu_f` (Pa s / m2, `k` of [`friction_per_viscosity`])
+/// of every unknown face of component `c` into `out` (0 elsewhere), with the face viscosity
+/// the mean of its two cells' (the stencil of the face density). On the faces the grain
+/// forcing draws to a grain's motion with weight `w`, only the fluid's share `1 / (1 + w)`
+/// (`1 - lambda` of a face the solid covers by `lambda`) rubs on the plates: the grain itself
+/// meets them through its contacts, not through the fluid.
 pub fn plate_friction(dom: &FlowDomain, props: Props, c: usize, penalty: &[PenaltyFace], out: &mut [f64]) {
-    let Some(b) = dom.gap else { return };
-    let k = PLATE_FRICTION / (b * b);
+    let Some(k) = friction_per_viscosity(dom, c) else { return };
     par_for_each(&dom.block, face_counts(&dom.block, c), out, |_, _, _, f, o| {
         *o = if !dom.is_unknown(c, f) {
             0.0
@@ -54,5 +66,75 @@ pub fn plate_friction(dom: &FlowDomain, props: Props, c: usize, penalty: &[Penal
     });
     for pf in penalty {
         out[pf.idx] /= 1.0 + pf.weight;
+    }
+}
+
+/// The slowest viscous mode across plates resolved by `cells` cells of size `h`: the
+/// smallest eigenvalue `lambda` of `-d2/dz2` on one column of the grid between no-slip walls,
+/// with the wall closure of the velocity ghosts (`u_ghost = -2 u_0 + u_1 / 3`), 1/m2. It is
+/// `32 / (3 b^2)` for two cells across the gap `b` and tends to `pi^2 / b^2` (from below for
+/// three cells and more, by at most 1.6 %). A velocity change of the same size in every cell
+/// of a column meets at least the friction `mu lambda` within a step; the projection counts
+/// it, as it counts the averaged plates' `12 mu / b^2` (docs/method.md section 4, "A resolved
+/// gap"). Found by inverse iteration on the tridiagonal column operator.
+pub fn resolved_gap_mode(cells: usize, h: f64) -> f64 {
+    assert!(cells >= 2, "a resolved gap has at least two cells across it");
+    let n = cells;
+    // -L h^2: diagonal 2 (4 at the walls, the ghost's -2 u_0), off-diagonals -1 (-4/3 from
+    // the wall cell to its neighbour, the ghost's u_1 / 3).
+    let mut diag = vec![2.0; n];
+    let (mut lower, mut upper) = (vec![-1.0; n], vec![-1.0; n]);
+    diag[0] = 4.0;
+    diag[n - 1] = 4.0;
+    upper[0] = -1.0 - 1.0 / 3.0;
+    lower[n - 1] = -1.0 - 1.0 / 3.0;
+    let mut x = vec![1.0; n];
+    let (mut c, mut d) = (vec![0.0; n], vec![0.0; n]);
+    let mut lambda = 0.0;
+    for _ in 0..200 {
+        // Thomas: solve (-L h^2) y = x, y into x.
+        c[0] = upper[0] / diag[0];
+        d[0] = x[0] / diag[0];
+        for i in 1..n {
+            let m = diag[i] - lower[i] * c[i - 1];
+            c[i] = upper[i] / m;
+            d[i] = (x[i] - lower[i] * d[i - 1]) / m;
+        }
+        let mut y = vec![0.0; n];
+        y[n - 1] = d[n - 1];
+        for i in (0..n - 1).rev() {
+            y[i] = d[i] - c[i] * y[i + 1];
+        }
+        let norm = y.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let before = x.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let next = before / norm;
+        x = y.iter().map(|v| v / norm).collect();
+        if (next - lambda).abs() <= 1e-14 * next {
+            lambda = next;
+            break;
+        }
+        lambda = next;
+    }
+    lambda / (h * h)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two cells: the symmetric mode of `[[4, -4/3], [-4/3, 4]]`, 8/3 per h^2 = 32 / (3 b^2);
+    /// many cells: the continuous `pi^2 / b^2`.
+    #[test]
+    fn the_gap_mode_is_the_columns_slowest_eigenvalue() {
+        let b = 1e-3;
+        let two = resolved_gap_mode(2, b / 2.0);
+        assert!((two * b * b / (32.0 / 3.0) - 1.0).abs() < 1e-12, "{}", two * b * b);
+        for n in [3, 4, 8, 16] {
+            let lambda = resolved_gap_mode(n, b / n as f64) * b * b;
+            let pi2 = std::f64::consts::PI.powi(2);
+            assert!(lambda < pi2 && lambda > 0.98 * pi2, "{n} cells: {lambda}");
+        }
+        let many = resolved_gap_mode(256, b / 256.0) * b * b;
+        assert!((many / std::f64::consts::PI.powi(2) - 1.0).abs() < 1e-3, "{many}");
     }
 }

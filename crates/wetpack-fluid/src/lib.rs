@@ -64,6 +64,12 @@ pub enum FluidError {
         /// Cells in z.
         cells_z: usize,
     },
+    /// A resolved gap was asked for on a grid with one cell in z.
+    #[error("a resolved gap needs at least two cells in z")]
+    ResolvedGapNeeds3d,
+    /// A resolved gap was asked for without no-slip walls at both z faces.
+    #[error("a resolved gap needs no-slip walls at z_min and z_max")]
+    ResolvedGapNeedsWalls,
     /// The plate spacing is not a positive length.
     #[error("gap thickness {thickness} is not a positive length in metres")]
     BadGap {

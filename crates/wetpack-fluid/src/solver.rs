@@ -217,7 +217,7 @@ impl FlowSolver {
             projection,
             two_phase: None,
             penalty: Default::default(),
-            friction: if dom.gap.is_some() { z() } else { Default::default() },
+            friction: if dom.has_plates() { z() } else { Default::default() },
             inertia_coef: Default::default(),
             inertia_faces: Default::default(),
             projection_dt: 0.0,
@@ -249,7 +249,7 @@ impl FlowSolver {
     /// What damps the shortest capillary wave implicitly on this grid
     /// ([`CapillaryDamping::of_grid`]).
     pub fn capillary_damping(&self) -> CapillaryDamping {
-        CapillaryDamping::of_grid(self.params.theta, self.dom.gap, self.dom.block.is_2d())
+        CapillaryDamping::of_grid(self.params.theta, self.dom.gap, self.dom.resolved_plates, self.dom.block.is_2d())
     }
 
     /// Advance by `dt`: the three stages in order.
@@ -404,7 +404,8 @@ impl FlowSolver {
         // The grains' faces rub with their own friction (`plate_friction`), and the grains
         // may have moved: the projection's operator carries that friction, so it is rebuilt.
         self.projection.take_back_work(self.viscous.give_back());
-        if (dom.gap.is_some() && self.penalty.iter().any(|p| !p.is_empty())) || self.has_inertial_faces() {
+        let plates = dom.has_plates();
+        if (plates && self.penalty.iter().any(|p| !p.is_empty())) || self.has_inertial_faces() {
             self.projection.stale = true;
         }
         fill_velocity_ghosts(dom, &mut self.u, false);
@@ -433,10 +434,16 @@ impl FlowSolver {
     /// open fluid there instead, the pressure impulse reached the grains damped by
     /// `rho / (rho + 12 mu dt / b^2)` and mobile disks in the reference cell were unstable
     /// above dt of about 5e-4 s.
+    ///
+    /// Plates that the grid resolves ([`FlowDomain::with_resolved_gap`]) hold the fluid by its
+    /// viscosity in the predictor; the projection's in-plane faces take `rho + mu lambda dt`
+    /// with the gap's slowest viscous mode `lambda`, the least friction a change uniform across
+    /// the gap meets (docs/method.md section 4, "A resolved gap").
     pub fn project(&mut self, dt: f64) -> SolveStats {
         fill_velocity_ghosts(&self.dom, &mut self.u, false);
         let inertial = self.has_inertial_faces();
-        let (friction, uniform) = if self.dom.gap.is_none() && !inertial {
+        let plates = self.dom.has_plates();
+        let (friction, uniform) = if !plates && !inertial {
             (None, self.uniform.map(|(r, _)| r))
         } else {
             // The density `rho_f + dt k_f + inertia_f`: the plates' friction of a gap-averaged
@@ -445,13 +452,13 @@ impl FlowSolver {
             // grains are forced; the coupled step then projects two or more times with the
             // same faces).
             if dt != self.projection_dt || self.projection.stale {
-                if self.dom.gap.is_some() && self.uniform.is_none() {
+                if plates && self.uniform.is_none() {
                     fill_flow_ghosts(&self.dom, &mut self.rho);
                     fill_flow_ghosts(&self.dom, &mut self.mu);
                 }
                 let props = Props::of(self.uniform, &self.rho, &self.mu);
                 for c in 0..self.dom.dims {
-                    if self.dom.gap.is_some() {
+                    if plates {
                         let coef = &mut self.friction[c];
                         crate::gap::plate_friction(&self.dom, props, c, &self.penalty[c], coef);
                         // (The predictor rebuilds the friction before its next use.)
@@ -488,7 +495,7 @@ impl FlowSolver {
                 }
                 _ => None,
             };
-            let coef = if self.dom.gap.is_some() {
+            let coef = if plates {
                 FaceCoefficients::Dense(&self.friction)
             } else {
                 FaceCoefficients::Sparse(&self.inertia_coef)

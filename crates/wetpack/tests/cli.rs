@@ -646,6 +646,24 @@ fn a_fixed_packs_pressure_does_not_depend_on_the_step() {
 }
 
 #[test]
+fn a_fixed_packs_pressure_on_a_resolved_gap_does_not_depend_on_the_step() {
+    // The `paper` preset's grid: the gap resolved by two 0.5 mm cells. The projection counts
+    // the friction of the gap's slowest viscous mode on the in-plane faces and the fixed disks'
+    // faces hold, as between averaged plates, and the step is the resolved plates' capillary
+    // step (3.61e-3 s, 2.09 times Brackbill's; 14 steps to 0.05 s). Measured at 0.05 s: 865.6
+    // Pa against 865.9 Pa at 2e-4 s (0.04 %); before, with the plain density in the
+    // projection, 406 Pa at Brackbill's step.
+    let dir = tempfile::tempdir().unwrap();
+    let value = |row: &[(String, f64)], name: &str| row.iter().find(|(h, _)| h == name).unwrap().1;
+    let sets = ["domain.gap.model=\"resolved\"", "domain.cells=[200, 200, 2]"];
+    let adaptive = reference_row(&dir.path().join("adaptive"), &sets);
+    let small = reference_row(&dir.path().join("small"), &[&sets[..], &["time.dt_max=2e-4"]].concat());
+    assert!(value(&adaptive, "step") <= 15.0, "{} steps", value(&adaptive, "step"));
+    let (a, b) = (value(&adaptive, "injection_pressure"), value(&small, "injection_pressure"));
+    assert!((a / b - 1.0).abs() < 0.01, "{a} Pa at the adaptive step, {b} Pa at 2e-4 s");
+}
+
+#[test]
 fn a_mobile_packs_pressure_does_not_depend_on_the_step() {
     // Disks that only the oil moves step at the plates' capillary step (3.9e-3 s), as a fixed
     // pack does: their faces answer a pressure change with the disks' own density, as the

@@ -48,6 +48,11 @@ pub fn build_flow(case: &Case, block: &Block, mask: &CellMask) -> Result<Option<
         None => Ok(d),
     })
     .map_err(|e| CaseError::invalid("inlet / boundary", "as given", e.to_string()))?;
+    let dom = if case.domain.resolved_gap() {
+        dom.with_resolved_gap().map_err(|e| CaseError::invalid("domain.gap.model", "\"resolved\"", e.to_string()))?
+    } else {
+        dom
+    };
     let t = &case.time;
     let params = FlowParams {
         gravity: case.physics.gravity,

@@ -7,6 +7,7 @@ use wetpack_case::build::grains::build_grains;
 use wetpack_case::run::block_of;
 use wetpack_couple::system::coupled_capillary_damping;
 use wetpack_couple::Mobility;
+use wetpack_fluid::gap::resolved_gap_mode;
 use wetpack_fluid::timestep::{capillary_dt, CapillaryDamping};
 
 /// Cells per grain diameter below which `check` warns.
@@ -86,16 +87,22 @@ pub fn check(case: &Path, set: &[String]) -> anyhow::Result<ExitCode> {
                 ([f.invading.density, f.defending.density], [f.invading.viscosity, f.defending.viscosity]);
             // The coupled step (CoupledSystem::stable_dt).
             let params = coupling_params(c);
+            let resolved = c.domain.resolved_gap().then(|| resolved_gap_mode(block.global_n[2], block.h));
+            let grid =
+                CapillaryDamping::of_grid(c.solver.theta(true), c.domain.averaged_gap(), resolved, block.is_2d());
             let damping = if c.grains.is_some() && params.mobility != Mobility::Uncoupled {
                 let plates = c.grains.as_ref().and_then(|g| g.plate_friction).is_some_and(|m| m > 0.0);
-                coupled_capillary_damping(c.domain.averaged_gap(), params.implicit, params.mobility, plates)
+                coupled_capillary_damping(grid, params.implicit, params.mobility, plates)
             } else {
-                CapillaryDamping::of_grid(c.solver.theta(true), c.domain.averaged_gap(), block.is_2d())
+                grid
             };
             let dt_cap = capillary_dt(block.h, density, viscosity, f.surface_tension, damping);
             let law = match damping {
                 CapillaryDamping { plates: Some(_), .. } => {
                     "dt_f + sqrt(dt_f^2 + dt_c^2): the plates' friction, dt_f = 3 (mu1 + mu2) h^3 / (2 pi b^2 sigma)"
+                }
+                CapillaryDamping { resolved_plates: Some(_), .. } => {
+                    "dt_f + sqrt(dt_f^2 + dt_c^2): the resolved plates' friction, dt_f = lambda (mu1 + mu2) h^3 / (8 pi sigma)"
                 }
                 CapillaryDamping { viscous, .. } if viscous > 0.0 => {
                     "dt_f + sqrt(dt_f^2 + dt_c^2): the viscosity, dt_f = (2 theta - 1) 8 (mu1 + mu2) h / (pi^3 sigma)"
