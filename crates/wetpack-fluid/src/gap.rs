@@ -34,14 +34,16 @@ pub fn plate_curvature(theta_lo: f64, theta_hi: f64, thickness: f64) -> f64 {
 }
 
 /// The plates' friction per unit viscosity on the faces of component `c`, 1/m2: `12 / b^2`
-/// on a gap-averaged grid, the slowest viscous mode across the gap
-/// ([`resolved_gap_mode`]) on the in-plane components of a grid that resolves its plates
-/// ([`FlowDomain::with_resolved_gap`]) and 0 on the component across them; None without
-/// plates.
+/// on a gap-averaged grid; on a grid that resolves its plates
+/// ([`FlowDomain::with_resolved_gap`]) the slowest viscous mode across the gap of the in-plane
+/// components ([`resolved_gap_mode`]) and of the component across it
+/// ([`resolved_gap_normal_mode`]); None without plates.
 pub fn friction_per_viscosity(dom: &FlowDomain, c: usize) -> Option<f64> {
     match (dom.gap, dom.resolved_plates) {
         (Some(b), _) => Some(PLATE_FRICTION / (b * b)),
-        (None, Some(mode)) => Some(if c < 2 { mode } else { 0.0 }),
+        (None, Some(mode)) => {
+            Some(if c < 2 { mode } else { resolved_gap_normal_mode(dom.block.global_n[2], dom.block.h) })
+        }
         (None, None) => None,
     }
 }
@@ -118,6 +120,17 @@ pub fn resolved_gap_mode(cells: usize, h: f64) -> f64 {
     lambda / (h * h)
 }
 
+/// The slowest viscous mode across plates resolved by `cells` cells of size `h` of the
+/// velocity component normal to them: its `cells - 1` faces inside the gap, zero on the
+/// plates, `lambda = 4 sin^2(pi / (2 cells)) / h^2` (8 / b^2 for two cells, tending to
+/// `pi^2 / b^2`), 1/m2. Counted in the projection like the in-plane components' mode, it
+/// leaves the pressure the same and keeps the projection's operator nearly isotropic: the
+/// fixed pack of the `paper` preset took 13-14 pressure iterations a projection with it and
+/// 23-24 with `rho` alone on these faces (docs/method.md section 4, "A resolved gap").
+pub fn resolved_gap_normal_mode(cells: usize, h: f64) -> f64 {
+    4.0 * (std::f64::consts::PI / (2.0 * cells as f64)).sin().powi(2) / (h * h)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -136,5 +149,9 @@ mod tests {
         }
         let many = resolved_gap_mode(256, b / 256.0) * b * b;
         assert!((many / std::f64::consts::PI.powi(2) - 1.0).abs() < 1e-3, "{many}");
+        // The normal component: the one face inside a two-cell gap, -(0 - 2 u + 0) / h^2.
+        assert!((resolved_gap_normal_mode(2, b / 2.0) * b * b / 8.0 - 1.0).abs() < 1e-12);
+        let normal = resolved_gap_normal_mode(256, b / 256.0) * b * b;
+        assert!((normal / std::f64::consts::PI.powi(2) - 1.0).abs() < 1e-4, "{normal}");
     }
 }
