@@ -56,6 +56,18 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
                 "at least 2 with domain.gap.model = \"resolved\" (the grid resolves the gap)",
             ));
         }
+        if g.model == GapModel::Resolved {
+            let b = &case.boundary;
+            for (key, face) in [("boundary.z_min", b.z_min), ("boundary.z_max", b.z_max)] {
+                if face != BoundaryName::Wall {
+                    return Err(CaseError::invalid(
+                        key,
+                        format!("{face:?}").to_lowercase(),
+                        "\"wall\" with domain.gap.model = \"resolved\" (the plates are no-slip walls)",
+                    ));
+                }
+            }
+        }
         if g.model == GapModel::Averaged {
             if d.cells[2] != 1 {
                 return Err(CaseError::invalid(

@@ -206,6 +206,20 @@ const TABLE: &[Bad] = &[
         &["domain.cells[2]"],
     ),
     bad(
+        "resolved gap on one cell",
+        GRAINS,
+        "cells = [40, 20, 2]",
+        "cells = [40, 20, 1]\ngap = { model = \"resolved\" }",
+        &["domain.cells[2]", "resolved"],
+    ),
+    bad(
+        "resolved gap between a wall and a slip face",
+        GRAINS,
+        "origin = [0.0, 0.0, 0.0]",
+        "origin = [0.0, 0.0, 0.0]\ngap = { model = \"resolved\" }\n[boundary]\nz_max = \"slip\"",
+        &["boundary.z_max", "slip", "wall"],
+    ),
+    bad(
         "averaged gap thicker than the box",
         GRAINS,
         "cells = [40, 20, 2]",
