@@ -436,9 +436,9 @@ impl FlowSolver {
     /// above dt of about 5e-4 s.
     ///
     /// Plates that the grid resolves ([`FlowDomain::with_resolved_gap`]) hold the fluid by its
-    /// viscosity in the predictor; the projection's in-plane faces take `rho + mu lambda dt`
-    /// with the gap's slowest viscous mode `lambda`, the least friction a change uniform across
-    /// the gap meets (docs/method.md section 4, "A resolved gap").
+    /// viscosity in the predictor; the projection's faces take `rho + mu lambda dt` with the
+    /// slowest viscous mode `lambda` of their component across the gap, the least friction a
+    /// change uniform across the gap meets (docs/method.md section 4, "A resolved gap").
     pub fn project(&mut self, dt: f64) -> SolveStats {
         fill_velocity_ghosts(&self.dom, &mut self.u, false);
         let inertial = self.has_inertial_faces();
