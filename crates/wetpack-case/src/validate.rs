@@ -49,14 +49,14 @@ pub fn validate(case: &Case, base_dir: &Path) -> Result<(), CaseError> {
         if let Some(t) = g.thickness {
             positive("domain.gap.thickness", t)?;
         }
-        if g.model == GapModel::Resolved && d.cells[2] < 2 {
-            return Err(CaseError::invalid(
-                "domain.cells[2] (z)",
-                d.cells[2],
-                "at least 2 with domain.gap.model = \"resolved\" (the grid resolves the gap)",
-            ));
-        }
         if g.model == GapModel::Resolved {
+            if d.cells[2] < 2 {
+                return Err(CaseError::invalid(
+                    "domain.cells[2] (z)",
+                    d.cells[2],
+                    "at least 2 with domain.gap.model = \"resolved\" (the grid resolves the gap)",
+                ));
+            }
             let b = &case.boundary;
             for (key, face) in [("boundary.z_min", b.z_min), ("boundary.z_max", b.z_max)] {
                 if face != BoundaryName::Wall {

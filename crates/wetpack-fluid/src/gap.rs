@@ -90,11 +90,11 @@ pub fn resolved_gap_mode(cells: usize, h: f64) -> f64 {
     diag[n - 1] = 4.0;
     upper[0] = -1.0 - 1.0 / 3.0;
     lower[n - 1] = -1.0 - 1.0 / 3.0;
-    let mut x = vec![1.0; n];
+    // Inverse iteration on a unit vector x: y = (-L h^2)^-1 x (Thomas), lambda = 1 / |y|.
+    let mut x = vec![1.0 / (n as f64).sqrt(); n];
     let (mut c, mut d) = (vec![0.0; n], vec![0.0; n]);
     let mut lambda = 0.0;
     for _ in 0..200 {
-        // Thomas: solve (-L h^2) y = x, y into x.
         c[0] = upper[0] / diag[0];
         d[0] = x[0] / diag[0];
         for i in 1..n {
@@ -102,20 +102,16 @@ pub fn resolved_gap_mode(cells: usize, h: f64) -> f64 {
             c[i] = upper[i] / m;
             d[i] = (x[i] - lower[i] * d[i - 1]) / m;
         }
-        let mut y = vec![0.0; n];
-        y[n - 1] = d[n - 1];
+        x[n - 1] = d[n - 1];
         for i in (0..n - 1).rev() {
-            y[i] = d[i] - c[i] * y[i + 1];
+            x[i] = d[i] - c[i] * x[i + 1];
         }
-        let norm = y.iter().map(|v| v * v).sum::<f64>().sqrt();
-        let before = x.iter().map(|v| v * v).sum::<f64>().sqrt();
-        let next = before / norm;
-        x = y.iter().map(|v| v / norm).collect();
-        if (next - lambda).abs() <= 1e-14 * next {
-            lambda = next;
+        let norm = x.iter().map(|v| v * v).sum::<f64>().sqrt();
+        x.iter_mut().for_each(|v| *v /= norm);
+        let previous = std::mem::replace(&mut lambda, 1.0 / norm);
+        if (lambda - previous).abs() <= 1e-14 * lambda {
             break;
         }
-        lambda = next;
     }
     lambda / (h * h)
 }
